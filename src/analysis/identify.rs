@@ -1,0 +1,348 @@
+//! Identification from sampled signals: the free-decay mode (ω0, ζ) by logarithmic decrement
+//! and by a least-squares fit, and the steady harmonic (mean, amplitude, phase) of a burst.
+
+use std::f64::consts::{PI, TAU};
+
+use num_complex::Complex64;
+
+use super::lsq::{LeastSquares, nelder_mead};
+
+/// A damped free oscillation y = c + e^{−σ(t−t0)}·(p·cos ω_d(t−t0) + q·sin ω_d(t−t0)).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct FreeDecay {
+    /// Damped frequency f_d, Hz.
+    pub damped_frequency_hz: f64,
+    /// Damping ratio ζ.
+    pub damping_ratio: f64,
+    /// Equilibrium the oscillation decays to (unit of the signal).
+    pub equilibrium: f64,
+    /// Amplitude at the window's start (unit of the signal).
+    pub initial_amplitude: f64,
+    /// RMS of the fit residual (unit of the signal).
+    pub rms_residual: f64,
+}
+
+impl FreeDecay {
+    /// Undamped natural frequency f0 = f_d/√(1 − ζ²), Hz.
+    pub fn natural_frequency_hz(&self) -> f64 {
+        self.damped_frequency_hz / (1.0 - self.damping_ratio.powi(2)).max(1e-12).sqrt()
+    }
+
+    /// Decay rate σ = ζ·ω0, 1/s.
+    pub fn decay_rate_per_s(&self) -> f64 {
+        self.damping_ratio * TAU * self.natural_frequency_hz()
+    }
+}
+
+/// Why a signal could not be identified.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum IdentifyError {
+    /// Too few samples, or `t` and `y` of different lengths.
+    #[error("need at least {needed} samples of equal length in t and y, got {got}")]
+    TooShort {
+        /// Samples needed.
+        needed: usize,
+        /// Samples given.
+        got: usize,
+    },
+    /// No oscillation found (flat signal, or less than about one period).
+    #[error("no oscillation to identify in the window (flat signal or less than one period)")]
+    NoOscillation,
+}
+
+/// The dominant frequency of `y − mean` in Hz (periodogram peak on a log grid, refined),
+/// searched between `f_lo` and `f_hi`.
+pub fn dominant_frequency_hz(t: &[f64], y: &[f64], f_lo: f64, f_hi: f64) -> Option<f64> {
+    if t.len() < 8 || t.len() != y.len() || f_lo <= 0.0 || f_hi <= f_lo {
+        return None;
+    }
+    let mean = y.iter().sum::<f64>() / y.len() as f64;
+    let power = |f: f64| {
+        let w = TAU * f;
+        let s = t
+            .iter()
+            .zip(y)
+            .fold(Complex64::new(0.0, 0.0), |acc, (&ti, &yi)| {
+                acc + (yi - mean) * Complex64::from_polar(1.0, -w * ti)
+            });
+        s.norm_sqr()
+    };
+    let n = 400;
+    let grid: Vec<f64> = (0..n)
+        .map(|i| f_lo * (f_hi / f_lo).powf(i as f64 / (n - 1) as f64))
+        .collect();
+    let powers: Vec<f64> = grid.iter().map(|&f| power(f)).collect();
+    let best = (0..n).max_by(|&a, &b| powers[a].total_cmp(&powers[b]))?;
+    if powers[best] <= 0.0 {
+        return None;
+    }
+    // Golden-section refinement between the neighbouring grid points.
+    let (mut a, mut b) = (grid[best.saturating_sub(1)], grid[(best + 1).min(n - 1)]);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..40 {
+        let c = b - g * (b - a);
+        let d = a + g * (b - a);
+        if power(c) > power(d) { b = d } else { a = c }
+    }
+    Some(0.5 * (a + b))
+}
+
+/// Residual sum of squares and linear coefficients (c, p, q) of a decay with given σ, ω_d.
+fn decay_lsq(t: &[f64], y: &[f64], t0: f64, sigma: f64, wd: f64) -> Option<(Vec<f64>, f64)> {
+    let mut ls = LeastSquares::new(3);
+    for (&ti, &yi) in t.iter().zip(y) {
+        let tau = ti - t0;
+        let e = (-sigma * tau).exp();
+        ls.add_row(&[1.0, e * (wd * tau).cos(), e * (wd * tau).sin()], yi);
+    }
+    ls.solve()
+}
+
+/// Fits a damped free oscillation to the whole window (variable projection: σ and ω_d by
+/// Nelder–Mead, equilibrium and amplitude by linear least squares).
+pub fn fit_free_decay(t: &[f64], y: &[f64]) -> Result<FreeDecay, IdentifyError> {
+    if t.len() < 16 || t.len() != y.len() {
+        return Err(IdentifyError::TooShort {
+            needed: 16,
+            got: t.len().min(y.len()),
+        });
+    }
+    let t0 = t[0];
+    let span = t[t.len() - 1] - t0;
+    let dt = span / (t.len() - 1) as f64;
+    let f_lo = 0.7 / span;
+    let f_hi = 0.25 / dt;
+    let f_guess = dominant_frequency_hz(t, y, f_lo, f_hi).ok_or(IdentifyError::NoOscillation)?;
+    // Envelope decay guess from the RMS of the first and second halves about the final value.
+    let mid = t.len() / 2;
+    let tail_mean = y[mid..].iter().sum::<f64>() / (y.len() - mid) as f64;
+    let rms = |s: &[f64]| {
+        (s.iter().map(|v| (v - tail_mean).powi(2)).sum::<f64>() / s.len() as f64).sqrt()
+    };
+    let (r1, r2) = (rms(&y[..mid]), rms(&y[mid..]));
+    let sigma_guess = if r1 > 0.0 && r2 > 0.0 && r1 > r2 {
+        (r1 / r2).ln() / (0.5 * span)
+    } else {
+        0.1 * TAU * f_guess
+    };
+    let cost = |p: &[f64]| {
+        decay_lsq(t, y, t0, p[0].abs(), TAU * p[1].abs()).map_or(f64::INFINITY, |(_, rss)| rss)
+    };
+    let best = nelder_mead(
+        cost,
+        &[sigma_guess, f_guess],
+        &[0.3 * sigma_guess.max(0.05), 0.05 * f_guess],
+        400,
+    );
+    let (sigma, fd) = (best[0].abs(), best[1].abs());
+    let (coef, rss) = decay_lsq(t, y, t0, sigma, TAU * fd).ok_or(IdentifyError::NoOscillation)?;
+    let amplitude = coef[1].hypot(coef[2]);
+    let rms_residual = (rss / t.len() as f64).sqrt();
+    if amplitude <= 0.0 || !amplitude.is_finite() || amplitude < 3.0 * rms_residual.max(1e-300) {
+        return Err(IdentifyError::NoOscillation);
+    }
+    let wd = TAU * fd;
+    Ok(FreeDecay {
+        damped_frequency_hz: fd,
+        damping_ratio: sigma / (sigma * sigma + wd * wd).sqrt(),
+        equilibrium: coef[0],
+        initial_amplitude: amplitude,
+        rms_residual,
+    })
+}
+
+/// The extrema of a free oscillation about `equilibrium`: one per half period of `fd_hz`
+/// (time, signed deviation).
+pub fn extrema(t: &[f64], y: &[f64], equilibrium: f64, fd_hz: f64) -> Vec<(f64, f64)> {
+    let half = 0.5 / fd_hz;
+    let mut out = Vec::new();
+    if t.is_empty() || !half.is_finite() || half <= 0.0 {
+        return out;
+    }
+    // Windows of one half period, centred on the expected extrema: start at the first
+    // zero crossing of the deviation (or the first sample).
+    let dev: Vec<f64> = y.iter().map(|v| v - equilibrium).collect();
+    let start = (1..dev.len())
+        .find(|&i| dev[i - 1] * dev[i] < 0.0)
+        .map_or(t[0], |i| t[i]);
+    let mut w0 = start;
+    while w0 + half <= t[t.len() - 1] + 1e-12 {
+        let idx: Vec<usize> = (0..t.len())
+            .filter(|&i| t[i] >= w0 && t[i] < w0 + half)
+            .collect();
+        if let Some(&i) = idx
+            .iter()
+            .max_by(|&&a, &&b| dev[a].abs().total_cmp(&dev[b].abs()))
+        {
+            // Skip window-edge maxima: a real extremum is interior.
+            if i != idx[0] && i != idx[idx.len() - 1] {
+                out.push((t[i], dev[i]));
+            }
+        }
+        w0 += half;
+    }
+    out
+}
+
+/// Logarithmic decrement: (damped frequency Hz, damping ratio) from the regression of
+/// ln|extremum| and of the extrema times, with the equilibrium and frequency from a fit.
+pub fn log_decrement(t: &[f64], y: &[f64]) -> Result<(f64, f64), IdentifyError> {
+    let fit = fit_free_decay(t, y)?;
+    let ex = extrema(t, y, fit.equilibrium, fit.damped_frequency_hz);
+    if ex.len() < 3 {
+        return Err(IdentifyError::NoOscillation);
+    }
+    let mut amp = LeastSquares::new(2);
+    let mut period = LeastSquares::new(2);
+    for (k, &(tk, a)) in ex.iter().enumerate() {
+        amp.add_row(&[1.0, tk], a.abs().ln());
+        period.add_row(&[1.0, k as f64], tk);
+    }
+    let (pa, _) = amp.solve().ok_or(IdentifyError::NoOscillation)?;
+    let (pp, _) = period.solve().ok_or(IdentifyError::NoOscillation)?;
+    let sigma = -pa[1];
+    let wd = PI / pp[1];
+    Ok((wd / TAU, sigma / (sigma * sigma + wd * wd).sqrt()))
+}
+
+/// Steady harmonic of a burst at a known excitation frequency.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct HarmonicFit {
+    /// Mean value c (the "mean opening").
+    pub mean: f64,
+    /// Amplitude of the harmonic at the excitation frequency.
+    pub amplitude: f64,
+    /// Complex amplitude Y with harmonic = Re{Y·e^{iωt}} (real, imaginary part).
+    pub phasor: (f64, f64),
+    /// RMS of the fit residual.
+    pub rms_residual: f64,
+}
+
+impl HarmonicFit {
+    /// Phase lag behind an input whose harmonic is Re{X·e^{iωt}}, rad in (−π, π].
+    pub fn phase_lag_rad(&self, input_phasor: Complex64) -> f64 {
+        let y = Complex64::new(self.phasor.0, self.phasor.1);
+        let lag = input_phasor.arg() - y.arg();
+        (lag + PI).rem_euclid(TAU) - PI
+    }
+}
+
+/// Least-squares fit of y = c + a·cos ωt + b·sin ωt (+ a free mode e^{−σt}(p cos ω_d t + q sin ω_d t)
+/// when `free_mode` = (σ 1/s, f_d Hz) is given) at excitation frequency `frequency_hz`.
+pub fn fit_harmonic(
+    t: &[f64],
+    y: &[f64],
+    frequency_hz: f64,
+    free_mode: Option<(f64, f64)>,
+) -> Option<HarmonicFit> {
+    let n = if free_mode.is_some() { 5 } else { 3 };
+    if t.len() < 2 * n || t.len() != y.len() {
+        return None;
+    }
+    let w = TAU * frequency_hz;
+    let mut ls = LeastSquares::new(n);
+    let mut row = vec![0.0; n];
+    for (&ti, &yi) in t.iter().zip(y) {
+        row[0] = 1.0;
+        row[1] = (w * ti).cos();
+        row[2] = (w * ti).sin();
+        if let Some((sigma, fd)) = free_mode {
+            let e = (-sigma * ti).exp();
+            row[3] = e * (TAU * fd * ti).cos();
+            row[4] = e * (TAU * fd * ti).sin();
+        }
+        ls.add_row(&row, yi);
+    }
+    let (p, rss) = ls.solve()?;
+    Some(HarmonicFit {
+        mean: p[0],
+        amplitude: p[1].hypot(p[2]),
+        // a·cos + b·sin = Re{(a − i·b)·e^{iωt}}
+        phasor: (p[1], -p[2]),
+        rms_residual: (rss / t.len() as f64).sqrt(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Deterministic pseudo-random noise in [−1, 1].
+    fn noise(i: usize) -> f64 {
+        let x = (i as u64)
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((x >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    fn decay(f0: f64, zeta: f64, amp: f64, eq: f64, noise_rel: f64) -> (Vec<f64>, Vec<f64>) {
+        let w0 = TAU * f0;
+        let wd = w0 * (1.0 - zeta * zeta).sqrt();
+        let t: Vec<f64> = (0..3000).map(|i| i as f64 * 0.002).collect();
+        let y = t
+            .iter()
+            .enumerate()
+            .map(|(i, &t)| {
+                eq + amp * (-zeta * w0 * t).exp() * (wd * t + 0.3).cos()
+                    + noise_rel * amp * noise(i)
+            })
+            .collect();
+        (t, y)
+    }
+
+    #[test]
+    fn free_decay_fit_recovers_frequency_and_damping_with_one_percent_noise() {
+        for (f0, zeta) in [(0.75, 0.15), (2.0, 0.05), (0.5, 0.3)] {
+            let (t, y) = decay(f0, zeta, 5.0, 1.0, 0.01);
+            let fit = fit_free_decay(&t, &y).expect("identifiable");
+            assert!(
+                (fit.natural_frequency_hz() / f0 - 1.0).abs() < 0.01,
+                "f0 {f0}: {fit:?}"
+            );
+            assert!(
+                (fit.damping_ratio / zeta - 1.0).abs() < 0.01,
+                "zeta {zeta}: {fit:?}"
+            );
+            assert!((fit.equilibrium - 1.0).abs() < 0.05, "{fit:?}");
+        }
+    }
+
+    #[test]
+    fn log_decrement_agrees_with_the_known_damping() {
+        let (t, y) = decay(0.75, 0.15, 5.0, 0.0, 0.01);
+        let (fd, zeta) = log_decrement(&t, &y).expect("identifiable");
+        assert!(
+            (fd / (0.75 * (1.0f64 - 0.0225).sqrt()) - 1.0).abs() < 0.01,
+            "fd {fd}"
+        );
+        assert!((zeta / 0.15 - 1.0).abs() < 0.03, "zeta {zeta}");
+    }
+
+    #[test]
+    fn harmonic_fit_recovers_mean_amplitude_and_phase_beside_a_free_mode() {
+        let (fe, mean, amp, lag) = (2.0, 10.0, 1.3, 2.5);
+        let (sigma, fd) = (0.7, 0.74);
+        let t: Vec<f64> = (0..2500).map(|i| i as f64 * 0.002).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .enumerate()
+            .map(|(i, &t)| {
+                mean - amp * (TAU * fe * t - lag).cos()
+                    + 4.0 * (-sigma * t).exp() * (TAU * fd * t).sin()
+                    + 0.01 * amp * noise(i)
+            })
+            .collect();
+        let fit = fit_harmonic(&t, &y, fe, Some((sigma, fd))).expect("fit");
+        assert!((fit.mean - mean).abs() < 0.01 * mean, "{fit:?}");
+        assert!((fit.amplitude / amp - 1.0).abs() < 0.01, "{fit:?}");
+        let got = fit.phase_lag_rad(Complex64::new(-1.0, 0.0));
+        assert!((got - lag).abs() < 0.01, "lag {got}");
+    }
+
+    #[test]
+    fn a_flat_signal_is_reported_not_identified() {
+        let t: Vec<f64> = (0..500).map(|i| i as f64 * 0.01).collect();
+        let y = vec![2.0; 500];
+        assert!(fit_free_decay(&t, &y).is_err());
+    }
+}

@@ -1,0 +1,189 @@
+//! Small dense linear least squares (normal equations, partial pivoting) and a
+//! Nelder–Mead minimiser: enough for fits with a handful of unknowns.
+
+/// Accumulates rows of an over-determined system A·p ≈ b and solves it in the least-squares sense.
+#[derive(Clone, Debug)]
+pub struct LeastSquares {
+    n: usize,
+    ata: Vec<f64>,
+    atb: Vec<f64>,
+    btb: f64,
+    rows: usize,
+}
+
+impl LeastSquares {
+    /// A system with `n` unknowns.
+    pub fn new(n: usize) -> Self {
+        Self {
+            n,
+            ata: vec![0.0; n * n],
+            atb: vec![0.0; n],
+            btb: 0.0,
+            rows: 0,
+        }
+    }
+
+    /// Adds one row `a·p ≈ b` (`a.len()` must equal the number of unknowns).
+    pub fn add_row(&mut self, a: &[f64], b: f64) {
+        debug_assert_eq!(a.len(), self.n);
+        for i in 0..self.n {
+            for j in 0..self.n {
+                self.ata[i * self.n + j] += a[i] * a[j];
+            }
+            self.atb[i] += a[i] * b;
+        }
+        self.btb += b * b;
+        self.rows += 1;
+    }
+
+    /// The solution and the residual sum of squares; `None` if singular or under-determined.
+    pub fn solve(&self) -> Option<(Vec<f64>, f64)> {
+        let n = self.n;
+        if self.rows < n {
+            return None;
+        }
+        let mut m = self.ata.clone();
+        let mut x = self.atb.clone();
+        let scale = (0..n).map(|i| m[i * n + i].abs()).fold(0.0, f64::max);
+        for col in 0..n {
+            let piv =
+                (col..n).max_by(|&a, &b| m[a * n + col].abs().total_cmp(&m[b * n + col].abs()))?;
+            if m[piv * n + col].abs() <= 1e-14 * scale || !m[piv * n + col].is_finite() {
+                return None;
+            }
+            if piv != col {
+                for k in 0..n {
+                    m.swap(col * n + k, piv * n + k);
+                }
+                x.swap(col, piv);
+            }
+            for r in col + 1..n {
+                let f = m[r * n + col] / m[col * n + col];
+                for k in col..n {
+                    m[r * n + k] -= f * m[col * n + k];
+                }
+                x[r] -= f * x[col];
+            }
+        }
+        for col in (0..n).rev() {
+            let mut s = x[col];
+            for k in col + 1..n {
+                s -= m[col * n + k] * x[k];
+            }
+            x[col] = s / m[col * n + col];
+        }
+        // RSS = bᵀb − 2pᵀAᵀb + pᵀAᵀAp = bᵀb − pᵀAᵀb at the optimum.
+        let rss = (self.btb - x.iter().zip(&self.atb).map(|(p, b)| p * b).sum::<f64>()).max(0.0);
+        Some((x, rss))
+    }
+}
+
+/// Minimises `f` over R^n from `start` with initial steps `step` (Nelder–Mead).
+pub fn nelder_mead(
+    f: impl Fn(&[f64]) -> f64,
+    start: &[f64],
+    step: &[f64],
+    iterations: usize,
+) -> Vec<f64> {
+    let n = start.len();
+    let mut simplex: Vec<Vec<f64>> = vec![start.to_vec()];
+    for i in 0..n {
+        let mut p = start.to_vec();
+        p[i] += step[i];
+        simplex.push(p);
+    }
+    let eval = |p: &[f64]| {
+        let v = f(p);
+        if v.is_finite() { v } else { f64::INFINITY }
+    };
+    let mut values: Vec<f64> = simplex.iter().map(|p| eval(p)).collect();
+    for _ in 0..iterations {
+        let mut order: Vec<usize> = (0..=n).collect();
+        order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
+        simplex = order.iter().map(|&i| simplex[i].clone()).collect();
+        values = order.iter().map(|&i| values[i]).collect();
+        if (values[n] - values[0]).abs() <= 1e-15 * values[0].abs().max(1e-300) {
+            break;
+        }
+        let centroid: Vec<f64> = (0..n)
+            .map(|k| simplex[..n].iter().map(|p| p[k]).sum::<f64>() / n as f64)
+            .collect();
+        let along = |t: f64| -> Vec<f64> {
+            (0..n)
+                .map(|k| centroid[k] + t * (simplex[n][k] - centroid[k]))
+                .collect()
+        };
+        let reflected = along(-1.0);
+        let fr = eval(&reflected);
+        if fr < values[0] {
+            let expanded = along(-2.0);
+            let fe = eval(&expanded);
+            if fe < fr {
+                simplex[n] = expanded;
+                values[n] = fe;
+            } else {
+                simplex[n] = reflected;
+                values[n] = fr;
+            }
+        } else if fr < values[n - 1] {
+            simplex[n] = reflected;
+            values[n] = fr;
+        } else {
+            let contracted = if fr < values[n] {
+                along(-0.5)
+            } else {
+                along(0.5)
+            };
+            let fc = eval(&contracted);
+            if fc < values[n].min(fr) {
+                simplex[n] = contracted;
+                values[n] = fc;
+            } else {
+                for i in 1..=n {
+                    let best = simplex[0].clone();
+                    for k in 0..n {
+                        simplex[i][k] = best[k] + 0.5 * (simplex[i][k] - best[k]);
+                    }
+                    values[i] = eval(&simplex[i]);
+                }
+            }
+        }
+    }
+    let best = (0..=n)
+        .min_by(|&a, &b| values[a].total_cmp(&values[b]))
+        .unwrap_or(0);
+    simplex[best].clone()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn least_squares_recovers_a_line_and_reports_its_residual() {
+        let mut ls = LeastSquares::new(2);
+        for i in 0..10 {
+            let x = i as f64;
+            ls.add_row(
+                &[1.0, x],
+                3.0 + 2.0 * x + if i % 2 == 0 { 0.1 } else { -0.1 },
+            );
+        }
+        let (p, rss) = ls.solve().expect("solvable");
+        assert!(
+            (p[0] - 3.0).abs() < 0.05 && (p[1] - 2.0).abs() < 0.01,
+            "{p:?}"
+        );
+        assert!((rss - 0.1).abs() < 0.02, "{rss}");
+    }
+
+    #[test]
+    fn nelder_mead_finds_the_rosenbrock_minimum() {
+        let f = |p: &[f64]| (1.0 - p[0]).powi(2) + 100.0 * (p[1] - p[0] * p[0]).powi(2);
+        let p = nelder_mead(f, &[-1.2, 1.0], &[0.5, 0.5], 2000);
+        assert!(
+            (p[0] - 1.0).abs() < 1e-4 && (p[1] - 1.0).abs() < 1e-4,
+            "{p:?}"
+        );
+    }
+}

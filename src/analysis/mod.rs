@@ -1,0 +1,11 @@
+//! Signal analysis shared by every model: identification of the free mode (logarithmic
+//! decrement, least-squares fit), harmonic fits of bursts, and run summaries.
+
+pub mod identify;
+pub mod lsq;
+pub mod summary;
+
+pub use identify::{
+    FreeDecay, HarmonicFit, IdentifyError, fit_free_decay, fit_harmonic, log_decrement,
+};
+pub use summary::{ResponseSummary, summarize};

@@ -1,0 +1,101 @@
+//! The summary printed after a run: mean opening, oscillation amplitude and phase lag of the
+//! burst, peak, final value, the free oscillation after the burst and the regime.
+
+use num_complex::Complex64;
+
+use super::identify::{FreeDecay, fit_free_decay, fit_harmonic};
+use crate::analytic::{Oscillator, Regime};
+use crate::excitation::Excitation;
+use crate::model::Waveform;
+
+/// What a response did, in the unit of the signal it was computed from.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ResponseSummary {
+    /// Excitation frequency, Hz.
+    pub excitation_frequency_hz: f64,
+    /// Frequency ratio r = f_e/f0 (f0 identified from the free decay if possible, else the hint's).
+    pub frequency_ratio: f64,
+    /// Under- or over-critical.
+    pub regime: Regime,
+    /// Mean of the response during the burst, after its transient (fitted).
+    pub mean: f64,
+    /// Amplitude of the forced harmonic at the excitation frequency (fitted); `None` for a step.
+    pub amplitude: Option<f64>,
+    /// Phase lag of the forced harmonic behind the input's, degrees; `None` for a step.
+    pub phase_lag_deg: Option<f64>,
+    /// Largest value reached.
+    pub peak: f64,
+    /// Last value of the record.
+    pub final_value: f64,
+    /// The free oscillation after the burst, if the record holds enough of it.
+    pub free_oscillation: Option<FreeDecay>,
+}
+
+/// Input harmonic phasor X (input's harmonic = Re{X e^{iωt}}) of a waveform, if it has one.
+pub fn input_phasor(waveform: Waveform) -> Option<Complex64> {
+    match waveform {
+        Waveform::Pulsating | Waveform::Chirp => Some(Complex64::new(-1.0, 0.0)),
+        Waveform::Sine => Some(Complex64::new(0.0, -1.0)),
+        Waveform::Step => None,
+    }
+}
+
+/// Summarises a sampled response `y(t)` to `excitation`. `mode_hint` (the flap mode's 1-DOF
+/// analogue) is used when the record has too little free decay to identify the mode itself.
+pub fn summarize(
+    t: &[f64],
+    y: &[f64],
+    excitation: &Excitation,
+    mode_hint: &Oscillator,
+) -> ResponseSummary {
+    let n = t.len().min(y.len());
+    let (t, y) = (&t[..n], &y[..n]);
+    let t_last = t.last().copied().unwrap_or(0.0);
+    let end = excitation.end_time_s().unwrap_or(t_last).min(t_last);
+    let split = t.partition_point(|&ti| ti <= end);
+    let hint_fd = mode_hint.damped_frequency_hz();
+    let decay_span = t_last - end;
+    let free_oscillation = if hint_fd > 0.0 && decay_span >= 1.5 / hint_fd {
+        fit_free_decay(&t[split..], &y[split..]).ok()
+    } else {
+        None
+    };
+    let (f0, sigma, fd) = match &free_oscillation {
+        Some(f) => (
+            f.natural_frequency_hz(),
+            f.decay_rate_per_s(),
+            f.damped_frequency_hz,
+        ),
+        None => (
+            mode_hint.natural_frequency_hz(),
+            mode_hint.damping_ratio * mode_hint.omega0_rad_s,
+            hint_fd,
+        ),
+    };
+    let free_mode = (fd > 0.0).then_some((sigma, fd));
+    let phasor = input_phasor(excitation.waveform);
+    let (burst_t, burst_y) = (&t[..split], &y[..split]);
+    let (mean, amplitude, phase_lag_deg) = match phasor {
+        Some(x) => match fit_harmonic(burst_t, burst_y, excitation.frequency_hz, free_mode) {
+            Some(fit) => (
+                fit.mean,
+                Some(fit.amplitude),
+                Some(fit.phase_lag_rad(x).to_degrees()),
+            ),
+            None => (f64::NAN, None, None),
+        },
+        None => (y.last().copied().unwrap_or(f64::NAN), None, None),
+    };
+    let frequency_ratio = excitation.frequency_hz / f0;
+    ResponseSummary {
+        excitation_frequency_hz: excitation.frequency_hz,
+        frequency_ratio,
+        regime: Regime::of_ratio(frequency_ratio),
+        mean,
+        amplitude,
+        phase_lag_deg,
+        peak: y.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        final_value: y.last().copied().unwrap_or(f64::NAN),
+        free_oscillation,
+    }
+}

@@ -1,0 +1,198 @@
+//! `acmlab analytic`: the exact 1-DOF solution of Eq. 13 for a burst, its summary and CSV.
+
+use std::path::PathBuf;
+
+use acmlab::analysis::summarize;
+use acmlab::analytic::Oscillator;
+use acmlab::excitation::Excitation;
+use acmlab::io::{AtomicFile, Table};
+use acmlab::model::{Derived, Waveform};
+use anyhow::anyhow;
+
+use super::InputError;
+use super::common::{ExcitationArgs, PresetArgs, load_preset, toml_float};
+
+#[derive(clap::Args, Debug)]
+pub struct AnalyticArgs {
+    #[command(flatten)]
+    excitation: ExcitationArgs,
+    #[command(flatten)]
+    preset: PresetArgs,
+    /// Simulated time, s (default: the burst plus 6 s of free decay).
+    #[arg(long, value_name = "S")]
+    duration: Option<f64>,
+    /// Natural frequency f0 of the 1-DOF model, Hz (default: the preset's [analytic] table).
+    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+    natural_frequency: Option<f64>,
+    /// Damping ratio ζ of the 1-DOF model (default: the preset's [analytic] table).
+    #[arg(long, value_name = "Z", allow_negative_numbers = true)]
+    damping_ratio: Option<f64>,
+    /// Share of the damping in the forcing path, 0…1 (1 = Eq. 13).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    damping_share: Option<f64>,
+    /// Interval between CSV rows, s.
+    #[arg(long, value_name = "S", default_value_t = 0.002)]
+    output_interval: f64,
+    /// Write the time series: t_s,voltage_v,x3_m,x4_m (+ the step, harmonic and free parts).
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Write the summary as JSON.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+}
+
+pub fn run(args: AnalyticArgs) -> anyhow::Result<()> {
+    let mut overrides = args.excitation.overrides();
+    if let Some(f) = args.natural_frequency {
+        overrides.push(format!("analytic.natural_frequency_hz={}", toml_float(f)));
+    }
+    if let Some(z) = args.damping_ratio {
+        overrides.push(format!("analytic.damping_ratio={}", toml_float(z)));
+    }
+    if let Some(s) = args.damping_share {
+        overrides.push(format!("analytic.forcing_damping_share={}", toml_float(s)));
+    }
+    let preset = load_preset(&args.preset, &overrides)?;
+    let excitation = Excitation::from_params(&preset.excitation);
+    if excitation.waveform == Waveform::Chirp {
+        return Err(InputError(anyhow!(
+            "--waveform chirp has no closed-form solution; use `acmlab simulate`"
+        ))
+        .into());
+    }
+    let default_duration = excitation.end_time_s().unwrap_or(0.0) + 6.0;
+    let duration = args.duration.unwrap_or(default_duration);
+    check_range("--duration", duration, 1e-3, 3600.0, "s")?;
+    check_range("--output-interval", args.output_interval, 1e-6, 1.0, "s")?;
+    if duration / args.output_interval > 5e6 {
+        return Err(InputError(anyhow!(
+            "--duration {duration} s / --output-interval {} s gives more than 5 million rows",
+            args.output_interval
+        ))
+        .into());
+    }
+    // Open outputs first: an unwritable folder fails before any work.
+    let csv_file = args.csv.as_deref().map(AtomicFile::create).transpose()?;
+    let json_file = args.json.as_deref().map(AtomicFile::create).transpose()?;
+
+    let derived = Derived::new(&preset);
+    let gain = derived
+        .first_active()
+        .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
+    let stroke = gain * excitation.voltage_amplitude_v;
+    let osc = Oscillator::from_params(&preset.analytic);
+    let table = series(&osc, &excitation, gain, duration, args.output_interval);
+    let (t, x4) = (column(&table, "t_s"), column(&table, "x4_m"));
+    let summary = summarize(&t, &x4, &excitation, &osc);
+
+    let (ratio, lag) = osc.transmissibility(excitation.frequency_hz);
+    let um = |v: f64| v * 1e6;
+    let pct = |v: f64| {
+        if stroke != 0.0 {
+            100.0 * v / stroke
+        } else {
+            f64::NAN
+        }
+    };
+    println!(
+        "analytic 1-DOF model (Eq. 13, corrected): f0 = {:.4} Hz, ζ = {:.4}, damping share σ = {}",
+        osc.natural_frequency_hz(),
+        osc.damping_ratio,
+        osc.forcing_damping_share
+    );
+    println!(
+        "input: {} {} V at {} Hz, {} cycles (burst {}), stroke A_a = {:.3} µm; {duration} s simulated",
+        excitation.waveform,
+        excitation.voltage_amplitude_v,
+        excitation.frequency_hz,
+        excitation.cycles,
+        excitation
+            .end_time_s()
+            .map_or("held".to_string(), |e| format!("{e:.3} s")),
+        um(stroke),
+    );
+    println!(
+        "regime: r = {:.3}, {}",
+        summary.frequency_ratio,
+        summary.regime.describe()
+    );
+    println!(
+        "closed form, steady state: amplitude ratio |H| = {ratio:.4}, phase lag {:.1}°",
+        lag.to_degrees()
+    );
+    println!(
+        "mean opening       {:>10.4} µm  ({:.1} % of A_a)",
+        um(summary.mean),
+        pct(summary.mean)
+    );
+    if let (Some(a), Some(l)) = (summary.amplitude, summary.phase_lag_deg) {
+        println!(
+            "oscillation      ± {:>10.4} µm  ({:.1} % of A_a), lag {l:.1}°",
+            um(a),
+            pct(a)
+        );
+    }
+    println!(
+        "peak               {:>10.4} µm  ({:.1} % of A_a)",
+        um(summary.peak),
+        pct(summary.peak)
+    );
+    match &summary.free_oscillation {
+        Some(f) => println!(
+            "free oscillation   {:>10.4} Hz (damped), ζ = {:.4}",
+            f.damped_frequency_hz, f.damping_ratio
+        ),
+        None => println!("free oscillation   (record too short after the burst to identify)"),
+    }
+    println!("final              {:>10.4} µm", um(summary.final_value));
+
+    if let Some(file) = csv_file {
+        let path = file.path().display().to_string();
+        table.save_csv(file)?;
+        println!("wrote {} rows to {path}", table.rows.len());
+    }
+    if let Some(file) = json_file {
+        let path = file.path().display().to_string();
+        let doc = serde_json::json!({ "summary": summary, "stroke_m": stroke, "steady_amplitude_ratio": ratio, "steady_phase_lag_deg": lag.to_degrees() });
+        file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
+        println!("wrote {path}");
+    }
+    Ok(())
+}
+
+fn check_range(flag: &str, v: f64, lo: f64, hi: f64, unit: &str) -> anyhow::Result<()> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(InputError(anyhow!("{flag} = {v}: must be within {lo} … {hi} {unit}")).into())
+    }
+}
+
+fn column(t: &Table, name: &str) -> Vec<f64> {
+    t.column(name).unwrap_or_default()
+}
+
+/// The sampled exact solution with its decomposition.
+fn series(osc: &Oscillator, exc: &Excitation, gain: f64, duration: f64, dt: f64) -> Table {
+    let mut table = Table::new([
+        "t_s",
+        "voltage_v",
+        "x3_m",
+        "x4_m",
+        "x4_step_m",
+        "x4_harmonic_m",
+        "x4_free_m",
+    ]);
+    let n = (duration / dt).round() as usize;
+    for i in 0..=n {
+        let t = i as f64 * dt;
+        let u = exc.voltage_v(t);
+        let Some(d) = osc.decomposition(exc, gain, t) else {
+            continue;
+        };
+        table
+            .rows
+            .push(vec![t, u, gain * u, d.total(), d.step, d.harmonic, d.free]);
+    }
+    table
+}

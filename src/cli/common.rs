@@ -1,0 +1,114 @@
+//! Arguments shared by subcommands: the preset, overrides and the excitation.
+
+use std::path::PathBuf;
+
+use acmlab::io::OutputError;
+use acmlab::model::{self, ModelError, Preset, Waveform};
+
+/// Where the parameters come from.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct PresetArgs {
+    /// Preset TOML file (default: the built-in demonstrator, assets/demonstrator.toml).
+    #[arg(long, value_name = "FILE")]
+    pub preset: Option<PathBuf>,
+    /// Override a parameter, e.g. --set flap.counterweight_mass_kg=0.07 (repeatable).
+    #[arg(long = "set", value_name = "TABLE.KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// The input signal; each flag overrides the preset's [excitation] table.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct ExcitationArgs {
+    /// Excitation frequency, Hz (excitation.frequency_hz).
+    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+    pub frequency: Option<f64>,
+    /// Number of cycles of the burst (excitation.cycles).
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub cycles: Option<i64>,
+    /// Voltage amplitude, V (excitation.voltage_amplitude_v; the pulsating input runs 0…V).
+    #[arg(long, value_name = "V", allow_negative_numbers = true)]
+    pub voltage: Option<f64>,
+    /// Signal shape: pulsating (the paper's), step, sine or chirp.
+    #[arg(long, value_name = "SHAPE")]
+    pub waveform: Option<Waveform>,
+    /// End frequency of a chirp, Hz.
+    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+    pub chirp_to: Option<f64>,
+}
+
+/// Flags that stand for preset keys, so messages can name what the user typed.
+const FLAG_OF_KEY: [(&str, &str); 5] = [
+    ("excitation.frequency_hz", "--frequency"),
+    ("excitation.cycles", "--cycles"),
+    ("excitation.voltage_amplitude_v", "--voltage"),
+    ("excitation.chirp_end_frequency_hz", "--chirp-to"),
+    ("simulation.time_step_s", "--dt"),
+];
+
+impl ExcitationArgs {
+    /// The flags as `--set` overrides.
+    pub fn overrides(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if let Some(f) = self.frequency {
+            out.push(format!("excitation.frequency_hz={}", toml_float(f)));
+        }
+        if let Some(n) = self.cycles {
+            out.push(format!("excitation.cycles={n}"));
+        }
+        if let Some(v) = self.voltage {
+            out.push(format!("excitation.voltage_amplitude_v={}", toml_float(v)));
+        }
+        if let Some(w) = self.waveform {
+            out.push(format!("excitation.waveform=\"{w}\""));
+        }
+        if let Some(f) = self.chirp_to {
+            out.push(format!(
+                "excitation.chirp_end_frequency_hz={}",
+                toml_float(f)
+            ));
+        }
+        out
+    }
+}
+
+/// A float as a TOML literal (TOML spells the non-finite ones nan/inf).
+pub fn toml_float(v: f64) -> String {
+    if v.is_nan() {
+        "nan".into()
+    } else if v.is_infinite() {
+        if v > 0.0 { "inf".into() } else { "-inf".into() }
+    } else {
+        format!("{v:?}")
+    }
+}
+
+/// Loads and validates the preset with all overrides; messages name the flags used.
+pub fn load_preset(preset: &PresetArgs, extra: &[String]) -> anyhow::Result<Preset> {
+    let mut overrides = preset.set.clone();
+    overrides.extend_from_slice(extra);
+    model::load(preset.preset.as_deref(), &overrides).map_err(|e| anyhow::Error::new(annotate(e)))
+}
+
+fn annotate(e: ModelError) -> ModelError {
+    match e {
+        ModelError::Invalid(problems) => ModelError::Invalid(
+            problems
+                .into_iter()
+                .map(|mut p| {
+                    if let Some((_, flag)) = FLAG_OF_KEY.iter().find(|(k, _)| *k == p.field) {
+                        p.field = format!("{} ({flag})", p.field);
+                    }
+                    p
+                })
+                .collect(),
+        ),
+        other => other,
+    }
+}
+
+/// Whether an error comes from the user's input (exit code 2).
+pub fn is_input_error(e: &anyhow::Error) -> bool {
+    e.downcast_ref::<ModelError>().is_some()
+        || e.downcast_ref::<OutputError>().is_some()
+        || e.downcast_ref::<super::InputError>().is_some()
+}

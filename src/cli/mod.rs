@@ -1,0 +1,60 @@
+//! The command line: one file per subcommand; this file parses, dispatches and maps errors
+//! to exit codes (2 = bad input, 1 = a run that failed).
+
+mod analytic;
+mod common;
+mod params;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// acmlab — a lab for active compliant mechanisms: a carbon-fibre flap driven by two piezo
+/// (MFC) bending actuators.
+#[derive(Parser, Debug)]
+#[command(name = "acmlab", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Print the parameters and the derived spring/damper values (the paper's Table 2).
+    Params(params::ParamsArgs),
+    /// Exact 1-DOF solution (Eq. 13) for a burst: summary and CSV.
+    Analytic(analytic::AnalyticArgs),
+}
+
+/// Marks an error as the user's input (exit code 2) rather than a failed run (1).
+#[derive(Debug, thiserror::Error)]
+#[error(transparent)]
+pub struct InputError(#[from] pub anyhow::Error);
+
+pub fn run() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Params(a) => params::run(a),
+        Command::Analytic(a) => analytic::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            for line in e.to_string().lines() {
+                eprintln!("error: {line}");
+            }
+            let mut source = e.source();
+            while let Some(s) = source {
+                if !e.to_string().contains(&s.to_string()) {
+                    eprintln!("  caused by: {s}");
+                }
+                source = s.source();
+            }
+            if common::is_input_error(&e) {
+                ExitCode::from(2)
+            } else {
+                ExitCode::from(1)
+            }
+        }
+    }
+}

@@ -1,0 +1,17 @@
+//! # acmlab — a lab for active compliant mechanisms
+//!
+//! A carbon-fibre flap driven by two piezo (MFC) bending actuators, modelled as chains of
+//! pseudo-rigid-body two-layer cells (Mărgineanu et al.). The layers, each looking only down:
+//!
+//! - [`model`]: parameters with units (SI inside), loaded from `assets/*.toml` and validated;
+//!   the derived spring/damper values of Eq. 2–6 and the stroke of Eq. 12.
+//! - [`excitation`]: the input voltage signals (pulsating, step, sine, chirp).
+//! - [`analytic`]: the exact 1-DOF solution of the active layer (Eq. 11–21, corrected).
+//! - [`analysis`]: identification (free decay, harmonic fits) and run summaries.
+//! - [`io`]: atomic output files and CSV tables.
+
+pub mod analysis;
+pub mod analytic;
+pub mod excitation;
+pub mod io;
+pub mod model;

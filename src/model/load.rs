@@ -1,0 +1,187 @@
+//! Reading presets from TOML, applying `--set key=value` overrides, and writing them back.
+
+use std::path::{Path, PathBuf};
+
+use super::params::Preset;
+use super::validate::{Problem, validate};
+
+/// The default demonstrator preset, as shipped in `assets/demonstrator.toml`.
+pub const DEMONSTRATOR_TOML: &str = include_str!("../../assets/demonstrator.toml");
+
+/// Why a preset could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelError {
+    /// The file could not be read.
+    #[error("cannot read preset {}: {source}", path.display())]
+    Read {
+        /// The file asked for.
+        path: PathBuf,
+        /// What the OS said.
+        source: std::io::Error,
+    },
+    /// The text is not TOML.
+    #[error("{origin}: not valid TOML: {message}")]
+    Syntax {
+        /// File name or `<built-in>`.
+        origin: String,
+        /// The parser's message, on one line.
+        message: String,
+    },
+    /// A `--set` argument is malformed or names no parameter.
+    #[error("--set {arg}: {message}")]
+    Override {
+        /// The argument as given.
+        arg: String,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// Keys of the wrong type, missing keys or unknown keys.
+    #[error("{}", join_lines(.0))]
+    Schema(Vec<String>),
+    /// Values outside their allowed ranges.
+    #[error("{}", join_lines(.0))]
+    Invalid(Vec<Problem>),
+}
+
+fn join_lines<T: std::fmt::Display>(items: &[T]) -> String {
+    items
+        .iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+impl ModelError {
+    /// One line per problem, for printing.
+    pub fn lines(&self) -> Vec<String> {
+        self.to_string().lines().map(str::to_string).collect()
+    }
+}
+
+impl Preset {
+    /// The built-in default demonstrator.
+    pub fn demonstrator() -> Self {
+        match from_toml_str(DEMONSTRATOR_TOML, "<built-in demonstrator>", &[]) {
+            Ok(p) => p,
+            // The asset is checked by the test suite; reaching this is a build defect.
+            Err(e) => panic!("built-in demonstrator preset is invalid: {e}"),
+        }
+    }
+
+    /// The preset as TOML text in the file schema.
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string_pretty(self).unwrap_or_else(|e| format!("# cannot serialise preset: {e}\n"))
+    }
+
+    /// Re-checks every rule (after changing fields in code, e.g. from the UI).
+    pub fn validated(self) -> Result<Self, ModelError> {
+        validate(&self).map_err(ModelError::Invalid)?;
+        Ok(self)
+    }
+}
+
+/// Loads a preset file, applies `overrides` (`table.key=value`) and validates it.
+pub fn load_file(path: &Path, overrides: &[String]) -> Result<Preset, ModelError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ModelError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    from_toml_str(&text, &path.display().to_string(), overrides)
+}
+
+/// Loads `path` if given, else the built-in demonstrator; then overrides and validation.
+pub fn load(path: Option<&Path>, overrides: &[String]) -> Result<Preset, ModelError> {
+    match path {
+        Some(p) => load_file(p, overrides),
+        None => from_toml_str(DEMONSTRATOR_TOML, "<built-in demonstrator>", overrides),
+    }
+}
+
+/// Parses preset text (`origin` names it in messages), applies overrides, validates.
+pub fn from_toml_str(text: &str, origin: &str, overrides: &[String]) -> Result<Preset, ModelError> {
+    let mut table: toml::Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| ModelError::Syntax {
+            origin: origin.to_string(),
+            message: one_line(&e.to_string()),
+        })?;
+    for arg in overrides {
+        apply_override(&mut table, arg)?;
+    }
+    let preset = from_table(table)?;
+    preset.validated()
+}
+
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// Deserialises a table, reporting every unknown key and the first type or missing-key error.
+fn from_table(table: toml::Table) -> Result<Preset, ModelError> {
+    let mut unknown = Vec::new();
+    let mut record = |path: serde_ignored::Path<'_>| unknown.push(path.to_string());
+    let de = serde_ignored::Deserializer::new(toml::Value::Table(table), &mut record);
+    let result: Result<Preset, _> = serde_path_to_error::deserialize(de);
+    let mut lines: Vec<String> = unknown
+        .iter()
+        .map(|k| format!("{k}: unknown key (a typo? see assets/demonstrator.toml for the schema)"))
+        .collect();
+    match result {
+        Ok(p) if lines.is_empty() => Ok(p),
+        Ok(_) => Err(ModelError::Schema(lines)),
+        Err(e) => {
+            let path = e.path().to_string();
+            lines.push(format!("{path}: {}", one_line(&e.into_inner().to_string())));
+            Err(ModelError::Schema(lines))
+        }
+    }
+}
+
+/// Sets `table.key = value` in the document. The value is read as a TOML value
+/// (`0.07`, `5`, `true`, `[0.1, -0.1]`), or as a string if it is not one (`full`).
+pub fn apply_override(doc: &mut toml::Table, arg: &str) -> Result<(), ModelError> {
+    let err = |message: String| ModelError::Override {
+        arg: arg.to_string(),
+        message,
+    };
+    let (key, raw) = arg
+        .split_once('=')
+        .ok_or_else(|| err("expected table.key=value".into()))?;
+    let key = key.trim();
+    let raw = raw.trim();
+    let (table_name, field) = key
+        .split_once('.')
+        .ok_or_else(|| err(format!("'{key}' needs a table, e.g. flap.{key}")))?;
+    let value = parse_value(raw);
+    let known_tables = [
+        "actuator",
+        "excitation",
+        "geometry",
+        "flap",
+        "environment",
+        "analytic",
+        "simulation",
+    ];
+    if !known_tables.contains(&table_name) {
+        return Err(err(format!(
+            "unknown table '{table_name}' (tables: {})",
+            known_tables.join(", ")
+        )));
+    }
+    let entry = doc
+        .entry(table_name.to_string())
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    let toml::Value::Table(t) = entry else {
+        return Err(err(format!("'{table_name}' is not a table in the preset")));
+    };
+    t.insert(field.to_string(), value);
+    Ok(())
+}
+
+fn parse_value(raw: &str) -> toml::Value {
+    format!("v = {raw}")
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(raw.to_string()))
+}

@@ -1,0 +1,13 @@
+//! Parameters of the mechanism with units (SI inside), loaded from `assets/*.toml`,
+//! validated, and the spring/damper values derived from them (Eq. 2–6, 12).
+//! Knows nothing of physics engines or graphics.
+
+pub mod derived;
+pub mod load;
+pub mod params;
+pub mod validate;
+
+pub use derived::{Derived, Element, Table2};
+pub use load::{ModelError, load, load_file};
+pub use params::*;
+pub use validate::{MFC_VOLTAGE_RANGE_V, Problem, validate};

@@ -1,0 +1,276 @@
+//! The preset schema: every parameter of the demonstrator, as it is written in
+//! `assets/*.toml`. SI units; each key's suffix names its unit (angles in the file
+//! are degrees and say so; use the `*_rad` accessors inside the model).
+//! Load presets through [`crate::model::load`], which reports unknown keys (typos) as errors.
+
+use serde::{Deserialize, Serialize};
+
+/// A complete parameter set of the mechanism: one preset file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Preset {
+    /// Both bending actuators (A0A and AB): layers, materials, piezo constants.
+    pub actuator: ActuatorParams,
+    /// The input voltage signal.
+    pub excitation: ExcitationParams,
+    /// Side-view layout of clamps and free curvatures.
+    pub geometry: GeometryParams,
+    /// The flap plate, clamp block and counterweight.
+    pub flap: FlapParams,
+    /// Gravity.
+    pub environment: EnvironmentParams,
+    /// The 1-DOF analogue of the flap mode (Eq. 13–15).
+    pub analytic: AnalyticParams,
+    /// Numerical settings of the multibody simulation (optional in a file).
+    #[serde(default)]
+    pub simulation: SimulationParams,
+}
+
+/// Layers and materials of one bending actuator (both actuators are identical).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ActuatorParams {
+    /// Element lengths L_j along the actuator, clamp to pin, m (Table 1).
+    pub element_lengths_m: Vec<f64>,
+    /// Whether element j carries an MFC layer (an active cell).
+    pub element_active: Vec<bool>,
+    /// CFC passive layer thickness H_p, m.
+    pub passive_thickness_m: f64,
+    /// MFC active layer thickness H_a, m.
+    pub active_thickness_m: f64,
+    /// Passive layer width B_p, m.
+    pub passive_width_m: f64,
+    /// Active layer width B_a, m.
+    pub active_width_m: f64,
+    /// Passive layer density ρ_p, kg/m³.
+    pub passive_density_kg_m3: f64,
+    /// Active layer density ρ_a, kg/m³.
+    pub active_density_kg_m3: f64,
+    /// Passive layer Young's modulus E_p, Pa.
+    pub passive_youngs_modulus_pa: f64,
+    /// Damping grade D_p of Eq. 3 (dimensionless).
+    pub passive_damping_grade: f64,
+    /// Active layer Young's modulus E_a, Pa.
+    pub active_youngs_modulus_pa: f64,
+    /// Damping grade D_a of Eq. 6 (dimensionless).
+    pub active_damping_grade: f64,
+    /// Piezoelectric constant d33, m/V.
+    pub d33_m_per_v: f64,
+    /// Interdigitated electrode spacing t_IDE, m.
+    pub electrode_spacing_m: f64,
+}
+
+/// Shape of the input voltage.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Waveform {
+    /// The paper's pulsating input 0…U: u = U/2·(1 − cos ωt) for N cycles, then 0 (Eq. 4).
+    #[default]
+    Pulsating,
+    /// U switched on at t = 0 and held.
+    Step,
+    /// Bipolar u = U·sin ωt for N cycles, then 0.
+    Sine,
+    /// Pulsating input whose frequency sweeps logarithmically from `frequency_hz`
+    /// to `chirp_end_frequency_hz` over N cycles of the start frequency's duration.
+    Chirp,
+}
+
+/// The input voltage signal.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExcitationParams {
+    /// Voltage amplitude U_amp, V (the pulsating input runs 0…U_amp).
+    pub voltage_amplitude_v: f64,
+    /// Excitation frequency f_e, Hz.
+    pub frequency_hz: f64,
+    /// Number of cycles N of the burst.
+    pub cycles: i64,
+    /// Lowest voltage the MFC tolerates, V.
+    pub voltage_min_v: f64,
+    /// Highest voltage the MFC tolerates, V.
+    pub voltage_max_v: f64,
+    /// Signal shape (optional in a file; default: pulsating).
+    #[serde(default)]
+    pub waveform: Waveform,
+    /// End frequency of a chirp, Hz (only used by `waveform = "chirp"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub chirp_end_frequency_hz: Option<f64>,
+}
+
+/// Side-view layout, origin at the flap bearing B0, x along the horizontal flap, y up.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GeometryParams {
+    /// Frame clamp A0 of actuator A0A, m.
+    pub frame_clamp_m: [f64; 2],
+    /// λ12: absolute tangent angle of A0A at A0, degrees from +x, counter-clockwise.
+    pub frame_clamp_angle_deg: f64,
+    /// Free curvature κ0 of A0A, 1/m, counter-clockwise positive along A0 → A.
+    pub frame_actuator_curvature_per_m: f64,
+    /// Flap clamp B of actuator AB, in the flap's frame, m.
+    pub flap_clamp_m: [f64; 2],
+    /// λ34: tangent angle of AB at B relative to the flap axis, degrees.
+    pub flap_clamp_angle_deg: f64,
+    /// Free curvature κ0 of AB, 1/m, signed along B → A.
+    pub flap_actuator_curvature_per_m: f64,
+}
+
+/// The flap B0B with its clamp block and counterweight.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FlapParams {
+    /// Plate length from B0 along +x, m.
+    pub length_m: f64,
+    /// Plate width (along the bearing axis), m.
+    pub width_m: f64,
+    /// Plate thickness, m.
+    pub thickness_m: f64,
+    /// Plate mass, kg.
+    pub mass_kg: f64,
+    /// Point mass of the clamp block at B, kg.
+    pub clamp_mass_kg: f64,
+    /// Counterweight point mass on the shaft, kg.
+    pub counterweight_mass_kg: f64,
+    /// Counterweight position along the shaft (flap frame x; < 0 behind B0), m.
+    pub counterweight_position_m: f64,
+    /// Viscous damping of the bearing B0, N·m·s/rad.
+    pub bearing_damping_n_m_s_per_rad: f64,
+}
+
+/// Environment of the experiment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EnvironmentParams {
+    /// Gravitational acceleration (acting along −y), m/s².
+    pub gravity_m_s2: f64,
+}
+
+/// 1-DOF analogue of the flap mode (Eq. 13–15), used by the analytic model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AnalyticParams {
+    /// Undamped natural frequency f0 = ω0/2π, Hz.
+    pub natural_frequency_hz: f64,
+    /// Damping ratio δ (ζ).
+    pub damping_ratio: f64,
+    /// Share of the damping that acts in the forcing path, 0…1 (1 = Eq. 13; optional in a file).
+    #[serde(default = "default_forcing_damping_share")]
+    pub forcing_damping_share: f64,
+}
+
+fn default_forcing_damping_share() -> f64 {
+    1.0
+}
+
+/// Which cell model the multibody simulation builds.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CellFidelity {
+    /// One revolute joint per element, the active layer statically condensed into it.
+    #[default]
+    Condensed,
+    /// The paper's two-layer cell: rocker, interface links, prismatic active layer.
+    Full,
+}
+
+/// Numerical settings of the multibody simulation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SimulationParams {
+    /// Integration time step, s (`None`: the shipped default of the chosen fidelity).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_step_s: Option<f64>,
+    /// Cell model.
+    pub cells: CellFidelity,
+    /// Number of equal active cells the MFC region of each actuator is divided into
+    /// (`None`: the elements of `[actuator]` as they are).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub active_cells: Option<i64>,
+    /// Interval between recorded output rows, s.
+    pub output_interval_s: f64,
+}
+
+impl Default for SimulationParams {
+    fn default() -> Self {
+        Self {
+            time_step_s: None,
+            cells: CellFidelity::Condensed,
+            active_cells: None,
+            output_interval_s: 0.002,
+        }
+    }
+}
+
+impl GeometryParams {
+    /// λ12 in radians.
+    pub fn frame_clamp_angle_rad(&self) -> f64 {
+        self.frame_clamp_angle_deg.to_radians()
+    }
+    /// λ34 in radians.
+    pub fn flap_clamp_angle_rad(&self) -> f64 {
+        self.flap_clamp_angle_deg.to_radians()
+    }
+}
+
+impl ActuatorParams {
+    /// Total actuator length, m.
+    pub fn length_m(&self) -> f64 {
+        self.element_lengths_m.iter().sum()
+    }
+}
+
+impl CellFidelity {
+    /// The name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Condensed => "condensed",
+            Self::Full => "full",
+        }
+    }
+}
+
+impl std::fmt::Display for CellFidelity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for CellFidelity {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "condensed" => Ok(Self::Condensed),
+            "full" => Ok(Self::Full),
+            _ => Err(format!(
+                "unknown cell model '{s}' (allowed: condensed, full)"
+            )),
+        }
+    }
+}
+
+impl Waveform {
+    /// All waveforms, in display order.
+    pub const ALL: [Waveform; 4] = [Self::Pulsating, Self::Step, Self::Sine, Self::Chirp];
+
+    /// The name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Pulsating => "pulsating",
+            Self::Step => "step",
+            Self::Sine => "sine",
+            Self::Chirp => "chirp",
+        }
+    }
+}
+
+impl std::fmt::Display for Waveform {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Waveform {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::ALL
+            .into_iter()
+            .find(|w| w.name() == s)
+            .ok_or_else(|| {
+                format!("unknown waveform '{s}' (allowed: pulsating, step, sine, chirp)")
+            })
+    }
+}

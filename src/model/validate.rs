@@ -1,0 +1,374 @@
+//! Validation of a preset: every problem at once, each naming the field, the value,
+//! the allowed range and the unit.
+
+use super::derived::voltage_extremes;
+use super::params::{Preset, Waveform};
+
+/// Operating range of the MFC (P1 type, datasheet), V: no preset may exceed it.
+pub const MFC_VOLTAGE_RANGE_V: (f64, f64) = (-500.0, 1500.0);
+/// Highest excitation frequency accepted, Hz.
+pub const MAX_FREQUENCY_HZ: f64 = 200.0;
+/// Largest number of cycles accepted.
+pub const MAX_CYCLES: i64 = 10_000;
+/// Fewest time steps per excitation period accepted.
+pub const MIN_STEPS_PER_PERIOD: f64 = 20.0;
+/// Range of the counterweight position along the shaft (behind B0), m.
+pub const COUNTERWEIGHT_POSITION_RANGE_M: (f64, f64) = (-0.5, 0.0);
+/// Largest number of active cells per actuator for refinement studies.
+pub const MAX_ACTIVE_CELLS: i64 = 24;
+
+/// One thing wrong with a preset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// Dotted key, e.g. `flap.counterweight_mass_kg`.
+    pub field: String,
+    /// The offending value as written.
+    pub value: String,
+    /// What would be allowed, with its unit.
+    pub allowed: String,
+}
+
+impl std::fmt::Display for Problem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} = {}: {}", self.field, self.value, self.allowed)
+    }
+}
+
+/// Collects problems; small helpers keep each rule one line.
+#[derive(Default)]
+struct Checker {
+    problems: Vec<Problem>,
+}
+
+impl Checker {
+    fn push(&mut self, field: &str, value: impl std::fmt::Display, allowed: impl Into<String>) {
+        self.problems.push(Problem {
+            field: field.to_string(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        });
+    }
+
+    /// Finite; returns whether further checks make sense.
+    fn finite(&mut self, field: &str, v: f64, unit: &str) -> bool {
+        if v.is_finite() {
+            return true;
+        }
+        self.push(field, v, format!("must be a finite number ({unit})"));
+        false
+    }
+
+    fn positive(&mut self, field: &str, v: f64, unit: &str) {
+        if self.finite(field, v, unit) && v <= 0.0 {
+            self.push(field, v, format!("must be > 0 {unit}"));
+        }
+    }
+
+    fn non_negative(&mut self, field: &str, v: f64, unit: &str) {
+        if self.finite(field, v, unit) && v < 0.0 {
+            self.push(field, v, format!("must be ≥ 0 {unit}"));
+        }
+    }
+
+    fn within(&mut self, field: &str, v: f64, lo: f64, hi: f64, unit: &str) {
+        if self.finite(field, v, unit) && !(lo..=hi).contains(&v) {
+            self.push(field, v, format!("must be within {lo} … {hi} {unit}"));
+        }
+    }
+}
+
+/// Checks a preset against every rule; `Ok` or all the problems found.
+pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
+    let mut c = Checker::default();
+    check_actuator(p, &mut c);
+    check_excitation(p, &mut c);
+    check_geometry(p, &mut c);
+    check_flap(p, &mut c);
+    c.non_negative(
+        "environment.gravity_m_s2",
+        p.environment.gravity_m_s2,
+        "m/s²",
+    );
+    c.within(
+        "analytic.natural_frequency_hz",
+        p.analytic.natural_frequency_hz,
+        1e-3,
+        MAX_FREQUENCY_HZ,
+        "Hz",
+    );
+    // ζ = 0 has no steady state at resonance.
+    c.within(
+        "analytic.damping_ratio",
+        p.analytic.damping_ratio,
+        1e-6,
+        10.0,
+        "(dimensionless)",
+    );
+    c.within(
+        "analytic.forcing_damping_share",
+        p.analytic.forcing_damping_share,
+        0.0,
+        1.0,
+        "(dimensionless)",
+    );
+    check_simulation(p, &mut c);
+    if c.problems.is_empty() {
+        Ok(())
+    } else {
+        Err(c.problems)
+    }
+}
+
+fn check_actuator(p: &Preset, c: &mut Checker) {
+    let a = &p.actuator;
+    if a.element_lengths_m.is_empty() {
+        c.push(
+            "actuator.element_lengths_m",
+            "[]",
+            "needs at least one element",
+        );
+    }
+    for (j, &l) in a.element_lengths_m.iter().enumerate() {
+        c.positive(&format!("actuator.element_lengths_m[{j}]"), l, "m");
+    }
+    if a.element_active.len() != a.element_lengths_m.len() {
+        c.push(
+            "actuator.element_active",
+            format!("{} entries", a.element_active.len()),
+            format!(
+                "needs one entry per element ({} elements in actuator.element_lengths_m)",
+                a.element_lengths_m.len()
+            ),
+        );
+    }
+    for (field, v, unit) in [
+        ("actuator.passive_thickness_m", a.passive_thickness_m, "m"),
+        ("actuator.active_thickness_m", a.active_thickness_m, "m"),
+        ("actuator.passive_width_m", a.passive_width_m, "m"),
+        ("actuator.active_width_m", a.active_width_m, "m"),
+        (
+            "actuator.passive_density_kg_m3",
+            a.passive_density_kg_m3,
+            "kg/m³",
+        ),
+        (
+            "actuator.active_density_kg_m3",
+            a.active_density_kg_m3,
+            "kg/m³",
+        ),
+        (
+            "actuator.passive_youngs_modulus_pa",
+            a.passive_youngs_modulus_pa,
+            "Pa",
+        ),
+        (
+            "actuator.active_youngs_modulus_pa",
+            a.active_youngs_modulus_pa,
+            "Pa",
+        ),
+        ("actuator.d33_m_per_v", a.d33_m_per_v, "m/V"),
+        ("actuator.electrode_spacing_m", a.electrode_spacing_m, "m"),
+    ] {
+        c.positive(field, v, unit);
+    }
+    c.non_negative(
+        "actuator.passive_damping_grade",
+        a.passive_damping_grade,
+        "(dimensionless)",
+    );
+    c.non_negative(
+        "actuator.active_damping_grade",
+        a.active_damping_grade,
+        "(dimensionless)",
+    );
+}
+
+fn check_excitation(p: &Preset, c: &mut Checker) {
+    let e = &p.excitation;
+    let (mfc_lo, mfc_hi) = MFC_VOLTAGE_RANGE_V;
+    c.within(
+        "excitation.voltage_min_v",
+        e.voltage_min_v,
+        mfc_lo,
+        0.0,
+        "V (MFC P1 range)",
+    );
+    c.within(
+        "excitation.voltage_max_v",
+        e.voltage_max_v,
+        0.0,
+        mfc_hi,
+        "V (MFC P1 range)",
+    );
+    let lo = e.voltage_min_v.clamp(mfc_lo, 0.0);
+    let hi = e.voltage_max_v.clamp(0.0, mfc_hi);
+    if c.finite("excitation.voltage_amplitude_v", e.voltage_amplitude_v, "V") {
+        let (u_lo, u_hi) = voltage_extremes(e.waveform, e.voltage_amplitude_v);
+        if u_lo < lo || u_hi > hi {
+            let reach = if e.waveform == Waveform::Sine {
+                format!(
+                    "a {} signal of this amplitude spans {u_lo} … {u_hi} V; ",
+                    e.waveform
+                )
+            } else {
+                String::new()
+            };
+            c.push(
+                "excitation.voltage_amplitude_v",
+                e.voltage_amplitude_v,
+                format!("{reach}the MFC allows {lo} … {hi} V"),
+            );
+        }
+    }
+    if c.finite("excitation.frequency_hz", e.frequency_hz, "Hz")
+        && (e.frequency_hz <= 0.0 || e.frequency_hz > MAX_FREQUENCY_HZ)
+    {
+        c.push(
+            "excitation.frequency_hz",
+            e.frequency_hz,
+            format!("must be > 0 and ≤ {MAX_FREQUENCY_HZ} Hz"),
+        );
+    }
+    if !(1..=MAX_CYCLES).contains(&e.cycles) {
+        c.push(
+            "excitation.cycles",
+            e.cycles,
+            format!("must be within 1 … {MAX_CYCLES} cycles"),
+        );
+    }
+    if e.waveform == Waveform::Chirp {
+        match e.chirp_end_frequency_hz {
+            None => c.push(
+                "excitation.chirp_end_frequency_hz",
+                "(missing)",
+                "a chirp needs an end frequency > 0 Hz",
+            ),
+            Some(f) => {
+                if c.finite("excitation.chirp_end_frequency_hz", f, "Hz")
+                    && (f <= 0.0 || f > MAX_FREQUENCY_HZ)
+                {
+                    c.push(
+                        "excitation.chirp_end_frequency_hz",
+                        f,
+                        format!("must be > 0 and ≤ {MAX_FREQUENCY_HZ} Hz"),
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn check_geometry(p: &Preset, c: &mut Checker) {
+    let g = &p.geometry;
+    for (j, v) in g.frame_clamp_m.iter().enumerate() {
+        c.within(&format!("geometry.frame_clamp_m[{j}]"), *v, -1.0, 1.0, "m");
+    }
+    for (j, v) in g.flap_clamp_m.iter().enumerate() {
+        c.within(&format!("geometry.flap_clamp_m[{j}]"), *v, -1.0, 1.0, "m");
+    }
+    c.within(
+        "geometry.frame_clamp_angle_deg",
+        g.frame_clamp_angle_deg,
+        -360.0,
+        360.0,
+        "°",
+    );
+    c.within(
+        "geometry.flap_clamp_angle_deg",
+        g.flap_clamp_angle_deg,
+        -360.0,
+        360.0,
+        "°",
+    );
+    c.within(
+        "geometry.frame_actuator_curvature_per_m",
+        g.frame_actuator_curvature_per_m,
+        -100.0,
+        100.0,
+        "1/m",
+    );
+    c.within(
+        "geometry.flap_actuator_curvature_per_m",
+        g.flap_actuator_curvature_per_m,
+        -100.0,
+        100.0,
+        "1/m",
+    );
+}
+
+fn check_flap(p: &Preset, c: &mut Checker) {
+    let f = &p.flap;
+    c.positive("flap.length_m", f.length_m, "m");
+    c.positive("flap.width_m", f.width_m, "m");
+    c.positive("flap.thickness_m", f.thickness_m, "m");
+    c.positive("flap.mass_kg", f.mass_kg, "kg");
+    c.non_negative("flap.clamp_mass_kg", f.clamp_mass_kg, "kg");
+    c.non_negative("flap.counterweight_mass_kg", f.counterweight_mass_kg, "kg");
+    let (lo, hi) = COUNTERWEIGHT_POSITION_RANGE_M;
+    c.within(
+        "flap.counterweight_position_m",
+        f.counterweight_position_m,
+        lo,
+        hi,
+        "m (along the shaft behind B0)",
+    );
+    c.non_negative(
+        "flap.bearing_damping_n_m_s_per_rad",
+        f.bearing_damping_n_m_s_per_rad,
+        "N·m·s/rad",
+    );
+}
+
+fn check_simulation(p: &Preset, c: &mut Checker) {
+    let s = &p.simulation;
+    if let Some(dt) = s.time_step_s
+        && c.finite("simulation.time_step_s", dt, "s")
+    {
+        let f_max = match (p.excitation.waveform, p.excitation.chirp_end_frequency_hz) {
+            (Waveform::Chirp, Some(f1)) => p.excitation.frequency_hz.max(f1),
+            _ => p.excitation.frequency_hz,
+        };
+        let dt_max = 1.0 / (MIN_STEPS_PER_PERIOD * f_max);
+        if dt <= 0.0 {
+            c.push("simulation.time_step_s", dt, "must be > 0 s");
+        } else if f_max.is_finite() && f_max > 0.0 && dt > dt_max {
+            c.push(
+                    "simulation.time_step_s",
+                    dt,
+                    format!(
+                        "too coarse for {f_max} Hz: needs ≥ {MIN_STEPS_PER_PERIOD} steps per period, i.e. ≤ {dt_max:.3e} s"
+                    ),
+                );
+        } else if dt > 0.01 {
+            c.push("simulation.time_step_s", dt, "must be ≤ 0.01 s");
+        }
+    }
+    c.within(
+        "simulation.output_interval_s",
+        s.output_interval_s,
+        1e-6,
+        1.0,
+        "s",
+    );
+    if let Some(n) = s.active_cells {
+        if !(1..=MAX_ACTIVE_CELLS).contains(&n) {
+            c.push(
+                "simulation.active_cells",
+                n,
+                format!("must be within 1 … {MAX_ACTIVE_CELLS} cells per actuator"),
+            );
+        } else {
+            let act = &p.actuator.element_active;
+            let runs = act.windows(2).filter(|w| !w[0] && w[1]).count()
+                + usize::from(act.first() == Some(&true));
+            let n_given = act.iter().filter(|&&a| a).count() as i64;
+            if n != n_given && runs != 1 {
+                c.push(
+                    "simulation.active_cells",
+                    n,
+                    "re-dividing the MFC region needs exactly one contiguous run of active elements in actuator.element_active",
+                );
+            }
+        }
+    }
+}

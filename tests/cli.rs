@@ -1,0 +1,222 @@
+//! The command line as a user meets it: good runs, and bad input that must give exit code 2,
+//! a message naming the field, and no output file.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+use acmlab::analytic::Oscillator;
+use acmlab::excitation::Excitation;
+use acmlab::model::{Derived, Preset};
+
+fn acmlab() -> Command {
+    Command::cargo_bin("acmlab").expect("binary built")
+}
+
+#[test]
+fn params_prints_the_table2_values() {
+    acmlab()
+        .arg("params")
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("16695.2"))
+        .stdout(predicate::str::contains("100.00000"))
+        .stdout(predicate::str::contains("0.02001"));
+}
+
+#[test]
+fn params_json_is_machine_readable() {
+    let out = acmlab()
+        .args(["params", "--format", "json"])
+        .output()
+        .expect("runs");
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let k = v["derived"]["table2"]["traction_rigidity_n_per_mm"]
+        .as_f64()
+        .expect("number");
+    assert!((k - 16_695.26).abs() < 0.1, "{k}");
+    assert_eq!(
+        v["preset"]["flap"]["counterweight_mass_kg"].as_f64(),
+        Some(0.04831662)
+    );
+}
+
+#[test]
+fn params_with_set_and_preset_file() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let path = dir.path().join("p.toml");
+    std::fs::write(&path, Preset::demonstrator().to_toml_string()).expect("write");
+    acmlab()
+        .args(["params", "--preset"])
+        .arg(&path)
+        .args(["--set", "flap.counterweight_mass_kg=0.07"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("counterweight_mass_kg = 0.07"));
+}
+
+#[test]
+fn analytic_csv_matches_the_exact_solution_and_the_summary_is_over_critical() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = dir.path().join("a.csv");
+    acmlab()
+        .args([
+            "analytic",
+            "--frequency",
+            "2",
+            "--cycles",
+            "5",
+            "--voltage",
+            "750",
+            "--csv",
+        ])
+        .arg(&csv)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("over-critical"))
+        .stdout(predicate::str::contains("mean opening"));
+    let mut reader = csv::Reader::from_path(&csv).expect("csv");
+    let header: Vec<String> = reader
+        .headers()
+        .expect("header")
+        .iter()
+        .map(str::to_string)
+        .collect();
+    assert_eq!(&header[..4], ["t_s", "voltage_v", "x3_m", "x4_m"]);
+    let p = Preset::demonstrator();
+    let gain = Derived::new(&p)
+        .first_active()
+        .expect("active cell")
+        .stroke_per_volt_m_per_v;
+    let osc = Oscillator::from_params(&p.analytic);
+    let exc = Excitation::pulsating(750.0, 2.0, 5);
+    let mut rows = 0;
+    for rec in reader.records() {
+        let rec = rec.expect("row");
+        let t: f64 = rec[0].parse().expect("t");
+        let x4: f64 = rec[3].parse().expect("x4");
+        let exact = osc.response(&exc, gain, t).expect("closed form").x;
+        assert!((x4 - exact).abs() <= 1e-12 * gain * 750.0, "t={t}");
+        assert!((rec[1].parse::<f64>().expect("u") - exc.voltage_v(t)).abs() < 1e-9);
+        rows += 1;
+    }
+    assert_eq!(rows, 4251, "8.5 s at 2 ms");
+}
+
+#[test]
+fn bad_frequency_exits_2_names_the_field_and_writes_nothing() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = dir.path().join("a.csv");
+    acmlab()
+        .args([
+            "analytic",
+            "--frequency",
+            "0",
+            "--cycles",
+            "5",
+            "--voltage",
+            "750",
+            "--csv",
+        ])
+        .arg(&csv)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "excitation.frequency_hz (--frequency) = 0",
+        ))
+        .stderr(predicate::str::contains("Hz"));
+    assert!(!csv.exists());
+    assert_eq!(
+        std::fs::read_dir(dir.path()).expect("dir").count(),
+        0,
+        "no temp files left"
+    );
+}
+
+#[test]
+fn voltage_outside_the_mfc_range_exits_2() {
+    acmlab()
+        .args(["analytic", "--voltage", "2000"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "excitation.voltage_amplitude_v (--voltage) = 2000",
+        ))
+        .stderr(predicate::str::contains("-500 … 1500 V"));
+}
+
+#[test]
+fn several_bad_inputs_get_one_line_each() {
+    let out = acmlab()
+        .args([
+            "analytic",
+            "--frequency",
+            "nan",
+            "--cycles",
+            "0",
+            "--set",
+            "flap.mass_kg=-1",
+        ])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        err.lines().filter(|l| l.starts_with("error: ")).count(),
+        3,
+        "{err}"
+    );
+}
+
+#[test]
+fn negative_stiffness_in_a_preset_file_exits_2() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let path = dir.path().join("bad.toml");
+    let text = Preset::demonstrator().to_toml_string().replace(
+        "passive_youngs_modulus_pa = 50000000000.0",
+        "passive_youngs_modulus_pa = -5e10",
+    );
+    assert!(text.contains("-5e10"), "replacement applied");
+    std::fs::write(&path, text).expect("write");
+    acmlab()
+        .args(["params", "--preset"])
+        .arg(&path)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "actuator.passive_youngs_modulus_pa = -50000000000: must be > 0 Pa",
+        ));
+}
+
+#[test]
+fn missing_preset_file_exits_2() {
+    acmlab()
+        .args(["params", "--preset", "/nonexistent/x.toml"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "cannot read preset /nonexistent/x.toml",
+        ));
+}
+
+#[test]
+fn unwritable_output_folder_exits_2_before_running() {
+    acmlab()
+        .args(["analytic", "--csv", "/nonexistent-dir/out.csv"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "cannot write /nonexistent-dir/out.csv",
+        ));
+}
+
+#[test]
+fn typo_in_a_set_key_exits_2() {
+    acmlab()
+        .args(["params", "--set", "flap.counterwieght_mass_kg=0.1"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "flap.counterwieght_mass_kg: unknown key",
+        ));
+}
