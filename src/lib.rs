@@ -15,3 +15,4 @@ pub mod analytic;
 pub mod excitation;
 pub mod io;
 pub mod model;
+pub mod sim;

@@ -44,38 +44,50 @@ impl LeastSquares {
         }
         let mut m = self.ata.clone();
         let mut x = self.atb.clone();
-        let scale = (0..n).map(|i| m[i * n + i].abs()).fold(0.0, f64::max);
-        for col in 0..n {
-            let piv =
-                (col..n).max_by(|&a, &b| m[a * n + col].abs().total_cmp(&m[b * n + col].abs()))?;
-            if m[piv * n + col].abs() <= 1e-14 * scale || !m[piv * n + col].is_finite() {
-                return None;
-            }
-            if piv != col {
-                for k in 0..n {
-                    m.swap(col * n + k, piv * n + k);
-                }
-                x.swap(col, piv);
-            }
-            for r in col + 1..n {
-                let f = m[r * n + col] / m[col * n + col];
-                for k in col..n {
-                    m[r * n + k] -= f * m[col * n + k];
-                }
-                x[r] -= f * x[col];
-            }
-        }
-        for col in (0..n).rev() {
-            let mut s = x[col];
-            for k in col + 1..n {
-                s -= m[col * n + k] * x[k];
-            }
-            x[col] = s / m[col * n + col];
+        if !solve_dense(&mut m, &mut x, n) {
+            return None;
         }
         // RSS = bᵀb − 2pᵀAᵀb + pᵀAᵀAp = bᵀb − pᵀAᵀb at the optimum.
         let rss = (self.btb - x.iter().zip(&self.atb).map(|(p, b)| p * b).sum::<f64>()).max(0.0);
         Some((x, rss))
     }
+}
+
+/// Solves the dense n×n system `a·x = b` in place (row-major `a`, solution left in `b`) by
+/// Gaussian elimination with partial pivoting; `false` if the matrix is singular.
+pub fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> bool {
+    let scale = a.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+    for col in 0..n {
+        let Some(piv) =
+            (col..n).max_by(|&p, &q| a[p * n + col].abs().total_cmp(&a[q * n + col].abs()))
+        else {
+            return false;
+        };
+        if a[piv * n + col].abs() <= 1e-14 * scale || !a[piv * n + col].is_finite() {
+            return false;
+        }
+        if piv != col {
+            for k in 0..n {
+                a.swap(col * n + k, piv * n + k);
+            }
+            b.swap(col, piv);
+        }
+        for r in col + 1..n {
+            let f = a[r * n + col] / a[col * n + col];
+            for k in col..n {
+                a[r * n + k] -= f * a[col * n + k];
+            }
+            b[r] -= f * b[col];
+        }
+    }
+    for col in (0..n).rev() {
+        let mut s = b[col];
+        for k in col + 1..n {
+            s -= a[col * n + k] * b[k];
+        }
+        b[col] = s / a[col * n + col];
+    }
+    true
 }
 
 /// Minimises `f` over R^n from `start` with initial steps `step` (Nelder–Mead).
