@@ -220,3 +220,80 @@ fn typo_in_a_set_key_exits_2() {
             "flap.counterwieght_mass_kg: unknown key",
         ));
 }
+
+#[test]
+fn simulate_writes_the_over_critical_run_with_the_documented_header() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = dir.path().join("s.csv");
+    let json = dir.path().join("s.json");
+    acmlab()
+        .args([
+            "simulate",
+            "--frequency",
+            "2",
+            "--cycles",
+            "5",
+            "--voltage",
+            "750",
+            "--duration",
+            "4",
+            "--csv",
+        ])
+        .arg(&csv)
+        .arg("--json")
+        .arg(&json)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("over-critical"))
+        .stdout(predicate::str::contains("real-time factor"));
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    assert!(
+        text.starts_with("t_s,voltage_v,x3_m,x4_m,flap_deg,"),
+        "{}",
+        &text[..80]
+    );
+    assert_eq!(
+        text.lines().count(),
+        1 + 2001,
+        "header + one row per 2 ms over 4 s"
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    let mean = doc["summary_deg"]["mean"].as_f64().expect("mean");
+    assert!((9.0..=14.0).contains(&mean), "{mean}");
+}
+
+#[test]
+fn simulate_rejects_bad_input_with_exit_2_and_no_file() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = dir.path().join("s.csv");
+    for (args, needle) in [
+        (
+            vec!["--frequency", "nan"],
+            "excitation.frequency_hz (--frequency) = NaN",
+        ),
+        (
+            vec!["--frequency", "0"],
+            "excitation.frequency_hz (--frequency) = 0",
+        ),
+        (
+            vec!["--set", "flap.counterweight_mass_kg=-0.05"],
+            "flap.counterweight_mass_kg = -0.05",
+        ),
+        (
+            vec!["--frequency", "50", "--dt", "0.005"],
+            "simulation.time_step_s (--dt) = 0.005: too coarse",
+        ),
+        (vec!["--cells", "exact"], "unknown cell model"),
+    ] {
+        acmlab()
+            .arg("simulate")
+            .args(&args)
+            .arg("--csv")
+            .arg(&csv)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(needle));
+        assert!(!csv.exists(), "{args:?} wrote a file");
+    }
+}

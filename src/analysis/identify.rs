@@ -188,6 +188,11 @@ pub fn extrema(t: &[f64], y: &[f64], equilibrium: f64, fd_hz: f64) -> Vec<(f64, 
 /// ln|extremum| and of the extrema times, with the equilibrium and frequency from a fit.
 pub fn log_decrement(t: &[f64], y: &[f64]) -> Result<(f64, f64), IdentifyError> {
     let fit = fit_free_decay(t, y)?;
+    log_decrement_about(t, y, &fit)
+}
+
+/// Logarithmic decrement about the equilibrium and period of an existing fit.
+fn log_decrement_about(t: &[f64], y: &[f64], fit: &FreeDecay) -> Result<(f64, f64), IdentifyError> {
     let ex = extrema(t, y, fit.equilibrium, fit.damped_frequency_hz);
     if ex.len() < 3 {
         return Err(IdentifyError::NoOscillation);
@@ -203,6 +208,22 @@ pub fn log_decrement(t: &[f64], y: &[f64]) -> Result<(f64, f64), IdentifyError> 
     let sigma = -pa[1];
     let wd = PI / pp[1];
     Ok((wd / TAU, sigma / (sigma * sigma + wd * wd).sqrt()))
+}
+
+/// The free mode of a decay that may be mildly nonlinear (asymmetric swings, amplitude-
+/// dependent period): frequency and damping from the logarithmic decrement of its extrema,
+/// equilibrium, amplitude and residual from the least-squares fit. The decrement is robust
+/// where a single damped sinusoid fits poorly.
+pub fn identify_free_decay(t: &[f64], y: &[f64]) -> Result<FreeDecay, IdentifyError> {
+    let fit = fit_free_decay(t, y)?;
+    match log_decrement_about(t, y, &fit) {
+        Ok((fd, zeta)) if fd.is_finite() && zeta.is_finite() && fd > 0.0 => Ok(FreeDecay {
+            damped_frequency_hz: fd,
+            damping_ratio: zeta,
+            ..fit
+        }),
+        _ => Ok(fit),
+    }
 }
 
 /// Steady harmonic of a burst at a known excitation frequency.

@@ -6,6 +6,7 @@ pub mod lsq;
 pub mod summary;
 
 pub use identify::{
-    FreeDecay, HarmonicFit, IdentifyError, fit_free_decay, fit_harmonic, log_decrement,
+    FreeDecay, HarmonicFit, IdentifyError, fit_free_decay, fit_harmonic, identify_free_decay,
+    log_decrement,
 };
 pub use summary::{ResponseSummary, summarize};

@@ -3,7 +3,7 @@
 
 use num_complex::Complex64;
 
-use super::identify::{FreeDecay, fit_free_decay, fit_harmonic};
+use super::identify::{FreeDecay, fit_harmonic, identify_free_decay};
 use crate::analytic::{Oscillator, Regime};
 use crate::excitation::Excitation;
 use crate::model::Waveform;
@@ -54,12 +54,16 @@ pub fn summarize(
     let end = excitation.end_time_s().unwrap_or(t_last).min(t_last);
     let split = t.partition_point(|&ti| ti <= end);
     let hint_fd = mode_hint.damped_frequency_hz();
-    let decay_span = t_last - end;
-    let free_oscillation = if hint_fd > 0.0 && decay_span >= 1.5 / hint_fd {
-        fit_free_decay(&t[split..], &y[split..]).ok()
-    } else {
-        None
-    };
+    // The drop right after the burst is the largest, most nonlinear swing: the fit starts at
+    // its first turning point, where the free oscillation proper begins.
+    let turn = first_extremum(&y[split..]).map_or(split, |i| split + i);
+    let free_oscillation =
+        if hint_fd > 0.0 && t_last - t.get(turn).copied().unwrap_or(t_last) >= 1.5 / hint_fd {
+            identify_free_decay(&t[turn..], &y[turn..]).ok()
+        } else {
+            None
+        };
+
     let (f0, sigma, fd) = match &free_oscillation {
         Some(f) => (
             f.natural_frequency_hz(),
@@ -98,4 +102,9 @@ pub fn summarize(
         final_value: y.last().copied().unwrap_or(f64::NAN),
         free_oscillation,
     }
+}
+
+/// Index of the first turning point (sign change of the slope) of `y`.
+fn first_extremum(y: &[f64]) -> Option<usize> {
+    (1..y.len().saturating_sub(1)).find(|&i| (y[i] - y[i - 1]) * (y[i + 1] - y[i]) < 0.0)
 }

@@ -10,7 +10,9 @@ use acmlab::model::{Derived, Waveform};
 use anyhow::anyhow;
 
 use super::InputError;
-use super::common::{ExcitationArgs, PresetArgs, load_preset, toml_float};
+use super::common::{
+    ExcitationArgs, PresetArgs, check_range, load_preset, print_summary, toml_float,
+};
 
 #[derive(clap::Args, Debug)]
 pub struct AnalyticArgs {
@@ -87,13 +89,6 @@ pub fn run(args: AnalyticArgs) -> anyhow::Result<()> {
 
     let (ratio, lag) = osc.transmissibility(excitation.frequency_hz);
     let um = |v: f64| v * 1e6;
-    let pct = |v: f64| {
-        if stroke != 0.0 {
-            100.0 * v / stroke
-        } else {
-            f64::NAN
-        }
-    };
     println!(
         "analytic 1-DOF model (Eq. 13, corrected): f0 = {:.4} Hz, ζ = {:.4}, damping share σ = {}",
         osc.natural_frequency_hz(),
@@ -112,39 +107,10 @@ pub fn run(args: AnalyticArgs) -> anyhow::Result<()> {
         um(stroke),
     );
     println!(
-        "regime: r = {:.3}, {}",
-        summary.frequency_ratio,
-        summary.regime.describe()
-    );
-    println!(
         "closed form, steady state: amplitude ratio |H| = {ratio:.4}, phase lag {:.1}°",
         lag.to_degrees()
     );
-    println!(
-        "mean opening       {:>10.4} µm  ({:.1} % of A_a)",
-        um(summary.mean),
-        pct(summary.mean)
-    );
-    if let (Some(a), Some(l)) = (summary.amplitude, summary.phase_lag_deg) {
-        println!(
-            "oscillation      ± {:>10.4} µm  ({:.1} % of A_a), lag {l:.1}°",
-            um(a),
-            pct(a)
-        );
-    }
-    println!(
-        "peak               {:>10.4} µm  ({:.1} % of A_a)",
-        um(summary.peak),
-        pct(summary.peak)
-    );
-    match &summary.free_oscillation {
-        Some(f) => println!(
-            "free oscillation   {:>10.4} Hz (damped), ζ = {:.4}",
-            f.damped_frequency_hz, f.damping_ratio
-        ),
-        None => println!("free oscillation   (record too short after the burst to identify)"),
-    }
-    println!("final              {:>10.4} µm", um(summary.final_value));
+    print_summary(&summary, "µm", 1e6, Some((stroke, "A_a")));
 
     if let Some(file) = csv_file {
         let path = file.path().display().to_string();
@@ -158,14 +124,6 @@ pub fn run(args: AnalyticArgs) -> anyhow::Result<()> {
         println!("wrote {path}");
     }
     Ok(())
-}
-
-fn check_range(flag: &str, v: f64, lo: f64, hi: f64, unit: &str) -> anyhow::Result<()> {
-    if v.is_finite() && (lo..=hi).contains(&v) {
-        Ok(())
-    } else {
-        Err(InputError(anyhow!("{flag} = {v}: must be within {lo} … {hi} {unit}")).into())
-    }
 }
 
 fn column(t: &Table, name: &str) -> Vec<f64> {

@@ -109,6 +109,68 @@ fn annotate(e: ModelError) -> ModelError {
 /// Whether an error comes from the user's input (exit code 2).
 pub fn is_input_error(e: &anyhow::Error) -> bool {
     e.downcast_ref::<ModelError>().is_some()
+        || matches!(
+            e.downcast_ref::<acmlab::sim::SimError>(),
+            Some(acmlab::sim::SimError::Geometry { .. })
+        )
         || e.downcast_ref::<OutputError>().is_some()
         || e.downcast_ref::<super::InputError>().is_some()
+}
+
+/// Prints a run summary. `scale` converts the signal to the printed `unit`; `reference`
+/// (in the signal's unit) adds "x % of reference" to the levels.
+pub fn print_summary(
+    s: &acmlab::analysis::ResponseSummary,
+    unit: &str,
+    scale: f64,
+    reference: Option<(f64, &str)>,
+) {
+    let pct = |v: f64| match reference {
+        Some((r, name)) if r != 0.0 => format!("  ({:.1} % of {name})", 100.0 * v / r),
+        _ => String::new(),
+    };
+    println!(
+        "regime: r = f_e/f0 = {:.3}, {}",
+        s.frequency_ratio,
+        s.regime.describe()
+    );
+    println!(
+        "mean opening       {:>10.4} {unit}{}",
+        s.mean * scale,
+        pct(s.mean)
+    );
+    if let (Some(a), Some(l)) = (s.amplitude, s.phase_lag_deg) {
+        println!(
+            "oscillation      ± {:>10.4} {unit}{}, phase lag {l:.1}°",
+            a * scale,
+            pct(a)
+        );
+    }
+    println!(
+        "peak               {:>10.4} {unit}{}",
+        s.peak * scale,
+        pct(s.peak)
+    );
+    match &s.free_oscillation {
+        Some(f) => println!(
+            "free oscillation   {:>10.4} Hz (damped), ζ = {:.4}",
+            f.damped_frequency_hz, f.damping_ratio
+        ),
+        None => println!(
+            "free oscillation   (too little decay after the burst to identify; try a longer --duration)"
+        ),
+    }
+    println!("final              {:>10.4} {unit}", s.final_value * scale);
+}
+
+/// Checks a plain flag value; an input error naming the flag otherwise.
+pub fn check_range(flag: &str, v: f64, lo: f64, hi: f64, unit: &str) -> anyhow::Result<()> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(super::InputError(anyhow::anyhow!(
+            "{flag} = {v}: must be within {lo} … {hi} {unit}"
+        ))
+        .into())
+    }
 }

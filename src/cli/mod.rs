@@ -2,8 +2,10 @@
 //! to exit codes (2 = bad input, 1 = a run that failed).
 
 mod analytic;
+mod bench;
 mod common;
 mod params;
+mod simulate;
 
 use std::process::ExitCode;
 
@@ -24,6 +26,10 @@ enum Command {
     Params(params::ParamsArgs),
     /// Exact 1-DOF solution (Eq. 13) for a burst: summary and CSV.
     Analytic(analytic::AnalyticArgs),
+    /// Simulate the rapier3d multibody model: summary, CSV time series, JSON.
+    Simulate(simulate::SimulateArgs),
+    /// Benchmark: real-time factor and accuracy-vs-time-step table of the multibody model.
+    Bench(bench::BenchArgs),
 }
 
 /// Marks an error as the user's input (exit code 2) rather than a failed run (1).
@@ -36,6 +42,8 @@ pub fn run() -> ExitCode {
     let result = match cli.command {
         Command::Params(a) => params::run(a),
         Command::Analytic(a) => analytic::run(a),
+        Command::Simulate(a) => simulate::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

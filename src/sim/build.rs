@@ -54,6 +54,9 @@ pub struct SpringDof {
     pub actuator: usize,
     /// Element index within the actuator.
     pub element: usize,
+    /// Apparent inertia of the coordinate with all others free (1/diag(M⁻¹)), kg·m² or kg;
+    /// limits the damper centring (see `Integrator::centering`). 0 until measured.
+    pub effective_inertia: f64,
 }
 
 impl SpringDof {
@@ -284,9 +287,12 @@ pub fn build(
         0.0,
         0.0,
         m.bearing_damping,
+        0.0,
     )?;
+    // (rapier's dof_inverse_inertia is not meaningful before the first step: assume M = 0,
+    // the conservative bound.)
     for j in m.free_joints.clone() {
-        set_spring_damper(&mut m.world, j, Dof::Angular, 0.0, 0.0, 0.0)?;
+        set_spring_damper(&mut m.world, j, Dof::Angular, 0.0, 0.0, 0.0, 0.0)?;
     }
     Some(m)
 }
@@ -345,6 +351,7 @@ fn build_condensed_chain(
             }),
             actuator,
             element: k,
+            effective_inertia: 0.0,
         });
         m.links.push(Link {
             body,

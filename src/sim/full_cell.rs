@@ -199,6 +199,7 @@ pub fn build_chain(
             }),
             actuator,
             element: j,
+            effective_inertia: 0.0,
         });
         let end_top_local = end.to_local(top1);
         let slider_end = DVec2::new(0.5 * la, 0.0);
@@ -238,5 +239,6 @@ fn torsion(
         traction: None,
         actuator,
         element,
+        effective_inertia: 0.0,
     }
 }

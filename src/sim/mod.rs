@@ -2,6 +2,7 @@
 //! and records named time series. Knows nothing of rendering or UI.
 
 pub mod build;
+pub mod cell_rig;
 pub mod full_cell;
 pub mod layout;
 pub mod rapier_util;

@@ -95,8 +95,8 @@ pub fn joint_state(world: &PhysicsWorld, h: MultibodyJointHandle, dof: Dof) -> O
     Some((q, v))
 }
 
-/// Sets the implicit spring (stiffness, rest in joint coordinates) and the joint damping of
-/// a one-DoF multibody joint. `None` if the handle is stale (a builder defect).
+/// Sets the implicit spring (stiffness, rest in joint coordinates), the joint damping and the
+/// armature of a one-DoF multibody joint. `None` if the handle is stale (a builder defect).
 pub fn set_spring_damper(
     world: &mut PhysicsWorld,
     h: MultibodyJointHandle,
@@ -104,6 +104,7 @@ pub fn set_spring_damper(
     stiffness: f64,
     rest: f64,
     damping: f64,
+    armature: f64,
 ) -> Option<()> {
     let (mb, link_id) = world.multibody_joints.get_mut(h)?;
     let assembly = mb.link(link_id)?.assembly_id();
@@ -111,5 +112,6 @@ pub fn set_spring_damper(
         .joint
         .set_spring(dof.spatial_axis(), stiffness, rest);
     *mb.damping_mut().get_mut(assembly)? = damping;
+    *mb.armature_mut().get_mut(assembly)? = armature;
     Some(())
 }

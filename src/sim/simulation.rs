@@ -19,6 +19,8 @@ pub const DEFAULT_DT_FULL_S: f64 = 1.0e-3;
 /// Shipped damping compensation β: the dampers are set to C − β·K·dt, so that with β = 1 the
 /// stiffness acts explicitly (no numerical damping) while the damping stays implicit.
 pub const DEFAULT_DAMPING_COMPENSATION: f64 = 1.0;
+/// Shipped damper centring γ (see [`Integrator`]).
+pub const DEFAULT_DAMPING_CENTERING: f64 = 1.0;
 
 /// Why a simulation could not be built or continued.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -56,6 +58,8 @@ pub struct SimOptions {
     pub time_step_s: f64,
     /// Damping compensation β (0 = rapier's backward Euler springs, 1 = explicit stiffness).
     pub damping_compensation: f64,
+    /// Damper centring γ (0 = implicit on the end-of-step velocity, 1 = trapezoidal).
+    pub damping_centering: f64,
     /// PGS iterations for the loop closures.
     pub pgs_iterations: usize,
 }
@@ -77,8 +81,105 @@ impl SimOptions {
             fidelity,
             time_step_s: dt,
             damping_compensation: DEFAULT_DAMPING_COMPENSATION,
+            damping_centering: DEFAULT_DAMPING_CENTERING,
             pgs_iterations: 16,
         }
+    }
+}
+
+/// How rapier's multibody integrator is used for the spring-dampers (all in one step of dt).
+///
+/// rapier integrates a joint spring K and damper d implicitly: M·Δv/dt = f − K·(q + dt·v⁺ − r) − d·v⁺,
+/// then q⁺ = q + dt·v⁺. Setting the damper to d = C − β·K·dt removes β of the spring's implicit
+/// velocity term (its numerical damping, ≈ ω·dt/2 per mode); β = 1 leaves the stiffness explicit
+/// and the damping implicit, a symplectic-Euler (leapfrog) scheme for the elastic forces.
+/// Its remaining first-order error is the damper acting on v⁺ (half a step late): an armature
+/// of −γ·C·dt/2 turns that into the trapezoidal −C·(v + v⁺)/2 for γ = 1 (second order).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Integrator {
+    /// Time step, s.
+    pub dt_s: f64,
+    /// Share β of the spring's implicit velocity term removed.
+    pub beta: f64,
+    /// Share γ of the damper centred by the armature correction.
+    pub gamma: f64,
+}
+
+impl Integrator {
+    /// Centring γ_j actually used on a spring-damper: the global γ, limited so that explicit
+    /// stiffness stays stable (per DoF: dt²·K < 2·M + (1 − γ)·C·dt, with a safety factor 2).
+    pub fn centering(&self, s: &SpringDof) -> f64 {
+        let (k, c, h) = (s.stiffness(), s.damping(), self.dt_s);
+        if c <= 0.0 {
+            return 0.0;
+        }
+        let limit = 1.0 - 2.0 * (h * h * k - 2.0 * s.effective_inertia) / (c * h);
+        self.gamma * limit.clamp(0.0, 1.0)
+    }
+
+    /// When in the step [t, t+dt] to evaluate the exciter for the spring and for the damper term
+    /// of a spring-damper with centring `gamma`.
+    pub fn drive_times(&self, t: f64, gamma: f64) -> (f64, f64) {
+        let dt = self.dt_s;
+        (
+            t + (1.0 - self.beta) * dt,
+            t + (1.0 - 0.5 * self.beta - 0.5 * gamma).max(0.0) * dt,
+        )
+    }
+
+    /// Sets a spring-damper for the step starting at `t`: stiffness K, the rest shifted by the
+    /// exciter's pull (K·r' = K·r + lever·(k_l·x3 + d_l·ẋ3)), the compensated damping and the
+    /// centring armature.
+    pub fn drive(
+        &self,
+        world: &mut PhysicsWorld,
+        s: &SpringDof,
+        input: &Excitation,
+        t: f64,
+    ) -> Result<(), SimError> {
+        let gamma = self.centering(s);
+        let (t_spring, t_damper) = self.drive_times(t, gamma);
+        let (x3, x3_rate) = s.traction.map_or((0.0, 0.0), |tr| {
+            let g = tr.stroke_per_volt_m_per_v;
+            (
+                g * input.voltage_v(t_spring),
+                g * input.voltage_and_rate(t_damper).1,
+            )
+        });
+        self.set(world, s, x3, x3_rate, gamma)
+    }
+
+    /// Sets a spring-damper with the exciter at (x3, ẋ3).
+    pub fn set(
+        &self,
+        world: &mut PhysicsWorld,
+        s: &SpringDof,
+        x3: f64,
+        x3_rate: f64,
+        gamma: f64,
+    ) -> Result<(), SimError> {
+        let k = s.stiffness();
+        let c = s.damping();
+        let (drive_k, drive_d) = s.traction.map_or((0.0, 0.0), |t| {
+            (t.lever * t.stiffness_n_per_m, t.lever * t.damping_n_s_per_m)
+        });
+        let rest = if k > 0.0 {
+            s.rest + (drive_k * x3 + drive_d * x3_rate) / k
+        } else {
+            s.rest
+        };
+        let damping = c - self.beta * k * self.dt_s;
+        let armature = -0.5 * gamma * c * self.dt_s;
+        set_spring_damper(
+            world,
+            s.joint,
+            s.dof,
+            k,
+            rest - s.coord_at_zero,
+            damping,
+            armature,
+        )
+        .ok_or_else(|| SimError::Internal("stale joint handle".into()))
     }
 }
 
@@ -226,26 +327,47 @@ impl Simulation {
         Ok(())
     }
 
-    fn apply_spring(&mut self, s: &SpringDof, x3: f64, x3_rate: f64) -> Result<(), SimError> {
-        let k = s.stiffness();
-        let (drive_k, drive_d) = s.traction.map_or((0.0, 0.0), |t| {
-            (t.lever * t.stiffness_n_per_m, t.lever * t.damping_n_s_per_m)
-        });
-        let rest = s.rest + (drive_k * x3 + drive_d * x3_rate) / k;
-        let damping =
-            s.damping() - self.options.damping_compensation * k * self.options.time_step_s;
-        set_spring_damper(
-            &mut self.mech.world,
-            s.joint,
-            s.dof,
-            k,
-            rest - s.coord_at_zero,
-            damping,
-        )
-        .ok_or_else(|| SimError::Internal("stale joint handle".into()))
+    fn integrator(&self) -> Integrator {
+        Integrator {
+            dt_s: self.options.time_step_s,
+            beta: self.options.damping_compensation,
+            gamma: self.options.damping_centering,
+        }
     }
 
-    /// Runs with extra bearing damping and the input off until the mechanism is at rest.
+    fn apply_spring(&mut self, s: &SpringDof, x3: f64, x3_rate: f64) -> Result<(), SimError> {
+        let integrator = self.integrator();
+        integrator.set(
+            &mut self.mech.world,
+            s,
+            x3,
+            x3_rate,
+            integrator.centering(s),
+        )
+    }
+
+    /// Holds `voltage_v` (the excitation becomes that held step), lets the mechanism settle with
+    /// extra bearing damping until it is at rest, and restarts time at zero there: the static
+    /// equilibrium of the built multibody model itself. Returns the flap angle, rad.
+    pub fn settle_at(&mut self, voltage_v: f64) -> Result<f64, SimError> {
+        self.excitation = Excitation {
+            waveform: crate::model::Waveform::Step,
+            voltage_amplitude_v: voltage_v,
+            ..self.excitation.clone()
+        };
+        for i in 0..self.mech.springs.len() {
+            let s = self.mech.springs[i].clone();
+            let x3 = s
+                .traction
+                .map_or(0.0, |t| t.stroke_per_volt_m_per_v * voltage_v);
+            self.apply_spring(&s, x3, 0.0)?;
+        }
+        self.relax_to_equilibrium()?;
+        self.start();
+        Ok(self.flap_angle_rad())
+    }
+
+    /// Runs with extra bearing damping and the springs as set until the mechanism is at rest.
     fn relax_to_equilibrium(&mut self) -> Result<(), SimError> {
         let inertia = self.layout.flap_mass.inertia_about(DVec2::ZERO);
         let omega = std::f64::consts::TAU * self.preset.analytic.natural_frequency_hz;
@@ -269,7 +391,7 @@ impl Simulation {
                         reason: "non-finite state while finding the equilibrium".into(),
                     });
                 }
-                if i as f64 * dt > 1.0 && ke < 1e-16 {
+                if i as f64 * dt > 1.0 && ke < 1e-18 {
                     break;
                 }
             }
@@ -297,6 +419,7 @@ impl Simulation {
             0.0,
             0.0,
             c,
+            0.0,
         )
         .ok_or_else(|| SimError::Internal("stale flap joint".into()))
     }
@@ -318,24 +441,10 @@ impl Simulation {
     /// Advances one time step.
     pub fn step(&mut self) -> Result<(), SimError> {
         let dt = self.options.time_step_s;
-        let beta = self.options.damping_compensation;
         let t = self.time_s;
-        // Time-centring of the drive: the spring force acts from the state at t + (1−β)·dt,
-        // the damper at t + (1 − β/2)·dt (backward Euler for β = 0, symplectic for β = 1).
-        let u_spring = self.excitation.voltage_v(t + (1.0 - beta) * dt);
-        let (_, du_damper) = self
-            .excitation
-            .voltage_and_rate(t + (1.0 - 0.5 * beta) * dt);
-        for i in 0..self.mech.springs.len() {
-            let s = &self.mech.springs[i];
-            if let Some(tr) = s.traction {
-                let s = s.clone();
-                self.apply_spring(
-                    &s,
-                    tr.stroke_per_volt_m_per_v * u_spring,
-                    tr.stroke_per_volt_m_per_v * du_damper,
-                )?;
-            }
+        let integrator = self.integrator();
+        for s in self.mech.springs.iter().filter(|s| s.traction.is_some()) {
+            integrator.drive(&mut self.mech.world, s, &self.excitation, t)?;
         }
         self.mech.world.step();
         self.time_s = t + dt;

@@ -1,0 +1,224 @@
+//! `acmlab simulate`: the rapier3d multibody model for a burst; summary, CSV and JSON.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use acmlab::analysis::summarize;
+use acmlab::analytic::Oscillator;
+use acmlab::io::AtomicFile;
+use acmlab::model::{CellFidelity, Preset};
+use acmlab::sim::{SimOptions, Simulation};
+use anyhow::Context;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use super::common::{
+    ExcitationArgs, PresetArgs, check_range, load_preset, print_summary, toml_float,
+};
+
+#[derive(clap::Args, Debug)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    excitation: ExcitationArgs,
+    #[command(flatten)]
+    preset: PresetArgs,
+    #[command(flatten)]
+    numerics: NumericsArgs,
+    /// Simulated time, s (default: the burst plus 6 s of free decay).
+    #[arg(long, value_name = "S")]
+    duration: Option<f64>,
+    /// Write the time series (t_s,voltage_v,x3_m,x4_m,flap_deg, then per-cell, bends, energies).
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Write the summary and run information as JSON.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+}
+
+/// Numerical settings shared by the simulating subcommands.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct NumericsArgs {
+    /// Cell model: condensed (fast) or full (the paper's two-layer cell).
+    #[arg(long, value_name = "MODEL")]
+    pub cells: Option<CellFidelity>,
+    /// Time step, s (default: 1 ms, and at least 20 steps per excitation period).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// Active cells per actuator (refinement of the MFC region; default 3).
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub active_cells: Option<i64>,
+    /// Interval between recorded rows, s.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub output_interval: Option<f64>,
+    /// Damping compensation β: dampers set to C − β·K·dt (1 = explicit stiffness, 0 = backward Euler).
+    #[arg(long, value_name = "BETA", allow_negative_numbers = true)]
+    pub beta: Option<f64>,
+    /// Damper centring γ: armature −γ·C·dt/2 (1 = trapezoidal damping, second order; 0 = implicit).
+    #[arg(long, value_name = "GAMMA", allow_negative_numbers = true)]
+    pub gamma: Option<f64>,
+}
+
+impl NumericsArgs {
+    /// The flags as `--set` overrides.
+    pub fn overrides(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if let Some(c) = self.cells {
+            out.push(format!("simulation.cells=\"{c}\""));
+        }
+        if let Some(dt) = self.dt {
+            out.push(format!("simulation.time_step_s={}", toml_float(dt)));
+        }
+        if let Some(n) = self.active_cells {
+            out.push(format!("simulation.active_cells={n}"));
+        }
+        if let Some(s) = self.output_interval {
+            out.push(format!("simulation.output_interval_s={}", toml_float(s)));
+        }
+        out
+    }
+
+    /// Options for the preset, with β applied.
+    pub fn options(&self, preset: &Preset) -> anyhow::Result<SimOptions> {
+        let mut o = SimOptions::from_preset(preset);
+        if let Some(b) = self.beta {
+            check_range("--beta", b, 0.0, 1.0, "")?;
+            o.damping_compensation = b;
+        }
+        if let Some(g) = self.gamma {
+            check_range("--gamma", g, 0.0, 1.0, "")?;
+            o.damping_centering = g;
+        }
+        Ok(o)
+    }
+}
+
+/// A progress bar on stderr that shows itself only once a run has taken a second.
+pub struct LateProgress {
+    bar: ProgressBar,
+    started: Instant,
+    shown: bool,
+}
+
+impl LateProgress {
+    /// A bar for `total` units of work labelled `what`.
+    pub fn new(total: u64, what: &str) -> Self {
+        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
+        if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% eta {eta}")
+        {
+            bar.set_style(style.progress_chars("=> "));
+        }
+        bar.set_message(what.to_string());
+        Self {
+            bar,
+            started: Instant::now(),
+            shown: false,
+        }
+    }
+
+    /// Sets the position; the bar appears after one second of wall time.
+    pub fn set(&mut self, position: u64) {
+        if !self.shown && self.started.elapsed().as_secs_f64() > 1.0 {
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+            self.shown = true;
+        }
+        self.bar.set_position(position);
+    }
+
+    /// Removes the bar.
+    pub fn finish(self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
+    let mut overrides = args.excitation.overrides();
+    overrides.extend(args.numerics.overrides());
+    let preset = load_preset(&args.preset, &overrides)?;
+    let options = args.numerics.options(&preset)?;
+    let excitation = acmlab::excitation::Excitation::from_params(&preset.excitation);
+    let duration = args
+        .duration
+        .unwrap_or(excitation.end_time_s().unwrap_or(4.0) + 6.0);
+    check_range("--duration", duration, 1e-3, 3600.0, "s")?;
+    let csv_file = args.csv.as_deref().map(AtomicFile::create).transpose()?;
+    let json_file = args.json.as_deref().map(AtomicFile::create).transpose()?;
+
+    let built = Instant::now();
+    let mut sim =
+        Simulation::with_options(&preset, options).context("cannot start the simulation")?;
+    let build_s = built.elapsed().as_secs_f64();
+    let wall = Instant::now();
+    let steps = (duration / options.time_step_s).round() as u64;
+    let mut progress = LateProgress::new(steps, "simulating");
+    let chunk = (steps / 200).max(1);
+    let mut done = 0;
+    while done < steps {
+        let n = chunk.min(steps - done);
+        for _ in 0..n {
+            sim.step()?;
+        }
+        done += n;
+        progress.set(done);
+    }
+    progress.finish();
+    let wall_s = wall.elapsed().as_secs_f64();
+    let rtf = duration / wall_s.max(1e-9);
+
+    let rec = sim.recorder();
+    let t = rec.series("t_s").unwrap_or_default();
+    let flap = rec.series("flap_deg").unwrap_or_default();
+    let osc = Oscillator::from_params(&preset.analytic);
+    let summary = summarize(&t, &flap, sim.excitation(), &osc);
+    let energies = sim.energies();
+    let residual = energies.residual_j(sim.initial_mechanical_energy_j());
+    println!(
+        "rapier3d multibody, {} cells ({} DoF), dt = {} s, β = {}, γ = {}",
+        options.fidelity,
+        sim.degrees_of_freedom(),
+        options.time_step_s,
+        options.damping_compensation,
+        options.damping_centering
+    );
+    println!(
+        "input: {} {} V at {} Hz, {} cycles; {duration} s simulated; start (0-V equilibrium) φ = {:.3}°",
+        excitation.waveform,
+        excitation.voltage_amplitude_v,
+        excitation.frequency_hz,
+        excitation.cycles,
+        sim.equilibrium_flap_angle_rad().to_degrees()
+    );
+    print_summary(&summary, "°", 1.0, None);
+    println!(
+        "energy: exciter work {:.4e} J, dissipated {:.4e} J, balance residual {:.2e} J ({:.3} % of the work)",
+        energies.exciter_work_j,
+        energies.dissipated_j,
+        residual,
+        100.0 * residual / energies.exciter_work_j.abs().max(1e-30)
+    );
+    println!("wall time {wall_s:.3} s (+ {build_s:.3} s to build), real-time factor {rtf:.1}×");
+
+    if let Some(file) = csv_file {
+        let path = file.path().display().to_string();
+        rec.table().save_csv(file)?;
+        println!("wrote {} rows to {path}", rec.len());
+    }
+    if let Some(file) = json_file {
+        let path = file.path().display().to_string();
+        let doc = serde_json::json!({
+            "summary_deg": summary,
+            "cells": options.fidelity.name(),
+            "degrees_of_freedom": sim.degrees_of_freedom(),
+            "time_step_s": options.time_step_s,
+            "damping_compensation": options.damping_compensation,
+            "duration_s": duration,
+            "equilibrium_flap_deg": sim.equilibrium_flap_angle_rad().to_degrees(),
+            "exciter_work_j": energies.exciter_work_j,
+            "dissipated_j": energies.dissipated_j,
+            "energy_residual_j": residual,
+            "wall_time_s": wall_s,
+            "real_time_factor": rtf,
+        });
+        file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
+        println!("wrote {path}");
+    }
+    Ok(())
+}
