@@ -13,7 +13,7 @@ use crate::excitation::Excitation;
 use crate::model::{CellFidelity, Derived, Preset};
 
 /// Shipped time step of the condensed model, s (see the accuracy table in the README).
-pub const DEFAULT_DT_CONDENSED_S: f64 = 1.0e-3;
+pub const DEFAULT_DT_CONDENSED_S: f64 = 2.0e-3;
 /// Shipped time step of the full-cell model, s.
 pub const DEFAULT_DT_FULL_S: f64 = 1.0e-3;
 /// Shipped damping compensation β: the dampers are set to C − β·K·dt, so that with β = 1 the
