@@ -15,4 +15,5 @@ pub mod analytic;
 pub mod excitation;
 pub mod io;
 pub mod model;
+pub mod render;
 pub mod sim;

@@ -5,6 +5,7 @@ mod analytic;
 mod bench;
 mod common;
 mod params;
+mod render;
 mod simulate;
 
 use std::process::ExitCode;
@@ -28,6 +29,8 @@ enum Command {
     Analytic(analytic::AnalyticArgs),
     /// Simulate the rapier3d multibody model: summary, CSV time series, JSON.
     Simulate(simulate::SimulateArgs),
+    /// Render a run to PNG frames (and GIF/MP4), or one still frame.
+    Render(render::RenderArgs),
     /// Benchmark: real-time factor and accuracy-vs-time-step table of the multibody model.
     Bench(bench::BenchArgs),
 }
@@ -44,6 +47,7 @@ pub fn run() -> ExitCode {
         Command::Analytic(a) => analytic::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Render(a) => render::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

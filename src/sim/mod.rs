@@ -10,4 +10,4 @@ pub mod recorder;
 pub mod simulation;
 pub mod statics;
 
-pub use simulation::{Energies, SimError, SimOptions, Simulation};
+pub use simulation::{Energies, SimError, SimOptions, Simulation, Snapshot};

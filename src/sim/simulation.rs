@@ -217,6 +217,32 @@ impl Energies {
     }
 }
 
+/// What the renderer needs of one instant: the flap angle and every element's bend and layer
+/// state (both actuators, clamp to pin), in SI units.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Snapshot {
+    /// Simulated time, s.
+    pub time_s: f64,
+    /// Input voltage, V.
+    pub voltage_v: f64,
+    /// Instantaneous excitation frequency, Hz (0 when off).
+    pub frequency_hz: f64,
+    /// Current cycle and number of cycles, while the burst runs.
+    pub cycle: Option<(u32, u32)>,
+    /// Flap angle φ, rad.
+    pub flap_angle_rad: f64,
+    /// Absolute bend angle of each element (free curvature + deformation), rad: [actuator][element].
+    pub bends_rad: [Vec<f64>; 2],
+    /// Active-layer extension x4 per element (0 for passive ones), m.
+    pub extension_m: [Vec<f64>; 2],
+    /// Exciter stroke x3 per element, m.
+    pub stroke_m: [Vec<f64>; 2],
+    /// Elastic moment of each element's passive layer, N·m.
+    pub moment_n_m: [Vec<f64>; 2],
+    /// Traction spring force per element k_l·(x4 − x3), N (0 for passive ones).
+    pub traction_force_n: [Vec<f64>; 2],
+}
+
 /// State of one spring-damper coordinate at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct DofState {
@@ -782,6 +808,43 @@ impl Simulation {
             e.residual_j(self.initial_mechanical_j),
         ]);
         row
+    }
+
+    /// The current state for drawing.
+    pub fn snapshot(&self) -> Snapshot {
+        let n = self.derived.elements.len();
+        let u = self.excitation.voltage_v(self.time_s);
+        let mut snap = Snapshot {
+            time_s: self.time_s,
+            voltage_v: u,
+            frequency_hz: self.excitation.frequency_at_hz(self.time_s),
+            cycle: self.excitation.cycle_of(self.time_s),
+            flap_angle_rad: self.flap_angle_rad(),
+            bends_rad: [
+                self.layout.frame_chain.rest_bends_rad(),
+                self.layout.flap_chain.rest_bends_rad(),
+            ],
+            extension_m: [vec![0.0; n], vec![0.0; n]],
+            stroke_m: [vec![0.0; n], vec![0.0; n]],
+            moment_n_m: [vec![0.0; n], vec![0.0; n]],
+            traction_force_n: [vec![0.0; n], vec![0.0; n]],
+        };
+        for (s, d) in self.mech.springs.iter().zip(&self.dofs) {
+            let (a, e) = (s.actuator.min(1), s.element.min(n.saturating_sub(1)));
+            let dq = d.q - s.rest;
+            if s.dof == super::rapier_util::Dof::Angular {
+                snap.bends_rad[a][e] += dq;
+                snap.moment_n_m[a][e] = s.passive_stiffness * dq;
+            }
+            if let Some(tr) = s.traction {
+                let x3 = tr.stroke_per_volt_m_per_v * u;
+                let x4 = tr.lever * dq;
+                snap.extension_m[a][e] = x4;
+                snap.stroke_m[a][e] = x3;
+                snap.traction_force_n[a][e] = tr.stiffness_n_per_m * (x4 - x3);
+            }
+        }
+        snap
     }
 
     /// Restarts from the initial equilibrium (rebuilds the world).
