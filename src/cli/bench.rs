@@ -20,6 +20,9 @@ pub struct BenchArgs {
     /// Skip the full-cell model (its dt/10 reference takes about a minute).
     #[arg(long)]
     condensed_only: bool,
+    /// Instead: frames per second of the frame-sequence path (1280×720, MSAA 4, HUD).
+    #[arg(long)]
+    render: bool,
     /// Time steps to test, s.
     #[arg(long, value_name = "S,...", value_delimiter = ',', default_values_t = [2e-3, 1e-3, 5e-4])]
     dts: Vec<f64>,
@@ -64,7 +67,76 @@ fn errors(a: &[f64], reference: &[f64]) -> (f64, f64) {
     (max, (sq / n.max(1) as f64).sqrt())
 }
 
+fn bench_render(preset: &Preset) -> anyhow::Result<()> {
+    use acmlab::render::{Camera, CameraPreset, FrameRenderer, Overlays};
+    let mut sim = Simulation::new(preset)?;
+    let mut snaps = Vec::new();
+    for i in 0..120 {
+        sim.run_until(i as f64 / 30.0)?;
+        snaps.push(sim.snapshot());
+    }
+    let mut frames = FrameRenderer::new(1280, 720, 4)?;
+    let camera = Camera::preset(CameraPreset::Front);
+    let overlays = Overlays::default();
+    println!(
+        "frame-sequence path, 1280×720, {}× MSAA, HUD, on {}",
+        frames.sample_count(),
+        frames.gpu.adapter_name()
+    );
+    // Warm-up (pipeline compilation).
+    frames.frame(
+        preset,
+        sim.layout(),
+        &snaps[0],
+        &[],
+        &camera,
+        &overlays,
+        true,
+    )?;
+    let t = Instant::now();
+    for s in &snaps {
+        frames.frame(preset, sim.layout(), s, &[], &camera, &overlays, true)?;
+    }
+    let render_only = snaps.len() as f64 / t.elapsed().as_secs_f64();
+    let dir = tempfile::tempdir()?;
+    let (tx, rx) = std::sync::mpsc::sync_channel::<(usize, image::RgbaImage)>(4);
+    let rx = std::sync::Arc::new(std::sync::Mutex::new(rx));
+    let t = Instant::now();
+    let workers: Vec<_> = (0..2)
+        .map(|_| {
+            let rx = rx.clone();
+            let dir = dir.path().to_path_buf();
+            std::thread::spawn(move || {
+                loop {
+                    let job = rx
+                        .lock()
+                        .map_err(|_| ())
+                        .and_then(|g| g.recv().map_err(|_| ()));
+                    let Ok((i, img)) = job else { return };
+                    let _ = img.save(dir.join(format!("f{i}.png")));
+                }
+            })
+        })
+        .collect();
+    for (i, s) in snaps.iter().enumerate() {
+        let img = frames.frame(preset, sim.layout(), s, &[], &camera, &overlays, true)?;
+        tx.send((i, img))?;
+    }
+    drop(tx);
+    for w in workers {
+        let _ = w.join();
+    }
+    let with_png = snaps.len() as f64 / t.elapsed().as_secs_f64();
+    println!(
+        "| path | frames/s |\n|---|---|\n| render + HUD + readback | {render_only:.1} |\n| … + PNG encoding on 2 worker threads | {with_png:.1} |"
+    );
+    Ok(())
+}
+
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
+    if args.render {
+        return bench_render(&load_preset(&args.preset, &[])?);
+    }
     let overrides = [
         "excitation.frequency_hz=0.5".to_string(),
         "excitation.cycles=10".to_string(),

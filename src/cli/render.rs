@@ -239,7 +239,8 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         return Ok(());
     }
 
-    let frame_count = (duration * args.fps).floor() as usize + 1;
+    // One frame per 1/fps of simulated time, starting at t = 0: duration × fps frames.
+    let frame_count = ((duration * args.fps) - 1e-9).ceil().max(1.0) as usize;
     if frame_count > 100_000 {
         return Err(InputError(anyhow!(
             "{frame_count} frames (--duration × --fps) is more than 100000"
