@@ -9,9 +9,13 @@
 //! - [`analytic`]: the exact 1-DOF solution of the active layer (Eq. 11–21, corrected).
 //! - [`analysis`]: identification (free decay, harmonic fits) and run summaries.
 //! - [`io`]: atomic output files and CSV tables.
+//! - [`sim`]: the rapier3d multibody model (condensed or full cells), statics, recorder.
+//! - [`render`]: the wgpu scene, offscreen frames and HUD (no egui, no winit).
+//! - [`app`]: the eframe window: panels, plots and the simulation worker.
 
 pub mod analysis;
 pub mod analytic;
+pub mod app;
 pub mod excitation;
 pub mod io;
 pub mod model;

@@ -4,6 +4,7 @@
 mod analytic;
 mod bench;
 mod common;
+mod gui;
 mod params;
 mod render;
 mod simulate;
@@ -15,14 +16,19 @@ use clap::{Parser, Subcommand};
 /// acmlab — a lab for active compliant mechanisms: a carbon-fibre flap driven by two piezo
 /// (MFC) bending actuators.
 #[derive(Parser, Debug)]
-#[command(name = "acmlab", version, about, long_about = None)]
+#[command(name = "acmlab", version, about, long_about = None, args_conflicts_with_subcommands = true)]
 struct Cli {
+    /// Without a subcommand: open the window with these options.
+    #[command(flatten)]
+    gui: gui::GuiArgs,
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Open the lab window (the default without a subcommand).
+    Gui(gui::GuiArgs),
     /// Print the parameters and the derived spring/damper values (the paper's Table 2).
     Params(params::ParamsArgs),
     /// Exact 1-DOF solution (Eq. 13) for a burst: summary and CSV.
@@ -42,7 +48,8 @@ pub struct InputError(#[from] pub anyhow::Error);
 
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    let result = match cli.command.unwrap_or(Command::Gui(cli.gui)) {
+        Command::Gui(a) => gui::run(a),
         Command::Params(a) => params::run(a),
         Command::Analytic(a) => analytic::run(a),
         Command::Simulate(a) => simulate::run(a),

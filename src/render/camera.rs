@@ -96,7 +96,8 @@ impl Camera {
                 glam::camera::rh::proj::directx::perspective(35f32.to_radians(), aspect, 0.01, 10.0)
             }
             Projection::Orthographic => {
-                let h = self.distance_m;
+                // Keep the whole rig (about 0.52 m wide) in a narrow viewport.
+                let h = self.distance_m.max(0.27 / aspect.max(1e-3));
                 glam::camera::rh::proj::directx::orthographic(
                     -h * aspect,
                     h * aspect,

@@ -33,8 +33,20 @@ pub struct OffscreenTarget {
 impl OffscreenTarget {
     /// Textures for `width`×`height` with up to `msaa` samples (what the adapter supports).
     pub fn new(gpu: &Gpu, width: u32, height: u32, msaa: u32) -> Self {
+        Self::with_format(gpu, width, height, msaa, COLOR_FORMAT)
+    }
+
+    /// As [`OffscreenTarget::new`] with another colour format (e.g. `Rgba8Unorm` for a texture
+    /// shown by egui; the shader then writes sRGB-encoded values itself).
+    pub fn with_format(
+        gpu: &Gpu,
+        width: u32,
+        height: u32,
+        msaa: u32,
+        color_format: wgpu::TextureFormat,
+    ) -> Self {
         let device = &gpu.device;
-        let sample_count = supported_samples(&gpu.adapter, COLOR_FORMAT, msaa)
+        let sample_count = supported_samples(&gpu.adapter, color_format, msaa)
             .min(supported_samples(&gpu.adapter, DEPTH_FORMAT, msaa));
         let size = wgpu::Extent3d {
             width,
@@ -56,7 +68,7 @@ impl OffscreenTarget {
         let texture = make(
             "frame",
             1,
-            COLOR_FORMAT,
+            color_format,
             wgpu::TextureUsages::RENDER_ATTACHMENT
                 | wgpu::TextureUsages::COPY_SRC
                 | wgpu::TextureUsages::TEXTURE_BINDING,
@@ -66,7 +78,7 @@ impl OffscreenTarget {
             make(
                 "msaa",
                 sample_count,
-                COLOR_FORMAT,
+                color_format,
                 wgpu::TextureUsages::RENDER_ATTACHMENT,
             )
             .create_view(&Default::default())

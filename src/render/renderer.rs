@@ -13,7 +13,7 @@ use super::scene::{Instance, Scene};
 /// Depth format of the main and shadow passes.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Side of the square shadow map, texels.
-const SHADOW_SIZE: u32 = 2048;
+const SHADOW_SIZE: u32 = 1024;
 /// Background colour (linear).
 pub const CLEAR: wgpu::Color = wgpu::Color {
     r: 0.62,

@@ -376,9 +376,10 @@ impl Scene {
                 b.pin(*centre, radius, width_p as f32 + 0.004, 0.0, joint_color);
             }
             if k == 0
-                && let Some((_, _, tip)) = pose.elements.last() {
-                    b.pin(*tip, 2.2e-3, width_p as f32 + 0.01, 0.0, STEEL);
-                }
+                && let Some((_, _, tip)) = pose.elements.last()
+            {
+                b.pin(*tip, 2.2e-3, width_p as f32 + 0.01, 0.0, STEEL);
+            }
         }
 
         if overlays.trace {

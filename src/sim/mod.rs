@@ -10,4 +10,6 @@ pub mod recorder;
 pub mod simulation;
 pub mod statics;
 
-pub use simulation::{Energies, SimError, SimOptions, Simulation, Snapshot};
+pub use simulation::{
+    Energies, SimError, SimOptions, Simulation, Snapshot, numerical_damping_ratio,
+};

@@ -183,6 +183,16 @@ impl Integrator {
     }
 }
 
+/// Numerical damping ratio the integrator adds to a mode of `frequency_hz`: the share 1 − β of
+/// the springs' backward-Euler velocity term gives ζ_num ≈ (1 − β)·ω·dt/2.
+pub fn numerical_damping_ratio(options: &SimOptions, frequency_hz: f64) -> f64 {
+    (1.0 - options.damping_compensation).max(0.0)
+        * std::f64::consts::TAU
+        * frequency_hz
+        * options.time_step_s
+        / 2.0
+}
+
 /// Running totals for the energy balance, J.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EnergyLedger {

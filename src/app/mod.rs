@@ -1,0 +1,413 @@
+//! The interactive lab window (eframe + wgpu + egui): only wiring of the simulation worker,
+//! the renderer and the panels.
+
+pub mod panels;
+pub mod plots;
+pub mod state;
+pub mod viewport;
+pub mod worker;
+
+use std::time::{Duration, Instant};
+
+use egui::{Color32, RichText};
+
+use self::state::LabState;
+use self::viewport::Viewport;
+use self::worker::SNAPSHOT_INTERVAL_S;
+use crate::model::Preset;
+use crate::render::{Camera, CameraPreset, LayerColoring};
+use crate::sim::layout::Layout;
+
+/// Options of the window.
+#[derive(Clone, Debug, Default)]
+pub struct GuiOptions {
+    /// Close the window after this many seconds (for scripted checks).
+    pub quit_after_s: Option<f64>,
+}
+
+/// The eframe application.
+pub struct LabApp {
+    state: LabState,
+    viewport: Option<Viewport>,
+    overlay: plots::AnalyticOverlay,
+    layout: Layout,
+    last_frame: Instant,
+    fps: f64,
+    frames: u32,
+    fps_since: Instant,
+    started: Instant,
+    options: GuiOptions,
+    screenshots: (
+        std::sync::mpsc::Sender<std::sync::Arc<egui::ColorImage>>,
+        std::sync::mpsc::Receiver<std::sync::Arc<egui::ColorImage>>,
+    ),
+}
+
+impl LabApp {
+    fn request_screenshot(&self, ctx: &egui::Context) {
+        let tx = self.screenshots.0.clone();
+        let repaint = ctx.clone();
+        ctx.request_screenshot(move |image| {
+            let _ = tx.send(image);
+            repaint.request_repaint();
+        });
+    }
+
+    fn new(cc: &eframe::CreationContext<'_>, preset: Preset, options: GuiOptions) -> Self {
+        let viewport = cc.wgpu_render_state.as_ref().map(Viewport::new);
+        if let Some(v) = &viewport {
+            log::info!("window renders on {}", v.adapter_name());
+        }
+        let layout = Layout::new(&preset);
+        // On a software rasteriser anti-aliased (feathered) edges cost a third of the frame.
+        if cc
+            .wgpu_render_state
+            .as_ref()
+            .is_some_and(|rs| rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu)
+        {
+            cc.egui_ctx
+                .tessellation_options_mut(|o| o.feathering = false);
+        }
+        Self {
+            state: LabState::new(preset, true),
+            viewport,
+            overlay: plots::AnalyticOverlay::default(),
+            layout,
+            last_frame: Instant::now(),
+            fps: 0.0,
+            frames: 0,
+            fps_since: Instant::now(),
+            started: Instant::now(),
+            options,
+            screenshots: std::sync::mpsc::channel(),
+        }
+    }
+
+    fn view_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            if ui.button("front").clicked() {
+                self.state.camera = Camera::preset(CameraPreset::Front);
+            }
+            if ui.button("perspective").clicked() {
+                self.state.camera = Camera::preset(CameraPreset::Perspective);
+            }
+        });
+        let o = &mut self.state.overlays;
+        ui.checkbox(&mut o.springs, "springs (coloured by load)");
+        ui.checkbox(&mut o.trace, "flap trace");
+        ui.horizontal(|ui| {
+            ui.label("MFC colour");
+            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Material, "material");
+            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Voltage, "voltage");
+            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Strain, "strain");
+        });
+        ui.add(
+            egui::Slider::new(&mut o.exaggeration, 1.0..=2000.0)
+                .logarithmic(true)
+                .text("x4 exaggeration"),
+        );
+        ui.add(
+            egui::Slider::new(&mut self.state.analytic_damping_share, 0.0..=1.0)
+                .text("analytic: damping share σ"),
+        );
+    }
+}
+
+fn save_screenshot(image: &egui::ColorImage) -> Result<String, String> {
+    let name = format!(
+        "acmlab-screenshot-{}.png",
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs())
+    );
+    let rgba: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+    let img = image::RgbaImage::from_raw(image.size[0] as u32, image.size[1] as u32, rgba)
+        .ok_or("bad screenshot size")?;
+    let mut bytes = Vec::new();
+    img.write_to(
+        &mut std::io::Cursor::new(&mut bytes),
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| e.to_string())?;
+    crate::io::AtomicFile::create(std::path::Path::new(&name))
+        .and_then(|f| f.write_all_and_commit(&bytes))
+        .map_err(|e| e.to_string())?;
+    Ok(name)
+}
+
+impl eframe::App for LabApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        let now = Instant::now();
+        let real_dt = now.duration_since(self.last_frame).as_secs_f64().min(0.1);
+        self.last_frame = now;
+        self.frames += 1;
+        if self.fps_since.elapsed() >= Duration::from_secs(1) {
+            self.fps = f64::from(self.frames) / self.fps_since.elapsed().as_secs_f64();
+            self.frames = 0;
+            self.fps_since = Instant::now();
+        }
+
+        // Files dropped onto the window, screenshots, shortcuts.
+        let (dropped, ctrl_p) = ctx.input(|i| {
+            (
+                i.raw
+                    .dropped_files
+                    .iter()
+                    .map(|f| f.path().to_path_buf())
+                    .collect::<Vec<_>>(),
+                i.modifiers.command && i.key_pressed(egui::Key::P),
+            )
+        });
+        let screenshots: Vec<std::sync::Arc<egui::ColorImage>> =
+            self.screenshots.1.try_iter().collect();
+        for path in dropped {
+            self.state.load_preset(&path);
+        }
+        for shot in screenshots {
+            self.state.message = Some(match save_screenshot(&shot) {
+                Ok(name) => (format!("screenshot saved to {name}"), false),
+                Err(e) => (format!("screenshot failed: {e}"), true),
+            });
+        }
+        if ctrl_p {
+            self.request_screenshot(&ctx);
+        }
+
+        // What the worker has produced.
+        let (
+            snap,
+            rows,
+            available,
+            duration,
+            rtf,
+            done,
+            error,
+            equilibrium_deg,
+            dt,
+            latency,
+            table,
+        ) = match &self.state.worker {
+            Some(w) => {
+                let r = w.record.lock().unwrap_or_else(|p| p.into_inner());
+                let i = ((self.state.playback.time_s / SNAPSHOT_INTERVAL_S).round() as usize)
+                    .min(r.snapshots.len().saturating_sub(1));
+                (
+                    r.snapshots.get(i).cloned(),
+                    r.rows.clone(),
+                    r.simulated_s,
+                    r.duration_s,
+                    r.real_time_factor,
+                    r.done,
+                    r.error.clone(),
+                    r.equilibrium_flap_rad.to_degrees(),
+                    r.time_step_s,
+                    r.restart_latency_s,
+                    r.table.clone(),
+                )
+            }
+            None => (
+                None,
+                Vec::new(),
+                0.0,
+                0.0,
+                0.0,
+                true,
+                None,
+                0.0,
+                0.0,
+                0.0,
+                None,
+            ),
+        };
+        self.state.advance(real_dt, available, duration);
+        panels::transport_keys(&ctx, &mut self.state, available, SNAPSHOT_INTERVAL_S);
+        if self.layout != Layout::new(&self.state.preset) {
+            self.layout = Layout::new(&self.state.preset);
+        }
+
+        egui::Panel::bottom("status").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.label(format!(
+                    "t = {:.3} s / simulated {:.2} s",
+                    self.state.playback.time_s, available
+                ));
+                ui.separator();
+                ui.label(format!("sim {rtf:.0}× real time, dt = {} ms", dt * 1e3));
+                ui.separator();
+                ui.label(format!("{:.0} frames/s", self.fps));
+                ui.separator();
+                ui.label(format!("restart {:.0} ms", latency * 1e3));
+                ui.separator();
+                ui.label(
+                    self.viewport
+                        .as_ref()
+                        .map_or("no GPU".to_string(), |v| v.adapter_name()),
+                );
+                let zeta = self.state.preset.analytic.damping_ratio;
+                let zeta_num = crate::sim::numerical_damping_ratio(
+                    &crate::sim::SimOptions::from_preset(&self.state.preset),
+                    self.state.preset.analytic.natural_frequency_hz,
+                );
+                ui.separator();
+                let meter = format!("ζ_num {zeta_num:.1e} vs ζ {zeta:.3}");
+                if zeta_num > 0.1 * zeta {
+                    ui.label(RichText::new(meter).color(Color32::YELLOW));
+                } else {
+                    ui.label(meter);
+                }
+                if let Some(e) = &error {
+                    ui.separator();
+                    ui.label(RichText::new(e).color(Color32::from_rgb(240, 90, 80)));
+                }
+                if let Some((m, is_err)) = &self.state.message {
+                    ui.separator();
+                    ui.label(RichText::new(m).color(if *is_err {
+                        Color32::from_rgb(240, 90, 80)
+                    } else {
+                        Color32::LIGHT_GREEN
+                    }));
+                }
+            });
+        });
+        egui::Panel::bottom("transport").show(ui, |ui| {
+            panels::transport_ui(
+                ui,
+                &mut self.state,
+                available,
+                duration,
+                SNAPSHOT_INTERVAL_S,
+            );
+        });
+        egui::Panel::left("controls")
+            .default_size(330.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.heading("acmlab");
+                    panels::controls_ui(ui, &mut self.state);
+                    egui::CollapsingHeader::new("View")
+                        .default_open(false)
+                        .show(ui, |ui| self.view_ui(ui));
+                    ui.horizontal(|ui| {
+                        if ui.button("export CSV").clicked() {
+                            self.state.message = Some(match &table {
+                                Some(t) => {
+                                    let path = std::path::Path::new("acmlab-run.csv");
+                                    match crate::io::AtomicFile::create(path)
+                                        .and_then(|f| t.save_csv(f))
+                                    {
+                                        Ok(()) => ("run written to acmlab-run.csv".into(), false),
+                                        Err(e) => (e.to_string(), true),
+                                    }
+                                }
+                                None => ("the run is still being simulated".into(), true),
+                            });
+                        }
+                        if ui.button("screenshot").on_hover_text("Ctrl+P").clicked() {
+                            self.request_screenshot(&ctx);
+                        }
+                    });
+                });
+            });
+        egui::Panel::right("plots")
+            .default_size(420.0)
+            .show(ui, |ui| {
+                let analytic = self
+                    .overlay
+                    .points(
+                        &self.state.preset,
+                        self.state.analytic_damping_share,
+                        duration.max(1.0),
+                        equilibrium_deg,
+                    )
+                    .to_vec();
+                let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
+                plots::plots_ui(ui, &rows, &analytic, self.state.playback.time_s, h);
+            });
+        let t_ui = now.elapsed().as_secs_f64();
+        let t3d = Instant::now();
+        egui::CentralPanel::default().show(ui, |ui| match (&mut self.viewport, &snap) {
+            (Some(v), Some(snap)) => {
+                let i = (self.state.playback.time_s / SNAPSHOT_INTERVAL_S) as usize;
+                let trace: Vec<f64> = rows
+                    [i.saturating_sub(200).min(rows.len())..(i + 1).min(rows.len())]
+                    .iter()
+                    .map(|r| r.flap_deg.to_radians())
+                    .collect();
+                v.ui(
+                    ui,
+                    &self.state.preset,
+                    &self.layout,
+                    snap,
+                    &trace,
+                    &mut self.state.camera,
+                    &self.state.overlays,
+                );
+            }
+            (None, _) => {
+                ui.label("no wgpu renderer");
+            }
+            (_, None) => {
+                ui.label(
+                    error
+                        .clone()
+                        .unwrap_or_else(|| "starting the simulation…".into()),
+                );
+            }
+        });
+
+        if std::env::var_os("ACMLAB_PROFILE").is_some() {
+            eprintln!(
+                "frame: panels {:.1} ms, viewport {:.1} ms, fps {:.1}",
+                t_ui * 1e3,
+                t3d.elapsed().as_secs_f64() * 1e3,
+                self.fps
+            );
+        }
+        if let Some(limit) = self.options.quit_after_s
+            && self.started.elapsed().as_secs_f64() > limit
+        {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+        if self.state.playback.playing || !done || self.options.quit_after_s.is_some() {
+            ctx.request_repaint();
+        }
+    }
+}
+
+/// Whether a display is available for a window.
+pub fn display_available() -> bool {
+    ["DISPLAY", "WAYLAND_DISPLAY"]
+        .iter()
+        .any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()))
+}
+
+/// Opens the window and runs until it is closed.
+pub fn run(preset: Preset, options: GuiOptions) -> Result<(), String> {
+    let native = eframe::NativeOptions {
+        renderer: eframe::Renderer::Wgpu,
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size([1280.0, 800.0])
+            .with_title("acmlab — active compliant mechanism lab")
+            .with_drag_and_drop(true),
+        multisampling: 1,
+        depth_buffer: 0,
+        // Dithering costs a noise function per pixel of the whole window on a software rasteriser.
+        dithering: false,
+        wgpu_options: eframe::egui_wgpu::WgpuConfiguration {
+            // No vsync: on a software rasteriser the FIFO pacing alone capped the window at 10 frames/s.
+            surface: eframe::egui_wgpu::SurfaceConfig {
+                present_mode: wgpu::PresentMode::AutoNoVsync,
+                desired_maximum_frame_latency: Some(2),
+            },
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    eframe::run_native(
+        "acmlab",
+        native,
+        Box::new(move |cc| Ok(Box::new(LabApp::new(cc, preset, options)))),
+    )
+    .map_err(|e| e.to_string())
+}

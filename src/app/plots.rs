@@ -1,0 +1,131 @@
+//! Plots with linked time axes: flap angle with the analytic 1-DOF overlay, the input
+//! (voltage, x3, x4), and the energies; the playback time is marked.
+
+use egui::Ui;
+use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+
+use super::worker::PlotRow;
+use crate::analytic::Oscillator;
+use crate::excitation::Excitation;
+use crate::model::{Derived, Preset};
+use crate::sim::Simulation;
+
+/// The analytic 1-DOF flap response of a preset: φ_eq + gain·x4(t), gain from the statics at
+/// the mean voltage (degrees per metre of x3). Cached per preset.
+#[derive(Default)]
+pub struct AnalyticOverlay {
+    key: Option<(Preset, u64)>,
+    points: Vec<[f64; 2]>,
+}
+
+impl AnalyticOverlay {
+    /// The curve for `preset` over `duration_s` with damping share `share`.
+    pub fn points(
+        &mut self,
+        preset: &Preset,
+        share: f64,
+        duration_s: f64,
+        equilibrium_deg: f64,
+    ) -> &[[f64; 2]] {
+        let key = (preset.clone(), share.to_bits() ^ duration_s.to_bits());
+        if self.key.as_ref() != Some(&key) {
+            self.points = compute(preset, share, duration_s, equilibrium_deg);
+            self.key = Some(key);
+        }
+        &self.points
+    }
+}
+
+fn compute(preset: &Preset, share: f64, duration_s: f64, equilibrium_deg: f64) -> Vec<[f64; 2]> {
+    let exc = Excitation::from_params(&preset.excitation);
+    let g = Derived::new(preset)
+        .first_active()
+        .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
+    let mean_v = 0.5 * preset.excitation.voltage_amplitude_v;
+    let gain = match Simulation::static_flap_angle_rad(preset, mean_v) {
+        Ok(phi) if mean_v.abs() > 1e-9 && g > 0.0 => {
+            (phi.to_degrees() - equilibrium_deg) / (g * mean_v)
+        }
+        _ => 0.0,
+    };
+    let osc = Oscillator {
+        forcing_damping_share: share,
+        ..Oscillator::from_params(&preset.analytic)
+    };
+    let n = (duration_s / 0.01) as usize;
+    (0..=n)
+        .filter_map(|i| {
+            let t = i as f64 * 0.01;
+            osc.response(&exc, g, t)
+                .map(|s| [t, equilibrium_deg + gain * s.x])
+        })
+        .collect()
+}
+
+/// At most about this many points per line: the plots stay cheap to draw.
+const MAX_POINTS: usize = 800;
+
+fn line(name: &str, rows: &[PlotRow], f: impl Fn(&PlotRow) -> f64) -> Line<'static> {
+    let every = rows.len().div_ceil(MAX_POINTS).max(1);
+    Line::new(
+        name.to_string(),
+        PlotPoints::from(
+            rows.iter()
+                .step_by(every)
+                .map(|r| [r.t, f(r)])
+                .collect::<Vec<_>>(),
+        ),
+    )
+}
+
+/// The three plots, `height` each.
+pub fn plots_ui(ui: &mut Ui, rows: &[PlotRow], analytic: &[[f64; 2]], now_s: f64, height: f32) {
+    let link = ui.scope_id().with("time axis");
+    Plot::new("flap")
+        .height(height)
+        .link_axis(link, [true, false])
+        .legend(Legend::default())
+        .y_axis_label("flap °")
+        .show(ui, |p| {
+            p.line(line("simulated φ", rows, |r| r.flap_deg));
+            let every = analytic.len().div_ceil(MAX_POINTS).max(1);
+            let points: Vec<[f64; 2]> = analytic.iter().step_by(every).copied().collect();
+            p.line(
+                Line::new("analytic 1-DOF", PlotPoints::from(points))
+                    .style(egui_plot::LineStyle::dashed_loose()),
+            );
+            p.vline(VLine::new("now", now_s));
+        });
+    Plot::new("input")
+        .height(height)
+        .link_axis(link, [true, false])
+        .legend(Legend::default())
+        .y_axis_label("V / 50, µm")
+        .show(ui, |p| {
+            p.line(line("voltage / 50", rows, |r| r.voltage_v / 50.0));
+            p.line(line("x3 µm", rows, |r| r.x3_um));
+            p.line(line("x4 µm", rows, |r| r.x4_um));
+            p.vline(VLine::new("now", now_s));
+        });
+    Plot::new("energy")
+        .height(height)
+        .link_axis(link, [true, false])
+        .legend(Legend::default())
+        .y_axis_label("mJ")
+        .x_axis_label("t, s")
+        .show(ui, |p| {
+            for (i, name) in [
+                "kinetic",
+                "elastic",
+                "gravitational",
+                "dissipated",
+                "exciter work",
+            ]
+            .iter()
+            .enumerate()
+            {
+                p.line(line(name, rows, |r| r.energies_mj[i]));
+            }
+            p.vline(VLine::new("now", now_s));
+        });
+}

@@ -1,0 +1,171 @@
+//! The lab's state behind the window, independent of drawing: the applied preset, typed-in
+//! values with their errors, playback, camera, overlays and the simulation worker.
+
+use std::collections::BTreeMap;
+
+use super::worker::Worker;
+use crate::model::{self, Preset, Waveform};
+use crate::render::{Camera, CameraPreset, Overlays};
+
+/// The paper's five cases (Sec. 6–7): 750 V pulsating at these frequencies.
+pub const PAPER_FREQUENCIES_HZ: [f64; 5] = [0.5, 1.0, 2.0, 5.0, 10.0];
+
+/// Playback of the recorded run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Playback {
+    /// Time shown, s.
+    pub time_s: f64,
+    /// Advancing?
+    pub playing: bool,
+    /// Simulated seconds per real second (1/16 … 4).
+    pub speed: f64,
+    /// Start again at the end.
+    pub looping: bool,
+}
+
+impl Default for Playback {
+    fn default() -> Self {
+        Self {
+            time_s: 0.0,
+            playing: true,
+            speed: 0.25,
+            looping: false,
+        }
+    }
+}
+
+/// Everything the panels read and change.
+pub struct LabState {
+    /// The preset in use (always valid).
+    pub preset: Preset,
+    /// Text being typed into a field and its error, by field key.
+    pub entries: BTreeMap<String, (String, Option<String>)>,
+    /// Playback.
+    pub playback: Playback,
+    /// Camera of the viewport.
+    pub camera: Camera,
+    /// Overlays of the viewport.
+    pub overlays: Overlays,
+    /// Path typed for loading/saving a preset.
+    pub preset_path: String,
+    /// Last message for the status bar (info or error).
+    pub message: Option<(String, bool)>,
+    /// Share of damping in the forcing path of the analytic overlay.
+    pub analytic_damping_share: f64,
+    /// The simulation worker (None in UI tests that only check the parameters).
+    pub worker: Option<Worker>,
+    /// Number of restarts requested (tests watch it).
+    pub restarts: u64,
+}
+
+impl LabState {
+    /// A lab with `preset`, optionally with a running worker.
+    pub fn new(preset: Preset, with_worker: bool) -> Self {
+        let worker = with_worker.then(Worker::spawn);
+        let mut s = Self {
+            preset,
+            entries: BTreeMap::new(),
+            playback: Playback::default(),
+            camera: Camera::preset(CameraPreset::Front),
+            overlays: Overlays::default(),
+            preset_path: "my_preset.toml".into(),
+            message: None,
+            analytic_damping_share: 0.02,
+            worker,
+            restarts: 0,
+        };
+        s.restart();
+        s
+    }
+
+    /// Simulated length of a run: the burst plus 8 s of free decay (a step: 10 s).
+    pub fn run_duration_s(&self) -> f64 {
+        crate::excitation::Excitation::from_params(&self.preset.excitation)
+            .end_time_s()
+            .map_or(10.0, |e| e + 8.0)
+            .min(600.0)
+    }
+
+    /// Restarts the run from the equilibrium of the current preset.
+    pub fn restart(&mut self) {
+        self.playback.time_s = 0.0;
+        self.restarts += 1;
+        if let Some(w) = &self.worker {
+            w.restart(&self.preset, self.run_duration_s());
+        }
+    }
+
+    /// Applies a change if the result is valid (then restarts); else returns the problems.
+    pub fn apply(&mut self, change: impl FnOnce(&mut Preset)) -> Result<(), String> {
+        let mut candidate = self.preset.clone();
+        change(&mut candidate);
+        if candidate == self.preset {
+            return Ok(());
+        }
+        match model::validate(&candidate) {
+            Ok(()) => {
+                self.preset = candidate;
+                self.restart();
+                Ok(())
+            }
+            Err(problems) => Err(problems
+                .iter()
+                .map(|p| p.to_string())
+                .collect::<Vec<_>>()
+                .join("; ")),
+        }
+    }
+
+    /// One of the paper's cases: 750 V pulsating at `frequency_hz`, 5 cycles, default counterweight.
+    pub fn paper_case(&mut self, frequency_hz: f64) {
+        let default = Preset::demonstrator();
+        let result = self.apply(|p| {
+            p.excitation.voltage_amplitude_v = 750.0;
+            p.excitation.frequency_hz = frequency_hz;
+            p.excitation.cycles = 5;
+            p.excitation.waveform = Waveform::Pulsating;
+            p.flap.counterweight_mass_kg = default.flap.counterweight_mass_kg;
+            p.flap.counterweight_position_m = default.flap.counterweight_position_m;
+        });
+        if let Err(e) = result {
+            self.message = Some((e, true));
+        }
+        self.entries.clear();
+    }
+
+    /// Loads a preset file; the message says what happened.
+    pub fn load_preset(&mut self, path: &std::path::Path) {
+        match model::load_file(path, &[]) {
+            Ok(p) => {
+                self.preset = p;
+                self.entries.clear();
+                self.restart();
+                self.message = Some((format!("loaded {}", path.display()), false));
+            }
+            Err(e) => self.message = Some((e.lines().join("; "), true)),
+        }
+    }
+
+    /// Saves the current preset atomically.
+    pub fn save_preset(&mut self, path: &std::path::Path) {
+        let result = crate::io::AtomicFile::create(path)
+            .and_then(|f| f.write_all_and_commit(self.preset.to_toml_string().as_bytes()));
+        self.message = Some(match result {
+            Ok(()) => (format!("saved {}", path.display()), false),
+            Err(e) => (e.to_string(), true),
+        });
+    }
+
+    /// Advances playback by `real_dt` seconds of wall time, up to `available_s` simulated.
+    pub fn advance(&mut self, real_dt: f64, available_s: f64, duration_s: f64) {
+        if !self.playback.playing {
+            return;
+        }
+        let t = self.playback.time_s + real_dt * self.playback.speed;
+        if t >= duration_s - 1e-9 && self.playback.looping {
+            self.playback.time_s = 0.0;
+        } else {
+            self.playback.time_s = t.min(available_s).min(duration_s);
+        }
+    }
+}

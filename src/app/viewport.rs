@@ -1,0 +1,135 @@
+//! The 3D viewport: the renderer draws into an offscreen texture that egui shows as an image
+//! (the same code path as the PNG frames); mouse input orbits, pans and zooms the camera.
+
+use egui::{Sense, Ui};
+
+use crate::model::Preset;
+use crate::render::renderer::Renderer;
+use crate::render::{Camera, CameraPreset, Gpu, OffscreenTarget, Overlays, Scene};
+use crate::sim::Snapshot;
+use crate::sim::layout::Layout;
+
+/// GPU resources of the viewport.
+pub struct Viewport {
+    gpu: Gpu,
+    renderer: Renderer,
+    target: Option<(OffscreenTarget, egui::TextureId)>,
+    egui_renderer: std::sync::Arc<egui::mutex::RwLock<eframe::egui_wgpu::Renderer>>,
+}
+
+/// Colour format of the viewport texture (egui samples native textures as Rgba8Unorm).
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+impl Viewport {
+    /// On eframe's device.
+    pub fn new(rs: &eframe::egui_wgpu::RenderState) -> Self {
+        let gpu = Gpu {
+            adapter: rs.adapter.clone(),
+            device: rs.device.clone(),
+            queue: rs.queue.clone(),
+        };
+        // 2× MSAA keeps a software rasteriser above 20 frames/s; files use 4×.
+        let samples = crate::render::gpu::supported_samples(&gpu.adapter, FORMAT, 2);
+        let renderer = Renderer::new(&gpu.device, FORMAT, samples);
+        Self {
+            gpu,
+            renderer,
+            target: None,
+            egui_renderer: rs.renderer.clone(),
+        }
+    }
+
+    /// Adapter description.
+    pub fn adapter_name(&self) -> String {
+        self.gpu.adapter_name()
+    }
+
+    /// Draws the scene into the available space and handles camera input.
+    #[allow(clippy::too_many_arguments)]
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        preset: &Preset,
+        layout: &Layout,
+        snap: &Snapshot,
+        trace: &[f64],
+        camera: &mut Camera,
+        overlays: &Overlays,
+    ) {
+        let size = ui.available_size();
+        let ppp = ui.ctx().pixels_per_point();
+        let (w, h) = (
+            ((size.x * ppp) as u32).clamp(16, 4096),
+            ((size.y * ppp) as u32).clamp(16, 4096),
+        );
+        if self
+            .target
+            .as_ref()
+            .is_none_or(|(t, _)| t.width != w || t.height != h)
+        {
+            let target =
+                OffscreenTarget::with_format(&self.gpu, w, h, self.renderer.sample_count, FORMAT);
+            let mut egui_renderer = self.egui_renderer.write();
+            let id = match self.target.take() {
+                Some((_, id)) => {
+                    egui_renderer.update_egui_texture_from_wgpu_texture(
+                        &self.gpu.device,
+                        &target.view,
+                        wgpu::FilterMode::Linear,
+                        id,
+                    );
+                    id
+                }
+                None => egui_renderer.register_native_texture(
+                    &self.gpu.device,
+                    &target.view,
+                    wgpu::FilterMode::Linear,
+                ),
+            };
+            self.target = Some((target, id));
+        }
+        let Some((target, id)) = &self.target else {
+            return;
+        };
+        let scene = Scene::build(preset, layout, snap, trace, overlays);
+        self.renderer.render(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &scene,
+            camera,
+            &target.target(),
+        );
+        let response = ui.add(egui::Image::new((*id, size)).sense(Sense::click_and_drag()));
+        let delta = response.drag_delta();
+        if response.dragged_by(egui::PointerButton::Primary) {
+            camera.orbit(-delta.x * 0.01, delta.y * 0.01);
+        } else if response.dragged_by(egui::PointerButton::Secondary)
+            || response.dragged_by(egui::PointerButton::Middle)
+        {
+            camera.pan(delta.x / size.y.max(1.0), delta.y / size.y.max(1.0));
+        }
+        if response.hovered() {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            if scroll != 0.0 {
+                camera.zoom((scroll * 0.003).exp());
+            }
+        }
+        if response.double_clicked() {
+            let preset = if camera.projection == crate::render::camera::Projection::Orthographic {
+                CameraPreset::Front
+            } else {
+                CameraPreset::Perspective
+            };
+            *camera = Camera::preset(preset);
+        }
+        // HUD line over the image.
+        let hud = scene.hud.join("   ");
+        ui.painter().text(
+            response.rect.left_top() + egui::vec2(8.0, 6.0),
+            egui::Align2::LEFT_TOP,
+            hud,
+            egui::FontId::monospace(13.0),
+            egui::Color32::from_rgb(20, 22, 28),
+        );
+    }
+}
