@@ -21,3 +21,4 @@ pub mod io;
 pub mod model;
 pub mod render;
 pub mod sim;
+pub mod sweep;

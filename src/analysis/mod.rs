@@ -3,6 +3,7 @@
 
 pub mod identify;
 pub mod lsq;
+pub mod measured;
 pub mod summary;
 
 pub use identify::{

@@ -4,10 +4,12 @@
 mod analytic;
 mod bench;
 mod common;
+mod compare;
 mod gui;
 mod params;
 mod render;
 mod simulate;
+mod sweep;
 
 use std::process::ExitCode;
 
@@ -37,6 +39,10 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Render a run to PNG frames (and GIF/MP4), or one still frame.
     Render(render::RenderArgs),
+    /// Frequency response: simulate a burst per frequency, fit mean, amplitude, phase; CSV and PNG.
+    Sweep(sweep::SweepArgs),
+    /// Compare a measured flap-angle CSV with the simulation of the same input.
+    Compare(compare::CompareArgs),
     /// Benchmark: real-time factor and accuracy-vs-time-step table of the multibody model.
     Bench(bench::BenchArgs),
 }
@@ -54,6 +60,8 @@ pub fn run() -> ExitCode {
         Command::Analytic(a) => analytic::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Compare(a) => compare::run(a),
         Command::Render(a) => render::run(a),
     };
     match result {

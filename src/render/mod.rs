@@ -3,6 +3,7 @@
 //! egui or winit.
 
 pub mod camera;
+pub mod chart;
 pub mod frames;
 pub mod gpu;
 pub mod hud;

@@ -1,0 +1,218 @@
+//! Measured flap angles (e.g. exported from an optical system such as GOM PONTOS): a CSV of
+//! time and angle, with or without a header, comma or semicolon separated, decimal commas
+//! tolerated. Bad lines are reported with their number.
+
+use std::path::Path;
+
+/// A measured series.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Measured {
+    /// Times, s (increasing).
+    pub t_s: Vec<f64>,
+    /// Flap angles, °.
+    pub angle_deg: Vec<f64>,
+}
+
+/// Why a measurement file could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum MeasuredError {
+    /// The file could not be read.
+    #[error("cannot read {path}: {message}")]
+    Read {
+        /// File.
+        path: String,
+        /// OS message.
+        message: String,
+    },
+    /// A line is malformed.
+    #[error("{path}, line {line}: {message}")]
+    Line {
+        /// File.
+        path: String,
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// Too little data.
+    #[error("{path}: {message}")]
+    Data {
+        /// File.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+fn parse_number(field: &str, decimal_comma: bool) -> Option<f64> {
+    let f = field.trim().trim_matches('"');
+    let f = if decimal_comma {
+        f.replace(',', ".")
+    } else {
+        f.to_string()
+    };
+    f.parse::<f64>().ok().filter(|v| v.is_finite())
+}
+
+/// Parses measurement text; `origin` names it in messages.
+pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredError> {
+    let mut out = Measured::default();
+    let line_err = |line: usize, message: String| MeasuredError::Line {
+        path: origin.to_string(),
+        line,
+        message,
+    };
+    let mut header_seen = false;
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        // Semicolons separate fields when present (then commas may be decimal commas).
+        let (fields, decimal_comma): (Vec<&str>, bool) = if line.contains(';') {
+            (line.split(';').collect(), true)
+        } else if line.contains('\t') {
+            (line.split('\t').collect(), true)
+        } else {
+            (line.split(',').collect(), false)
+        };
+        if fields.len() < 2 {
+            return Err(line_err(
+                i + 1,
+                format!("expected two columns (time s, angle °), found '{line}'"),
+            ));
+        }
+        match (
+            parse_number(fields[0], decimal_comma),
+            parse_number(fields[1], decimal_comma),
+        ) {
+            (Some(t), Some(a)) => {
+                if let Some(&last) = out.t_s.last()
+                    && t <= last
+                {
+                    return Err(line_err(
+                        i + 1,
+                        format!("time {t} s does not increase (previous {last} s)"),
+                    ));
+                }
+                out.t_s.push(t);
+                out.angle_deg.push(a);
+            }
+            _ if !header_seen && out.t_s.is_empty() => header_seen = true,
+            _ => {
+                return Err(line_err(
+                    i + 1,
+                    format!(
+                        "'{}' and '{}' are not both numbers",
+                        fields[0].trim(),
+                        fields[1].trim()
+                    ),
+                ));
+            }
+        }
+    }
+    if out.t_s.len() < 4 {
+        return Err(MeasuredError::Data {
+            path: origin.to_string(),
+            message: format!("only {} data rows; need at least 4", out.t_s.len()),
+        });
+    }
+    Ok(out)
+}
+
+/// Reads a measurement file.
+pub fn load_measured(path: &Path) -> Result<Measured, MeasuredError> {
+    let text = std::fs::read_to_string(path).map_err(|e| MeasuredError::Read {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    parse_measured(&text, &path.display().to_string())
+}
+
+/// Linear interpolation of (t, y) at `at` (clamped to the ends).
+pub fn interpolate(t: &[f64], y: &[f64], at: f64) -> f64 {
+    if t.is_empty() {
+        return f64::NAN;
+    }
+    let i = t.partition_point(|&x| x < at);
+    if i == 0 {
+        return y[0];
+    }
+    if i >= t.len() {
+        return y[t.len() - 1];
+    }
+    let (t0, t1) = (t[i - 1], t[i]);
+    let w = if t1 > t0 { (at - t0) / (t1 - t0) } else { 0.0 };
+    y[i - 1] + w * (y[i] - y[i - 1])
+}
+
+/// RMS difference between a measured series (shifted by `offset_s`) and a simulated one at
+/// the measured times that fall inside the simulated span, °.
+pub fn rms_difference(
+    measured: &Measured,
+    offset_s: f64,
+    sim_t: &[f64],
+    sim_y: &[f64],
+) -> Option<f64> {
+    let (lo, hi) = (*sim_t.first()?, *sim_t.last()?);
+    let mut sum = 0.0;
+    let mut n = 0usize;
+    for (&t, &a) in measured.t_s.iter().zip(&measured.angle_deg) {
+        let ts = t + offset_s;
+        if (lo..=hi).contains(&ts) {
+            let d = a - interpolate(sim_t, sim_y, ts);
+            sum += d * d;
+            n += 1;
+        }
+    }
+    (n > 0).then(|| (sum / n as f64).sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_comma_files_with_a_header() {
+        let m = parse_measured(
+            "t_s,angle_deg\n0,0\n0.01,0.5\n0.02,1.0\n0.03,1.5\n",
+            "a.csv",
+        )
+        .expect("parses");
+        assert_eq!(m.t_s.len(), 4);
+        assert_eq!(m.angle_deg[3], 1.5);
+    }
+
+    #[test]
+    fn reads_semicolons_with_decimal_commas_and_no_header() {
+        let m = parse_measured("0;0\n0,01;0,5\n0,02;1,25\n0,03;1,5\n", "b.csv").expect("parses");
+        assert_eq!(m.t_s[1], 0.01);
+        assert_eq!(m.angle_deg[2], 1.25);
+    }
+
+    #[test]
+    fn a_bad_line_is_reported_with_its_number() {
+        let e = parse_measured("t,a\n0,0\n0.01,x\n", "c.csv").expect_err("bad");
+        assert!(e.to_string().contains("c.csv, line 3"), "{e}");
+        let e =
+            parse_measured("0,0\n0.02,1\n0.01,2\n0.03,3\n", "d.csv").expect_err("not increasing");
+        assert!(
+            e.to_string().contains("line 3") && e.to_string().contains("does not increase"),
+            "{e}"
+        );
+        let e = parse_measured("0,0\n", "e.csv").expect_err("short");
+        assert!(e.to_string().contains("need at least 4"), "{e}");
+    }
+
+    #[test]
+    fn rms_difference_is_zero_for_the_same_signal_and_sees_an_offset() {
+        let t: Vec<f64> = (0..200).map(|i| i as f64 * 0.01).collect();
+        let y: Vec<f64> = t.iter().map(|t| (6.0 * t).sin()).collect();
+        let m = Measured {
+            t_s: t.clone(),
+            angle_deg: y.clone(),
+        };
+        assert!(rms_difference(&m, 0.0, &t, &y).expect("overlap") < 1e-12);
+        assert!(rms_difference(&m, 0.05, &t, &y).expect("overlap") > 0.1);
+    }
+}

@@ -1,0 +1,96 @@
+//! `acmlab compare`: a measured flap-angle record (t_s, angle_deg) against the simulation of the
+//! same input: RMS error and the differences of mean, amplitude and phase.
+
+use std::path::PathBuf;
+
+use acmlab::analysis::identify::fit_harmonic;
+use acmlab::analysis::measured::{load_measured, rms_difference};
+use acmlab::analysis::summary::input_phasor;
+use acmlab::sim::Simulation;
+use anyhow::Context;
+
+use super::InputError;
+use super::common::{ExcitationArgs, PresetArgs, load_preset};
+use super::simulate::NumericsArgs;
+
+#[derive(clap::Args, Debug)]
+pub struct CompareArgs {
+    /// Measured CSV: time s, flap angle ° (header optional; comma or semicolon; decimal comma ok).
+    #[arg(long, value_name = "FILE")]
+    measured: PathBuf,
+    /// Time shift applied to the measurement, s (measured t + offset = simulated t).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    offset: f64,
+    #[command(flatten)]
+    excitation: ExcitationArgs,
+    #[command(flatten)]
+    preset: PresetArgs,
+    #[command(flatten)]
+    numerics: NumericsArgs,
+}
+
+pub fn run(args: CompareArgs) -> anyhow::Result<()> {
+    let measured = load_measured(&args.measured).map_err(|e| InputError(anyhow::Error::new(e)))?;
+    let mut overrides = args.excitation.overrides();
+    overrides.extend(args.numerics.overrides());
+    let preset = load_preset(&args.preset, &overrides)?;
+    let options = args.numerics.options(&preset)?;
+    let end = measured.t_s.last().copied().unwrap_or(0.0) + args.offset;
+    let mut sim =
+        Simulation::with_options(&preset, options).context("cannot start the simulation")?;
+    sim.run_until(end.max(0.1))?;
+    let r = sim.recorder();
+    let (t, y) = (
+        r.series("t_s").unwrap_or_default(),
+        r.series("flap_deg").unwrap_or_default(),
+    );
+    let Some(rms) = rms_difference(&measured, args.offset, &t, &y) else {
+        return Err(InputError(anyhow::anyhow!("the measurement (shifted by --offset {} s) does not overlap the simulated 0 … {end:.2} s", args.offset)).into());
+    };
+    println!(
+        "{} measured samples, RMS difference to the simulation {rms:.3}°",
+        measured.t_s.len()
+    );
+    let exc = sim.excitation().clone();
+    if let (Some(x), Some(burst_end)) = (input_phasor(exc.waveform), exc.end_time_s()) {
+        let window = |ts: &[f64], ys: &[f64], shift: f64| -> (Vec<f64>, Vec<f64>) {
+            ts.iter()
+                .zip(ys)
+                .map(|(t, y)| (t + shift, *y))
+                .filter(|(t, _)| *t >= 0.0 && *t <= burst_end)
+                .unzip()
+        };
+        let (mt, my) = window(&measured.t_s, &measured.angle_deg, args.offset);
+        let (st, sy) = window(&t, &y, 0.0);
+        if let (Some(m), Some(s)) = (
+            fit_harmonic(&mt, &my, exc.frequency_hz, None),
+            fit_harmonic(&st, &sy, exc.frequency_hz, None),
+        ) {
+            println!(
+                "during the burst (harmonic fit at {} Hz):",
+                exc.frequency_hz
+            );
+            println!(
+                "  mean       measured {:8.3}°  simulated {:8.3}°  difference {:+.3}°",
+                m.mean,
+                s.mean,
+                m.mean - s.mean
+            );
+            println!(
+                "  amplitude  measured {:8.3}°  simulated {:8.3}°  difference {:+.3}°",
+                m.amplitude,
+                s.amplitude,
+                m.amplitude - s.amplitude
+            );
+            let (lm, ls) = (
+                m.phase_lag_rad(x).to_degrees(),
+                s.phase_lag_rad(x).to_degrees(),
+            );
+            println!(
+                "  phase lag  measured {lm:8.1}°  simulated {ls:8.1}°  difference {:+.1}°",
+                lm - ls
+            );
+        }
+    }
+    Ok(())
+}

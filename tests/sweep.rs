@@ -1,0 +1,135 @@
+//! The frequency sweep: in the linear regime the forced amplitude peaks near the flap mode and
+//! follows the analytic 1-DOF transmissibility away from resonance.
+
+use acmlab::model::Preset;
+use acmlab::sweep::sweep;
+use assert_cmd::Command;
+
+#[test]
+fn a_small_signal_sweep_peaks_near_f0_and_agrees_with_the_analytic_amplitude() {
+    let mut p = Preset::demonstrator();
+    p.excitation.voltage_amplitude_v = 50.0;
+    p.excitation.cycles = 8;
+    // The flap is nearly spring-forced: ≈2 % of its modal damping sits in the forcing path.
+    p.analytic.forcing_damping_share = 0.02;
+    let frequencies = [0.3, 0.5, 0.7, 0.78, 0.9, 1.3, 2.0];
+    let points = sweep(&p, &frequencies, 0.0, 2, &|_| {}).expect("sweeps");
+    let peak = points
+        .iter()
+        .max_by(|a, b| a.amplitude_deg.total_cmp(&b.amplitude_deg))
+        .expect("points");
+    assert!(
+        (0.65..=0.85).contains(&peak.frequency_hz),
+        "peak at {} Hz",
+        peak.frequency_hz
+    );
+    for q in points
+        .iter()
+        .filter(|q| q.frequency_hz <= 0.5 || q.frequency_hz >= 1.3)
+    {
+        let ratio = q.amplitude_deg / q.analytic_amplitude_deg;
+        assert!(
+            (ratio - 1.0).abs() <= 0.3,
+            "{} Hz: simulated ±{}° vs analytic ±{}°",
+            q.frequency_hz,
+            q.amplitude_deg,
+            q.analytic_amplitude_deg
+        );
+    }
+    for q in &points {
+        assert!(
+            (q.mean_deg - points[0].mean_deg).abs() < 0.15,
+            "the mean opening stays half the stroke: {q:?}"
+        );
+    }
+}
+
+#[test]
+fn sweep_cli_writes_the_documented_csv_and_a_png() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let (csv, png) = (dir.path().join("s.csv"), dir.path().join("s.png"));
+    Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args([
+            "sweep",
+            "--from",
+            "1",
+            "--to",
+            "4",
+            "--points",
+            "3",
+            "--voltage",
+            "750",
+            "--cycles",
+            "4",
+            "--decay",
+            "0",
+            "--csv",
+        ])
+        .arg(&csv)
+        .arg("--plot")
+        .arg(&png)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    assert!(
+        text.starts_with(
+            "frequency_hz,mean_deg,amplitude_deg,phase_lag_deg,analytic_amplitude_deg"
+        ),
+        "{text}"
+    );
+    assert_eq!(text.lines().count(), 4);
+    let img = image::open(&png).expect("png decodes");
+    assert_eq!((img.width(), img.height()), (1000, 600));
+}
+
+#[test]
+fn compare_reads_a_measurement_and_reports_the_rms_error() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let measured = dir.path().join("m.csv");
+    // A "measurement": the simulated response itself, written with semicolons and decimal commas.
+    let out = Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args([
+            "simulate",
+            "--frequency",
+            "2",
+            "--cycles",
+            "3",
+            "--duration",
+            "3",
+            "--csv",
+        ])
+        .arg(dir.path().join("sim.csv"))
+        .output()
+        .expect("runs");
+    assert!(out.status.success());
+    let mut reader = csv::Reader::from_path(dir.path().join("sim.csv")).expect("csv");
+    let mut text = String::from("Zeit [s];Winkel [°]\n");
+    for rec in reader.records().step_by(5) {
+        let rec = rec.expect("row");
+        text.push_str(&format!(
+            "{};{}\n",
+            rec[0].replace('.', ","),
+            rec[4].replace('.', ",")
+        ));
+    }
+    std::fs::write(&measured, text).expect("write");
+    Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args(["compare", "--frequency", "2", "--cycles", "3", "--measured"])
+        .arg(&measured)
+        .assert()
+        .success()
+        .stdout(predicates::str::contains(
+            "RMS difference to the simulation 0.000°",
+        ));
+    std::fs::write(&measured, "t,a\n0,0\n0.1,zz\n").expect("write");
+    Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args(["compare", "--measured"])
+        .arg(&measured)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("line 3"));
+}
