@@ -74,6 +74,7 @@ impl AtomicFile {
             .map_err(|e| OutputError::new(&target, e))?;
         temp.persist(&target)
             .map_err(|e| OutputError::new(&target, e.error))?;
+        make_readable(&target);
         Ok(())
     }
 
@@ -156,4 +157,15 @@ pub fn format_number(v: f64) -> String {
     } else {
         format!("{v:e}")
     }
+}
+
+/// Gives a finished output file the usual rw-r--r-- (temporary files are created private).
+pub fn make_readable(path: &Path) {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let _ = std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644));
+    }
+    #[cfg(not(unix))]
+    let _ = path;
 }

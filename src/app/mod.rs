@@ -321,8 +321,13 @@ impl eframe::App for LabApp {
                         equilibrium_deg,
                     )
                     .to_vec();
+                ui.checkbox(
+                    &mut self.state.decompose,
+                    "decompose analytic: step + harmonic + free (Eq. 16–17)",
+                );
                 let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
-                plots::plots_ui(ui, &rows, &analytic, self.state.playback.time_s, h);
+                let parts = self.state.decompose.then(|| self.overlay.parts());
+                plots::plots_ui(ui, &rows, &analytic, parts, self.state.playback.time_s, h);
             });
         let t_ui = now.elapsed().as_secs_f64();
         let t3d = Instant::now();

@@ -16,6 +16,7 @@ use crate::sim::Simulation;
 pub struct AnalyticOverlay {
     key: Option<(Preset, u64)>,
     points: Vec<[f64; 2]>,
+    parts: [Vec<[f64; 2]>; 3],
 }
 
 impl AnalyticOverlay {
@@ -29,14 +30,22 @@ impl AnalyticOverlay {
     ) -> &[[f64; 2]] {
         let key = (preset.clone(), share.to_bits() ^ duration_s.to_bits());
         if self.key.as_ref() != Some(&key) {
-            self.points = compute(preset, share, duration_s, equilibrium_deg);
+            (self.points, self.parts) = compute(preset, share, duration_s, equilibrium_deg);
             self.key = Some(key);
         }
         &self.points
     }
+
+    /// The decomposition of the last computed curve (Eq. 16–17): step part (with the start
+    /// angle), forced harmonic and free oscillation, °.
+    pub fn parts(&self) -> &[Vec<[f64; 2]>; 3] {
+        &self.parts
+    }
 }
 
-fn compute(preset: &Preset, share: f64, duration_s: f64, equilibrium_deg: f64) -> Vec<[f64; 2]> {
+type Curves = (Vec<[f64; 2]>, [Vec<[f64; 2]>; 3]);
+
+fn compute(preset: &Preset, share: f64, duration_s: f64, equilibrium_deg: f64) -> Curves {
     let exc = Excitation::from_params(&preset.excitation);
     let g = Derived::new(preset)
         .first_active()
@@ -53,13 +62,18 @@ fn compute(preset: &Preset, share: f64, duration_s: f64, equilibrium_deg: f64) -
         ..Oscillator::from_params(&preset.analytic)
     };
     let n = (duration_s / 0.01) as usize;
-    (0..=n)
-        .filter_map(|i| {
-            let t = i as f64 * 0.01;
-            osc.response(&exc, g, t)
-                .map(|s| [t, equilibrium_deg + gain * s.x])
-        })
-        .collect()
+    let mut total = Vec::with_capacity(n + 1);
+    let mut parts: [Vec<[f64; 2]>; 3] = Default::default();
+    for i in 0..=n {
+        let t = i as f64 * 0.01;
+        if let Some(d) = osc.decomposition(&exc, g, t) {
+            total.push([t, equilibrium_deg + gain * d.total()]);
+            parts[0].push([t, equilibrium_deg + gain * d.step]);
+            parts[1].push([t, gain * d.harmonic]);
+            parts[2].push([t, gain * d.free]);
+        }
+    }
+    (total, parts)
 }
 
 /// At most about this many points per line: the plots stay cheap to draw.
@@ -78,8 +92,20 @@ fn line(name: &str, rows: &[PlotRow], f: impl Fn(&PlotRow) -> f64) -> Line<'stat
     )
 }
 
-/// The three plots, `height` each.
-pub fn plots_ui(ui: &mut Ui, rows: &[PlotRow], analytic: &[[f64; 2]], now_s: f64, height: f32) {
+fn thinned(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let every = points.len().div_ceil(MAX_POINTS).max(1);
+    points.iter().step_by(every).copied().collect()
+}
+
+/// The three plots, `height` each; `parts` adds the decomposition of the analytic response.
+pub fn plots_ui(
+    ui: &mut Ui,
+    rows: &[PlotRow],
+    analytic: &[[f64; 2]],
+    parts: Option<&[Vec<[f64; 2]>; 3]>,
+    now_s: f64,
+    height: f32,
+) {
     let link = ui.scope_id().with("time axis");
     Plot::new("flap")
         .height(height)
@@ -88,12 +114,20 @@ pub fn plots_ui(ui: &mut Ui, rows: &[PlotRow], analytic: &[[f64; 2]], now_s: f64
         .y_axis_label("flap °")
         .show(ui, |p| {
             p.line(line("simulated φ", rows, |r| r.flap_deg));
-            let every = analytic.len().div_ceil(MAX_POINTS).max(1);
-            let points: Vec<[f64; 2]> = analytic.iter().step_by(every).copied().collect();
             p.line(
-                Line::new("analytic 1-DOF", PlotPoints::from(points))
+                Line::new("analytic 1-DOF", PlotPoints::from(thinned(analytic)))
                     .style(egui_plot::LineStyle::dashed_loose()),
             );
+            if let Some(parts) = parts {
+                let names = [
+                    "step part (mean opening)",
+                    "forced harmonic",
+                    "free oscillation",
+                ];
+                for (name, points) in names.iter().zip(parts) {
+                    p.line(Line::new(*name, PlotPoints::from(thinned(points))));
+                }
+            }
             p.vline(VLine::new("now", now_s));
         });
     Plot::new("input")

@@ -56,6 +56,8 @@ pub struct LabState {
     pub worker: Option<Worker>,
     /// Number of restarts requested (tests watch it).
     pub restarts: u64,
+    /// Show the analytic response split into its step, harmonic and free parts.
+    pub decompose: bool,
 }
 
 impl LabState {
@@ -73,6 +75,7 @@ impl LabState {
             analytic_damping_share: 0.02,
             worker,
             restarts: 0,
+            decompose: false,
         };
         s.restart();
         s

@@ -413,5 +413,6 @@ fn encode_mp4(dir: &Path, mp4: &Path, fps: f64) -> anyhow::Result<()> {
     }
     temp.persist(mp4)
         .map_err(|e| anyhow!("cannot write {}: {}", mp4.display(), e.error))?;
+    acmlab::io::make_readable(mp4);
     Ok(())
 }
