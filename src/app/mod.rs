@@ -285,6 +285,13 @@ impl eframe::App for LabApp {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading("acmlab");
                     panels::controls_ui(ui, &mut self.state);
+                    egui::CollapsingHeader::new("Measured data")
+                        .default_open(false)
+                        .show(ui, |ui| {
+                            let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
+                            let y: Vec<f64> = rows.iter().map(|r| r.flap_deg).collect();
+                            panels::measured_ui(ui, &mut self.state, &t, &y);
+                        });
                     egui::CollapsingHeader::new("View")
                         .default_open(false)
                         .show(ui, |ui| self.view_ui(ui));
@@ -327,7 +334,22 @@ impl eframe::App for LabApp {
                 );
                 let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
                 let parts = self.state.decompose.then(|| self.overlay.parts());
-                plots::plots_ui(ui, &rows, &analytic, parts, self.state.playback.time_s, h);
+                let measured: Option<Vec<[f64; 2]>> = self.state.measured.as_ref().map(|(_, m)| {
+                    m.t_s
+                        .iter()
+                        .zip(&m.angle_deg)
+                        .map(|(t, a)| [t + self.state.measured_offset_s, *a])
+                        .collect()
+                });
+                plots::plots_ui(
+                    ui,
+                    &rows,
+                    &analytic,
+                    parts,
+                    measured.as_deref(),
+                    self.state.playback.time_s,
+                    h,
+                );
             });
         let t_ui = now.elapsed().as_secs_f64();
         let t3d = Instant::now();

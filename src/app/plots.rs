@@ -103,6 +103,7 @@ pub fn plots_ui(
     rows: &[PlotRow],
     analytic: &[[f64; 2]],
     parts: Option<&[Vec<[f64; 2]>; 3]>,
+    measured: Option<&[[f64; 2]]>,
     now_s: f64,
     height: f32,
 ) {
@@ -118,6 +119,12 @@ pub fn plots_ui(
                 Line::new("analytic 1-DOF", PlotPoints::from(thinned(analytic)))
                     .style(egui_plot::LineStyle::dashed_loose()),
             );
+            if let Some(points) = measured {
+                p.line(
+                    Line::new("measured", PlotPoints::from(thinned(points)))
+                        .color(egui::Color32::WHITE),
+                );
+            }
             if let Some(parts) = parts {
                 let names = [
                     "step part (mean opening)",

@@ -58,6 +58,12 @@ pub struct LabState {
     pub restarts: u64,
     /// Show the analytic response split into its step, harmonic and free parts.
     pub decompose: bool,
+    /// A measured flap-angle record to overlay, with its file name.
+    pub measured: Option<(String, crate::analysis::measured::Measured)>,
+    /// Path typed for the measurement.
+    pub measured_path: String,
+    /// Time shift of the measurement (measured t + offset = simulated t), s.
+    pub measured_offset_s: f64,
 }
 
 impl LabState {
@@ -76,6 +82,9 @@ impl LabState {
             worker,
             restarts: 0,
             decompose: false,
+            measured: None,
+            measured_path: "measured.csv".into(),
+            measured_offset_s: 0.0,
         };
         s.restart();
         s
@@ -146,6 +155,20 @@ impl LabState {
                 self.message = Some((format!("loaded {}", path.display()), false));
             }
             Err(e) => self.message = Some((e.lines().join("; "), true)),
+        }
+    }
+
+    /// Loads a measured record (t_s, angle_deg) to overlay.
+    pub fn load_measured(&mut self, path: &std::path::Path) {
+        match crate::analysis::measured::load_measured(path) {
+            Ok(m) => {
+                self.message = Some((
+                    format!("measurement {} ({} samples)", path.display(), m.t_s.len()),
+                    false,
+                ));
+                self.measured = Some((path.display().to_string(), m));
+            }
+            Err(e) => self.message = Some((e.to_string(), true)),
         }
     }
 
