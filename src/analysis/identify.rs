@@ -176,12 +176,38 @@ pub fn extrema(t: &[f64], y: &[f64], equilibrium: f64, fd_hz: f64) -> Vec<(f64, 
         {
             // Skip window-edge maxima: a real extremum is interior.
             if i != idx[0] && i != idx[idx.len() - 1] {
-                out.push((t[i], dev[i]));
+                out.push(refine_peak(t, &dev, i, 0.1 * half).unwrap_or((t[i], dev[i])));
             }
         }
         w0 += half;
     }
     out
+}
+
+/// Vertex of a parabola fitted to the samples within ±`reach` s of sample `i`: a peak value
+/// that averages out measurement noise instead of picking its largest excursion.
+fn refine_peak(t: &[f64], y: &[f64], i: usize, reach: f64) -> Option<(f64, f64)> {
+    let mut ls = LeastSquares::new(3);
+    let (mut lo, mut hi) = (i, i);
+    while lo > 0 && t[i] - t[lo - 1] <= reach {
+        lo -= 1;
+    }
+    while hi + 1 < t.len() && t[hi + 1] - t[i] <= reach {
+        hi += 1;
+    }
+    if hi - lo < 4 {
+        return None;
+    }
+    for k in lo..=hi {
+        let tau = t[k] - t[i];
+        ls.add_row(&[1.0, tau, tau * tau], y[k]);
+    }
+    let (p, _) = ls.solve()?;
+    if p[2] == 0.0 {
+        return None;
+    }
+    let tau = (-p[1] / (2.0 * p[2])).clamp(-reach, reach);
+    Some((t[i] + tau, p[0] + p[1] * tau + p[2] * tau * tau))
 }
 
 /// Logarithmic decrement: (damped frequency Hz, damping ratio) from the regression of
@@ -197,10 +223,24 @@ fn log_decrement_about(t: &[f64], y: &[f64], fit: &FreeDecay) -> Result<(f64, f6
     if ex.len() < 3 {
         return Err(IdentifyError::NoOscillation);
     }
+    // Peaks that sink into the measurement noise are biased upwards (the window maximum picks
+    // the noise): the decrement uses only those well above it. The noise level comes from the
+    // second differences, which a smooth oscillation hardly contributes to.
+    let noise = if y.len() > 3 {
+        let s: f64 = y
+            .windows(3)
+            .map(|w| (w[2] - 2.0 * w[1] + w[0]).powi(2))
+            .sum();
+        (s / (y.len() - 2) as f64 / 6.0).sqrt()
+    } else {
+        0.0
+    };
     let mut amp = LeastSquares::new(2);
     let mut period = LeastSquares::new(2);
     for (k, &(tk, a)) in ex.iter().enumerate() {
-        amp.add_row(&[1.0, tk], a.abs().ln());
+        if a.abs() > 10.0 * noise {
+            amp.add_row(&[1.0, tk], a.abs().ln());
+        }
         period.add_row(&[1.0, k as f64], tk);
     }
     let (pa, _) = amp.solve().ok_or(IdentifyError::NoOscillation)?;

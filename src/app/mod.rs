@@ -4,6 +4,7 @@
 pub mod panels;
 pub mod plots;
 pub mod state;
+pub mod sweep_panel;
 pub mod viewport;
 pub mod worker;
 
@@ -37,6 +38,7 @@ pub struct LabApp {
     fps_since: Instant,
     started: Instant,
     options: GuiOptions,
+    sweep: sweep_panel::SweepPanel,
     screenshots: (
         std::sync::mpsc::Sender<std::sync::Arc<egui::ColorImage>>,
         std::sync::mpsc::Receiver<std::sync::Arc<egui::ColorImage>>,
@@ -79,6 +81,7 @@ impl LabApp {
             fps_since: Instant::now(),
             started: Instant::now(),
             options,
+            sweep: sweep_panel::SweepPanel::default(),
             screenshots: std::sync::mpsc::channel(),
         }
     }
@@ -285,6 +288,9 @@ impl eframe::App for LabApp {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading("acmlab");
                     panels::controls_ui(ui, &mut self.state);
+                    egui::CollapsingHeader::new("Frequency response")
+                        .default_open(false)
+                        .show(ui, |ui| self.sweep.ui(ui, &self.state.preset));
                     egui::CollapsingHeader::new("Measured data")
                         .default_open(false)
                         .show(ui, |ui| {
