@@ -77,6 +77,7 @@ fn oscillator(f0: f64, zeta: f64, share: f64) -> Oscillator {
 
 #[test]
 fn exact_burst_response_matches_rk4_to_1e6_of_the_stroke_for_all_damping_regimes() {
+    let mut largest: f64 = 0.0;
     for zeta in [0.014, 0.15, 0.5, 1.0, 2.0] {
         for fe in [0.5, 1.0, 2.0, 5.0, 10.0] {
             for cycles in [5, 10] {
@@ -88,9 +89,11 @@ fn exact_burst_response_matches_rk4_to_1e6_of_the_stroke_for_all_damping_regimes
                     err <= 1e-6,
                     "ζ={zeta} f={fe} N={cycles}: error {err:e} of the stroke"
                 );
+                largest = largest.max(err);
             }
         }
     }
+    eprintln!("largest difference to RK4 over the 50 cases: {largest:.2e} of the stroke");
 }
 
 #[test]
