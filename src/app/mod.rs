@@ -357,8 +357,6 @@ impl eframe::App for LabApp {
                     h,
                 );
             });
-        let t_ui = now.elapsed().as_secs_f64();
-        let t3d = Instant::now();
         egui::CentralPanel::default().show(ui, |ui| match (&mut self.viewport, &snap) {
             (Some(v), Some(snap)) => {
                 let i = (self.state.playback.time_s / SNAPSHOT_INTERVAL_S) as usize;
@@ -389,14 +387,6 @@ impl eframe::App for LabApp {
             }
         });
 
-        if std::env::var_os("ACMLAB_PROFILE").is_some() {
-            eprintln!(
-                "frame: panels {:.1} ms, viewport {:.1} ms, fps {:.1}",
-                t_ui * 1e3,
-                t3d.elapsed().as_secs_f64() * 1e3,
-                self.fps
-            );
-        }
         if let Some(limit) = self.options.quit_after_s
             && self.started.elapsed().as_secs_f64() > limit
         {
