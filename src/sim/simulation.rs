@@ -868,12 +868,7 @@ impl Simulation {
 
     /// The static equilibrium flap angle of this preset at a held voltage (condensed statics), rad.
     pub fn static_flap_angle_rad(preset: &Preset, voltage_v: f64) -> Result<f64, SimError> {
-        let layout = Layout::new(preset);
-        let d = Derived::new(preset);
-        let zero = Statics::new(&layout, d.layer_offset_m, 0.0);
-        let start = zero.solve(&zero.rest_configuration())?;
-        let held = Statics::new(&layout, d.layer_offset_m, voltage_v);
-        Ok(held.solve(&start)?.flap_angle_rad)
+        Ok(Self::static_configuration(preset, voltage_v)?.flap_angle_rad)
     }
 
     /// The condensed statics configuration at a held voltage (for checks and drawing).
