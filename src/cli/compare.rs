@@ -10,7 +10,7 @@ use acmlab::sim::Simulation;
 use anyhow::Context;
 
 use super::InputError;
-use super::common::{ExcitationArgs, PresetArgs, load_preset};
+use super::common::{ExcitationArgs, PresetArgs};
 use super::simulate::NumericsArgs;
 
 #[derive(clap::Args, Debug)]
@@ -31,10 +31,7 @@ pub struct CompareArgs {
 
 pub fn run(args: CompareArgs) -> anyhow::Result<()> {
     let measured = load_measured(&args.measured).map_err(|e| InputError(anyhow::Error::new(e)))?;
-    let mut overrides = args.excitation.overrides();
-    overrides.extend(args.numerics.overrides());
-    let preset = load_preset(&args.preset, &overrides)?;
-    let options = args.numerics.options(&preset)?;
+    let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let end = measured.t_s.last().copied().unwrap_or(0.0) + args.offset;
     let mut sim =
         Simulation::with_options(&preset, options).context("cannot start the simulation")?;

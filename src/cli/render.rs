@@ -14,7 +14,7 @@ use acmlab::sim::{Simulation, Snapshot};
 use anyhow::{Context, anyhow};
 
 use super::InputError;
-use super::common::{ExcitationArgs, PresetArgs, check_range, load_preset};
+use super::common::{ExcitationArgs, PresetArgs, check_range};
 use super::simulate::{LateProgress, NumericsArgs};
 
 /// Colouring of the MFC layers on the command line.
@@ -181,10 +181,7 @@ fn prepare_dir(dir: &Path) -> anyhow::Result<()> {
 }
 
 pub fn run(args: RenderArgs) -> anyhow::Result<()> {
-    let mut overrides = args.excitation.overrides();
-    overrides.extend(args.numerics.overrides());
-    let preset = load_preset(&args.preset, &overrides)?;
-    let options = args.numerics.options(&preset)?;
+    let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let overlays = args.view.overlays()?;
     let camera = Camera::preset(args.view.camera);
     let excitation = acmlab::excitation::Excitation::from_params(&preset.excitation);

@@ -76,6 +76,19 @@ impl NumericsArgs {
         out
     }
 
+    /// Loads the preset with the excitation and numerics flags applied, and its options.
+    pub fn load(
+        &self,
+        preset: &PresetArgs,
+        excitation: &ExcitationArgs,
+    ) -> anyhow::Result<(Preset, SimOptions)> {
+        let mut overrides = excitation.overrides();
+        overrides.extend(self.overrides());
+        let preset = load_preset(preset, &overrides)?;
+        let options = self.options(&preset)?;
+        Ok((preset, options))
+    }
+
     /// Options for the preset, with β applied.
     pub fn options(&self, preset: &Preset) -> anyhow::Result<SimOptions> {
         let mut o = SimOptions::from_preset(preset);
@@ -130,10 +143,7 @@ impl LateProgress {
 }
 
 pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
-    let mut overrides = args.excitation.overrides();
-    overrides.extend(args.numerics.overrides());
-    let preset = load_preset(&args.preset, &overrides)?;
-    let options = args.numerics.options(&preset)?;
+    let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let excitation = acmlab::excitation::Excitation::from_params(&preset.excitation);
     let duration = args
         .duration
