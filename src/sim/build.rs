@@ -243,17 +243,10 @@ pub fn build(
                 width,
                 thickness,
             ),
-            CellFidelity::Full => build_full_chain(
-                &mut m,
-                actuator,
-                chain,
-                clamp_body,
-                clamp_angle,
-                bends,
-                e,
-                width,
-                preset,
-            ),
+            // Built unstressed at φ = 0 (see `full_cell.rs`): no clamp angle or bends needed.
+            CellFidelity::Full => {
+                super::full_cell::build_chain(&mut m, actuator, chain, clamp_body, e, width, preset)
+            }
         },
     );
     let [Some((b1, a1)), Some((b2, a2))] = tips else {
@@ -367,30 +360,4 @@ fn build_condensed_chain(
         angle_offset = 0.0;
     }
     Some((parent, anchor))
-}
-
-/// Full two-layer cells (the paper's Fig. 4): see `full_cell.rs`.
-#[allow(clippy::too_many_arguments)]
-fn build_full_chain(
-    m: &mut Mechanism,
-    actuator: usize,
-    chain: &Chain,
-    clamp_body: RigidBodyHandle,
-    clamp_body_angle: f64,
-    bends: &[f64],
-    e: f64,
-    width: f64,
-    preset: &Preset,
-) -> Option<(RigidBodyHandle, DVec2)> {
-    super::full_cell::build_chain(
-        m,
-        actuator,
-        chain,
-        clamp_body,
-        clamp_body_angle,
-        bends,
-        e,
-        width,
-        preset,
-    )
 }

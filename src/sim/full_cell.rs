@@ -44,8 +44,6 @@ pub fn build_chain(
     actuator: usize,
     chain: &Chain,
     clamp_body: RigidBodyHandle,
-    _clamp_body_angle: f64,
-    _bends: &[f64],
     e: f64,
     width: f64,
     preset: &Preset,
