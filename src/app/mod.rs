@@ -32,6 +32,8 @@ pub struct LabApp {
     viewport: Option<Viewport>,
     overlay: plots::AnalyticOverlay,
     layout: Layout,
+    /// The preset `layout` was derived from (rebuilt only when the preset changes).
+    layout_preset: Preset,
     last_frame: Instant,
     fps: f64,
     frames: u32,
@@ -71,10 +73,11 @@ impl LabApp {
                 .tessellation_options_mut(|o| o.feathering = false);
         }
         Self {
-            state: LabState::new(preset, true),
+            state: LabState::new(preset.clone(), true),
             viewport,
             overlay: plots::AnalyticOverlay::default(),
             layout,
+            layout_preset: preset,
             last_frame: Instant::now(),
             fps: 0.0,
             frames: 0,
@@ -225,8 +228,9 @@ impl eframe::App for LabApp {
         };
         self.state.advance(real_dt, available, duration);
         panels::transport_keys(&ctx, &mut self.state, available, SNAPSHOT_INTERVAL_S);
-        if self.layout != Layout::new(&self.state.preset) {
+        if self.layout_preset != self.state.preset {
             self.layout = Layout::new(&self.state.preset);
+            self.layout_preset = self.state.preset.clone();
         }
 
         egui::Panel::bottom("status").show(ui, |ui| {
