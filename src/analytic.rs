@@ -15,7 +15,7 @@
 use num_complex::Complex64;
 
 use crate::excitation::Excitation;
-use crate::model::{AnalyticParams, Waveform};
+use crate::model::Waveform;
 
 /// A damped 1-DOF oscillator driven through its spring (and a share of its damper).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -105,12 +105,13 @@ struct HarmonicInput {
 }
 
 impl Oscillator {
-    /// The oscillator of a preset's `[analytic]` table.
-    pub fn from_params(p: &AnalyticParams) -> Self {
+    /// An oscillator of natural frequency `natural_frequency_hz` (undamped f0, Hz), damping
+    /// ratio ζ and forcing-path damping share σ (0…1).
+    pub fn new(natural_frequency_hz: f64, damping_ratio: f64, forcing_damping_share: f64) -> Self {
         Self {
-            omega0_rad_s: std::f64::consts::TAU * p.natural_frequency_hz,
-            damping_ratio: p.damping_ratio,
-            forcing_damping_share: p.forcing_damping_share,
+            omega0_rad_s: std::f64::consts::TAU * natural_frequency_hz,
+            damping_ratio,
+            forcing_damping_share,
         }
     }
 

@@ -6,6 +6,7 @@
 //! - [`model`]: parameters with units (SI inside), loaded from `assets/*.toml` and validated;
 //!   the derived spring/damper values of Eq. 2–6 and the stroke of Eq. 12.
 //! - [`excitation`]: the input voltage signals (pulsating, step, sine, chirp).
+//! - [`hysteresis`]: the MFC's hysteresis and creep (Prandtl–Ishlinskii) and its inverse.
 //! - [`analytic`]: the exact 1-DOF solution of the active layer (Eq. 11–21, corrected).
 //! - [`analysis`]: identification (free decay, harmonic fits) and run summaries.
 //! - [`io`]: atomic output files and CSV tables.
@@ -17,6 +18,7 @@ pub mod analysis;
 pub mod analytic;
 pub mod app;
 pub mod excitation;
+pub mod hysteresis;
 pub mod io;
 pub mod model;
 pub mod render;

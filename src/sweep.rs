@@ -10,7 +10,9 @@ use crate::analytic::Oscillator;
 use crate::excitation::Excitation;
 use crate::io::Table;
 use crate::model::{Derived, Preset};
+use crate::sim::{FlapAnalogue, LinearModel};
 use crate::sim::{SimError, SimOptions, Simulation};
+use num_complex::Complex64;
 
 /// One frequency of a sweep.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -27,22 +29,17 @@ pub struct SweepPoint {
     pub analytic_amplitude_deg: f64,
     /// Analytic phase lag, °.
     pub analytic_phase_lag_deg: f64,
+    /// Amplitude of the mechanism's linear model at the operating point (Bode), °.
+    pub linear_amplitude_deg: f64,
+    /// Phase lag of the linear model at the operating point, °.
+    pub linear_phase_lag_deg: f64,
     /// Free-oscillation frequency identified after the burst, Hz (NaN if none).
     pub free_frequency_hz: f64,
 }
 
 /// Static gain of the flap, ° per metre of exciter stroke, from the statics at the mean voltage.
 pub fn static_gain_deg_per_m(preset: &Preset) -> Result<f64, SimError> {
-    let u = 0.5 * preset.excitation.voltage_amplitude_v;
-    let g = Derived::new(preset)
-        .first_active()
-        .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
-    if u == 0.0 || g == 0.0 {
-        return Ok(0.0);
-    }
-    let phi0 = Simulation::static_flap_angle_rad(preset, 0.0)?;
-    let phi = Simulation::static_flap_angle_rad(preset, u)?;
-    Ok((phi - phi0).to_degrees() / (g * u))
+    Ok(FlapAnalogue::of(preset)?.gain_deg_per_m)
 }
 
 /// Logarithmically spaced frequencies from `from` to `to`, Hz.
@@ -63,12 +60,14 @@ pub fn sweep(
     threads: usize,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<SweepPoint>, SimError> {
-    let gain = static_gain_deg_per_m(preset)?;
+    let analogue = FlapAnalogue::of(preset)?;
+    let gain = analogue.gain_deg_per_m;
+    let linear = LinearModel::condensed(preset, analogue.operating.held_voltage_v)?;
     let stroke = Derived::new(preset)
         .first_active()
         .map_or(0.0, |e| e.stroke_per_volt_m_per_v)
         * preset.excitation.voltage_amplitude_v;
-    let osc = Oscillator::from_params(&preset.analytic);
+    let osc = analogue.oscillator();
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<Result<SweepPoint, SimError>>>> =
@@ -79,7 +78,7 @@ pub fn sweep(
                 loop {
                     let i = next.fetch_add(1, Ordering::SeqCst);
                     let Some(&f) = frequencies.get(i) else { break };
-                    let point = run_one(preset, f, decay_s, gain, stroke, &osc);
+                    let point = run_one(preset, f, decay_s, gain, stroke, &osc, &linear);
                     if let Ok(mut r) = results.lock() {
                         r[i] = Some(point);
                     }
@@ -106,6 +105,7 @@ fn run_one(
     gain: f64,
     stroke: f64,
     osc: &Oscillator,
+    linear: &LinearModel,
 ) -> Result<SweepPoint, SimError> {
     let mut p = preset.clone();
     p.excitation.frequency_hz = f;
@@ -121,6 +121,8 @@ fn run_one(
     );
     let s = summarize(&t, &y, &exc, osc);
     let (ratio, lag) = osc.transmissibility(f);
+    let (linear_amplitude_deg, linear_phase_lag_deg) =
+        linear_response(linear, f, 0.5 * preset.excitation.voltage_amplitude_v);
     Ok(SweepPoint {
         frequency_hz: f,
         mean_deg: s.mean,
@@ -128,10 +130,29 @@ fn run_one(
         phase_lag_deg: s.phase_lag_deg.unwrap_or(f64::NAN),
         analytic_amplitude_deg: gain * 0.5 * stroke * ratio,
         analytic_phase_lag_deg: lag.to_degrees(),
+        linear_amplitude_deg,
+        linear_phase_lag_deg,
         free_frequency_hz: s
             .free_oscillation
             .map_or(f64::NAN, |d| d.damped_frequency_hz),
     })
+}
+
+/// Amplitude (°) and phase lag (°, 0…360) of the linear model's flap response to a harmonic
+/// voltage of amplitude `voltage_amplitude_v` at `frequency_hz`.
+pub fn linear_response(
+    linear: &LinearModel,
+    frequency_hz: f64,
+    voltage_amplitude_v: f64,
+) -> (f64, f64) {
+    let g = linear
+        .frequency_response(frequency_hz)
+        .unwrap_or(Complex64::new(f64::NAN, 0.0));
+    let lag = (-g.arg()).rem_euclid(std::f64::consts::TAU);
+    (
+        (g.norm() * voltage_amplitude_v).to_degrees(),
+        lag.to_degrees(),
+    )
 }
 
 /// The sweep as a table (header `frequency_hz,mean_deg,amplitude_deg,phase_lag_deg,analytic_amplitude_deg,…`).
@@ -143,6 +164,8 @@ pub fn to_table(points: &[SweepPoint]) -> Table {
         "phase_lag_deg",
         "analytic_amplitude_deg",
         "analytic_phase_lag_deg",
+        "linear_amplitude_deg",
+        "linear_phase_lag_deg",
         "free_frequency_hz",
     ]);
     for p in points {
@@ -153,6 +176,8 @@ pub fn to_table(points: &[SweepPoint]) -> Table {
             p.phase_lag_deg,
             p.analytic_amplitude_deg,
             p.analytic_phase_lag_deg,
+            p.linear_amplitude_deg,
+            p.linear_phase_lag_deg,
             p.free_frequency_hz,
         ]);
     }

@@ -4,7 +4,6 @@
 use assert_cmd::Command;
 use predicates::prelude::*;
 
-use acmlab::analytic::Oscillator;
 use acmlab::excitation::Excitation;
 use acmlab::model::{Derived, Preset};
 
@@ -88,8 +87,11 @@ fn analytic_csv_matches_the_exact_solution_and_the_summary_is_over_critical() {
         .first_active()
         .expect("active cell")
         .stroke_per_volt_m_per_v;
-    let osc = Oscillator::from_params(&p.analytic);
     let exc = Excitation::pulsating(750.0, 2.0, 5);
+    // The CLI's f0 and ζ: the flap mode at the operating point (375 V held).
+    let osc = acmlab::sim::FlapAnalogue::for_excitation(&p, &exc)
+        .expect("flap mode")
+        .oscillator();
     let mut rows = 0;
     for rec in reader.records() {
         let rec = rec.expect("row");

@@ -5,8 +5,8 @@ use acmlab::analysis::identify::dominant_frequency_hz;
 use acmlab::analysis::{
     ResponseSummary, fit_free_decay, fit_harmonic, identify_free_decay, summarize,
 };
-use acmlab::analytic::Oscillator;
 use acmlab::model::{CellFidelity, Preset};
+use acmlab::sim::FlapAnalogue;
 use acmlab::sim::{SimOptions, Simulation};
 
 fn preset(voltage: f64, frequency: f64, cycles: i64) -> Preset {
@@ -39,7 +39,9 @@ fn summary(sim: &Simulation) -> ResponseSummary {
         &t,
         &y,
         sim.excitation(),
-        &Oscillator::from_params(&sim.preset().analytic),
+        &FlapAnalogue::for_excitation(sim.preset(), sim.excitation())
+            .expect("flap mode")
+            .oscillator(),
     )
 }
 

@@ -80,7 +80,7 @@ fn sweep_cli_writes_the_documented_csv_and_a_png() {
     );
     assert_eq!(text.lines().count(), 4);
     let img = image::open(&png).expect("png decodes");
-    assert_eq!((img.width(), img.height()), (1000, 600));
+    assert_eq!((img.width(), img.height()), (1000, 960));
 }
 
 #[test]

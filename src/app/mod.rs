@@ -251,17 +251,19 @@ impl eframe::App for LabApp {
                         .as_ref()
                         .map_or("no GPU".to_string(), |v| v.adapter_name()),
                 );
-                let zeta = self.state.preset.analytic.damping_ratio;
-                let zeta_num = crate::sim::numerical_damping_ratio(
-                    &crate::sim::SimOptions::from_preset(&self.state.preset),
-                    self.state.preset.analytic.natural_frequency_hz,
-                );
-                ui.separator();
-                let meter = format!("ζ_num {zeta_num:.1e} vs ζ {zeta:.3}");
-                if zeta_num > 0.1 * zeta {
-                    ui.label(RichText::new(meter).color(Color32::YELLOW));
-                } else {
-                    ui.label(meter);
+                if let Ok(a) = &self.state.analogue {
+                    let zeta = a.damping_ratio;
+                    let zeta_num = crate::sim::numerical_damping_ratio(
+                        &crate::sim::SimOptions::from_preset(&self.state.preset),
+                        a.natural_frequency_hz,
+                    );
+                    ui.separator();
+                    let meter = format!("ζ_num {zeta_num:.1e} vs ζ {zeta:.3}");
+                    if zeta_num > 0.1 * zeta {
+                        ui.label(RichText::new(meter).color(Color32::YELLOW));
+                    } else {
+                        ui.label(meter);
+                    }
                 }
                 if let Some(e) = &error {
                     ui.separator();

@@ -157,23 +157,6 @@ fn advanced_params() -> Vec<(&'static str, Vec<Param>)> {
                 ),
             ],
         ),
-        (
-            "1-DOF analogue (analytic overlay)",
-            vec![
-                param!(
-                    "analytic.natural_frequency_hz",
-                    "natural frequency f0",
-                    "Hz",
-                    analytic.natural_frequency_hz
-                ),
-                param!(
-                    "analytic.damping_ratio",
-                    "damping ratio ζ",
-                    "–",
-                    analytic.damping_ratio
-                ),
-            ],
-        ),
     ]
 }
 
@@ -336,8 +319,17 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
             report(s, r);
         }
     });
-    let osc = crate::analytic::Oscillator::from_params(&s.preset.analytic);
-    ui.label(RichText::new(osc.regime(s.preset.excitation.frequency_hz).describe()).italics());
+    match &s.analogue {
+        Ok(a) => {
+            ui.label(RichText::new(a.regime_sentence(s.preset.excitation.frequency_hz)).italics());
+            ui.label(
+                RichText::new(format!("the analytic overlay uses the {}", a.source_text())).small(),
+            );
+        }
+        Err(e) => {
+            ui.label(RichText::new(format!("no flap mode: {e}")).color(egui::Color32::YELLOW));
+        }
+    }
 }
 
 /// Counterweight and, collapsed, every model parameter with the derived Table 2.

@@ -8,7 +8,7 @@ use super::worker::PlotRow;
 use crate::analytic::Oscillator;
 use crate::excitation::Excitation;
 use crate::model::{Derived, Preset};
-use crate::sim::Simulation;
+use crate::sim::FlapAnalogue;
 
 /// The analytic 1-DOF flap response of a preset: φ_eq + gain·x4(t), gain from the statics at
 /// the mean voltage (degrees per metre of x3). Cached per preset.
@@ -50,16 +50,14 @@ fn compute(preset: &Preset, share: f64, duration_s: f64, equilibrium_deg: f64) -
     let g = Derived::new(preset)
         .first_active()
         .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
-    let mean_v = 0.5 * preset.excitation.voltage_amplitude_v;
-    let gain = match Simulation::static_flap_angle_rad(preset, mean_v) {
-        Ok(phi) if mean_v.abs() > 1e-9 && g > 0.0 => {
-            (phi.to_degrees() - equilibrium_deg) / (g * mean_v)
-        }
-        _ => 0.0,
+    // f0, ζ and the static gain from the flap mode at the run's operating point.
+    let Ok(analogue) = FlapAnalogue::of(preset) else {
+        return (Vec::new(), Default::default());
     };
+    let gain = analogue.gain_deg_per_m;
     let osc = Oscillator {
         forcing_damping_share: share,
-        ..Oscillator::from_params(&preset.analytic)
+        ..analogue.oscillator()
     };
     let n = (duration_s / 0.01) as usize;
     let mut total = Vec::with_capacity(n + 1);

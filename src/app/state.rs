@@ -64,6 +64,9 @@ pub struct LabState {
     pub measured_path: String,
     /// Time shift of the measurement (measured t + offset = simulated t), s.
     pub measured_offset_s: f64,
+    /// The flap's 1-DOF analogue of the current preset (flap mode at the start and at the
+    /// operating point), recomputed whenever the preset changes; the error if it cannot be.
+    pub analogue: Result<crate::sim::FlapAnalogue, String>,
 }
 
 impl LabState {
@@ -85,6 +88,7 @@ impl LabState {
             measured: None,
             measured_path: "measured.csv".into(),
             measured_offset_s: 0.0,
+            analogue: Err("not computed yet".into()),
         };
         s.restart();
         s
@@ -101,6 +105,7 @@ impl LabState {
     /// Restarts the run from the equilibrium of the current preset.
     pub fn restart(&mut self) {
         self.playback.time_s = 0.0;
+        self.analogue = crate::sim::FlapAnalogue::of(&self.preset).map_err(|e| e.to_string());
         self.restarts += 1;
         if let Some(w) = &self.worker {
             w.restart(&self.preset, self.run_duration_s());

@@ -73,7 +73,7 @@ impl SweepPanel {
             ));
         }
         let log = |f: f64| f.log10();
-        let f0 = preset.analytic.natural_frequency_hz;
+        let f0 = crate::sim::FlapAnalogue::of(preset).map_or(f64::NAN, |a| a.natural_frequency_hz);
         Plot::new("sweep")
             .height(150.0)
             .legend(Legend::default())

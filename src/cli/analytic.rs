@@ -7,6 +7,7 @@ use acmlab::analytic::Oscillator;
 use acmlab::excitation::Excitation;
 use acmlab::io::{AtomicFile, Table};
 use acmlab::model::{Derived, Waveform};
+use acmlab::sim::FlapAnalogue;
 use anyhow::anyhow;
 
 use super::InputError;
@@ -23,10 +24,10 @@ pub struct AnalyticArgs {
     /// Simulated time, s (default: the burst plus 6 s of free decay).
     #[arg(long, value_name = "S")]
     duration: Option<f64>,
-    /// Natural frequency f0 of the 1-DOF model, Hz (default: the preset's [analytic] table).
+    /// Natural frequency f0 of the 1-DOF model, Hz (default: the flap mode at the operating point).
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     natural_frequency: Option<f64>,
-    /// Damping ratio ζ of the 1-DOF model (default: the preset's [analytic] table).
+    /// Damping ratio ζ of the 1-DOF model (default: the flap mode at the operating point).
     #[arg(long, value_name = "Z", allow_negative_numbers = true)]
     damping_ratio: Option<f64>,
     /// Share of the damping in the forcing path, 0…1 (1 = Eq. 13).
@@ -45,16 +46,28 @@ pub struct AnalyticArgs {
 
 pub fn run(args: AnalyticArgs) -> anyhow::Result<()> {
     let mut overrides = args.excitation.overrides();
-    if let Some(f) = args.natural_frequency {
-        overrides.push(format!("analytic.natural_frequency_hz={}", toml_float(f)));
-    }
-    if let Some(z) = args.damping_ratio {
-        overrides.push(format!("analytic.damping_ratio={}", toml_float(z)));
-    }
     if let Some(s) = args.damping_share {
         overrides.push(format!("analytic.forcing_damping_share={}", toml_float(s)));
     }
-    let preset = load_preset(&args.preset, &overrides)?;
+    let mut preset = load_preset(&args.preset, &overrides)?;
+    if args.natural_frequency.is_some() || args.damping_ratio.is_some() {
+        // An explicit override; the value not given comes from the flap mode.
+        let derived = FlapAnalogue::of(&preset)?;
+        overrides.push("analytic.override_flap_mode=true".into());
+        overrides.push(format!(
+            "analytic.natural_frequency_hz={}",
+            toml_float(
+                args.natural_frequency
+                    .unwrap_or(derived.natural_frequency_hz)
+            )
+        ));
+        overrides.push(format!(
+            "analytic.damping_ratio={}",
+            toml_float(args.damping_ratio.unwrap_or(derived.damping_ratio))
+        ));
+        preset = load_preset(&args.preset, &overrides)?;
+    }
+    let analogue = FlapAnalogue::of(&preset)?;
     let excitation = Excitation::from_params(&preset.excitation);
     if excitation.waveform == Waveform::Chirp {
         return Err(InputError(anyhow!(
@@ -82,7 +95,7 @@ pub fn run(args: AnalyticArgs) -> anyhow::Result<()> {
         .first_active()
         .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
     let stroke = gain * excitation.voltage_amplitude_v;
-    let osc = Oscillator::from_params(&preset.analytic);
+    let osc = analogue.oscillator();
     let table = series(&osc, &excitation, gain, duration, args.output_interval);
     let (t, x4) = (column(&table, "t_s"), column(&table, "x4_m"));
     let summary = summarize(&t, &x4, &excitation, &osc);
@@ -95,6 +108,7 @@ pub fn run(args: AnalyticArgs) -> anyhow::Result<()> {
         osc.damping_ratio,
         osc.forcing_damping_share
     );
+    println!("f0 and ζ: {}", analogue.source_text());
     println!(
         "input: {} {} V at {} Hz, {} cycles (burst {}), stroke A_a = {:.3} µm; {duration} s simulated",
         excitation.waveform,

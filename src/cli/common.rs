@@ -86,7 +86,12 @@ pub fn toml_float(v: f64) -> String {
 pub fn load_preset(preset: &PresetArgs, extra: &[String]) -> anyhow::Result<Preset> {
     let mut overrides = preset.set.clone();
     overrides.extend_from_slice(extra);
-    model::load(preset.preset.as_deref(), &overrides).map_err(|e| anyhow::Error::new(annotate(e)))
+    let preset = model::load(preset.preset.as_deref(), &overrides)
+        .map_err(|e| anyhow::Error::new(annotate(e)))?;
+    if let Some(note) = preset.analytic.notice() {
+        eprintln!("{note}");
+    }
+    Ok(preset)
 }
 
 fn annotate(e: ModelError) -> ModelError {

@@ -6,6 +6,7 @@ mod bench;
 mod common;
 mod compare;
 mod gui;
+mod modes;
 mod params;
 mod render;
 mod simulate;
@@ -41,6 +42,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Frequency response: simulate a burst per frequency, fit mean, amplitude, phase; CSV and PNG.
     Sweep(sweep::SweepArgs),
+    /// Modal analysis at an operating point: linearised modes, the flap mode, JSON.
+    Modes(modes::ModesArgs),
     /// Compare a measured flap-angle CSV with the simulation of the same input.
     Compare(compare::CompareArgs),
     /// Benchmark: real-time factor and accuracy-vs-time-step table of the multibody model.
@@ -62,6 +65,7 @@ pub fn run() -> ExitCode {
         Command::Bench(a) => bench::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::Modes(a) => modes::run(a),
         Command::Render(a) => render::run(a),
     };
     match result {

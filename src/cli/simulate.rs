@@ -4,10 +4,10 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use acmlab::analysis::summarize;
-use acmlab::analytic::Oscillator;
+
 use acmlab::io::AtomicFile;
 use acmlab::model::{CellFidelity, Preset};
-use acmlab::sim::{SimOptions, Simulation};
+use acmlab::sim::{FlapAnalogue, SimOptions, Simulation};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -176,8 +176,8 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     let rec = sim.recorder();
     let t = rec.series("t_s").unwrap_or_default();
     let flap = rec.series("flap_deg").unwrap_or_default();
-    let osc = Oscillator::from_params(&preset.analytic);
-    let summary = summarize(&t, &flap, sim.excitation(), &osc);
+    let analogue = FlapAnalogue::for_excitation(&preset, sim.excitation())?;
+    let summary = summarize(&t, &flap, sim.excitation(), &analogue.oscillator());
     let energies = sim.energies();
     let residual = energies.residual_j(sim.initial_mechanical_energy_j());
     println!(
@@ -195,6 +195,20 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         excitation.frequency_hz,
         excitation.cycles,
         sim.equilibrium_flap_angle_rad().to_degrees()
+    );
+    println!(
+        "flap mode: {:.4} Hz, ζ = {:.4} at the start (0 V, φ = {:.2}°); {:.4} Hz, ζ = {:.4} at the operating point ({:.0} V held, φ = {:.2}°)",
+        analogue.start.natural_frequency_hz,
+        analogue.start.damping_ratio,
+        analogue.start.equilibrium_flap_deg,
+        analogue.operating.natural_frequency_hz,
+        analogue.operating.damping_ratio,
+        analogue.operating.held_voltage_v,
+        analogue.operating.equilibrium_flap_deg,
+    );
+    println!(
+        "regime: {}",
+        analogue.regime_sentence(excitation.frequency_hz)
     );
     print_summary(&summary, "°", 1.0, None);
     println!(
@@ -215,6 +229,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         let path = file.path().display().to_string();
         let doc = serde_json::json!({
             "summary_deg": summary,
+            "flap_analogue": analogue,
             "cells": options.fidelity.name(),
             "degrees_of_freedom": sim.degrees_of_freedom(),
             "time_step_s": options.time_step_s,

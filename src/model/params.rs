@@ -18,7 +18,8 @@ pub struct Preset {
     pub flap: FlapParams,
     /// Gravity.
     pub environment: EnvironmentParams,
-    /// The 1-DOF analogue of the flap mode (Eq. 13–15).
+    /// Options of the 1-DOF analogue of the flap mode (optional in a file).
+    #[serde(default)]
     pub analytic: AnalyticParams,
     /// Numerical settings of the multibody simulation (optional in a file).
     #[serde(default)]
@@ -140,16 +141,70 @@ pub struct EnvironmentParams {
     pub gravity_m_s2: f64,
 }
 
-/// 1-DOF analogue of the flap mode (Eq. 13–15), used by the analytic model.
+/// Options of the 1-DOF analogue of the flap mode (Eq. 13–15). Its f0 and ζ are derived from
+/// the mechanism's flap mode (modal analysis at the operating point), never stored; this table
+/// is optional and only holds the forcing-path damping share and an explicit, labelled override.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AnalyticParams {
-    /// Undamped natural frequency f0 = ω0/2π, Hz.
-    pub natural_frequency_hz: f64,
-    /// Damping ratio δ (ζ).
-    pub damping_ratio: f64,
-    /// Share of the damping that acts in the forcing path, 0…1 (1 = Eq. 13; optional in a file).
+    /// Share of the damping that acts in the forcing path, 0…1 (1 = Eq. 13).
     #[serde(default = "default_forcing_damping_share")]
     pub forcing_damping_share: f64,
+    /// Use `natural_frequency_hz` and `damping_ratio` below instead of the flap mode
+    /// (an explicit override, labelled as such wherever the analogue is shown).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub override_flap_mode: bool,
+    /// Override of the undamped natural frequency f0, Hz (only with `override_flap_mode`;
+    /// presets written before the modal analysis carry a stored value here, which is ignored).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub natural_frequency_hz: Option<f64>,
+    /// Override of the damping ratio ζ (only with `override_flap_mode`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping_ratio: Option<f64>,
+}
+
+impl Default for AnalyticParams {
+    fn default() -> Self {
+        Self {
+            forcing_damping_share: default_forcing_damping_share(),
+            override_flap_mode: false,
+            natural_frequency_hz: None,
+            damping_ratio: None,
+        }
+    }
+}
+
+impl AnalyticParams {
+    /// The explicit override (f0 Hz, ζ), when the preset asks for one.
+    pub fn explicit_override(&self) -> Option<(f64, f64)> {
+        match (
+            self.override_flap_mode,
+            self.natural_frequency_hz,
+            self.damping_ratio,
+        ) {
+            (true, Some(f), Some(z)) => Some((f, z)),
+            _ => None,
+        }
+    }
+
+    /// A one-line note when the table holds stored values that are not used (old presets).
+    pub fn notice(&self) -> Option<String> {
+        if self.override_flap_mode
+            || (self.natural_frequency_hz.is_none() && self.damping_ratio.is_none())
+        {
+            return None;
+        }
+        Some(format!(
+            "note: [analytic] natural_frequency_hz/damping_ratio ({}) are ignored: f0 and ζ now come from the flap mode at the operating point (set analytic.override_flap_mode = true to force them)",
+            [
+                self.natural_frequency_hz.map(|f| format!("{f} Hz")),
+                self.damping_ratio.map(|z| format!("ζ {z}")),
+            ]
+            .into_iter()
+            .flatten()
+            .collect::<Vec<_>>()
+            .join(", ")
+        ))
+    }
 }
 
 fn default_forcing_damping_share() -> f64 {

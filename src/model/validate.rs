@@ -89,21 +89,28 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
         p.environment.gravity_m_s2,
         "m/s²",
     );
-    c.within(
-        "analytic.natural_frequency_hz",
-        p.analytic.natural_frequency_hz,
-        1e-3,
-        MAX_FREQUENCY_HZ,
-        "Hz",
-    );
+    if let Some(f) = p.analytic.natural_frequency_hz {
+        c.within(
+            "analytic.natural_frequency_hz",
+            f,
+            1e-3,
+            MAX_FREQUENCY_HZ,
+            "Hz",
+        );
+    }
     // ζ = 0 has no steady state at resonance.
-    c.within(
-        "analytic.damping_ratio",
-        p.analytic.damping_ratio,
-        1e-6,
-        10.0,
-        "(dimensionless)",
-    );
+    if let Some(z) = p.analytic.damping_ratio {
+        c.within("analytic.damping_ratio", z, 1e-6, 10.0, "(dimensionless)");
+    }
+    if p.analytic.override_flap_mode
+        && (p.analytic.natural_frequency_hz.is_none() || p.analytic.damping_ratio.is_none())
+    {
+        c.problems.push(Problem {
+            field: "analytic.override_flap_mode".into(),
+            value: "true".into(),
+            allowed: "needs both analytic.natural_frequency_hz and analytic.damping_ratio".into(),
+        });
+    }
     c.within(
         "analytic.forcing_damping_share",
         p.analytic.forcing_damping_share,

@@ -406,7 +406,10 @@ impl Simulation {
     /// Runs with extra bearing damping and the springs as set until the mechanism is at rest.
     fn relax_to_equilibrium(&mut self) -> Result<(), SimError> {
         let inertia = self.layout.flap_mass.inertia_about(DVec2::ZERO);
-        let omega = std::f64::consts::TAU * self.preset.analytic.natural_frequency_hz;
+        // Critical damping of the flap mode (its start value; 0.75 Hz if the modes fail).
+        let f0 = super::modes::ModalAnalysis::at_voltage(&self.preset, 0.0)
+            .map_or(0.75, |m| m.flap_mode().natural_frequency_hz);
+        let omega = std::f64::consts::TAU * f0;
         let relax_damping = 2.0 * inertia * omega;
         let bearing = self.mech.bearing_damping;
         self.set_bearing_damping(relax_damping)?;

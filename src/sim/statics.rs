@@ -74,17 +74,30 @@ impl<'a> Statics<'a> {
     }
 
     /// The flap with AB's clamped half element (condensed mass distribution).
-    fn flap_mass(&self) -> super::layout::PlanarMass {
+    pub(super) fn flap_mass(&self) -> super::layout::PlanarMass {
         self.layout
             .flap_mass
             .combine(self.layout.flap_chain.clamped_mass())
     }
 
-    fn n(&self) -> usize {
+    /// The layout these statics belong to.
+    pub(super) fn layout(&self) -> &Layout {
+        self.layout
+    }
+
+    /// Configuration as the coordinate vector [φ, A0A bends…, AB bends…], rad.
+    pub(super) fn pack(c: &Configuration) -> Vec<f64> {
+        std::iter::once(c.flap_angle_rad)
+            .chain(c.frame_bends_rad.iter().copied())
+            .chain(c.flap_bends_rad.iter().copied())
+            .collect()
+    }
+
+    pub(super) fn n(&self) -> usize {
         self.stiffness.len()
     }
 
-    fn unpack(&self, q: &[f64]) -> Configuration {
+    pub(super) fn unpack(&self, q: &[f64]) -> Configuration {
         let n = self.n();
         Configuration {
             flap_angle_rad: q[0],
@@ -124,7 +137,7 @@ impl<'a> Statics<'a> {
     }
 
     /// Gap at pin A (tip of A0A minus tip of AB, world), m, and its Jacobian (2 rows).
-    fn closure(&self, q: &[f64]) -> (DVec2, Vec<DVec2>) {
+    pub(super) fn closure(&self, q: &[f64]) -> (DVec2, Vec<DVec2>) {
         let c = self.unpack(q);
         let l = self.layout;
         let n = self.n();
@@ -143,7 +156,7 @@ impl<'a> Statics<'a> {
     }
 
     /// Gradient of the potential energy, by rotation of everything downstream of each joint.
-    fn gradient(&self, q: &[f64]) -> Vec<f64> {
+    pub(super) fn gradient(&self, q: &[f64]) -> Vec<f64> {
         let c = self.unpack(q);
         let l = self.layout;
         let g = l.gravity_m_s2;
@@ -183,7 +196,7 @@ impl<'a> Statics<'a> {
         grad
     }
 
-    fn lagrangian_gradient(&self, q: &[f64], lambda: DVec2) -> Vec<f64> {
+    pub(super) fn lagrangian_gradient(&self, q: &[f64], lambda: DVec2) -> Vec<f64> {
         let mut g = self.gradient(q);
         let (_, jac) = self.closure(q);
         for (gi, ji) in g.iter_mut().zip(&jac) {
@@ -197,10 +210,7 @@ impl<'a> Statics<'a> {
     pub fn solve(&self, start: &Configuration) -> Result<Configuration, StaticsError> {
         let n = self.n();
         let dim = 1 + 2 * n;
-        let mut q: Vec<f64> = std::iter::once(start.flap_angle_rad)
-            .chain(start.frame_bends_rad.iter().copied())
-            .chain(start.flap_bends_rad.iter().copied())
-            .collect();
+        let mut q = Self::pack(start);
         let mut lambda = DVec2::ZERO;
         let h = 1e-7;
         for _ in 0..60 {

@@ -1,0 +1,192 @@
+//! The 1-DOF analogue of the flap (f0, ζ and static gain of Eq. 13–15) derived from the
+//! mechanism's flap mode — at the start (0 V, the horizontal flap of the default) and at the
+//! operating point of a run (the mean voltage of its excitation held) — never stored.
+//!
+//! The flap mode softens as the flap opens, so a regime statement must say which mode it is
+//! measured against. The analytic overlay uses the operating point: during a burst the flap
+//! oscillates around the opening that the mean voltage holds, and the stiffness it feels there
+//! is the linearisation about that opening.
+
+use serde::Serialize;
+
+use super::modes::ModalAnalysis;
+use super::simulation::{SimError, Simulation};
+use crate::analytic::{Oscillator, Regime};
+use crate::excitation::Excitation;
+use crate::model::{Derived, Preset};
+
+/// The flap mode at one operating point.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct OperatingPoint {
+    /// Voltage held on both MFCs, V.
+    pub held_voltage_v: f64,
+    /// Static flap angle there, °.
+    pub equilibrium_flap_deg: f64,
+    /// Undamped natural frequency of the flap mode, Hz.
+    pub natural_frequency_hz: f64,
+    /// Damped frequency of the flap mode, Hz.
+    pub damped_frequency_hz: f64,
+    /// Damping ratio of the flap mode.
+    pub damping_ratio: f64,
+    /// Tangent gain dφ/dU of the linear model there, °/V.
+    pub tangent_gain_deg_per_v: f64,
+}
+
+impl OperatingPoint {
+    /// The flap mode of `preset` with `held_voltage_v` held (condensed linearisation).
+    pub fn at(preset: &Preset, held_voltage_v: f64) -> Result<Self, SimError> {
+        let modal = ModalAnalysis::at_voltage(preset, held_voltage_v)?;
+        let m = modal.flap_mode();
+        Ok(Self {
+            held_voltage_v,
+            equilibrium_flap_deg: modal.equilibrium_flap_angle_rad().to_degrees(),
+            natural_frequency_hz: m.natural_frequency_hz,
+            damped_frequency_hz: m.damped_frequency_hz,
+            damping_ratio: m.damping_ratio,
+            tangent_gain_deg_per_v: modal.linear.static_gain_rad_per_v().to_degrees(),
+        })
+    }
+}
+
+/// Which f0/ζ the overlay uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AnalogueSource {
+    /// The flap mode at the run's operating point (the default).
+    OperatingPoint,
+    /// The preset's explicit `[analytic]` override.
+    PresetOverride,
+}
+
+/// The flap's 1-DOF analogue for one preset and its excitation.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FlapAnalogue {
+    /// The flap mode at the start (0 V held).
+    pub start: OperatingPoint,
+    /// The flap mode at the run's operating point (the excitation's mean voltage held).
+    pub operating: OperatingPoint,
+    /// Static gain from the start to the operating point, ° per m of exciter stroke x3
+    /// (the secant, so the overlay's mean opening is the static one).
+    pub gain_deg_per_m: f64,
+    /// Where the overlay's f0 and ζ come from.
+    pub source: AnalogueSource,
+    /// The overlay's undamped f0, Hz.
+    pub natural_frequency_hz: f64,
+    /// The overlay's ζ.
+    pub damping_ratio: f64,
+    /// Share of the damping in the forcing path (`[analytic] forcing_damping_share`).
+    pub forcing_damping_share: f64,
+}
+
+impl FlapAnalogue {
+    /// The analogue of a validated preset and its `[excitation]`.
+    pub fn of(preset: &Preset) -> Result<Self, SimError> {
+        let excitation = Excitation::from_params(&preset.excitation);
+        Self::for_excitation(preset, &excitation)
+    }
+
+    /// The analogue of `preset` driven by `excitation`.
+    pub fn for_excitation(preset: &Preset, excitation: &Excitation) -> Result<Self, SimError> {
+        let start = OperatingPoint::at(preset, 0.0)?;
+        let mean_v = excitation.mean_voltage_v();
+        let operating = if mean_v.abs() < 1e-9 {
+            start
+        } else {
+            OperatingPoint::at(preset, mean_v)?
+        };
+        let g = Derived::new(preset)
+            .first_active()
+            .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
+        let gain_deg_per_m = if mean_v.abs() > 1e-9 && g > 0.0 {
+            (operating.equilibrium_flap_deg - start.equilibrium_flap_deg) / (g * mean_v)
+        } else if g > 0.0 {
+            start.tangent_gain_deg_per_v / g
+        } else {
+            0.0
+        };
+        let (source, f0, zeta) = match preset.analytic.explicit_override() {
+            Some((f, z)) => (AnalogueSource::PresetOverride, f, z),
+            None => (
+                AnalogueSource::OperatingPoint,
+                operating.natural_frequency_hz,
+                operating.damping_ratio,
+            ),
+        };
+        Ok(Self {
+            start,
+            operating,
+            gain_deg_per_m,
+            source,
+            natural_frequency_hz: f0,
+            damping_ratio: zeta,
+            forcing_damping_share: preset.analytic.forcing_damping_share,
+        })
+    }
+
+    /// The oscillator the analytic overlay, decomposition and sweep curve use.
+    pub fn oscillator(&self) -> Oscillator {
+        Oscillator::new(
+            self.natural_frequency_hz,
+            self.damping_ratio,
+            self.forcing_damping_share,
+        )
+    }
+
+    /// The oscillator of the start (0 V) flap mode.
+    pub fn start_oscillator(&self) -> Oscillator {
+        Oscillator::new(
+            self.start.natural_frequency_hz,
+            self.start.damping_ratio,
+            self.forcing_damping_share,
+        )
+    }
+
+    /// The regime of `frequency_hz` against the mode the overlay uses.
+    pub fn regime(&self, frequency_hz: f64) -> Regime {
+        Regime::of_ratio(frequency_hz / self.natural_frequency_hz)
+    }
+
+    /// Where the overlay's f0 comes from, in words.
+    pub fn source_text(&self) -> String {
+        match self.source {
+            AnalogueSource::OperatingPoint => format!(
+                "flap mode at the operating point ({:.0} V held, φ = {:.1}°)",
+                self.operating.held_voltage_v, self.operating.equilibrium_flap_deg
+            ),
+            AnalogueSource::PresetOverride => {
+                "preset override ([analytic] override_flap_mode = true)".to_string()
+            }
+        }
+    }
+
+    /// The regime as a sentence naming both modes, e.g. for `frequency_hz` = 1:
+    /// "1.00 Hz is 1.32 × the start mode (0.759 Hz at 0.0°) and 1.61 × the operating-point mode
+    /// (0.620 Hz at 10.0°, 375 V held): over-critical …".
+    pub fn regime_sentence(&self, frequency_hz: f64) -> String {
+        let r_start = frequency_hz / self.start.natural_frequency_hz;
+        let r_op = frequency_hz / self.natural_frequency_hz;
+        let against = match self.source {
+            AnalogueSource::OperatingPoint => format!(
+                "the operating-point mode ({:.3} Hz at {:.1}°, {:.0} V held)",
+                self.natural_frequency_hz,
+                self.operating.equilibrium_flap_deg,
+                self.operating.held_voltage_v
+            ),
+            AnalogueSource::PresetOverride => format!(
+                "the preset's override f0 = {:.3} Hz",
+                self.natural_frequency_hz
+            ),
+        };
+        format!(
+            "{frequency_hz:.3} Hz is {r_start:.2} × the start mode ({:.3} Hz at {:.1}°) and {r_op:.2} × {against}: {}",
+            self.start.natural_frequency_hz,
+            self.start.equilibrium_flap_deg,
+            Regime::of_ratio(r_op).describe()
+        )
+    }
+}
+
+/// The static flap angle of `preset` at a held voltage, ° (condensed statics).
+pub fn static_flap_deg(preset: &Preset, voltage_v: f64) -> Result<f64, SimError> {
+    Ok(Simulation::static_flap_angle_rad(preset, voltage_v)?.to_degrees())
+}
