@@ -135,7 +135,7 @@ pub fn print_summary(
         _ => String::new(),
     };
     println!(
-        "regime: r = f_e/f0 = {:.3}, {}",
+        "against the free oscillation of this run: r = {:.3}, {}",
         s.frequency_ratio,
         s.regime.describe()
     );

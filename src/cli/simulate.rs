@@ -210,6 +210,29 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         "regime: {}",
         analogue.regime_sentence(excitation.frequency_hz)
     );
+    if sim.drive().is_hysteretic() {
+        let h = &preset.hysteresis;
+        println!(
+            "MFC hysteresis: {} (loop width {:.0} % of the stroke at {} V, low-field gain ×{}, creep {} per decade){}",
+            h.model.name(),
+            100.0 * h.loop_width_fraction,
+            h.reference_voltage_v,
+            h.low_field_gain_ratio,
+            h.creep_per_decade,
+            if h.compensate {
+                "; command pre-shaped by the inverse model"
+            } else {
+                ""
+            }
+        );
+    }
+    let clip = sim.drive().largest_clip_v();
+    if clip > 0.0 {
+        eprintln!(
+            "warning: the compensated command left the MFC's range {} … {} V and was clipped by up to {clip:.1} V",
+            preset.excitation.voltage_min_v, preset.excitation.voltage_max_v
+        );
+    }
     print_summary(&summary, "°", 1.0, None);
     println!(
         "energy: exciter work {:.4e} J, dissipated {:.4e} J, balance residual {:.2e} J ({:.3} % of the work)",

@@ -161,6 +161,7 @@ pub fn apply_override(doc: &mut toml::Table, arg: &str) -> Result<(), ModelError
         "environment",
         "analytic",
         "simulation",
+        "hysteresis",
     ];
     if !known_tables.contains(&table_name) {
         return Err(err(format!(

@@ -24,6 +24,85 @@ pub struct Preset {
     /// Numerical settings of the multibody simulation (optional in a file).
     #[serde(default)]
     pub simulation: SimulationParams,
+    /// The MFC's hysteresis and creep, and their compensation (optional; default none).
+    #[serde(default, skip_serializing_if = "HysteresisTable::is_none_default")]
+    pub hysteresis: HysteresisTable,
+}
+
+/// Which hysteresis model shapes the MFC's free stroke.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum HysteresisKind {
+    /// The free stroke is proportional to the voltage (Eq. 12): the paper's simulation.
+    #[default]
+    None,
+    /// Asymmetric Prandtl–Ishlinskii operator (play operators, a static field-dependent gain)
+    /// with optional logarithmic creep.
+    PrandtlIshlinskii,
+}
+
+impl HysteresisKind {
+    /// The name used in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::PrandtlIshlinskii => "prandtl-ishlinskii",
+        }
+    }
+}
+
+/// The `[hysteresis]` table: the MFC's free stroke x3 as a hysteretic function of the voltage
+/// history (SI; fractions dimensionless).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct HysteresisTable {
+    /// The model.
+    pub model: HysteresisKind,
+    /// Pre-shape the voltage command by the inverse model so the stroke follows the intended
+    /// signal.
+    pub compensate: bool,
+    /// Number of play operators, 1…64.
+    pub operators: i64,
+    /// Width of the major loop 0 → U_ref → 0 as a fraction of the stroke at U_ref, 0…0.3.
+    pub loop_width_fraction: f64,
+    /// Voltage of the major loop's top, where the stroke is the nominal d33·U·L/t, V.
+    pub reference_voltage_v: f64,
+    /// Low-field / high-field d33 ratio (gain grows with the field), 0.5…1.
+    pub low_field_gain_ratio: f64,
+    /// Creep γ per decade of time after a step, 0…0.05 (0 = no creep).
+    pub creep_per_decade: f64,
+    /// Reference time of the creep law (the stroke there is nominal), s.
+    pub creep_reference_time_s: f64,
+    /// Decades of time the creep law covers, 1…8.
+    pub creep_decades: i64,
+}
+
+impl Default for HysteresisTable {
+    fn default() -> Self {
+        Self {
+            model: HysteresisKind::None,
+            compensate: false,
+            operators: 16,
+            loop_width_fraction: 0.2,
+            reference_voltage_v: 750.0,
+            low_field_gain_ratio: 0.87,
+            creep_per_decade: 0.0,
+            creep_reference_time_s: 0.1,
+            creep_decades: 5,
+        }
+    }
+}
+
+impl HysteresisTable {
+    /// True for the default table (no hysteresis): not written into saved presets.
+    pub fn is_none_default(&self) -> bool {
+        *self == Self::default()
+    }
+
+    /// True when the stroke is hysteretic.
+    pub fn is_active(&self) -> bool {
+        self.model != HysteresisKind::None
+    }
 }
 
 /// Layers and materials of one bending actuator (both actuators are identical).

@@ -119,6 +119,7 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
         "(dimensionless)",
     );
     check_simulation(p, &mut c);
+    check_hysteresis(p, &mut c);
     if c.problems.is_empty() {
         Ok(())
     } else {
@@ -377,5 +378,54 @@ fn check_simulation(p: &Preset, c: &mut Checker) {
                 );
             }
         }
+    }
+}
+
+fn check_hysteresis(p: &Preset, c: &mut Checker) {
+    let h = &p.hysteresis;
+    if !(1..=64).contains(&h.operators) {
+        c.push("hysteresis.operators", h.operators, "must be within 1 … 64");
+    }
+    c.within(
+        "hysteresis.loop_width_fraction",
+        h.loop_width_fraction,
+        0.0,
+        0.3,
+        "(fraction of the stroke)",
+    );
+    c.within(
+        "hysteresis.reference_voltage_v",
+        h.reference_voltage_v,
+        1.0,
+        MFC_VOLTAGE_RANGE_V.1,
+        "V",
+    );
+    c.within(
+        "hysteresis.low_field_gain_ratio",
+        h.low_field_gain_ratio,
+        0.55,
+        1.0,
+        "(dimensionless)",
+    );
+    c.within(
+        "hysteresis.creep_per_decade",
+        h.creep_per_decade,
+        0.0,
+        0.05,
+        "(fraction per decade)",
+    );
+    c.within(
+        "hysteresis.creep_reference_time_s",
+        h.creep_reference_time_s,
+        1e-3,
+        10.0,
+        "s",
+    );
+    if !(1..=8).contains(&h.creep_decades) {
+        c.push(
+            "hysteresis.creep_decades",
+            h.creep_decades,
+            "must be within 1 … 8",
+        );
     }
 }

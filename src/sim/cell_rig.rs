@@ -7,6 +7,7 @@ use rapier3d_f64::prelude::*;
 
 use super::build::{SpringDof, Traction};
 use super::layout::PlanarMass;
+use super::piezo_drive::PiezoDrive;
 use super::rapier_util::{
     Dof, insert_dynamic, joint_state, planar_pose, plate_mass_properties, prismatic_x,
 };
@@ -74,8 +75,12 @@ impl CellRig {
 
     /// One step under `input`.
     pub fn step(&mut self, input: &Excitation) -> Result<(), SimError> {
-        self.integrator
-            .drive(&mut self.world, &self.spring, input, self.time_s)?;
+        self.integrator.drive(
+            &mut self.world,
+            &self.spring,
+            &PiezoDrive::linear(input.clone()),
+            self.time_s,
+        )?;
         self.world.step();
         self.time_s += self.integrator.dt_s;
         Ok(())

@@ -8,6 +8,7 @@ pub mod full_cell;
 pub mod layout;
 pub mod linearize;
 pub mod modes;
+pub mod piezo_drive;
 pub mod rapier_util;
 pub mod recorder;
 pub mod simulation;

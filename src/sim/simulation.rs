@@ -6,6 +6,7 @@ use rapier3d_f64::prelude::*;
 
 use super::build::{Link, Mechanism, SpringDof, WorldSettings, build};
 use super::layout::Layout;
+use super::piezo_drive::PiezoDrive;
 use super::rapier_util::{joint_state, set_spring_damper};
 use super::recorder::Recorder;
 use super::statics::{Configuration, Statics, StaticsError};
@@ -44,6 +45,9 @@ pub enum SimError {
         /// What was seen.
         reason: String,
     },
+    /// The hysteresis model could not be built from the preset.
+    #[error("hysteresis: {0}")]
+    Hysteresis(String),
     /// A builder invariant failed (a defect, not the user's input).
     #[error("internal error while building the rapier world: {0}")]
     Internal(String),
@@ -134,7 +138,7 @@ impl Integrator {
         &self,
         world: &mut PhysicsWorld,
         s: &SpringDof,
-        input: &Excitation,
+        input: &PiezoDrive,
         t: f64,
     ) -> Result<(), SimError> {
         let gamma = self.centering(s);
@@ -142,8 +146,8 @@ impl Integrator {
         let (x3, x3_rate) = s.traction.map_or((0.0, 0.0), |tr| {
             let g = tr.stroke_per_volt_m_per_v;
             (
-                g * input.voltage_v(t_spring),
-                g * input.voltage_and_rate(t_damper).1,
+                g * input.effective_v(t_spring),
+                g * input.effective_and_rate(t_damper).1,
             )
         });
         self.set(world, s, x3, x3_rate, gamma)
@@ -268,7 +272,7 @@ pub struct Simulation {
     layout: Layout,
     derived: Derived,
     options: SimOptions,
-    excitation: Excitation,
+    drive: PiezoDrive,
     mech: Mechanism,
     time_s: f64,
     steps: u64,
@@ -309,7 +313,8 @@ impl Simulation {
         };
         let mech = build(preset, &layout, &config, options.fidelity, settings)
             .ok_or_else(|| SimError::Internal("invalid multibody topology".into()))?;
-        let excitation = Excitation::from_params(&preset.excitation);
+        let drive = PiezoDrive::new(preset, Excitation::from_params(&preset.excitation))
+            .map_err(|e| SimError::Hysteresis(e.to_string()))?;
         let record_every =
             ((preset.simulation.output_interval_s / options.time_step_s).round() as u64).max(1);
         let mut sim = Self {
@@ -317,7 +322,7 @@ impl Simulation {
             layout,
             derived,
             options,
-            excitation,
+            drive,
             mech,
             time_s: 0.0,
             steps: 0,
@@ -386,11 +391,14 @@ impl Simulation {
     /// extra bearing damping until it is at rest, and restarts time at zero there: the static
     /// equilibrium of the built multibody model itself. Returns the flap angle, rad.
     pub fn settle_at(&mut self, voltage_v: f64) -> Result<f64, SimError> {
-        self.excitation = Excitation {
+        self.drive.set_excitation(Excitation {
             waveform: crate::model::Waveform::Step,
             voltage_amplitude_v: voltage_v,
-            ..self.excitation.clone()
-        };
+            ..self.drive.excitation().clone()
+        });
+        // The MFC's memory starts from the virgin state, raised to the held voltage.
+        self.drive.reset();
+        self.drive.commit(0.0);
         for i in 0..self.mech.springs.len() {
             let s = self.mech.springs[i].clone();
             let x3 = s
@@ -483,14 +491,17 @@ impl Simulation {
         let t = self.time_s;
         let integrator = self.integrator();
         for s in self.mech.springs.iter().filter(|s| s.traction.is_some()) {
-            integrator.drive(&mut self.mech.world, s, &self.excitation, t)?;
+            integrator.drive(&mut self.mech.world, s, &self.drive, t)?;
         }
         self.mech.world.step();
         self.time_s = t + dt;
         self.steps += 1;
         let before = std::mem::take(&mut self.dofs);
         self.dofs = self.read_dofs();
+        // The exciter's work over the step is evaluated from the drive's state at its start,
+        // before the hysteresis commits the step's end.
         self.account_energy(&before, t, dt);
+        self.drive.commit(self.time_s);
         self.check_divergence()?;
         if self.steps.is_multiple_of(self.record_every) {
             let row = self.sample_row();
@@ -510,7 +521,7 @@ impl Simulation {
 
     fn account_energy(&mut self, before: &[DofState], t: f64, dt: f64) {
         let tm = t + 0.5 * dt;
-        let (u_mid, du_mid) = self.excitation.voltage_and_rate(tm);
+        let (u_mid, du_mid) = self.drive.effective_and_rate(tm);
         let mut dissipation = 0.0;
         let mut power = 0.0;
         for ((s, b), a) in self.mech.springs.iter().zip(before).zip(&self.dofs) {
@@ -588,12 +599,12 @@ impl Simulation {
 
     /// The input signal.
     pub fn excitation(&self) -> &Excitation {
-        &self.excitation
+        self.drive.excitation()
     }
 
     /// Replaces the input signal (takes effect from the next step).
     pub fn set_excitation(&mut self, excitation: Excitation) {
-        self.excitation = excitation;
+        self.drive.set_excitation(excitation);
     }
 
     /// Flap angle φ (relative rotation in B0, counter-clockwise = open), rad.
@@ -688,7 +699,7 @@ impl Simulation {
 
     /// Energies of the current state.
     pub fn energies(&self) -> Energies {
-        let u = self.excitation.voltage_v(self.time_s);
+        let u = self.drive.effective_v(self.time_s);
         let elastic = self
             .mech
             .springs
@@ -761,6 +772,8 @@ impl Simulation {
             "dissipated_j",
             "exciter_work_j",
             "energy_residual_j",
+            "voltage_command_v",
+            "x3_free_m",
         ] {
             c.push(e.to_string());
         }
@@ -769,7 +782,7 @@ impl Simulation {
 
     /// Extension x4 of each active layer (the traction spring's end), m, with its exciter x3.
     fn active_layers(&self) -> Vec<(f64, f64)> {
-        let u = self.excitation.voltage_v(self.time_s);
+        let u = self.drive.effective_v(self.time_s);
         self.mech
             .springs
             .iter()
@@ -798,7 +811,7 @@ impl Simulation {
         let (x3, x4) = layers.first().copied().unwrap_or((0.0, 0.0));
         let mut row = vec![
             self.time_s,
-            self.excitation.voltage_v(self.time_s),
+            self.drive.reference_v(self.time_s),
             x3,
             x4,
             self.flap_angle_rad().to_degrees(),
@@ -819,19 +832,43 @@ impl Simulation {
             e.dissipated_j,
             e.exciter_work_j,
             e.residual_j(self.initial_mechanical_j),
+            self.drive.command(self.time_s).0,
+            self.free_stroke_m(),
         ]);
         row
+    }
+
+    /// Free stroke of one MFC (all its active cells together) at the current time, m: the
+    /// hysteretic stroke when the preset has hysteresis, else d33·U·L/t_IDE.
+    pub fn free_stroke_m(&self) -> f64 {
+        let per_volt: f64 = self
+            .derived
+            .elements
+            .iter()
+            .map(|e| e.stroke_per_volt_m_per_v)
+            .sum();
+        per_volt * self.drive.effective_v(self.time_s)
+    }
+
+    /// The voltage applied to the MFCs now, V (the compensated command, or the signal itself).
+    pub fn command_voltage_v(&self) -> f64 {
+        self.drive.command(self.time_s).0
+    }
+
+    /// The MFC drive (signal, hysteresis, compensation).
+    pub fn drive(&self) -> &PiezoDrive {
+        &self.drive
     }
 
     /// The current state for drawing.
     pub fn snapshot(&self) -> Snapshot {
         let n = self.derived.elements.len();
-        let u = self.excitation.voltage_v(self.time_s);
+        let u = self.drive.effective_v(self.time_s);
         let mut snap = Snapshot {
             time_s: self.time_s,
-            voltage_v: u,
-            frequency_hz: self.excitation.frequency_at_hz(self.time_s),
-            cycle: self.excitation.cycle_of(self.time_s),
+            voltage_v: self.drive.command(self.time_s).0,
+            frequency_hz: self.drive.excitation().frequency_at_hz(self.time_s),
+            cycle: self.drive.excitation().cycle_of(self.time_s),
             flap_angle_rad: self.flap_angle_rad(),
             bends_rad: [
                 self.layout.frame_chain.rest_bends_rad(),
@@ -862,9 +899,9 @@ impl Simulation {
 
     /// Restarts from the initial equilibrium (rebuilds the world).
     pub fn reset(&mut self) -> Result<(), SimError> {
-        let excitation = self.excitation.clone();
+        let excitation = self.drive.excitation().clone();
         let mut fresh = Self::with_options(&self.preset, self.options)?;
-        fresh.excitation = excitation;
+        fresh.drive.set_excitation(excitation);
         *self = fresh;
         Ok(())
     }
