@@ -1,6 +1,8 @@
 //! The interactive lab window (eframe + wgpu + egui): only wiring of the simulation worker,
 //! the renderer and the panels.
 
+pub mod hysteresis_panel;
+pub mod modes_panel;
 pub mod panels;
 pub mod plots;
 pub mod state;
@@ -24,6 +26,67 @@ use crate::sim::layout::Layout;
 pub struct GuiOptions {
     /// Close the window after this many seconds (for scripted checks).
     pub quit_after_s: Option<f64>,
+    /// Print the mean frames/s and the frame budget on exit.
+    pub report_fps: bool,
+    /// Start paused.
+    pub paused: bool,
+    /// Save the window to this PNG just before exiting.
+    pub screenshot: Option<std::path::PathBuf>,
+    /// Side panels open at start (response, modes, hysteresis, measured, view, advanced).
+    pub open_panels: Vec<String>,
+    /// Animate this mode (1-based) from the start.
+    pub show_mode: Option<usize>,
+}
+
+impl GuiOptions {
+    fn opens(&self, panel: &str) -> bool {
+        self.open_panels.iter().any(|p| p == panel)
+    }
+}
+
+/// Where a frame's time goes (exponential moving averages), ms.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FrameBudget {
+    /// Reading the worker's record (snapshots and plot rows).
+    pub simulation_ms: f64,
+    /// The side panels (controls, analyses).
+    pub panels_ms: f64,
+    /// The plots.
+    pub plots_ms: f64,
+    /// The 3D view (scene build and render).
+    pub view_ms: f64,
+    /// Whole frame interval, including egui's paint and the present.
+    pub frame_ms: f64,
+}
+
+impl FrameBudget {
+    fn blend(old: f64, new: f64) -> f64 {
+        if old == 0.0 {
+            new
+        } else {
+            0.9 * old + 0.1 * new
+        }
+    }
+
+    /// The budget as one line.
+    pub fn line(&self) -> String {
+        let rest =
+            (self.frame_ms - self.simulation_ms - self.panels_ms - self.plots_ms - self.view_ms)
+                .max(0.0);
+        format!(
+            "frame {:.1} ms = simulation read {:.1} + panels {:.1} + plots {:.1} + 3D {:.1} + paint/present {:.1}",
+            self.frame_ms, self.simulation_ms, self.panels_ms, self.plots_ms, self.view_ms, rest
+        )
+    }
+}
+
+/// Progress of the screenshot taken before exiting.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum ExitScreenshot {
+    #[default]
+    NotYet,
+    Requested,
+    Saved,
 }
 
 /// The eframe application.
@@ -40,7 +103,12 @@ pub struct LabApp {
     fps_since: Instant,
     started: Instant,
     options: GuiOptions,
+    budget: FrameBudget,
+    total_frames: u64,
+    closing: bool,
+    exit_screenshot: ExitScreenshot,
     sweep: sweep_panel::SweepPanel,
+    modes: modes_panel::ModesPanel,
     screenshots: (
         std::sync::mpsc::Sender<std::sync::Arc<egui::ColorImage>>,
         std::sync::mpsc::Receiver<std::sync::Arc<egui::ColorImage>>,
@@ -72,8 +140,10 @@ impl LabApp {
             cc.egui_ctx
                 .tessellation_options_mut(|o| o.feathering = false);
         }
+        let mut state = LabState::new(preset.clone(), true);
+        state.playback.playing = !options.paused;
         Self {
-            state: LabState::new(preset.clone(), true),
+            state,
             viewport,
             overlay: plots::AnalyticOverlay::default(),
             layout,
@@ -83,6 +153,13 @@ impl LabApp {
             frames: 0,
             fps_since: Instant::now(),
             started: Instant::now(),
+            budget: FrameBudget::default(),
+            total_frames: 0,
+            closing: false,
+            exit_screenshot: ExitScreenshot::default(),
+            modes: modes_panel::ModesPanel::showing(
+                options.show_mode.and_then(|n| n.checked_sub(1)),
+            ),
             options,
             sweep: sweep_panel::SweepPanel::default(),
             screenshots: std::sync::mpsc::channel(),
@@ -119,13 +196,19 @@ impl LabApp {
     }
 }
 
-fn save_screenshot(image: &egui::ColorImage) -> Result<String, String> {
-    let name = format!(
-        "acmlab-screenshot-{}.png",
-        std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_secs())
-    );
+fn save_screenshot(
+    image: &egui::ColorImage,
+    path: Option<&std::path::Path>,
+) -> Result<String, String> {
+    let name = match path {
+        Some(p) => p.display().to_string(),
+        None => format!(
+            "acmlab-screenshot-{}.png",
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_secs())
+        ),
+    };
     let rgba: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
     let img = image::RgbaImage::from_raw(image.size[0] as u32, image.size[1] as u32, rgba)
         .ok_or("bad screenshot size")?;
@@ -145,8 +228,11 @@ impl eframe::App for LabApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         let now = Instant::now();
-        let real_dt = now.duration_since(self.last_frame).as_secs_f64().min(0.1);
+        let frame_dt = now.duration_since(self.last_frame).as_secs_f64();
+        let real_dt = frame_dt.min(0.1);
         self.last_frame = now;
+        self.total_frames += 1;
+        self.budget.frame_ms = FrameBudget::blend(self.budget.frame_ms, frame_dt * 1e3);
         self.frames += 1;
         if self.fps_since.elapsed() >= Duration::from_secs(1) {
             self.fps = f64::from(self.frames) / self.fps_since.elapsed().as_secs_f64();
@@ -171,7 +257,16 @@ impl eframe::App for LabApp {
             self.state.load_preset(&path);
         }
         for shot in screenshots {
-            self.state.message = Some(match save_screenshot(&shot) {
+            if self.exit_screenshot == ExitScreenshot::Requested
+                && let Some(path) = self.options.screenshot.clone()
+            {
+                if let Err(e) = save_screenshot(&shot, Some(&path)) {
+                    eprintln!("error: screenshot {}: {e}", path.display());
+                }
+                self.exit_screenshot = ExitScreenshot::Saved;
+                continue;
+            }
+            self.state.message = Some(match save_screenshot(&shot, None) {
                 Ok(name) => (format!("screenshot saved to {name}"), false),
                 Err(e) => (format!("screenshot failed: {e}"), true),
             });
@@ -180,6 +275,7 @@ impl eframe::App for LabApp {
             self.request_screenshot(&ctx);
         }
 
+        let t_read = Instant::now();
         // What the worker has produced.
         let (
             snap,
@@ -226,6 +322,10 @@ impl eframe::App for LabApp {
                 None,
             ),
         };
+        self.budget.simulation_ms = FrameBudget::blend(
+            self.budget.simulation_ms,
+            t_read.elapsed().as_secs_f64() * 1e3,
+        );
         self.state.advance(real_dt, available, duration);
         panels::transport_keys(&ctx, &mut self.state, available, SNAPSHOT_INTERVAL_S);
         if self.layout_preset != self.state.preset {
@@ -288,6 +388,7 @@ impl eframe::App for LabApp {
                 SNAPSHOT_INTERVAL_S,
             );
         });
+        let t_panels = Instant::now();
         egui::Panel::left("controls")
             .default_size(330.0)
             .show(ui, |ui| {
@@ -295,17 +396,26 @@ impl eframe::App for LabApp {
                     ui.heading("acmlab");
                     panels::controls_ui(ui, &mut self.state);
                     egui::CollapsingHeader::new("Frequency response")
-                        .default_open(false)
+                        .default_open(self.options.opens("response"))
                         .show(ui, |ui| self.sweep.ui(ui, &self.state.preset));
+                    egui::CollapsingHeader::new("Piezo hysteresis")
+                        .default_open(self.options.opens("hysteresis"))
+                        .show(ui, |ui| {
+                            let t = self.state.playback.time_s;
+                            hysteresis_panel::hysteresis_ui(ui, &mut self.state, &rows, t);
+                        });
+                    egui::CollapsingHeader::new("Modes")
+                        .default_open(self.options.opens("modes"))
+                        .show(ui, |ui| self.modes.ui(ui, &self.state.preset));
                     egui::CollapsingHeader::new("Measured data")
-                        .default_open(false)
+                        .default_open(self.options.opens("measured"))
                         .show(ui, |ui| {
                             let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
                             let y: Vec<f64> = rows.iter().map(|r| r.flap_deg).collect();
                             panels::measured_ui(ui, &mut self.state, &t, &y);
                         });
                     egui::CollapsingHeader::new("View")
-                        .default_open(false)
+                        .default_open(self.options.opens("view"))
                         .show(ui, |ui| self.view_ui(ui));
                     ui.horizontal(|ui| {
                         if ui.button("export CSV").clicked() {
@@ -328,6 +438,11 @@ impl eframe::App for LabApp {
                     });
                 });
             });
+        self.budget.panels_ms = FrameBudget::blend(
+            self.budget.panels_ms,
+            t_panels.elapsed().as_secs_f64() * 1e3,
+        );
+        let t_plots = Instant::now();
         egui::Panel::right("plots")
             .default_size(420.0)
             .show(ui, |ui| {
@@ -363,7 +478,25 @@ impl eframe::App for LabApp {
                     h,
                 );
             });
+        self.budget.plots_ms =
+            FrameBudget::blend(self.budget.plots_ms, t_plots.elapsed().as_secs_f64() * 1e3);
+        let t_view = Instant::now();
+        let mode_animation = self.modes.animation(&self.state.preset);
         egui::CentralPanel::default().show(ui, |ui| match (&mut self.viewport, &snap) {
+            (Some(v), _) if mode_animation.is_some() => {
+                if let Some((mode_snap, text)) = &mode_animation {
+                    ui.label(RichText::new(text).strong());
+                    v.ui(
+                        ui,
+                        &self.state.preset,
+                        &self.layout,
+                        mode_snap,
+                        &[],
+                        &mut self.state.camera,
+                        &self.state.overlays,
+                    );
+                }
+            }
             (Some(v), Some(snap)) => {
                 let i = (self.state.playback.time_s / SNAPSHOT_INTERVAL_S) as usize;
                 let trace: Vec<f64> = rows
@@ -393,12 +526,32 @@ impl eframe::App for LabApp {
             }
         });
 
+        self.budget.view_ms =
+            FrameBudget::blend(self.budget.view_ms, t_view.elapsed().as_secs_f64() * 1e3);
         if let Some(limit) = self.options.quit_after_s
             && self.started.elapsed().as_secs_f64() > limit
         {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            if self.options.screenshot.is_some() && self.exit_screenshot == ExitScreenshot::NotYet {
+                self.exit_screenshot = ExitScreenshot::Requested;
+                self.request_screenshot(&ctx);
+            } else if self.options.screenshot.is_none()
+                || self.exit_screenshot == ExitScreenshot::Saved
+                || self.started.elapsed().as_secs_f64() > limit + 5.0
+            {
+                if self.options.report_fps && !self.closing {
+                    self.closing = true;
+                    let mean = self.total_frames as f64 / self.started.elapsed().as_secs_f64();
+                    println!("frames/s: {mean:.1}");
+                    println!("budget: {}", self.budget.line());
+                }
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
         }
-        if self.state.playback.playing || !done || self.options.quit_after_s.is_some() {
+        if self.state.playback.playing
+            || !done
+            || self.options.quit_after_s.is_some()
+            || mode_animation.is_some()
+        {
             ctx.request_repaint();
         }
     }

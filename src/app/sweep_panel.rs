@@ -16,6 +16,31 @@ pub struct SweepPanel {
     points: usize,
     results: Arc<Mutex<Vec<SweepPoint>>>,
     running: Arc<Mutex<bool>>,
+    /// Bode curves of the linear model for a preset: (f Hz, amplitude °, lag °) at the
+    /// operating point and at the start.
+    bode: Option<(Preset, BodeCurves)>,
+}
+
+/// (f Hz, amplitude °, lag °) at the operating point, then at the start (0 V).
+type BodeCurves = (Vec<[f64; 3]>, Vec<[f64; 3]>);
+
+fn bode_curves(preset: &Preset) -> BodeCurves {
+    let frequencies = log_frequencies(0.05, 50.0, 200);
+    let half = 0.5 * preset.excitation.voltage_amplitude_v;
+    let curve = |held: f64| -> Vec<[f64; 3]> {
+        match crate::sim::LinearModel::condensed(preset, held) {
+            Ok(lin) => frequencies
+                .iter()
+                .map(|&f| {
+                    let (a, lag) = crate::sweep::linear_response(&lin, f, half);
+                    [f, a, lag]
+                })
+                .collect(),
+            Err(_) => Vec::new(),
+        }
+    };
+    let mean = crate::excitation::Excitation::from_params(&preset.excitation).mean_voltage_v();
+    (curve(mean), curve(0.0))
 }
 
 impl Default for SweepPanel {
@@ -26,6 +51,7 @@ impl Default for SweepPanel {
             points: 16,
             results: Arc::default(),
             running: Arc::default(),
+            bode: None,
         }
     }
 }
@@ -73,6 +99,20 @@ impl SweepPanel {
             ));
         }
         let log = |f: f64| f.log10();
+        if self.bode.as_ref().is_none_or(|(p, _)| p != preset) {
+            self.bode = Some((preset.clone(), bode_curves(preset)));
+        }
+        let (bode_op, bode_start) = self
+            .bode
+            .as_ref()
+            .map(|(_, b)| b.clone())
+            .unwrap_or_default();
+        let bode_line = |name: &str, c: &[[f64; 3]], k: usize| {
+            Line::new(
+                name.to_string(),
+                PlotPoints::from(c.iter().map(|p| [log(p[0]), p[k]]).collect::<Vec<_>>()),
+            )
+        };
         let f0 = crate::sim::FlapAnalogue::of(preset).map_or(f64::NAN, |a| a.natural_frequency_hz);
         Plot::new("sweep")
             .height(150.0)
@@ -110,8 +150,32 @@ impl SweepPanel {
                             .collect::<Vec<_>>(),
                     ),
                 ));
+                p.line(bode_line("linear, operating point", &bode_op, 1));
+                p.line(bode_line("linear, start (0 V)", &bode_start, 1));
                 p.vline(VLine::new("f0", log(f0)));
                 p.vline(VLine::new("√2·f0", log(f0 * std::f64::consts::SQRT_2)));
+            });
+        Plot::new("sweep-phase")
+            .height(110.0)
+            .legend(Legend::default())
+            .x_axis_label("log10 f, Hz")
+            .y_axis_label("lag °")
+            .show(ui, |p| {
+                p.points(
+                    Points::new(
+                        "simulated lag",
+                        PlotPoints::from(
+                            results
+                                .iter()
+                                .map(|q| [log(q.frequency_hz), q.phase_lag_deg])
+                                .collect::<Vec<_>>(),
+                        ),
+                    )
+                    .radius(3.0),
+                );
+                p.line(bode_line("linear, operating point", &bode_op, 2));
+                p.line(bode_line("linear, start (0 V)", &bode_start, 2));
+                p.vline(VLine::new("f0", log(f0)));
             });
     }
 

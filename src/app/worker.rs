@@ -26,6 +26,10 @@ pub struct PlotRow {
     pub flap_deg: f64,
     /// Kinetic, elastic, gravitational energy; dissipated; exciter work — mJ.
     pub energies_mj: [f64; 5],
+    /// Voltage applied to the MFCs (the compensated command, else the signal), V.
+    pub command_v: f64,
+    /// Free stroke of one MFC (hysteretic when the preset has hysteresis), µm.
+    pub x3_free_um: f64,
 }
 
 /// What the worker has produced for the current run.
@@ -121,7 +125,9 @@ fn row(sim: &Simulation) -> PlotRow {
     let e = sim.energies();
     PlotRow {
         t: s.time_s,
-        voltage_v: s.voltage_v,
+        voltage_v: sim.drive().reference_v(s.time_s),
+        command_v: s.voltage_v,
+        x3_free_um: sim.free_stroke_m() * 1e6,
         x3_um: first(&s.stroke_m) * 1e6,
         x4_um: first(&s.extension_m) * 1e6,
         flap_deg: s.flap_angle_rad.to_degrees(),

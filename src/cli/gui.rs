@@ -4,19 +4,58 @@ use acmlab::app::{self, GuiOptions};
 use anyhow::anyhow;
 
 use super::InputError;
-use super::common::{PresetArgs, load_preset};
+use super::common::{PresetArgs, check_range, load_preset};
 
 #[derive(clap::Args, Debug, Default)]
 pub struct GuiArgs {
     #[command(flatten)]
     preset: PresetArgs,
-    /// Close the window after this many seconds (scripted checks).
-    #[arg(long, value_name = "S")]
-    quit_after: Option<f64>,
+    /// Quit cleanly after this many seconds (scripted checks; --quit-after is the old name).
+    #[arg(long, value_name = "S", alias = "quit-after")]
+    exit_after: Option<f64>,
+    /// On exit print `frames/s: X` (the mean over the run) and the frame budget.
+    #[arg(long)]
+    report_fps: bool,
+    /// Start with playback paused.
+    #[arg(long)]
+    paused: bool,
+    /// Save a PNG of the window just before exiting (with --exit-after).
+    #[arg(long, value_name = "FILE")]
+    screenshot: Option<std::path::PathBuf>,
+    /// Open these side panels at start (comma-separated: response, modes, hysteresis, measured, view, advanced).
+    #[arg(long, value_name = "LIST", value_delimiter = ',')]
+    open: Vec<String>,
+    /// Animate mode N (1 = lowest) in the 3D view from the start.
+    #[arg(long, value_name = "N")]
+    show_mode: Option<usize>,
 }
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset, &[])?;
+    if let Some(s) = args.exit_after {
+        check_range("--exit-after", s, 0.1, 86_400.0, "s")?;
+    }
+    if args.screenshot.is_some() && args.exit_after.is_none() {
+        return Err(InputError(anyhow!(
+            "--screenshot needs --exit-after (it is taken just before the window closes)"
+        ))
+        .into());
+    }
+    // Fail before opening the window when the screenshot cannot be written.
+    if let Some(path) = &args.screenshot {
+        drop(acmlab::io::AtomicFile::create(path)?);
+    }
+    const PANELS: [&str; 6] = [
+        "response",
+        "modes",
+        "hysteresis",
+        "measured",
+        "view",
+        "advanced",
+    ];
+    if let Some(bad) = args.open.iter().find(|p| !PANELS.contains(&p.as_str())) {
+        return Err(InputError(anyhow!("--open {bad}: allowed {}", PANELS.join(", "))).into());
+    }
     if !app::display_available() {
         return Err(InputError(anyhow!(
             "no display (DISPLAY is not set): the window needs X11; run headless with `acmlab simulate`, `acmlab render`, `acmlab analytic` or `acmlab sweep` (see acmlab --help)"
@@ -26,7 +65,12 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     app::run(
         preset,
         GuiOptions {
-            quit_after_s: args.quit_after,
+            quit_after_s: args.exit_after,
+            report_fps: args.report_fps,
+            paused: args.paused,
+            screenshot: args.screenshot,
+            open_panels: args.open,
+            show_mode: args.show_mode,
         },
     )
     .map_err(|e| anyhow!("the window failed: {e}"))

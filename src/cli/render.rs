@@ -124,6 +124,24 @@ pub struct RenderArgs {
     /// Also write an MP4 (needs ffmpeg on PATH).
     #[arg(long, value_name = "FILE")]
     mp4: Option<PathBuf>,
+    /// Animate mode N of the linearised mechanism (1 = lowest; see `acmlab modes`) instead of
+    /// simulating a run.
+    #[arg(long, value_name = "N")]
+    mode: Option<usize>,
+    /// Operating point of --mode: voltage held on both MFCs, V.
+    #[arg(
+        long,
+        value_name = "V",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    held_voltage: f64,
+    /// Display amplitude of --mode: the largest joint (or the flap) swings ± this, °.
+    #[arg(long, value_name = "DEG", default_value_t = 5.0)]
+    mode_amplitude: f64,
+    /// Displayed duration of one period of --mode, s (the mode is slowed or sped up to it).
+    #[arg(long, value_name = "S", default_value_t = 2.0)]
+    mode_period: f64,
 }
 
 /// A frame to encode.
@@ -184,6 +202,9 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
     let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let overlays = args.view.overlays()?;
     let camera = Camera::preset(args.view.camera);
+    if let Some(n) = args.mode {
+        return render_mode(&args, &preset, n, &camera, &overlays);
+    }
     let excitation = acmlab::excitation::Excitation::from_params(&preset.excitation);
     let duration = args
         .duration
@@ -411,5 +432,101 @@ fn encode_mp4(dir: &Path, mp4: &Path, fps: f64) -> anyhow::Result<()> {
     temp.persist(mp4)
         .map_err(|e| anyhow!("cannot write {}: {}", mp4.display(), e.error))?;
     acmlab::io::make_readable(mp4);
+    Ok(())
+}
+
+/// `render --mode N`: one animated mode of the linearised mechanism, two displayed periods.
+fn render_mode(
+    args: &RenderArgs,
+    preset: &acmlab::model::Preset,
+    n: usize,
+    camera: &Camera,
+    overlays: &Overlays,
+) -> anyhow::Result<()> {
+    check_range(
+        "--held-voltage",
+        args.held_voltage,
+        preset.excitation.voltage_min_v,
+        preset.excitation.voltage_max_v,
+        "V",
+    )?;
+    check_range("--mode-amplitude", args.mode_amplitude, 0.01, 30.0, "°")?;
+    check_range("--mode-period", args.mode_period, 0.2, 60.0, "s")?;
+    check_range("--fps", args.fps, 1.0, 240.0, "frames/s")?;
+    let Some(out) = args.out.clone() else {
+        return Err(InputError(anyhow!("--out is required: a folder for the frames")).into());
+    };
+    let modal = acmlab::sim::ModalAnalysis::at_voltage(preset, args.held_voltage)?;
+    let count = modal.modes.len();
+    let Some(mode) = n.checked_sub(1).and_then(|i| modal.modes.get(i)) else {
+        return Err(InputError(anyhow!("--mode = {n}: must be within 1 … {count}")).into());
+    };
+    prepare_dir(&out)?;
+    let gif_file = args.gif.as_deref().map(AtomicFile::create).transpose()?;
+    let frames_per_period = (args.fps * args.mode_period).round().max(4.0) as usize;
+    let frame_count = 2 * frames_per_period;
+    let slow = args.mode_period * mode.natural_frequency_hz;
+    let mut hud = vec![
+        format!(
+            "mode {n} of {count} at {} V held: f_n = {:.4} Hz, {}, ζ = {:.3}, flap share {:.3}",
+            args.held_voltage,
+            mode.natural_frequency_hz,
+            if mode.damped_frequency_hz > 0.0 {
+                format!("f_d = {:.4} Hz", mode.damped_frequency_hz)
+            } else {
+                "over-damped".to_string()
+            },
+            mode.damping_ratio,
+            mode.flap_participation
+        ),
+        format!(
+            "shown: largest joint ±{}° (exaggerated), undamped, time slowed {}:1 (one period in {} s)",
+            args.mode_amplitude,
+            if slow < 10.0 {
+                format!("{slow:.1}")
+            } else {
+                format!("{slow:.0}")
+            },
+            args.mode_period
+        ),
+    ];
+    if slow < 1.0 {
+        hud[1] = format!(
+            "shown: largest joint ±{}° (exaggerated), undamped, time sped up {:.1}:1 (one period in {} s)",
+            args.mode_amplitude,
+            1.0 / slow,
+            args.mode_period
+        );
+    }
+    let mut frames = FrameRenderer::new(args.view.width, args.view.height, args.view.msaa)?;
+    let mut jobs = Vec::new();
+    for i in 0..frame_count {
+        let phase = std::f64::consts::TAU * i as f64 / frames_per_period as f64;
+        let config = modal.animated(n - 1, args.mode_amplitude.to_radians(), phase);
+        let snap = modal.snapshot(&config);
+        let img =
+            frames.frame_labelled(preset, &modal.linear.layout, &snap, camera, overlays, &hud)?;
+        write_png(&out.join(format!("frame_{i:05}.png")), &img)?;
+        if gif_file.is_some() {
+            jobs.push(Job {
+                index: i,
+                image: img,
+            });
+        }
+    }
+    println!(
+        "wrote {frame_count} frames of mode {n} ({:.4} Hz) to {}",
+        mode.natural_frequency_hz,
+        out.display()
+    );
+    if let Some(file) = gif_file {
+        let path = file.path().display().to_string();
+        write_gif(file, &jobs, args.fps)?;
+        println!("wrote {path}");
+    }
+    if let Some(mp4) = &args.mp4 {
+        encode_mp4(&out, mp4, args.fps)?;
+        println!("wrote {}", mp4.display());
+    }
     Ok(())
 }

@@ -68,4 +68,26 @@ impl FrameRenderer {
         }
         Ok(img)
     }
+
+    /// As [`FrameRenderer::frame`] with the HUD band holding `hud_lines` instead of the run's
+    /// time, voltage and angle (e.g. a mode's frequency and the exaggeration shown).
+    #[allow(clippy::too_many_arguments)]
+    pub fn frame_labelled(
+        &mut self,
+        preset: &Preset,
+        layout: &Layout,
+        snap: &Snapshot,
+        camera: &Camera,
+        overlays: &Overlays,
+        hud_lines: &[String],
+    ) -> Result<image::RgbaImage, RenderError> {
+        let scene = Scene::build(preset, layout, snap, &[], overlays);
+        let mut img = self
+            .target
+            .render_rgba(&self.gpu, &mut self.renderer, &scene, camera)?;
+        if let Some(hud) = &self.hud {
+            hud.draw(&mut img, hud_lines, scene.legend.as_ref());
+        }
+        Ok(img)
+    }
 }

@@ -52,6 +52,10 @@ pub struct LinearModel {
     /// Inertia of the flap body alone (plate, clamp block, counterweight, AB's clamped half
     /// element) about B0, kg·m².
     pub flap_inertia_kg_m2: f64,
+    /// The planar layout linearised (for posing displaced configurations).
+    pub layout: super::layout::Layout,
+    /// Offset e of the MFC layer from the passive layer, m.
+    pub layer_offset_m: f64,
 }
 
 fn perp(v: DVec2) -> DVec2 {
@@ -172,6 +176,8 @@ impl LinearModel {
                 .first_active()
                 .map_or(0.0, |el| el.stroke_per_volt_m_per_v),
             flap_inertia_kg_m2: statics.flap_mass().inertia_about(DVec2::ZERO),
+            layout: layout.clone(),
+            layer_offset_m: derived.layer_offset_m,
         })
     }
 
@@ -201,6 +207,43 @@ impl LinearModel {
                 .map(|k| Complex64::new(self.basis[(0, k)], 0.0) * y[k])
                 .sum(),
         )
+    }
+
+    /// The equilibrium displaced by `delta` (planar coordinates, rad), moved back onto the
+    /// pin-A closure by Gauss–Newton steps along the closure Jacobian (a linear mode shape only
+    /// closes to first order; large display amplitudes would open a gap at A).
+    pub fn displaced(&self, delta: &[f64]) -> Configuration {
+        let statics = Statics::new(&self.layout, self.layer_offset_m, self.held_voltage_v);
+        let mut q = Statics::pack(&self.equilibrium);
+        for (qi, d) in q.iter_mut().zip(delta) {
+            *qi += d;
+        }
+        for _ in 0..4 {
+            let (gap, jac) = statics.closure(&q);
+            if gap.length() < 1e-12 {
+                break;
+            }
+            let mut jjt = [[0.0; 2]; 2];
+            for j in &jac {
+                jjt[0][0] += j.x * j.x;
+                jjt[0][1] += j.x * j.y;
+                jjt[1][1] += j.y * j.y;
+            }
+            jjt[1][0] = jjt[0][1];
+            let det = jjt[0][0] * jjt[1][1] - jjt[0][1] * jjt[1][0];
+            if det.abs() < 1e-30 {
+                break;
+            }
+            // Minimum-norm correction: Δq = −Jᵀ (J Jᵀ)⁻¹ gap.
+            let mu = DVec2::new(
+                (jjt[1][1] * gap.x - jjt[0][1] * gap.y) / det,
+                (-jjt[1][0] * gap.x + jjt[0][0] * gap.y) / det,
+            );
+            for (qi, j) in q.iter_mut().zip(&jac) {
+                *qi -= j.dot(mu);
+            }
+        }
+        statics.unpack(&q)
     }
 
     /// Static tangent gain dφ/dU at the operating point, rad/V.

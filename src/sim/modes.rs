@@ -9,6 +9,7 @@ use serde::Serialize;
 
 use super::linearize::LinearModel;
 use super::simulation::SimError;
+use super::statics::Configuration;
 use crate::model::Preset;
 
 /// One mode of vibration.
@@ -244,6 +245,53 @@ impl ModalAnalysis {
     /// The flap mode.
     pub fn flap_mode(&self) -> &Mode {
         &self.modes[self.flap_mode_index]
+    }
+
+    /// The configuration of mode `index` at phase `phase_rad` of its cycle, the largest shape
+    /// component swinging ±`amplitude_rad` about the equilibrium (projected onto the closure).
+    pub fn animated(&self, index: usize, amplitude_rad: f64, phase_rad: f64) -> Configuration {
+        match self.modes.get(index) {
+            Some(m) => {
+                let s = amplitude_rad * phase_rad.sin();
+                let delta: Vec<f64> = m.shape.iter().map(|v| v * s).collect();
+                self.linear.displaced(&delta)
+            }
+            None => self.linear.equilibrium.clone(),
+        }
+    }
+
+    /// A drawable snapshot of a configuration of this operating point (the held voltage on the
+    /// MFCs, the elastic moments of the condensed joints).
+    pub fn snapshot(&self, config: &Configuration) -> super::Snapshot {
+        let lin = &self.linear;
+        let chains = [&lin.layout.frame_chain, &lin.layout.flap_chain];
+        let bends = [&config.frame_bends_rad, &config.flap_bends_rad];
+        let mut snap = super::Snapshot {
+            time_s: 0.0,
+            voltage_v: lin.held_voltage_v,
+            frequency_hz: 0.0,
+            cycle: None,
+            flap_angle_rad: config.flap_angle_rad,
+            ..Default::default()
+        };
+        for a in 0..2 {
+            let rest = chains[a].rest_bends_rad();
+            snap.bends_rad[a] = bends[a].clone();
+            for (k, el) in chains[a].elements.iter().enumerate() {
+                let dq = bends[a][k] - rest[k];
+                let x3 = el.stroke_per_volt_m_per_v * lin.held_voltage_v;
+                let x4 = if el.active {
+                    chains[a].mfc_sense() * lin.layer_offset_m * dq
+                } else {
+                    0.0
+                };
+                snap.moment_n_m[a].push(0.5 * el.torsion_stiffness_n_m_per_rad * dq);
+                snap.extension_m[a].push(x4);
+                snap.stroke_m[a].push(if el.active { x3 } else { 0.0 });
+                snap.traction_force_n[a].push(el.traction_stiffness_n_per_m * (x4 - x3));
+            }
+        }
+        snap
     }
 
     /// Static flap angle at the operating point, rad.

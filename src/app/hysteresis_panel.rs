@@ -1,0 +1,114 @@
+//! The "Piezo hysteresis" panel: the MFC's Prandtl–Ishlinskii hysteresis and creep on or off,
+//! the inverse compensation, their parameters, and the live loop voltage → free stroke.
+
+use egui::{RichText, Ui};
+use egui_plot::{Line, Plot, PlotPoints, Points};
+
+use super::state::LabState;
+use super::worker::PlotRow;
+use crate::model::HysteresisKind;
+
+fn report(s: &mut LabState, result: Result<(), String>) {
+    if let Err(e) = result {
+        s.message = Some((e, true));
+    }
+}
+
+/// Toggles, parameters and the loop plot; `rows` are the run's plot rows, `time_s` the
+/// playback time (the point marked on the loop).
+pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f64) {
+    let h = s.preset.hysteresis.clone();
+    let mut on = h.is_active();
+    if ui
+        .checkbox(
+            &mut on,
+            "MFC hysteresis (Prandtl–Ishlinskii, the paper's experiment)",
+        )
+        .changed()
+    {
+        let r = s.apply(|p| {
+            p.hysteresis.model = if on {
+                HysteresisKind::PrandtlIshlinskii
+            } else {
+                HysteresisKind::None
+            }
+        });
+        report(s, r);
+    }
+    if !on {
+        ui.label(
+            RichText::new("off: the free stroke is d33·U·L/t (Eq. 12), the paper's simulation")
+                .small(),
+        );
+        return;
+    }
+    let mut comp = h.compensate;
+    if ui
+        .checkbox(
+            &mut comp,
+            "compensate (command pre-shaped by the inverse model)",
+        )
+        .changed()
+    {
+        let r = s.apply(|p| p.hysteresis.compensate = comp);
+        report(s, r);
+    }
+    let mut width = h.loop_width_fraction * 100.0;
+    if ui
+        .add(
+            egui::Slider::new(&mut width, 0.0..=30.0)
+                .suffix(" %")
+                .text("loop width"),
+        )
+        .changed()
+    {
+        let r = s.apply(|p| p.hysteresis.loop_width_fraction = width / 100.0);
+        report(s, r);
+    }
+    let mut k0 = h.low_field_gain_ratio;
+    if ui
+        .add(egui::Slider::new(&mut k0, 0.55..=1.0).text("low/high-field d33"))
+        .changed()
+    {
+        let r = s.apply(|p| p.hysteresis.low_field_gain_ratio = k0);
+        report(s, r);
+    }
+    let mut creep = h.creep_per_decade * 100.0;
+    if ui
+        .add(
+            egui::Slider::new(&mut creep, 0.0..=5.0)
+                .suffix(" %/decade")
+                .text("creep"),
+        )
+        .changed()
+    {
+        let r = s.apply(|p| p.hysteresis.creep_per_decade = creep / 100.0);
+        report(s, r);
+    }
+    let upto = rows.partition_point(|r| r.t <= time_s + 1e-9);
+    let shown = &rows[..upto];
+    let loop_points: Vec<[f64; 2]> = shown.iter().map(|r| [r.command_v, r.x3_free_um]).collect();
+    let now = shown.last().map(|r| [r.command_v, r.x3_free_um]);
+    Plot::new("hysteresis-loop")
+        .height(170.0)
+        .x_axis_label("MFC voltage, V")
+        .y_axis_label("free stroke x3, µm")
+        .show(ui, |p| {
+            p.line(Line::new("loop", PlotPoints::from(loop_points)));
+            if let Some(now) = now {
+                p.points(Points::new("now", PlotPoints::from(vec![now])).radius(5.0));
+            }
+        });
+    if let Some(r) = shown.last() {
+        ui.label(format!(
+            "now: {:.0} V applied{} → x3 = {:.2} µm",
+            r.command_v,
+            if h.compensate {
+                format!(" (signal {:.0} V)", r.voltage_v)
+            } else {
+                String::new()
+            },
+            r.x3_free_um
+        ));
+    }
+}
