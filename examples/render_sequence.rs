@@ -2,8 +2,9 @@
 //! `target/render_sequence/`: `cargo run --release --example render_sequence`.
 
 use acmlab::model::Preset;
-use acmlab::render::{Camera, CameraPreset, FrameRenderer, Overlays};
+use acmlab::render::{Camera, CameraPreset};
 use acmlab::sim::Simulation;
+use acmlab::view::{FrameRenderer, Overlays};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let preset = Preset::demonstrator(); // 750 V, 2 Hz, 5 cycles

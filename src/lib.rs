@@ -11,7 +11,8 @@
 //! - [`analysis`]: identification (free decay, harmonic fits) and run summaries.
 //! - [`io`]: atomic output files and CSV tables.
 //! - [`sim`]: the rapier3d multibody model (condensed or full cells), statics, recorder.
-//! - [`render`]: the wgpu scene, offscreen frames and HUD (no egui, no winit).
+//! - [`view`]: turns a simulation state into a scene (instances, HUD, legend), frames, charts.
+//! - [`render`]: wgpu meshes, instances, cameras, targets and the HUD band (no domain types).
 //! - [`app`]: the eframe window: panels, plots and the simulation worker.
 
 pub mod analysis;
@@ -24,3 +25,4 @@ pub mod model;
 pub mod render;
 pub mod sim;
 pub mod sweep;
+pub mod view;

@@ -32,8 +32,10 @@ fn rms(a: &[f64], b: &[f64]) -> f64 {
     (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt()
 }
 
-/// Compares a run with a golden CSV (every 40th row, recorded before the hysteresis model
-/// existed): every golden column must match bit for bit.
+/// Compares a run with a golden CSV (every 40th row of the columns the paper's model had; the
+/// condensed one recorded before the hysteresis model existed, the full-cell one re-recorded
+/// when the pre-roll got a rest threshold relative to the flap mode's energy — the flap moved by
+/// 4e-6°): every golden column must match bit for bit.
 fn assert_matches_golden(golden: &str, p: &Preset, duration_s: f64) {
     let sim = run(p, duration_s);
     let table = sim.recorder().table();

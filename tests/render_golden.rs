@@ -5,8 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use acmlab::model::Preset;
-use acmlab::render::{Camera, CameraPreset, FrameRenderer, LayerColoring, Overlays};
+use acmlab::render::{Camera, CameraPreset};
 use acmlab::sim::{Simulation, Snapshot};
+use acmlab::view::{FrameRenderer, LayerColoring, Overlays};
 use assert_cmd::Command;
 
 const W: u32 = 320;

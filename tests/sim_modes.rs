@@ -88,7 +88,8 @@ fn the_linearised_mechanism_has_symmetric_positive_mass_and_stiffness() {
         // static gain, which must equal the secant slope of the nonlinear statics.
         let dv = 1.0;
         let phi = |u: f64| {
-            Simulation::static_flap_angle_rad(&Preset::demonstrator(), u).expect("statics")
+            acmlab::sim::statics::static_flap_angle_rad(&Preset::demonstrator(), u)
+                .expect("statics")
         };
         let secant = (phi(v + dv) - phi(v - dv)) / (2.0 * dv);
         let tangent = lin.static_gain_rad_per_v();

@@ -50,7 +50,8 @@ fn pin_a_closes_at_the_model_md_position() {
         "{}",
         sim.max_closure_error_m()
     );
-    let statics = Simulation::static_configuration(&Preset::demonstrator(), 0.0).expect("statics");
+    let statics =
+        acmlab::sim::statics::static_configuration(&Preset::demonstrator(), 0.0).expect("statics");
     let (_, tip) = sim.layout().frame_chain.pose(&statics.frame_bends_rad);
     assert!(
         tip.distance(DVec2::new(8.09e-3, -35.03e-3)) < 0.2e-3,
@@ -78,7 +79,7 @@ fn zero_volt_equilibrium_is_horizontal_and_stays_there() {
 fn static_angle_is_10_degrees_at_half_and_20_at_full_stroke() {
     let p = Preset::demonstrator();
     for (voltage, expected) in [(375.0, 10.0), (750.0, 20.0)] {
-        let phi = Simulation::static_flap_angle_rad(&p, voltage)
+        let phi = acmlab::sim::statics::static_flap_angle_rad(&p, voltage)
             .expect("statics")
             .to_degrees();
         assert!((phi / expected - 1.0).abs() <= 0.02, "{voltage} V: {phi}°");
@@ -95,7 +96,7 @@ fn static_curve_has_the_nonlinearity_of_model_md() {
         (0.75, 1.017),
         (1.0, 1.001),
     ] {
-        let phi = Simulation::static_flap_angle_rad(&p, 750.0 * share)
+        let phi = acmlab::sim::statics::static_flap_angle_rad(&p, 750.0 * share)
             .expect("statics")
             .to_degrees();
         let got = phi / (20.0 * share);
@@ -111,7 +112,7 @@ fn rapier_model_settles_where_the_statics_solver_says() {
     let p = Preset::demonstrator();
     let mut sim = condensed();
     let settled = sim.settle_at(375.0).expect("settles").to_degrees();
-    let statics = Simulation::static_flap_angle_rad(&p, 375.0)
+    let statics = acmlab::sim::statics::static_flap_angle_rad(&p, 375.0)
         .expect("statics")
         .to_degrees();
     assert!(

@@ -18,8 +18,9 @@ use self::state::LabState;
 use self::viewport::Viewport;
 use self::worker::SNAPSHOT_INTERVAL_S;
 use crate::model::Preset;
-use crate::render::{Camera, CameraPreset, LayerColoring};
+use crate::render::{Camera, CameraPreset};
 use crate::sim::layout::Layout;
+use crate::view::LayerColoring;
 
 /// Options of the window.
 #[derive(Clone, Debug, Default)]

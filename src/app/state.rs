@@ -5,7 +5,8 @@ use std::collections::BTreeMap;
 
 use super::worker::Worker;
 use crate::model::{self, Preset, Waveform};
-use crate::render::{Camera, CameraPreset, Overlays};
+use crate::render::{Camera, CameraPreset};
+use crate::view::Overlays;
 
 /// The paper's five cases (Sec. 6–7): 750 V pulsating at these frequencies.
 pub const PAPER_FREQUENCIES_HZ: [f64; 5] = [0.5, 1.0, 2.0, 5.0, 10.0];

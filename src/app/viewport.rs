@@ -5,9 +5,10 @@ use egui::{Sense, Ui};
 
 use crate::model::Preset;
 use crate::render::renderer::Renderer;
-use crate::render::{Camera, CameraPreset, Gpu, OffscreenTarget, Overlays, Scene};
+use crate::render::{Camera, CameraPreset, Gpu, OffscreenTarget};
 use crate::sim::Snapshot;
 use crate::sim::layout::Layout;
+use crate::view::{Overlays, build_scene};
 
 /// GPU resources of the viewport.
 pub struct Viewport {
@@ -91,7 +92,7 @@ impl Viewport {
         let Some((target, id)) = &self.target else {
             return;
         };
-        let scene = Scene::build(preset, layout, snap, trace, overlays);
+        let scene = build_scene(preset, layout, snap, trace, overlays);
         self.renderer.render(
             &self.gpu.device,
             &self.gpu.queue,

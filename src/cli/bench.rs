@@ -68,7 +68,8 @@ fn errors(a: &[f64], reference: &[f64]) -> (f64, f64) {
 }
 
 fn bench_render(preset: &Preset) -> anyhow::Result<()> {
-    use acmlab::render::{Camera, CameraPreset, FrameRenderer, Overlays};
+    use acmlab::render::{Camera, CameraPreset};
+    use acmlab::view::{FrameRenderer, Overlays};
     let mut sim = Simulation::new(preset)?;
     let mut snaps = Vec::new();
     for i in 0..120 {

@@ -7,10 +7,9 @@ use std::sync::mpsc;
 use std::time::Instant;
 
 use acmlab::io::AtomicFile;
-use acmlab::render::{
-    Camera, CameraPreset, FrameRenderer, LayerColoring, Overlays, offscreen::MAX_SIDE,
-};
+use acmlab::render::{Camera, CameraPreset, offscreen::MAX_SIDE};
 use acmlab::sim::{Simulation, Snapshot};
+use acmlab::view::{FrameRenderer, LayerColoring, Overlays};
 use anyhow::{Context, anyhow};
 
 use super::InputError;

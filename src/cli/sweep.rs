@@ -3,9 +3,9 @@
 use std::path::PathBuf;
 
 use acmlab::io::AtomicFile;
-use acmlab::render::chart::{Series, SweepChart};
 use acmlab::sim::{LinearModel, SimOptions, numerical_damping_ratio};
 use acmlab::sweep::{linear_response, log_frequencies, sweep, to_table};
+use acmlab::view::sweep_chart::{Series, SweepChart};
 use anyhow::anyhow;
 
 use super::InputError;

@@ -9,8 +9,9 @@
 
 use serde::Serialize;
 
+use super::error::SimError;
 use super::modes::ModalAnalysis;
-use super::simulation::{SimError, Simulation};
+use super::statics;
 use crate::analytic::{Oscillator, Regime};
 use crate::excitation::Excitation;
 use crate::model::{Derived, Preset};
@@ -188,5 +189,5 @@ impl FlapAnalogue {
 
 /// The static flap angle of `preset` at a held voltage, ° (condensed statics).
 pub fn static_flap_deg(preset: &Preset, voltage_v: f64) -> Result<f64, SimError> {
-    Ok(Simulation::static_flap_angle_rad(preset, voltage_v)?.to_degrees())
+    Ok(statics::static_flap_angle_rad(preset, voltage_v)?.to_degrees())
 }

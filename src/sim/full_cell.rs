@@ -8,8 +8,8 @@
 use glam::DVec2;
 use rapier3d_f64::prelude::*;
 
-use super::build::{Link, LinkKind, Mechanism, SpringDof, Traction};
 use super::layout::{Chain, PlanarMass, rotate};
+use super::mechanism::{Link, LinkKind, Mechanism, SpringDof, Traction};
 use super::rapier_util::{
     Dof, insert_dynamic, planar_pin, planar_pose, plate_mass_properties, prismatic_x, revolute_z,
 };

@@ -12,8 +12,9 @@ use glam::DVec2;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use num_complex::Complex64;
 
+use super::error::SimError;
 use super::layout::{Chain, rotate};
-use super::simulation::{SimError, Simulation};
+use super::statics;
 use super::statics::{Configuration, Statics, StaticsError};
 use crate::model::{Derived, Preset};
 
@@ -81,7 +82,7 @@ impl LinearModel {
     /// Linearises the condensed mechanism of a validated preset about its static equilibrium
     /// with `held_voltage_v` on both MFCs.
     pub fn condensed(preset: &Preset, held_voltage_v: f64) -> Result<Self, SimError> {
-        let equilibrium = Simulation::static_configuration(preset, held_voltage_v)?;
+        let equilibrium = statics::static_configuration(preset, held_voltage_v)?;
         let derived = Derived::new(preset);
         let layout = super::layout::Layout::new(preset);
         let statics = Statics::new(&layout, derived.layer_offset_m, held_voltage_v);

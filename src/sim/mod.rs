@@ -4,19 +4,30 @@
 pub mod analogue;
 pub mod build;
 pub mod cell_rig;
+pub mod condensed_cell;
+pub mod energy;
+pub mod error;
 pub mod full_cell;
+pub mod integrator;
 pub mod layout;
 pub mod linearize;
+pub mod mechanism;
 pub mod modes;
+pub mod options;
 pub mod piezo_drive;
 pub mod rapier_util;
 pub mod recorder;
+pub mod relax;
 pub mod simulation;
+pub mod snapshot;
 pub mod statics;
 
 pub use analogue::{FlapAnalogue, OperatingPoint};
+pub use energy::Energies;
+pub use error::SimError;
+pub use integrator::{Integrator, numerical_damping_ratio};
 pub use linearize::LinearModel;
 pub use modes::{ModalAnalysis, Mode};
-pub use simulation::{
-    Energies, SimError, SimOptions, Simulation, Snapshot, numerical_damping_ratio,
-};
+pub use options::SimOptions;
+pub use simulation::Simulation;
+pub use snapshot::Snapshot;

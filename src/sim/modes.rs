@@ -7,8 +7,8 @@ use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen};
 use num_complex::Complex64;
 use serde::Serialize;
 
+use super::error::SimError;
 use super::linearize::LinearModel;
-use super::simulation::SimError;
 use super::statics::Configuration;
 use crate::model::Preset;
 

@@ -272,3 +272,24 @@ impl<'a> Statics<'a> {
         }
     }
 }
+
+/// The condensed statics configuration of a validated preset with `voltage_v` held on both
+/// MFCs (from the 0-V equilibrium, so the branch is the one every run starts on).
+pub fn static_configuration(
+    preset: &crate::model::Preset,
+    voltage_v: f64,
+) -> Result<Configuration, StaticsError> {
+    let layout = Layout::new(preset);
+    let d = crate::model::Derived::new(preset);
+    let zero = Statics::new(&layout, d.layer_offset_m, 0.0);
+    let start = zero.solve(&zero.rest_configuration())?;
+    Statics::new(&layout, d.layer_offset_m, voltage_v).solve(&start)
+}
+
+/// The static flap angle of a validated preset with `voltage_v` held, rad.
+pub fn static_flap_angle_rad(
+    preset: &crate::model::Preset,
+    voltage_v: f64,
+) -> Result<f64, StaticsError> {
+    Ok(static_configuration(preset, voltage_v)?.flap_angle_rad)
+}

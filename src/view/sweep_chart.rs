@@ -4,7 +4,7 @@
 
 use image::{Rgba, RgbaImage};
 
-use super::hud::Hud;
+use crate::render::hud::Hud;
 
 /// A series to draw.
 pub struct Series<'a> {

@@ -1,12 +1,13 @@
 //! Frames of a run: a GPU, a renderer, a target and the HUD, turning snapshots into images.
 
-use super::camera::Camera;
-use super::gpu::{Gpu, RenderError};
-use super::hud::Hud;
-use super::offscreen::OffscreenTarget;
-use super::renderer::Renderer;
-use super::scene::{Overlays, Scene};
+use super::mechanism_scene::build_scene;
+use super::overlays::Overlays;
 use crate::model::Preset;
+use crate::render::camera::Camera;
+use crate::render::gpu::{Gpu, RenderError};
+use crate::render::hud::Hud;
+use crate::render::offscreen::OffscreenTarget;
+use crate::render::renderer::Renderer;
 use crate::sim::Snapshot;
 use crate::sim::layout::Layout;
 
@@ -31,7 +32,7 @@ impl FrameRenderer {
         let target = OffscreenTarget::new(&gpu, width, height, msaa);
         let renderer = Renderer::new(
             &gpu.device,
-            super::offscreen::COLOR_FORMAT,
+            crate::render::offscreen::COLOR_FORMAT,
             target.sample_count,
         );
         Self {
@@ -59,7 +60,7 @@ impl FrameRenderer {
         overlays: &Overlays,
         with_hud: bool,
     ) -> Result<image::RgbaImage, RenderError> {
-        let scene = Scene::build(preset, layout, snap, trace, overlays);
+        let scene = build_scene(preset, layout, snap, trace, overlays);
         let mut img = self
             .target
             .render_rgba(&self.gpu, &mut self.renderer, &scene, camera)?;
@@ -81,7 +82,7 @@ impl FrameRenderer {
         overlays: &Overlays,
         hud_lines: &[String],
     ) -> Result<image::RgbaImage, RenderError> {
-        let scene = Scene::build(preset, layout, snap, &[], overlays);
+        let scene = build_scene(preset, layout, snap, &[], overlays);
         let mut img = self
             .target
             .render_rgba(&self.gpu, &mut self.renderer, &scene, camera)?;

@@ -1,0 +1,116 @@
+//! How rapier's implicit joint springs are used as a second-order scheme: damping
+//! compensation (explicit stiffness) and damper centring, and the exciter's timing in a step.
+
+use rapier3d_f64::prelude::*;
+
+use super::error::SimError;
+use super::mechanism::SpringDof;
+use super::options::SimOptions;
+use super::piezo_drive::PiezoDrive;
+use super::rapier_util::set_spring_damper;
+
+/// How rapier's multibody integrator is used for the spring-dampers (all in one step of dt).
+///
+/// rapier integrates a joint spring K and damper d implicitly: M·Δv/dt = f − K·(q + dt·v⁺ − r) − d·v⁺,
+/// then q⁺ = q + dt·v⁺. Setting the damper to d = C − β·K·dt removes β of the spring's implicit
+/// velocity term (its numerical damping, ≈ ω·dt/2 per mode); β = 1 leaves the stiffness explicit
+/// and the damping implicit, a symplectic-Euler (leapfrog) scheme for the elastic forces.
+/// Its remaining first-order error is the damper acting on v⁺ (half a step late): an armature
+/// of −γ·C·dt/2 turns that into the trapezoidal −C·(v + v⁺)/2 for γ = 1 (second order).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Integrator {
+    /// Time step, s.
+    pub dt_s: f64,
+    /// Share β of the spring's implicit velocity term removed.
+    pub beta: f64,
+    /// Share γ of the damper centred by the armature correction.
+    pub gamma: f64,
+}
+
+impl Integrator {
+    /// Centring γ_j actually used on a spring-damper: the global γ, limited so that explicit
+    /// stiffness stays stable (per DoF: dt²·K < 2·M + (1 − γ)·C·dt, with a safety factor 2).
+    pub fn centering(&self, s: &SpringDof) -> f64 {
+        let (k, c, h) = (s.stiffness(), s.damping(), self.dt_s);
+        if c <= 0.0 {
+            return 0.0;
+        }
+        let limit = 1.0 - 2.0 * (h * h * k - 2.0 * s.effective_inertia) / (c * h);
+        self.gamma * limit.clamp(0.0, 1.0)
+    }
+
+    /// When in the step [t, t+dt] to evaluate the exciter for the spring and for the damper term
+    /// of a spring-damper with centring `gamma`.
+    pub fn drive_times(&self, t: f64, gamma: f64) -> (f64, f64) {
+        let dt = self.dt_s;
+        (
+            t + (1.0 - self.beta) * dt,
+            t + (1.0 - 0.5 * self.beta - 0.5 * gamma).max(0.0) * dt,
+        )
+    }
+
+    /// Sets a spring-damper for the step starting at `t`: stiffness K, the rest shifted by the
+    /// exciter's pull (K·r' = K·r + lever·(k_l·x3 + d_l·ẋ3)), the compensated damping and the
+    /// centring armature.
+    pub fn drive(
+        &self,
+        world: &mut PhysicsWorld,
+        s: &SpringDof,
+        input: &PiezoDrive,
+        t: f64,
+    ) -> Result<(), SimError> {
+        let gamma = self.centering(s);
+        let (t_spring, t_damper) = self.drive_times(t, gamma);
+        let (x3, x3_rate) = s.traction.map_or((0.0, 0.0), |tr| {
+            let g = tr.stroke_per_volt_m_per_v;
+            (
+                g * input.effective_v(t_spring),
+                g * input.effective_and_rate(t_damper).1,
+            )
+        });
+        self.set(world, s, x3, x3_rate, gamma)
+    }
+
+    /// Sets a spring-damper with the exciter at (x3, ẋ3).
+    pub fn set(
+        &self,
+        world: &mut PhysicsWorld,
+        s: &SpringDof,
+        x3: f64,
+        x3_rate: f64,
+        gamma: f64,
+    ) -> Result<(), SimError> {
+        let k = s.stiffness();
+        let c = s.damping();
+        let (drive_k, drive_d) = s.traction.map_or((0.0, 0.0), |t| {
+            (t.lever * t.stiffness_n_per_m, t.lever * t.damping_n_s_per_m)
+        });
+        let rest = if k > 0.0 {
+            s.rest + (drive_k * x3 + drive_d * x3_rate) / k
+        } else {
+            s.rest
+        };
+        let damping = c - self.beta * k * self.dt_s;
+        let armature = -0.5 * gamma * c * self.dt_s;
+        set_spring_damper(
+            world,
+            s.joint,
+            s.dof,
+            k,
+            rest - s.coord_at_zero,
+            damping,
+            armature,
+        )
+        .ok_or_else(|| SimError::Internal("stale joint handle".into()))
+    }
+}
+
+/// Numerical damping ratio the integrator adds to a mode of `frequency_hz`: the share 1 − β of
+/// the springs' backward-Euler velocity term gives ζ_num ≈ (1 − β)·ω·dt/2.
+pub fn numerical_damping_ratio(options: &SimOptions, frequency_hz: f64) -> f64 {
+    (1.0 - options.damping_compensation).max(0.0)
+        * std::f64::consts::TAU
+        * frequency_hz
+        * options.time_step_s
+        / 2.0
+}

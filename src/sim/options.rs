@@ -1,0 +1,52 @@
+//! Numerical options of a run: cell model, time step and the integration scheme's factors,
+//! with the shipped defaults.
+
+use crate::model::{CellFidelity, Preset};
+
+/// Shipped time step of the condensed model, s (see the accuracy table in the README).
+pub const DEFAULT_DT_CONDENSED_S: f64 = 2.0e-3;
+/// Shipped time step of the full-cell model, s.
+pub const DEFAULT_DT_FULL_S: f64 = 1.0e-3;
+/// Shipped damping compensation β: the dampers are set to C − β·K·dt, so that with β = 1 the
+/// stiffness acts explicitly (no numerical damping) while the damping stays implicit.
+pub const DEFAULT_DAMPING_COMPENSATION: f64 = 1.0;
+/// Shipped damper centring γ (see [`Integrator`]).
+pub const DEFAULT_DAMPING_CENTERING: f64 = 1.0;
+
+/// Numerical options of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimOptions {
+    /// Cell model.
+    pub fidelity: CellFidelity,
+    /// Time step, s.
+    pub time_step_s: f64,
+    /// Damping compensation β (0 = rapier's backward Euler springs, 1 = explicit stiffness).
+    pub damping_compensation: f64,
+    /// Damper centring γ (0 = implicit on the end-of-step velocity, 1 = trapezoidal).
+    pub damping_centering: f64,
+    /// PGS iterations for the loop closures.
+    pub pgs_iterations: usize,
+}
+
+impl SimOptions {
+    /// The options a preset's `[simulation]` table asks for, with the shipped defaults.
+    pub fn from_preset(preset: &Preset) -> Self {
+        let fidelity = preset.simulation.cells;
+        let default_dt = match fidelity {
+            CellFidelity::Condensed => DEFAULT_DT_CONDENSED_S,
+            CellFidelity::Full => DEFAULT_DT_FULL_S,
+        };
+        // Never coarser than 20 steps per excitation period.
+        let dt = preset
+            .simulation
+            .time_step_s
+            .unwrap_or_else(|| default_dt.min(0.05 / preset.excitation.frequency_hz));
+        Self {
+            fidelity,
+            time_step_s: dt,
+            damping_compensation: DEFAULT_DAMPING_COMPENSATION,
+            damping_centering: DEFAULT_DAMPING_CENTERING,
+            pgs_iterations: 16,
+        }
+    }
+}
