@@ -1,6 +1,7 @@
 //! The interactive lab window (eframe + wgpu + egui): only wiring of the simulation worker,
 //! the renderer and the panels.
 
+pub mod damping_meter;
 pub mod hysteresis_panel;
 pub mod modes_panel;
 pub mod panels;
@@ -110,6 +111,7 @@ pub struct LabApp {
     exit_screenshot: ExitScreenshot,
     sweep: sweep_panel::SweepPanel,
     modes: modes_panel::ModesPanel,
+    damping_meter: damping_meter::DampingMeter,
     screenshots: (
         std::sync::mpsc::Sender<std::sync::Arc<egui::ColorImage>>,
         std::sync::mpsc::Receiver<std::sync::Arc<egui::ColorImage>>,
@@ -163,6 +165,7 @@ impl LabApp {
             ),
             options,
             sweep: sweep_panel::SweepPanel::default(),
+            damping_meter: damping_meter::DampingMeter::default(),
             screenshots: std::sync::mpsc::channel(),
         }
     }
@@ -352,18 +355,30 @@ impl eframe::App for LabApp {
                         .as_ref()
                         .map_or("no GPU".to_string(), |v| v.adapter_name()),
                 );
-                if let Ok(a) = &self.state.analogue {
-                    let zeta = a.damping_ratio;
-                    let zeta_num = crate::sim::numerical_damping_ratio(
-                        &crate::sim::SimOptions::from_preset(&self.state.preset),
-                        a.natural_frequency_hz,
-                    );
-                    ui.separator();
-                    let meter = format!("ζ_num {zeta_num:.1e} vs ζ {zeta:.3}");
-                    if zeta_num > 0.1 * zeta {
-                        ui.label(RichText::new(meter).color(Color32::YELLOW));
-                    } else {
-                        ui.label(meter);
+                ui.separator();
+                match self.damping_meter.reading(&self.state.preset, &ctx) {
+                    None => {
+                        ui.label("ζ_num: measuring…");
+                    }
+                    Some(Err(e)) => {
+                        ui.label(format!("ζ_num: {e}"));
+                    }
+                    Some(Ok(m)) => {
+                        let meter = format!(
+                            "ζ_num {:+.1e} of ζ {:.3} ({:+.1} %)",
+                            m.numerical(),
+                            m.zeta_reference,
+                            100.0 * m.share()
+                        );
+                        let hover = format!(
+                            "flap-mode damping identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
+                            m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
+                        );
+                        if m.share().abs() > 0.1 {
+                            ui.label(RichText::new(meter).color(Color32::YELLOW)).on_hover_text(hover);
+                        } else {
+                            ui.label(meter).on_hover_text(hover);
+                        }
                     }
                 }
                 if let Some(e) = &error {

@@ -8,7 +8,7 @@ use std::time::Instant;
 use acmlab::model::{CellFidelity, Preset};
 use acmlab::sim::{SimOptions, Simulation};
 
-use super::common::{PresetArgs, load_preset};
+use super::common::{PresetArgs, check_range, load_preset};
 
 #[derive(clap::Args, Debug)]
 pub struct BenchArgs {
@@ -135,6 +135,10 @@ fn bench_render(preset: &Preset) -> anyhow::Result<()> {
 }
 
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
+    check_range("--duration", args.duration, 0.1, 3600.0, "s")?;
+    for &dt in &args.dts {
+        check_range("--dts", dt, 1e-5, 1e-2, "s")?;
+    }
     if args.render {
         return bench_render(&load_preset(&args.preset, &[])?);
     }

@@ -30,6 +30,7 @@ pub struct CompareArgs {
 }
 
 pub fn run(args: CompareArgs) -> anyhow::Result<()> {
+    super::common::check_range("--offset", args.offset, -3600.0, 3600.0, "s")?;
     let measured = load_measured(&args.measured).map_err(|e| InputError(anyhow::Error::new(e)))?;
     let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let end = measured.t_s.last().copied().unwrap_or(0.0) + args.offset;

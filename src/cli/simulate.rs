@@ -152,6 +152,11 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     let csv_file = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     let json_file = args.json.as_deref().map(AtomicFile::create).transpose()?;
 
+    // The numerical-damping meter runs on the other core while the run steps.
+    let meter = {
+        let (p, o) = (preset.clone(), options);
+        std::thread::spawn(move || acmlab::sim::numerical_damping::measure(&p, o))
+    };
     let built = Instant::now();
     let mut sim =
         Simulation::with_options(&preset, options).context("cannot start the simulation")?;
@@ -177,16 +182,26 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     let t = rec.series("t_s").unwrap_or_default();
     let flap = rec.series("flap_deg").unwrap_or_default();
     let analogue = FlapAnalogue::for_excitation(&preset, sim.excitation())?;
+    let (beta_range, gamma_range) = sim.effective_scheme();
+    let range = |(lo, hi): (f64, f64)| {
+        if (hi - lo).abs() < 5e-4 {
+            format!("{lo:.3}")
+        } else {
+            format!("{lo:.3} … {hi:.3}")
+        }
+    };
     let summary = summarize(&t, &flap, sim.excitation(), &analogue.oscillator());
     let energies = sim.energies();
     let residual = energies.residual_j(sim.initial_mechanical_energy_j());
     println!(
-        "rapier3d multibody, {} cells ({} DoF), dt = {} s, β = {}, γ = {}",
+        "rapier3d multibody, {} cells ({} DoF), dt = {} s, β = {} (per joint {}), γ = {} (per joint {}, limited for stability)",
         options.fidelity,
         sim.degrees_of_freedom(),
         options.time_step_s,
         options.damping_compensation,
-        options.damping_centering
+        range(beta_range),
+        options.damping_centering,
+        range(gamma_range),
     );
     println!(
         "input: {} {} V at {} Hz, {} cycles; {duration} s simulated; start (0-V equilibrium) φ = {:.3}°",
@@ -241,6 +256,25 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         residual,
         100.0 * residual / energies.exciter_work_j.abs().max(1e-30)
     );
+    let meter = meter
+        .join()
+        .map_err(|_| anyhow::anyhow!("the damping meter thread panicked"))?;
+    match &meter {
+        Ok(m) => println!(
+            "numerical damping of the flap mode: ζ(dt = {} s) − ζ(dt = {} s) = {:+.2e} ({:+.2} % of ζ = {:.4}){}",
+            m.time_step_s,
+            m.reference_step_s,
+            m.numerical(),
+            100.0 * m.share(),
+            m.zeta_reference,
+            if m.share().abs() > 0.1 {
+                "  WARNING: more than 10 % of ζ is numerical"
+            } else {
+                ""
+            }
+        ),
+        Err(e) => println!("numerical damping of the flap mode: not measured ({e})"),
+    }
     println!("wall time {wall_s:.3} s (+ {build_s:.3} s to build), real-time factor {rtf:.1}×");
 
     if let Some(file) = csv_file {
@@ -257,6 +291,9 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             "degrees_of_freedom": sim.degrees_of_freedom(),
             "time_step_s": options.time_step_s,
             "damping_compensation": options.damping_compensation,
+            "damping_compensation_per_joint": [beta_range.0, beta_range.1],
+            "damping_centering": options.damping_centering,
+            "damping_centering_per_joint": [gamma_range.0, gamma_range.1],
             "duration_s": duration,
             "equilibrium_flap_deg": sim.equilibrium_flap_angle_rad().to_degrees(),
             "exciter_work_j": energies.exciter_work_j,
@@ -264,6 +301,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             "energy_residual_j": residual,
             "wall_time_s": wall_s,
             "real_time_factor": rtf,
+            "numerical_damping": meter.as_ref().ok(),
         });
         file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
         println!("wrote {path}");

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use acmlab::io::AtomicFile;
-use acmlab::sim::{LinearModel, SimOptions, numerical_damping_ratio};
+use acmlab::sim::{LinearModel, SimOptions};
 use acmlab::sweep::{linear_response, log_frequencies, sweep, to_table};
 use acmlab::view::sweep_chart::{Series, SweepChart};
 use anyhow::anyhow;
@@ -81,10 +81,7 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     }
     let analogue = acmlab::sim::FlapAnalogue::of(&preset)?;
     let osc = analogue.oscillator();
-    let zeta_num = numerical_damping_ratio(
-        &SimOptions::from_preset(&preset),
-        osc.natural_frequency_hz(),
-    );
+    let meter = acmlab::sim::numerical_damping::measure(&preset, SimOptions::from_preset(&preset))?;
     println!(
         "{:>10} {:>10} {:>12} {:>10} {:>12}",
         "f Hz", "mean °", "amplitude °", "lag °", "analytic °"
@@ -108,9 +105,11 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
         );
     }
     println!(
-        "numerical damping of the flap mode at the time step used: ζ_num = {zeta_num:.2e} vs ζ = {}{}",
-        osc.damping_ratio,
-        if zeta_num > 0.1 * osc.damping_ratio {
+        "numerical damping of the flap mode at dt = {} s: ζ(dt) − ζ(finer) = {:+.2e} vs ζ = {:.4}{}",
+        meter.time_step_s,
+        meter.numerical(),
+        meter.zeta_reference,
+        if meter.share().abs() > 0.1 {
             "  WARNING: more than 10 % of ζ"
         } else {
             ""

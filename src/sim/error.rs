@@ -17,12 +17,16 @@ pub enum SimError {
         gap_mm: f64,
     },
     /// The state became non-finite or its energy blew up.
-    #[error("the simulation diverged at t = {time_s:.4} s ({reason}); try a smaller time step")]
+    #[error(
+        "the simulation diverged at t = {time_s:.4} s ({reason}); try a smaller time step, e.g. --dt {suggested_dt_s:e} (--set simulation.time_step_s={suggested_dt_s:e})"
+    )]
     Diverged {
         /// Simulated time, s.
         time_s: f64,
         /// What was seen.
         reason: String,
+        /// A time step to try, s.
+        suggested_dt_s: f64,
     },
     /// The pre-roll to the static equilibrium did not come to rest.
     #[error(
@@ -36,6 +40,9 @@ pub enum SimError {
         /// Rest threshold, J.
         threshold_j: f64,
     },
+    /// Numerical options outside their ranges.
+    #[error("numerical options: {0}")]
+    InvalidOptions(String),
     /// The hysteresis model could not be built from the preset.
     #[error("hysteresis: {0}")]
     Hysteresis(String),

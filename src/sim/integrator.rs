@@ -5,7 +5,6 @@ use rapier3d_f64::prelude::*;
 
 use super::error::SimError;
 use super::mechanism::SpringDof;
-use super::options::SimOptions;
 use super::piezo_drive::PiezoDrive;
 use super::rapier_util::set_spring_damper;
 
@@ -39,13 +38,25 @@ impl Integrator {
         self.gamma * limit.clamp(0.0, 1.0)
     }
 
+    /// Compensation β_j actually used on a spring-damper: the global β, limited so that the
+    /// damper rapier integrates, C − β_j·K·dt, never goes negative. A joint whose own damping
+    /// cannot absorb the explicit stiffness (an undamped CFC, `passive_damping_grade = 0`)
+    /// keeps that share of rapier's implicit spring: stable, with some numerical damping.
+    pub fn compensation(&self, s: &SpringDof) -> f64 {
+        let (k, c) = (s.stiffness(), s.damping());
+        if k <= 0.0 {
+            return self.beta;
+        }
+        self.beta.min(c / (k * self.dt_s)).max(0.0)
+    }
+
     /// When in the step [t, t+dt] to evaluate the exciter for the spring and for the damper term
-    /// of a spring-damper with centring `gamma`.
-    pub fn drive_times(&self, t: f64, gamma: f64) -> (f64, f64) {
+    /// of a spring-damper with compensation `beta` and centring `gamma`.
+    pub fn drive_times(&self, t: f64, beta: f64, gamma: f64) -> (f64, f64) {
         let dt = self.dt_s;
         (
-            t + (1.0 - self.beta) * dt,
-            t + (1.0 - 0.5 * self.beta - 0.5 * gamma).max(0.0) * dt,
+            t + (1.0 - beta) * dt,
+            t + (1.0 - 0.5 * beta - 0.5 * gamma).max(0.0) * dt,
         )
     }
 
@@ -60,7 +71,7 @@ impl Integrator {
         t: f64,
     ) -> Result<(), SimError> {
         let gamma = self.centering(s);
-        let (t_spring, t_damper) = self.drive_times(t, gamma);
+        let (t_spring, t_damper) = self.drive_times(t, self.compensation(s), gamma);
         let (x3, x3_rate) = s.traction.map_or((0.0, 0.0), |tr| {
             let g = tr.stroke_per_volt_m_per_v;
             (
@@ -90,7 +101,7 @@ impl Integrator {
         } else {
             s.rest
         };
-        let damping = c - self.beta * k * self.dt_s;
+        let damping = (c - self.compensation(s) * k * self.dt_s).max(0.0);
         let armature = -0.5 * gamma * c * self.dt_s;
         set_spring_damper(
             world,
@@ -103,14 +114,4 @@ impl Integrator {
         )
         .ok_or_else(|| SimError::Internal("stale joint handle".into()))
     }
-}
-
-/// Numerical damping ratio the integrator adds to a mode of `frequency_hz`: the share 1 − β of
-/// the springs' backward-Euler velocity term gives ζ_num ≈ (1 − β)·ω·dt/2.
-pub fn numerical_damping_ratio(options: &SimOptions, frequency_hz: f64) -> f64 {
-    (1.0 - options.damping_compensation).max(0.0)
-        * std::f64::consts::TAU
-        * frequency_hz
-        * options.time_step_s
-        / 2.0
 }

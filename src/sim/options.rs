@@ -29,6 +29,30 @@ pub struct SimOptions {
 }
 
 impl SimOptions {
+    /// Checks the numbers a caller may have set by hand: a finite time step within
+    /// 1e-6 … 0.01 s, β and γ within 0 … 1, 1 … 256 PGS iterations.
+    pub fn validate(&self) -> Result<(), String> {
+        let dt = self.time_step_s;
+        if !(dt.is_finite() && (1e-6..=1e-2).contains(&dt)) {
+            return Err(format!("time step = {dt} s: must be within 1e-6 … 0.01 s"));
+        }
+        for (name, v) in [
+            ("damping compensation β", self.damping_compensation),
+            ("damper centring γ", self.damping_centering),
+        ] {
+            if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+                return Err(format!("{name} = {v}: must be within 0 … 1"));
+            }
+        }
+        if !(1..=256).contains(&self.pgs_iterations) {
+            return Err(format!(
+                "PGS iterations = {}: must be within 1 … 256",
+                self.pgs_iterations
+            ));
+        }
+        Ok(())
+    }
+
     /// The options a preset's `[simulation]` table asks for, with the shipped defaults.
     pub fn from_preset(preset: &Preset) -> Self {
         let fidelity = preset.simulation.cells;
@@ -36,11 +60,17 @@ impl SimOptions {
             CellFidelity::Condensed => DEFAULT_DT_CONDENSED_S,
             CellFidelity::Full => DEFAULT_DT_FULL_S,
         };
-        // Never coarser than 20 steps per excitation period.
+        // Never coarser than 20 steps per period of the highest excitation frequency (a chirp's
+        // end may be above its start).
+        let e = &preset.excitation;
+        let f_max = match (e.waveform, e.chirp_end_frequency_hz) {
+            (crate::model::Waveform::Chirp, Some(f1)) => e.frequency_hz.max(f1),
+            _ => e.frequency_hz,
+        };
         let dt = preset
             .simulation
             .time_step_s
-            .unwrap_or_else(|| default_dt.min(0.05 / preset.excitation.frequency_hz));
+            .unwrap_or_else(|| default_dt.min(0.05 / f_max));
         Self {
             fidelity,
             time_step_s: dt,

@@ -64,6 +64,7 @@ pub fn relax_to_equilibrium(
                 return Err(SimError::Diverged {
                     time_s: i as f64 * dt_s,
                     reason: "non-finite state while finding the equilibrium".into(),
+                    suggested_dt_s: 0.25 * dt_s,
                 });
             }
             if i as f64 * dt_s > 1.0 && last_ke < threshold {

@@ -34,6 +34,7 @@ pub struct Simulation {
     initial_mechanical_j: f64,
     initial_gravitational_j: f64,
     equilibrium_flap_angle_rad: f64,
+    energy_scale_j: f64,
     dofs: Vec<DofState>,
     recorder: Recorder,
     record_every: u64,
@@ -48,6 +49,7 @@ impl Simulation {
 
     /// As [`Simulation::new`] with explicit numerical options.
     pub fn with_options(preset: &Preset, options: SimOptions) -> Result<Self, SimError> {
+        options.validate().map_err(SimError::InvalidOptions)?;
         let layout = Layout::new(preset);
         let gap = layout.rest_gap_m();
         if gap.is_nan() || gap >= 5e-4 {
@@ -84,6 +86,7 @@ impl Simulation {
             initial_mechanical_j: 0.0,
             initial_gravitational_j: 0.0,
             equilibrium_flap_angle_rad: 0.0,
+            energy_scale_j: 0.0,
             dofs: Vec::new(),
             recorder: Recorder::default(),
             record_every,
@@ -107,6 +110,7 @@ impl Simulation {
         let e = self.energies();
         self.initial_mechanical_j = e.kinetic_j + e.elastic_j + e.gravitational_j;
         self.equilibrium_flap_angle_rad = self.flap_angle_rad();
+        self.energy_scale_j = self.energy_scale_j();
         self.recorder = Recorder::new(self.column_names());
         let row = self.sample_row();
         self.recorder.push(row);
@@ -253,12 +257,14 @@ impl Simulation {
     fn check_divergence(&self) -> Result<(), SimError> {
         let phi = self.flap_angle_rad();
         let ke = self.kinetic_energy_j();
+        // Relative to the mechanism's own energy scale and to what the exciters put in.
+        let limit = 100.0 * (self.energy_scale_j + self.ledger.exciter_work_j.abs());
         let reason = if !phi.is_finite() || !ke.is_finite() {
             Some("non-finite state".to_string())
-        } else if phi.abs() > std::f64::consts::FRAC_PI_2 {
-            Some(format!("flap angle {:.0}°", phi.to_degrees()))
-        } else if ke > 1.0 {
-            Some(format!("kinetic energy {ke:.3e} J"))
+        } else if ke > limit {
+            Some(format!(
+                "kinetic energy {ke:.3e} J, more than 100 × the mechanism's energy scale"
+            ))
         } else {
             None
         };
@@ -266,9 +272,44 @@ impl Simulation {
             Some(reason) => Err(SimError::Diverged {
                 time_s: self.time_s,
                 reason,
+                suggested_dt_s: 0.25 * self.options.time_step_s,
             }),
             None => Ok(()),
         }
+    }
+
+    /// Energy scale of the mechanism, J: every joint spring turned 0.1 rad (an extension 0.1 mm),
+    /// plus its weight lifted 0.1 m.
+    fn energy_scale_j(&self) -> f64 {
+        let springs: f64 = self
+            .mech
+            .springs
+            .iter()
+            .map(|s| {
+                let q = match s.dof {
+                    super::rapier_util::Dof::Angular => 0.1,
+                    super::rapier_util::Dof::Linear => 1e-4,
+                };
+                s.stiffness() * q * q
+            })
+            .sum();
+        let mass: f64 = self.mech.links.iter().map(|l| l.mass.mass_kg).sum();
+        springs + mass * self.layout.gravity_m_s2.abs() * 0.1
+    }
+
+    /// Range (min, max) of the compensation β and centring γ the joints actually run with.
+    pub fn effective_scheme(&self) -> ((f64, f64), (f64, f64)) {
+        let i = self.integrator();
+        let fold = |f: &dyn Fn(&SpringDof) -> f64| {
+            self.mech
+                .springs
+                .iter()
+                .map(f)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v), hi.max(v))
+                })
+        };
+        (fold(&|s| i.compensation(s)), fold(&|s| i.centering(s)))
     }
 
     /// Simulated time, s.
