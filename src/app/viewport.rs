@@ -24,11 +24,7 @@ const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 impl Viewport {
     /// On eframe's device.
     pub fn new(rs: &eframe::egui_wgpu::RenderState) -> Self {
-        let gpu = Gpu {
-            adapter: rs.adapter.clone(),
-            device: rs.device.clone(),
-            queue: rs.queue.clone(),
-        };
+        let gpu = Gpu::shared(rs.adapter.clone(), rs.device.clone(), rs.queue.clone());
         // 2× MSAA keeps a software rasteriser above 20 frames/s; files use 4×.
         let samples = crate::render::gpu::supported_samples(&gpu.adapter, FORMAT, 2);
         let renderer = Renderer::new(&gpu.device, FORMAT, samples);

@@ -5,6 +5,7 @@ mod analytic;
 mod bench;
 mod common;
 mod compare;
+mod frame_sinks;
 mod gui;
 mod modes;
 mod params;

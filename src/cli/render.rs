@@ -3,13 +3,14 @@
 //! the GPU (software rasteriser on GPU-less machines) and encoded on worker threads.
 
 use std::path::{Path, PathBuf};
-use std::sync::mpsc;
 use std::time::Instant;
 
 use acmlab::io::AtomicFile;
 use acmlab::render::{Camera, CameraPreset, offscreen::MAX_SIDE};
 use acmlab::sim::{Simulation, Snapshot};
 use acmlab::view::{FrameRenderer, LayerColoring, Overlays};
+
+use super::frame_sinks::{FrameSinks, which_ffmpeg, write_png};
 use anyhow::{Context, anyhow};
 
 use super::InputError;
@@ -143,31 +144,6 @@ pub struct RenderArgs {
     mode_period: f64,
 }
 
-/// A frame to encode.
-struct Job {
-    index: usize,
-    image: image::RgbaImage,
-}
-
-fn write_png(path: &Path, img: &image::RgbaImage) -> anyhow::Result<()> {
-    let mut file = AtomicFile::create(path)?;
-    let encoder = image::codecs::png::PngEncoder::new_with_quality(
-        &mut file,
-        image::codecs::png::CompressionType::Fast,
-        image::codecs::png::FilterType::Adaptive,
-    );
-    image::ImageEncoder::write_image(
-        encoder,
-        img.as_raw(),
-        img.width(),
-        img.height(),
-        image::ExtendedColorType::Rgba8,
-    )
-    .with_context(|| format!("cannot encode {}", path.display()))?;
-    file.commit()?;
-    Ok(())
-}
-
 /// Checks that `dir` exists (creating it if its parent does) and can be written into.
 fn prepare_dir(dir: &Path) -> anyhow::Result<()> {
     if dir.exists() && !dir.is_dir() {
@@ -289,38 +265,20 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
     progress.finish();
     let sim_s = started.elapsed().as_secs_f64();
 
-    // 2. Render on this thread, encode on workers.
+    // 2. Render on this thread; PNG, GIF and MP4 encoders stream behind bounded queues.
     let mut frames = FrameRenderer::new(args.view.width, args.view.height, args.view.msaa)?;
     eprintln!(
         "rendering on {} ({}× MSAA)",
         frames.gpu.adapter_name(),
         frames.sample_count()
     );
-    let (tx, rx) = mpsc::sync_channel::<Job>(4);
-    let rx = std::sync::Arc::new(std::sync::Mutex::new(rx));
-    let want_gif = gif_file.is_some();
-    let (gif_tx, gif_rx) = mpsc::channel::<Job>();
-    let workers: Vec<_> = (0..2)
-        .map(|_| {
-            let rx = rx.clone();
-            let dir = out.clone();
-            let gif_tx = gif_tx.clone();
-            std::thread::spawn(move || -> anyhow::Result<()> {
-                loop {
-                    let job = match rx.lock() {
-                        Ok(guard) => guard.recv(),
-                        Err(_) => return Err(anyhow!("encoder queue poisoned")),
-                    };
-                    let Ok(job) = job else { return Ok(()) };
-                    write_png(&dir.join(format!("frame_{:05}.png", job.index)), &job.image)?;
-                    if want_gif {
-                        let _ = gif_tx.send(job);
-                    }
-                }
-            })
-        })
-        .collect();
-    drop(gif_tx);
+    let mut sinks = FrameSinks::open(
+        Some(out.clone()),
+        gif_file,
+        args.mp4.clone(),
+        (args.view.width, args.view.height),
+        args.fps,
+    );
     let render_started = Instant::now();
     let mut progress = LateProgress::new(frame_count as u64, "rendering");
     let trace_len = (2.0 * args.fps) as usize;
@@ -336,101 +294,25 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
             &overlays,
             !args.view.no_hud,
         )?;
-        if tx.send(Job { index: i, image }).is_err() {
-            break;
+        if let Err(e) = sinks.push(i, image) {
+            sinks.finish()?;
+            return Err(e);
         }
         progress.set(i as u64 + 1);
     }
-    drop(tx);
-    for w in workers {
-        w.join()
-            .map_err(|_| anyhow!("an encoder thread panicked"))??;
-    }
+    sinks.finish()?;
     progress.finish();
     let render_s = render_started.elapsed().as_secs_f64();
     println!(
-        "wrote {frame_count} frames {}×{} to {} ({:.1} frames/s including PNG encoding; simulation {sim_s:.2} s)",
+        "wrote {frame_count} frames {}×{} to {} ({:.1} frames/s including encoding; simulation {sim_s:.2} s)",
         args.view.width,
         args.view.height,
         out.display(),
         frame_count as f64 / render_s
     );
-    if let Some(file) = gif_file {
-        let path = file.path().display().to_string();
-        let mut jobs: Vec<Job> = gif_rx.iter().collect();
-        jobs.sort_by_key(|j| j.index);
-        write_gif(file, &jobs, args.fps)?;
-        println!("wrote {path}");
+    for f in [&args.gif, &args.mp4].into_iter().flatten() {
+        println!("wrote {}", f.display());
     }
-    if let Some(mp4) = &args.mp4 {
-        encode_mp4(&out, mp4, args.fps)?;
-        println!("wrote {}", mp4.display());
-    }
-    Ok(())
-}
-
-fn write_gif(mut file: AtomicFile, jobs: &[Job], fps: f64) -> anyhow::Result<()> {
-    let Some(first) = jobs.first() else {
-        return Ok(());
-    };
-    let (w, h) = (first.image.width() as u16, first.image.height() as u16);
-    {
-        let mut encoder = gif::Encoder::new(&mut file, w, h, &[]).context("gif")?;
-        encoder.set_repeat(gif::Repeat::Infinite).context("gif")?;
-        let delay = (100.0 / fps).round().max(1.0) as u16;
-        for job in jobs {
-            let mut rgba = job.image.as_raw().clone();
-            let mut frame = gif::Frame::from_rgba_speed(w, h, &mut rgba, 20);
-            frame.delay = delay;
-            encoder.write_frame(&frame).context("gif frame")?;
-        }
-    }
-    file.commit()?;
-    Ok(())
-}
-
-fn which_ffmpeg() -> Option<PathBuf> {
-    std::env::var_os("PATH").and_then(|paths| {
-        std::env::split_paths(&paths)
-            .map(|p| p.join("ffmpeg"))
-            .find(|p| p.is_file())
-    })
-}
-
-fn encode_mp4(dir: &Path, mp4: &Path, fps: f64) -> anyhow::Result<()> {
-    let parent = mp4
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let temp = tempfile::Builder::new()
-        .prefix(".acmlab-")
-        .suffix(".mp4")
-        .tempfile_in(parent)?;
-    let status = std::process::Command::new("ffmpeg")
-        .args([
-            "-loglevel",
-            "error",
-            "-y",
-            "-framerate",
-            &fps.to_string(),
-            "-i",
-        ])
-        .arg(dir.join("frame_%05d.png"))
-        .args([
-            "-pix_fmt",
-            "yuv420p",
-            "-vf",
-            "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-        ])
-        .arg(temp.path())
-        .status()
-        .context("cannot run ffmpeg")?;
-    if !status.success() {
-        return Err(anyhow!("ffmpeg failed ({status})"));
-    }
-    temp.persist(mp4)
-        .map_err(|e| anyhow!("cannot write {}: {}", mp4.display(), e.error))?;
-    acmlab::io::make_readable(mp4);
     Ok(())
 }
 
@@ -497,35 +379,39 @@ fn render_mode(
             args.mode_period
         );
     }
+    if args.mp4.is_some() && which_ffmpeg().is_none() {
+        return Err(InputError(anyhow!(
+            "--mp4 needs ffmpeg on PATH (apt-get install ffmpeg), or leave it out"
+        ))
+        .into());
+    }
     let mut frames = FrameRenderer::new(args.view.width, args.view.height, args.view.msaa)?;
-    let mut jobs = Vec::new();
+    let mut sinks = FrameSinks::open(
+        Some(out.clone()),
+        gif_file,
+        args.mp4.clone(),
+        (args.view.width, args.view.height),
+        args.fps,
+    );
     for i in 0..frame_count {
         let phase = std::f64::consts::TAU * i as f64 / frames_per_period as f64;
         let config = modal.animated(n - 1, args.mode_amplitude.to_radians(), phase);
         let snap = modal.snapshot(&config);
         let img =
             frames.frame_labelled(preset, &modal.linear.layout, &snap, camera, overlays, &hud)?;
-        write_png(&out.join(format!("frame_{i:05}.png")), &img)?;
-        if gif_file.is_some() {
-            jobs.push(Job {
-                index: i,
-                image: img,
-            });
+        if let Err(e) = sinks.push(i, img) {
+            sinks.finish()?;
+            return Err(e);
         }
     }
+    sinks.finish()?;
     println!(
         "wrote {frame_count} frames of mode {n} ({:.4} Hz) to {}",
         mode.natural_frequency_hz,
         out.display()
     );
-    if let Some(file) = gif_file {
-        let path = file.path().display().to_string();
-        write_gif(file, &jobs, args.fps)?;
-        println!("wrote {path}");
-    }
-    if let Some(mp4) = &args.mp4 {
-        encode_mp4(&out, mp4, args.fps)?;
-        println!("wrote {}", mp4.display());
+    for f in [&args.gif, &args.mp4].into_iter().flatten() {
+        println!("wrote {}", f.display());
     }
     Ok(())
 }

@@ -20,6 +20,9 @@ pub enum RenderError {
     /// Reading a frame back failed.
     #[error("cannot read the rendered frame back: {0}")]
     Readback(String),
+    /// The device reported an error (e.g. out of memory for a large frame with many samples).
+    #[error("the graphics device failed: {0} (try a smaller --width/--height or --msaa 1)")]
+    Gpu(String),
 }
 
 /// A device with its queue and the adapter it runs on.
@@ -30,6 +33,8 @@ pub struct Gpu {
     pub device: wgpu::Device,
     /// Its queue.
     pub queue: wgpu::Queue,
+    /// The first error the device reported outside any error scope, kept until taken.
+    errors: std::sync::Arc<std::sync::Mutex<Option<String>>>,
 }
 
 /// One line describing an adapter: name, backend, type, driver.
@@ -73,11 +78,54 @@ impl Gpu {
             message: e.to_string(),
         })?;
         log::info!("rendering on {}", describe(&adapter.get_info()));
-        Ok(Self {
+        Ok(Self::with_error_handler(adapter, device, queue))
+    }
+
+    /// Wraps a device, catching its uncaptured errors (which would otherwise panic).
+    pub fn with_error_handler(
+        adapter: wgpu::Adapter,
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+    ) -> Self {
+        let errors: std::sync::Arc<std::sync::Mutex<Option<String>>> = Default::default();
+        let sink = errors.clone();
+        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut slot) = sink.lock()
+                && slot.is_none()
+            {
+                *slot = Some(
+                    e.to_string()
+                        .lines()
+                        .next()
+                        .unwrap_or("unknown error")
+                        .to_string(),
+                );
+            }
+        }));
+        Self {
             adapter,
             device,
             queue,
-        })
+            errors,
+        }
+    }
+
+    /// Wraps a device someone else owns (eframe's), leaving its error handling as it is.
+    pub fn shared(adapter: wgpu::Adapter, device: wgpu::Device, queue: wgpu::Queue) -> Self {
+        Self {
+            adapter,
+            device,
+            queue,
+            errors: Default::default(),
+        }
+    }
+
+    /// The device's first uncaptured error since the last call, as an error.
+    pub fn check(&self) -> Result<(), RenderError> {
+        match self.errors.lock().ok().and_then(|mut e| e.take()) {
+            Some(message) => Err(RenderError::Gpu(message)),
+            None => Ok(()),
+        }
     }
 
     /// Description of the adapter.

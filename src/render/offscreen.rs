@@ -137,6 +137,7 @@ impl OffscreenTarget {
         scene: &Scene,
         camera: &Camera,
     ) -> Result<image::RgbaImage, RenderError> {
+        gpu.check()?;
         renderer.prepare(
             &gpu.device,
             &gpu.queue,
@@ -180,6 +181,7 @@ impl OffscreenTarget {
         gpu.device
             .poll(wgpu::PollType::wait_indefinitely())
             .map_err(|e| RenderError::Readback(e.to_string()))?;
+        gpu.check()?;
         rx.recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
             .map_err(|e| RenderError::Readback(e.to_string()))?;
