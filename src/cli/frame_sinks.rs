@@ -15,10 +15,12 @@ use anyhow::{Context, anyhow};
 const QUEUE: usize = 3;
 
 type Worker = JoinHandle<anyhow::Result<()>>;
+/// The PNG queue and its encoder threads.
+type PngSink = (SyncSender<(usize, image::RgbaImage)>, Vec<Worker>);
 
 /// The open sinks of one frame sequence.
 pub struct FrameSinks {
-    png: Option<(SyncSender<(usize, image::RgbaImage)>, Vec<Worker>)>,
+    png: Option<PngSink>,
     gif: Option<(
         SyncSender<image::RgbaImage>,
         JoinHandle<anyhow::Result<AtomicFile>>,
@@ -55,7 +57,7 @@ pub fn which_ffmpeg() -> Option<PathBuf> {
     })
 }
 
-fn png_workers(dir: PathBuf) -> (SyncSender<(usize, image::RgbaImage)>, Vec<Worker>) {
+fn png_workers(dir: PathBuf) -> PngSink {
     let (tx, rx) = mpsc::sync_channel::<(usize, image::RgbaImage)>(QUEUE);
     let rx = std::sync::Arc::new(std::sync::Mutex::new(rx));
     let workers = (0..2)
