@@ -42,11 +42,19 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
     }
     let runtime = tempfile::tempdir().expect("tmp");
     let mut app = Command::new(env!("CARGO_BIN_EXE_acmlab"))
-        .args(["--quit-after", "16"])
+        .args([
+            "gui",
+            "--set",
+            "excitation.waveform=\"step\"",
+            "--paused",
+            "--time",
+            "6",
+        ])
+        .args(["--exit-after", "16", "--report-fps"])
         .env("DISPLAY", &display)
         .env("XDG_RUNTIME_DIR", runtime.path())
         .env_remove("WAYLAND_DISPLAY")
-        .stdout(Stdio::null())
+        .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .expect("acmlab starts");
@@ -78,6 +86,14 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
         colours.len()
     );
     assert!(dark_panel > 10_000, "the dark egui panels are missing");
+    // The 3D view shows the mechanism at the paused time: the flap's angle measured from the
+    // picture against the simulation's at t = 6 s (a 750 V step, the flap near 20°).
+    let measured = flap_angle_in_window(&img);
+    let simulated = simulated_flap_deg_at(6.0, runtime.path());
+    assert!(
+        (measured - simulated).abs() <= 1.0,
+        "3D view shows the flap at {measured:.2}°, the simulation has {simulated:.2}°"
+    );
     let deadline = Instant::now() + Duration::from_secs(40);
     let exit = loop {
         if let Some(s) = app.try_wait().expect("status") {
@@ -92,4 +108,94 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
         let _ = e.read_to_string(&mut err);
     }
     assert!(exit.success(), "exit {exit:?}: {err}");
+    let mut out = String::new();
+    if let Some(mut o) = app.stdout.take() {
+        use std::io::Read;
+        let _ = o.read_to_string(&mut out);
+    }
+    assert!(out.contains("frames/s: "), "no --report-fps line: {out}");
+}
+
+/// φ(t) of the same run from `acmlab simulate`, °.
+fn simulated_flap_deg_at(t: f64, runtime: &std::path::Path) -> f64 {
+    let csv = runtime.join("run.csv");
+    let status = Command::new(env!("CARGO_BIN_EXE_acmlab"))
+        .args([
+            "simulate",
+            "--set",
+            "excitation.waveform=\"step\"",
+            "--duration",
+            &t.to_string(),
+            "--csv",
+        ])
+        .arg(&csv)
+        .stdout(Stdio::null())
+        .status()
+        .expect("simulate");
+    assert!(status.success());
+    let mut reader = csv::Reader::from_path(&csv).expect("csv");
+    let last = reader.records().last().expect("rows").expect("row");
+    last[4].parse().expect("flap_deg")
+}
+
+/// The flap's angle in the window's 3D view, °: the view is the largest region of its light
+/// background; the flap plate is the dark line at the right end of the dark (CFC) pixels there,
+/// beyond the actuators' clamp; a least-squares line through it.
+fn flap_angle_in_window(img: &image::RgbImage) -> f64 {
+    let light = |p: &image::Rgb<u8>| p.0.iter().all(|&c| c > 120) && p.0[2] > p.0[0];
+    let (w, h) = img.dimensions();
+    // Columns and rows mostly of the view's background.
+    let cols: Vec<u32> = (0..w)
+        .filter(|&x| (0..h).filter(|&y| light(img.get_pixel(x, y))).count() > (h / 2) as usize)
+        .collect();
+    assert!(
+        cols.len() > 100,
+        "no 3D view found ({} columns)",
+        cols.len()
+    );
+    let (x0, x1) = (cols[0], cols[cols.len() - 1]);
+    let rows: Vec<u32> = (0..h)
+        .filter(|&y| {
+            (x0..x1).filter(|&x| light(img.get_pixel(x, y))).count() > ((x1 - x0) / 2) as usize
+        })
+        .collect();
+    let (y0, y1) = (rows[0], rows[rows.len() - 1]);
+    // Leave out the HUD line at the top of the view.
+    let y0 = y0 + (y1 - y0) / 8;
+    let dark: Vec<(f64, f64)> = (y0..y1)
+        .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            img.get_pixel(x, y)
+                .0
+                .iter()
+                .map(|&c| u32::from(c))
+                .sum::<u32>()
+                < 250
+        })
+        .map(|(x, y)| (f64::from(x), -f64::from(y)))
+        .collect();
+    assert!(
+        dark.len() > 50,
+        "the 3D view is blank ({} dark pixels)",
+        dark.len()
+    );
+    let xmin = dark.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+    let xmax = dark.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
+    let pts: Vec<(f64, f64)> = dark
+        .into_iter()
+        .filter(|p| p.0 > xmax - 0.35 * (xmax - xmin))
+        .collect();
+    assert!(pts.len() > 20, "flap not found ({} pixels)", pts.len());
+    let n = pts.len() as f64;
+    let (mx, my) = (
+        pts.iter().map(|p| p.0).sum::<f64>() / n,
+        pts.iter().map(|p| p.1).sum::<f64>() / n,
+    );
+    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+    for (x, y) in &pts {
+        sxx += (x - mx) * (x - mx);
+        syy += (y - my) * (y - my);
+        sxy += (x - mx) * (y - my);
+    }
+    (0.5 * (2.0 * sxy).atan2(sxx - syy)).to_degrees()
 }

@@ -7,19 +7,40 @@ use predicates::prelude::*;
 use acmlab::excitation::Excitation;
 use acmlab::model::{Derived, Preset};
 
+mod common;
+
 fn acmlab() -> Command {
     Command::cargo_bin("acmlab").expect("binary built")
 }
 
 #[test]
 fn params_prints_the_table2_values() {
+    // Expected values from the paper's equations with the preset's numbers, not from the output:
+    // Eq. 5 k_l = E_a·B_a·H_a/L0, Eq. 6 d_l = 2·D_a·B_a·H_a·√(E_a·ρ_a), Eq. 12 A_a = d33·U·L0/t_IDE.
+    let p = Preset::demonstrator();
+    let a = &p.actuator;
+    let l0 = a.element_lengths_m[1];
+    let k_l_n_per_mm =
+        a.active_youngs_modulus_pa * a.active_width_m * a.active_thickness_m / l0 / 1e3;
+    let d_l_n_per_mm_s = 2.0
+        * a.active_damping_grade
+        * a.active_width_m
+        * a.active_thickness_m
+        * (a.active_youngs_modulus_pa * a.active_density_kg_m3).sqrt()
+        / 1e3;
+    let stroke_mm =
+        a.d33_m_per_v * p.excitation.voltage_amplitude_v * l0 / a.electrode_spacing_m * 1e3;
+    assert!(
+        (k_l_n_per_mm / 16_700.0 - 1.0).abs() < 0.001,
+        "Table 2: 16,700 N/mm"
+    );
     acmlab()
         .arg("params")
         .assert()
         .success()
-        .stdout(predicate::str::contains("16695.2"))
-        .stdout(predicate::str::contains("100.00000"))
-        .stdout(predicate::str::contains("0.02001"));
+        .stdout(predicate::str::contains(format!("{k_l_n_per_mm:.5}")))
+        .stdout(predicate::str::contains(format!("{d_l_n_per_mm_s:.5}")))
+        .stdout(predicate::str::contains(format!("{stroke_mm:.5}")));
 }
 
 #[test]
@@ -92,17 +113,32 @@ fn analytic_csv_matches_the_exact_solution_and_the_summary_is_over_critical() {
     let osc = acmlab::sim::FlapAnalogue::for_excitation(&p, &exc)
         .expect("flap mode")
         .oscillator();
+    // Reference: an independent RK4 integration at 0.1 ms, sampled at the CSV's times.
+    let mut reference = Vec::new();
+    common::rk4(&osc, &exc, gain, 8.0, 1e-4, |t, st| {
+        reference.push((t, st.x))
+    });
     let mut rows = 0;
+    let mut compared = 0;
     for rec in reader.records() {
         let rec = rec.expect("row");
         let t: f64 = rec[0].parse().expect("t");
         let x4: f64 = rec[3].parse().expect("x4");
-        let exact = osc.response(&exc, gain, t).expect("closed form").x;
-        assert!((x4 - exact).abs() <= 1e-12 * gain * 750.0, "t={t}");
+        let k = reference.partition_point(|(tr, _)| *tr < t - 1e-9);
+        if let Some((tr, xr)) = reference.get(k)
+            && (tr - t).abs() < 1e-9
+        {
+            assert!(
+                (x4 - xr).abs() <= 1e-6 * gain * 750.0,
+                "t={t}: {x4} vs RK4 {xr}"
+            );
+            compared += 1;
+        }
         assert!((rec[1].parse::<f64>().expect("u") - exc.voltage_v(t)).abs() < 1e-9);
         rows += 1;
     }
     assert_eq!(rows, 4251, "8.5 s at 2 ms");
+    assert!(compared > 3900, "only {compared} rows compared with RK4");
 }
 
 #[test]

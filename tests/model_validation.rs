@@ -66,15 +66,37 @@ fn torsion_springs_follow_eq2_and_two_in_series_give_the_bending_stiffness() {
 
 #[test]
 fn demonstrator_asset_holds_the_calibrated_values() {
-    let p = Preset::demonstrator();
-    assert_eq!(p.flap.counterweight_mass_kg, 0.04831662);
-    assert_eq!(p.flap.counterweight_position_m, -0.18175361);
-    assert_eq!(
-        p.actuator.element_lengths_m,
-        vec![0.0135, 0.029, 0.029, 0.029, 0.0135]
-    );
-    assert_eq!(p.geometry.frame_clamp_angle_deg, 150.451367);
-    assert_eq!(p.excitation.cycles, 5);
+    // The shipped asset against the design's own file (shared/design/demonstrator.toml): every
+    // table and key the same value, except the [analytic] f0/ζ the design stored and acmlab
+    // now derives from the flap mode.
+    let design_path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/design/demonstrator.toml");
+    let design: toml::Table = std::fs::read_to_string(&design_path)
+        .expect("shared/design/demonstrator.toml")
+        .parse()
+        .expect("design TOML");
+    let asset: toml::Table = model::load::DEMONSTRATOR_TOML.parse().expect("asset TOML");
+    let mut compared = 0;
+    for (table, values) in &design {
+        if table == "analytic" {
+            assert!(
+                asset.get("analytic").is_none(),
+                "the asset must not store [analytic] f0/ζ"
+            );
+            continue;
+        }
+        let (Some(toml::Value::Table(want)), Some(toml::Value::Table(got))) =
+            (Some(values), asset.get(table))
+        else {
+            panic!("[{table}] missing from the asset");
+        };
+        for (key, value) in want {
+            assert_eq!(got.get(key), Some(value), "[{table}] {key}");
+            compared += 1;
+        }
+        assert_eq!(got.len(), want.len(), "[{table}] has extra keys");
+    }
+    assert!(compared >= 35, "only {compared} keys compared");
 }
 
 #[test]

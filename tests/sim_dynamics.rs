@@ -5,6 +5,7 @@ use acmlab::analysis::identify::dominant_frequency_hz;
 use acmlab::analysis::{
     ResponseSummary, fit_free_decay, fit_harmonic, identify_free_decay, summarize,
 };
+use acmlab::excitation::Excitation;
 use acmlab::model::{CellFidelity, Preset};
 use acmlab::sim::FlapAnalogue;
 use acmlab::sim::{SimOptions, Simulation};
@@ -162,14 +163,50 @@ fn under_critical_excitation_follows_the_voltage_in_phase_and_amplified() {
 }
 
 #[test]
-fn exciter_work_balances_energy_change_and_dissipation_within_one_percent() {
+fn exciter_work_balances_energy_change_and_dissipation() {
     let sim = run(&preset(750.0, 2.0, 5), 1.0);
     let e = sim.energies();
     let residual = e.residual_j(sim.initial_mechanical_energy_j());
     assert!(e.exciter_work_j > 0.0);
+    // README: 0.005 % of the work.
     assert!(
-        residual.abs() <= 0.01 * e.exciter_work_j,
-        "{e:?}, residual {residual}"
+        residual.abs() <= 1e-4 * e.exciter_work_j,
+        "{e:?}, residual {residual} ({:.4} % of the work)",
+        100.0 * residual / e.exciter_work_j
+    );
+}
+
+#[test]
+fn a_free_decay_loses_the_work_its_dampers_dissipate() {
+    // Independent of the ledger: after a one-cycle burst (it ends at 0 V with zero rate) the
+    // mechanical energy from the recorded states against the dissipation integrated from the
+    // recorded bend rates and the element dampers of Eq. 3 and 6.
+    let p = preset(750.0, 1.0, 1);
+    let sim = run(&p, 5.0);
+    let r = sim.recorder();
+    let col = |n: &str| r.series(n).expect(n);
+    let t = col("t_s");
+    let (ke, el, gr) = (col("kinetic_j"), col("elastic_j"), col("gravitational_j"));
+    let start = t.partition_point(|&x| x < 1.0 + 1e-9);
+    let last = t.len() - 1;
+    let d = acmlab::model::Derived::new(&p);
+    let mut dissipated = 0.0;
+    for name in ["A0A", "AB"] {
+        for (j, element) in d.elements.iter().enumerate() {
+            let c = element.condensed_damping_n_m_s_per_rad(d.layer_offset_m);
+            let bend = col(&format!("bend_{name}_e{}_deg", j + 1));
+            for i in start + 1..=last {
+                let dt = t[i] - t[i - 1];
+                let rate = (bend[i] - bend[i - 1]).to_radians() / dt;
+                dissipated += c * rate * rate * dt;
+            }
+        }
+    }
+    let lost = (ke[start] + el[start] + gr[start]) - (ke[last] + el[last] + gr[last]);
+    assert!(lost > 1e-3, "lost {lost} J");
+    assert!(
+        (dissipated / lost - 1.0).abs() <= 0.005,
+        "mechanical energy lost {lost:.6e} J vs dissipated {dissipated:.6e} J"
     );
 }
 

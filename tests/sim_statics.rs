@@ -72,7 +72,16 @@ fn zero_volt_equilibrium_is_horizontal_and_stays_there() {
         "drifted to {}°",
         idle.flap_angle_rad().to_degrees()
     );
+    // The pulsating input starts at 0 V with zero rate: the first 10 ms barely move the flap.
     sim.run_until(0.01).expect("runs");
+    let moved = (sim.flap_angle_rad() - sim.equilibrium_flap_angle_rad())
+        .to_degrees()
+        .abs();
+    assert!(moved < 1e-3, "moved {moved}° in the first 10 ms");
+    assert!(
+        idle.energies().kinetic_j < 1e-12,
+        "the idle mechanism moves"
+    );
 }
 
 #[test]
@@ -82,7 +91,8 @@ fn static_angle_is_10_degrees_at_half_and_20_at_full_stroke() {
         let phi = acmlab::sim::statics::static_flap_angle_rad(&p, voltage)
             .expect("statics")
             .to_degrees();
-        assert!((phi / expected - 1.0).abs() <= 0.02, "{voltage} V: {phi}°");
+        // MODEL.md: 10.0° and 20.0° (this model: 10.000°, 20.012°).
+        assert!((phi / expected - 1.0).abs() <= 0.002, "{voltage} V: {phi}°");
     }
 }
 
@@ -100,8 +110,9 @@ fn static_curve_has_the_nonlinearity_of_model_md() {
             .expect("statics")
             .to_degrees();
         let got = phi / (20.0 * share);
+        // MODEL.md gives three digits: within 0.3 % (a straight line would miss 0.905 by 10 %).
         assert!(
-            (got / ratio - 1.0).abs() <= 0.02,
+            (got / ratio - 1.0).abs() <= 0.003,
             "x3/A = {share}: {got} × the straight line, expected {ratio}"
         );
     }

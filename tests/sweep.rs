@@ -105,25 +105,60 @@ fn compare_reads_a_measurement_and_reports_the_rms_error() {
         .expect("runs");
     assert!(out.status.success());
     let mut reader = csv::Reader::from_path(dir.path().join("sim.csv")).expect("csv");
+    // A "measurement": the simulated response shifted 0.1 s earlier in time, offset by +0.5°
+    // and with ±0.2° alternating noise, written with semicolons and decimal commas. With
+    // --offset 0.1 the reported RMS must be √(0.5² + 0.2²) = 0.539°.
     let mut text = String::from("Zeit [s];Winkel [°]\n");
-    for rec in reader.records().step_by(5) {
+    for (k, rec) in reader.records().step_by(5).enumerate() {
         let rec = rec.expect("row");
-        text.push_str(&format!(
-            "{};{}\n",
-            rec[0].replace('.', ","),
-            rec[4].replace('.', ",")
-        ));
+        let t: f64 = rec[0].parse().expect("t");
+        if t < 0.1 {
+            continue;
+        }
+        let phi: f64 = rec[4].parse().expect("phi");
+        let noise = if k % 2 == 0 { 0.2 } else { -0.2 };
+        text.push_str(&format!("{};{}\n", t - 0.1, phi + 0.5 + noise).replace('.', ","));
     }
     std::fs::write(&measured, text).expect("write");
-    Command::cargo_bin("acmlab")
+    let out = Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args([
+            "compare",
+            "--frequency",
+            "2",
+            "--cycles",
+            "3",
+            "--offset",
+            "0.1",
+            "--measured",
+        ])
+        .arg(&measured)
+        .output()
+        .expect("runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    let rms: f64 = stdout
+        .split("RMS difference to the simulation ")
+        .nth(1)
+        .and_then(|r| r.split('°').next())
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or_else(|| panic!("no RMS in {stdout}"));
+    assert!((rms - 0.5385).abs() < 0.003, "RMS {rms}° (expected 0.539°)");
+    // Without the offset the curves are 0.1 s apart: a clearly larger difference.
+    let out = Command::cargo_bin("acmlab")
         .expect("binary")
         .args(["compare", "--frequency", "2", "--cycles", "3", "--measured"])
         .arg(&measured)
-        .assert()
-        .success()
-        .stdout(predicates::str::contains(
-            "RMS difference to the simulation 0.000°",
-        ));
+        .output()
+        .expect("runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let unshifted: f64 = stdout
+        .split("RMS difference to the simulation ")
+        .nth(1)
+        .and_then(|r| r.split('°').next())
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or_else(|| panic!("no RMS in {stdout}"));
+    assert!(unshifted > rms + 0.2, "{unshifted}° vs {rms}°");
     std::fs::write(&measured, "t,a\n0,0\n0.1,zz\n").expect("write");
     Command::cargo_bin("acmlab")
         .expect("binary")

@@ -32,6 +32,8 @@ pub struct GuiOptions {
     pub report_fps: bool,
     /// Start paused.
     pub paused: bool,
+    /// Playback time at the start, s.
+    pub start_time_s: f64,
     /// Save the window to this PNG just before exiting.
     pub screenshot: Option<std::path::PathBuf>,
     /// Side panels open at start (response, modes, hysteresis, measured, view, advanced).
@@ -108,6 +110,8 @@ pub struct LabApp {
     budget: FrameBudget,
     total_frames: u64,
     closing: bool,
+    /// The --time asked for, until the worker has simulated that far.
+    pending_time_s: Option<f64>,
     exit_screenshot: ExitScreenshot,
     sweep: sweep_panel::SweepPanel,
     modes: modes_panel::ModesPanel,
@@ -145,6 +149,7 @@ impl LabApp {
         }
         let mut state = LabState::new(preset.clone(), true);
         state.playback.playing = !options.paused;
+        let pending_time_s = (options.start_time_s > 0.0).then_some(options.start_time_s);
         Self {
             state,
             viewport,
@@ -158,6 +163,7 @@ impl LabApp {
             started: Instant::now(),
             budget: FrameBudget::default(),
             total_frames: 0,
+            pending_time_s,
             closing: false,
             exit_screenshot: ExitScreenshot::default(),
             modes: modes_panel::ModesPanel::showing(
@@ -330,6 +336,12 @@ impl eframe::App for LabApp {
             self.budget.simulation_ms,
             t_read.elapsed().as_secs_f64() * 1e3,
         );
+        if let Some(t) = self.pending_time_s {
+            self.state.playback.time_s = t.min(available);
+            if available >= t || (done && available > 0.0) {
+                self.pending_time_s = None;
+            }
+        }
         self.state.advance(real_dt, available, duration);
         panels::transport_keys(&ctx, &mut self.state, available, SNAPSHOT_INTERVAL_S);
         if self.layout_preset != self.state.preset {

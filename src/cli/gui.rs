@@ -19,6 +19,9 @@ pub struct GuiArgs {
     /// Start with playback paused.
     #[arg(long)]
     paused: bool,
+    /// Start playback at this simulated time, s (with --paused: show that instant).
+    #[arg(long, value_name = "S")]
+    time: Option<f64>,
     /// Save a PNG of the window just before exiting (with --exit-after).
     #[arg(long, value_name = "FILE")]
     screenshot: Option<std::path::PathBuf>,
@@ -34,6 +37,9 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset, &[])?;
     if let Some(s) = args.exit_after {
         check_range("--exit-after", s, 0.1, 86_400.0, "s")?;
+    }
+    if let Some(t) = args.time {
+        check_range("--time", t, 0.0, 600.0, "s")?;
     }
     if args.screenshot.is_some() && args.exit_after.is_none() {
         return Err(InputError(anyhow!(
@@ -68,6 +74,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             quit_after_s: args.exit_after,
             report_fps: args.report_fps,
             paused: args.paused,
+            start_time_s: args.time.unwrap_or(0.0),
             screenshot: args.screenshot,
             open_panels: args.open,
             show_mode: args.show_mode,

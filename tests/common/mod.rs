@@ -1,0 +1,49 @@
+//! Helpers shared by the integration tests: an independent RK4 integration of the 1-DOF model.
+
+#![allow(dead_code)]
+
+use acmlab::analytic::{Oscillator, State};
+use acmlab::excitation::Excitation;
+
+/// Classic RK4 on ẍ + 2ζω0ẋ + ω0²x = ω0²x3 + 2σζω0ẋ3, with a step landing on the burst's end.
+pub fn rk4(
+    osc: &Oscillator,
+    exc: &Excitation,
+    gain: f64,
+    t_end: f64,
+    h: f64,
+    mut probe: impl FnMut(f64, State),
+) {
+    let w0 = osc.omega0_rad_s;
+    let z = osc.damping_ratio;
+    let s = osc.forcing_damping_share;
+    let acc = |t: f64, x: f64, v: f64| {
+        let (u, du) = exc.voltage_and_rate(t);
+        w0 * w0 * (gain * u - x) + 2.0 * z * w0 * (s * gain * du - v)
+    };
+    let burst_end = exc.end_time_s().unwrap_or(f64::INFINITY);
+    let (mut t, mut x, mut v) = (0.0, 0.0, 0.0);
+    while t < t_end - 1e-12 {
+        // Never step across the burst's end, where the forcing has a kink.
+        let step = if t < burst_end && t + h > burst_end - 1e-12 {
+            burst_end - t
+        } else {
+            h
+        };
+        let step = step.min(t_end - t);
+        // Evaluate the forcing just inside the current interval at its ends (one-sided at the kink).
+        let eps = 1e-12;
+        let k1x = v;
+        let k1v = acc(t + eps, x, v);
+        let k2x = v + 0.5 * step * k1v;
+        let k2v = acc(t + 0.5 * step, x + 0.5 * step * k1x, v + 0.5 * step * k1v);
+        let k3x = v + 0.5 * step * k2v;
+        let k3v = acc(t + 0.5 * step, x + 0.5 * step * k2x, v + 0.5 * step * k2v);
+        let k4x = v + step * k3v;
+        let k4v = acc(t + step - eps, x + step * k3x, v + step * k3v);
+        x += step / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        v += step / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        t += step;
+        probe(t, State { x, v });
+    }
+}
