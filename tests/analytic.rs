@@ -2,7 +2,7 @@
 
 use std::f64::consts::TAU;
 
-use acmlab::analytic::{Oscillator, Regime, State};
+use acmlab::analytic::{Oscillator, Regime};
 use acmlab::excitation::Excitation;
 use acmlab::model::Waveform;
 

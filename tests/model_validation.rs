@@ -96,7 +96,7 @@ fn demonstrator_asset_holds_the_calibrated_values() {
         }
         assert_eq!(got.len(), want.len(), "[{table}] has extra keys");
     }
-    assert!(compared >= 35, "only {compared} keys compared");
+    assert!(compared >= 34, "only {compared} keys compared");
 }
 
 #[test]

@@ -5,7 +5,6 @@ use acmlab::analysis::identify::dominant_frequency_hz;
 use acmlab::analysis::{
     ResponseSummary, fit_free_decay, fit_harmonic, identify_free_decay, summarize,
 };
-use acmlab::excitation::Excitation;
 use acmlab::model::{CellFidelity, Preset};
 use acmlab::sim::FlapAnalogue;
 use acmlab::sim::{SimOptions, Simulation};
