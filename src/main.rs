@@ -10,5 +10,7 @@ fn main() -> std::process::ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
+    // RUST_LOG=info shows the adapter, the time step and other choices made on the way.
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
     cli::run()
 }

@@ -1,14 +1,14 @@
-//! Small dense linear least squares (normal equations, partial pivoting) and a
+//! Small dense linear least squares (nalgebra's SVD, robust to near-collinear columns) and a
 //! Nelder–Mead minimiser: enough for fits with a handful of unknowns.
 
-/// Accumulates rows of an over-determined system A·p ≈ b and solves it in the least-squares sense.
+use nalgebra::{DMatrix, DVector};
+
+/// Collects rows of an over-determined system A·p ≈ b and solves it in the least-squares sense.
 #[derive(Clone, Debug)]
 pub struct LeastSquares {
     n: usize,
-    ata: Vec<f64>,
-    atb: Vec<f64>,
-    btb: f64,
-    rows: usize,
+    a: Vec<f64>,
+    b: Vec<f64>,
 }
 
 impl LeastSquares {
@@ -16,45 +16,41 @@ impl LeastSquares {
     pub fn new(n: usize) -> Self {
         Self {
             n,
-            ata: vec![0.0; n * n],
-            atb: vec![0.0; n],
-            btb: 0.0,
-            rows: 0,
+            a: Vec::new(),
+            b: Vec::new(),
         }
     }
 
     /// Adds one row `a·p ≈ b` (`a.len()` must equal the number of unknowns).
     pub fn add_row(&mut self, a: &[f64], b: f64) {
         debug_assert_eq!(a.len(), self.n);
-        for i in 0..self.n {
-            for j in 0..self.n {
-                self.ata[i * self.n + j] += a[i] * a[j];
-            }
-            self.atb[i] += a[i] * b;
-        }
-        self.btb += b * b;
-        self.rows += 1;
+        self.a.extend_from_slice(a);
+        self.b.push(b);
     }
 
-    /// The solution and the residual sum of squares; `None` if singular or under-determined.
+    /// The solution and the residual sum of squares; `None` if rank-deficient or under-determined.
     pub fn solve(&self) -> Option<(Vec<f64>, f64)> {
-        let n = self.n;
-        if self.rows < n {
+        let (rows, n) = (self.b.len(), self.n);
+        if rows < n || n == 0 {
             return None;
         }
-        let mut m = self.ata.clone();
-        let mut x = self.atb.clone();
-        if !solve_dense(&mut m, &mut x, n) {
+        let a = DMatrix::from_row_slice(rows, n, &self.a);
+        let b = DVector::from_column_slice(&self.b);
+        let svd = a.clone().svd(true, true);
+        let largest = svd.singular_values.max();
+        if !(largest.is_finite() && largest > 0.0) || svd.singular_values.min() <= 1e-12 * largest {
             return None;
         }
-        // RSS = bᵀb − 2pᵀAᵀb + pᵀAᵀAp = bᵀb − pᵀAᵀb at the optimum.
-        let rss = (self.btb - x.iter().zip(&self.atb).map(|(p, b)| p * b).sum::<f64>()).max(0.0);
-        Some((x, rss))
+        let x = svd.solve(&b, 0.0).ok()?;
+        let rss = (a * &x - b).norm_squared();
+        Some((x.iter().copied().collect(), rss))
     }
 }
 
 /// Solves the dense n×n system `a·x = b` in place (row-major `a`, solution left in `b`) by
-/// Gaussian elimination with partial pivoting; `false` if the matrix is singular.
+/// Gaussian elimination with partial pivoting; `false` if the matrix is singular. Kept by hand
+/// (not nalgebra's LU) because the statics' equilibrium, and so every run's initial state, is
+/// recorded bit for bit in the golden runs.
 pub fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> bool {
     let scale = a.iter().fold(0.0f64, |s, v| s.max(v.abs()));
     for col in 0..n {

@@ -54,7 +54,24 @@ fn parse_number(field: &str, decimal_comma: bool) -> Option<f64> {
     f.parse::<f64>().ok().filter(|v| v.is_finite())
 }
 
-/// Parses measurement text; `origin` names it in messages.
+/// The field separator of a file: `;` or tab when the first data line has one (then commas
+/// are decimal commas), else `,`.
+fn sniff_delimiter(text: &str) -> (u8, bool) {
+    let first = text
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with('#'))
+        .unwrap_or("");
+    if first.contains(';') {
+        (b';', true)
+    } else if first.contains('\t') {
+        (b'\t', true)
+    } else {
+        (b',', false)
+    }
+}
+
+/// Parses measurement text (read with the `csv` crate); `origin` names it in messages.
 pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredError> {
     let mut out = Measured::default();
     let line_err = |line: usize, message: String| MeasuredError::Line {
@@ -62,36 +79,43 @@ pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredErro
         line,
         message,
     };
+    let (delimiter, decimal_comma) = sniff_delimiter(text);
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .delimiter(delimiter)
+        .comment(Some(b'#'))
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
     let mut header_seen = false;
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.trim();
-        if line.is_empty() || line.starts_with('#') {
+    for record in reader.records() {
+        let record = record.map_err(|e| {
+            let line = e.position().map_or(0, |p| p.line() as usize);
+            line_err(line, e.to_string())
+        })?;
+        let line = record.position().map_or(0, |p| p.line() as usize);
+        if record.iter().all(str::is_empty) {
             continue;
         }
-        // Semicolons separate fields when present (then commas may be decimal commas).
-        let (fields, decimal_comma): (Vec<&str>, bool) = if line.contains(';') {
-            (line.split(';').collect(), true)
-        } else if line.contains('\t') {
-            (line.split('\t').collect(), true)
-        } else {
-            (line.split(',').collect(), false)
-        };
-        if fields.len() < 2 {
+        if record.len() < 2 {
             return Err(line_err(
-                i + 1,
-                format!("expected two columns (time s, angle °), found '{line}'"),
+                line,
+                format!(
+                    "expected two columns (time s, angle °), found '{}'",
+                    record.iter().collect::<Vec<_>>().join(" ")
+                ),
             ));
         }
         match (
-            parse_number(fields[0], decimal_comma),
-            parse_number(fields[1], decimal_comma),
+            parse_number(&record[0], decimal_comma),
+            parse_number(&record[1], decimal_comma),
         ) {
             (Some(t), Some(a)) => {
                 if let Some(&last) = out.t_s.last()
                     && t <= last
                 {
                     return Err(line_err(
-                        i + 1,
+                        line,
                         format!("time {t} s does not increase (previous {last} s)"),
                     ));
                 }
@@ -101,12 +125,8 @@ pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredErro
             _ if !header_seen && out.t_s.is_empty() => header_seen = true,
             _ => {
                 return Err(line_err(
-                    i + 1,
-                    format!(
-                        "'{}' and '{}' are not both numbers",
-                        fields[0].trim(),
-                        fields[1].trim()
-                    ),
+                    line,
+                    format!("'{}' and '{}' are not both numbers", &record[0], &record[1]),
                 ));
             }
         }
