@@ -6,6 +6,7 @@ pub mod hysteresis_panel;
 pub mod modes_panel;
 pub mod panels;
 pub mod plots;
+pub mod run_view;
 pub mod state;
 pub mod sweep_panel;
 pub mod viewport;
@@ -287,51 +288,9 @@ impl eframe::App for LabApp {
 
         let t_read = Instant::now();
         // What the worker has produced.
-        let (
-            snap,
-            rows,
-            available,
-            duration,
-            rtf,
-            done,
-            error,
-            equilibrium_deg,
-            dt,
-            latency,
-            table,
-        ) = match &self.state.worker {
-            Some(w) => {
-                let r = w.record.lock().unwrap_or_else(|p| p.into_inner());
-                let i = ((self.state.playback.time_s / SNAPSHOT_INTERVAL_S).round() as usize)
-                    .min(r.snapshots.len().saturating_sub(1));
-                (
-                    r.snapshots.get(i).cloned(),
-                    r.rows.clone(),
-                    r.simulated_s,
-                    r.duration_s,
-                    r.real_time_factor,
-                    r.done,
-                    r.error.clone(),
-                    r.equilibrium_flap_rad.to_degrees(),
-                    r.time_step_s,
-                    r.restart_latency_s,
-                    r.table.clone(),
-                )
-            }
-            None => (
-                None,
-                Vec::new(),
-                0.0,
-                0.0,
-                0.0,
-                true,
-                None,
-                0.0,
-                0.0,
-                0.0,
-                None,
-            ),
-        };
+        let run = run_view::RunView::read(&self.state);
+        let (available, duration, done) = (run.available_s, run.duration_s, run.done);
+        let (snap, rows, error) = (&run.snapshot, &run.rows, &run.error);
         self.budget.simulation_ms = FrameBudget::blend(
             self.budget.simulation_ms,
             t_read.elapsed().as_secs_f64() * 1e3,
@@ -349,64 +308,7 @@ impl eframe::App for LabApp {
             self.layout_preset = self.state.preset.clone();
         }
 
-        egui::Panel::bottom("status").show(ui, |ui| {
-            ui.horizontal(|ui| {
-                ui.label(format!(
-                    "t = {:.3} s / simulated {:.2} s",
-                    self.state.playback.time_s, available
-                ));
-                ui.separator();
-                ui.label(format!("sim {rtf:.0}× real time, dt = {} ms", dt * 1e3));
-                ui.separator();
-                ui.label(format!("{:.0} frames/s", self.fps));
-                ui.separator();
-                ui.label(format!("restart {:.0} ms", latency * 1e3));
-                ui.separator();
-                ui.label(
-                    self.viewport
-                        .as_ref()
-                        .map_or("no GPU".to_string(), |v| v.adapter_name()),
-                );
-                ui.separator();
-                match self.damping_meter.reading(&self.state.preset, &ctx) {
-                    None => {
-                        ui.label("ζ_num: measuring…");
-                    }
-                    Some(Err(e)) => {
-                        ui.label(format!("ζ_num: {e}"));
-                    }
-                    Some(Ok(m)) => {
-                        let meter = format!(
-                            "ζ_num {:+.1e} of ζ {:.3} ({:+.1} %)",
-                            m.numerical(),
-                            m.zeta_reference,
-                            100.0 * m.share()
-                        );
-                        let hover = format!(
-                            "flap-mode damping identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
-                            m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
-                        );
-                        if m.share().abs() > 0.1 {
-                            ui.label(RichText::new(meter).color(Color32::YELLOW)).on_hover_text(hover);
-                        } else {
-                            ui.label(meter).on_hover_text(hover);
-                        }
-                    }
-                }
-                if let Some(e) = &error {
-                    ui.separator();
-                    ui.label(RichText::new(e).color(Color32::from_rgb(240, 90, 80)));
-                }
-                if let Some((m, is_err)) = &self.state.message {
-                    ui.separator();
-                    ui.label(RichText::new(m).color(if *is_err {
-                        Color32::from_rgb(240, 90, 80)
-                    } else {
-                        Color32::LIGHT_GREEN
-                    }));
-                }
-            });
-        });
+        self.status_bar(ui, &ctx, &run);
         egui::Panel::bottom("transport").show(ui, |ui| {
             panels::transport_ui(
                 ui,
@@ -417,95 +319,13 @@ impl eframe::App for LabApp {
             );
         });
         let t_panels = Instant::now();
-        egui::Panel::left("controls")
-            .default_size(330.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.heading("acmlab");
-                    panels::controls_ui(ui, &mut self.state);
-                    egui::CollapsingHeader::new("Frequency response")
-                        .default_open(self.options.opens("response"))
-                        .show(ui, |ui| self.sweep.ui(ui, &self.state.preset));
-                    egui::CollapsingHeader::new("Piezo hysteresis")
-                        .default_open(self.options.opens("hysteresis"))
-                        .show(ui, |ui| {
-                            let t = self.state.playback.time_s;
-                            hysteresis_panel::hysteresis_ui(ui, &mut self.state, &rows, t);
-                        });
-                    egui::CollapsingHeader::new("Modes")
-                        .default_open(self.options.opens("modes"))
-                        .show(ui, |ui| self.modes.ui(ui, &self.state.preset));
-                    egui::CollapsingHeader::new("Measured data")
-                        .default_open(self.options.opens("measured"))
-                        .show(ui, |ui| {
-                            let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
-                            let y: Vec<f64> = rows.iter().map(|r| r.flap_deg).collect();
-                            panels::measured_ui(ui, &mut self.state, &t, &y);
-                        });
-                    egui::CollapsingHeader::new("View")
-                        .default_open(self.options.opens("view"))
-                        .show(ui, |ui| self.view_ui(ui));
-                    ui.horizontal(|ui| {
-                        if ui.button("export CSV").clicked() {
-                            self.state.message = Some(match &table {
-                                Some(t) => {
-                                    let path = std::path::Path::new("acmlab-run.csv");
-                                    match crate::io::AtomicFile::create(path)
-                                        .and_then(|f| t.save_csv(f))
-                                    {
-                                        Ok(()) => ("run written to acmlab-run.csv".into(), false),
-                                        Err(e) => (e.to_string(), true),
-                                    }
-                                }
-                                None => ("the run is still being simulated".into(), true),
-                            });
-                        }
-                        if ui.button("screenshot").on_hover_text("Ctrl+P").clicked() {
-                            self.request_screenshot(&ctx);
-                        }
-                    });
-                });
-            });
+        self.controls_panel(ui, &ctx, &run);
         self.budget.panels_ms = FrameBudget::blend(
             self.budget.panels_ms,
             t_panels.elapsed().as_secs_f64() * 1e3,
         );
         let t_plots = Instant::now();
-        egui::Panel::right("plots")
-            .default_size(420.0)
-            .show(ui, |ui| {
-                let analytic = self
-                    .overlay
-                    .points(
-                        &self.state.preset,
-                        self.state.analytic_damping_share,
-                        duration.max(1.0),
-                        equilibrium_deg,
-                    )
-                    .to_vec();
-                ui.checkbox(
-                    &mut self.state.decompose,
-                    "decompose analytic: step + harmonic + free (Eq. 16–17)",
-                );
-                let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
-                let parts = self.state.decompose.then(|| self.overlay.parts());
-                let measured: Option<Vec<[f64; 2]>> = self.state.measured.as_ref().map(|(_, m)| {
-                    m.t_s
-                        .iter()
-                        .zip(&m.angle_deg)
-                        .map(|(t, a)| [t + self.state.measured_offset_s, *a])
-                        .collect()
-                });
-                plots::plots_ui(
-                    ui,
-                    &rows,
-                    &analytic,
-                    parts,
-                    measured.as_deref(),
-                    self.state.playback.time_s,
-                    h,
-                );
-            });
+        self.plots_panel(ui, &run);
         self.budget.plots_ms =
             FrameBudget::blend(self.budget.plots_ms, t_plots.elapsed().as_secs_f64() * 1e3);
         let t_view = Instant::now();
@@ -620,4 +440,220 @@ pub fn run(preset: Preset, options: GuiOptions) -> Result<(), String> {
         Box::new(move |cc| Ok(Box::new(LabApp::new(cc, preset, options)))),
     )
     .map_err(|e| e.to_string())
+}
+
+impl LabApp {
+    /// The status bar: times, speeds, the adapter, the damping meter and messages.
+    fn status_bar(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
+        let available = run.available_s;
+        let duration = run.duration_s;
+        let rtf = run.real_time_factor;
+        let dt = run.time_step_s;
+        let latency = run.latency_s;
+        let equilibrium_deg = run.equilibrium_deg;
+        let error = &run.error;
+        let rows = &run.rows;
+        let table = &run.table;
+        let _ = (
+            available,
+            duration,
+            rtf,
+            dt,
+            latency,
+            equilibrium_deg,
+            error,
+            rows,
+            table,
+        );
+        egui::Panel::bottom("status").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.label(format!(
+                    "t = {:.3} s / simulated {:.2} s",
+                    self.state.playback.time_s, available
+                ));
+                ui.separator();
+                ui.label(format!("sim {rtf:.0}× real time, dt = {} ms", dt * 1e3));
+                ui.separator();
+                ui.label(format!("{:.0} frames/s", self.fps));
+                ui.separator();
+                ui.label(format!("restart {:.0} ms", latency * 1e3));
+                ui.separator();
+                ui.label(
+                    self.viewport
+                        .as_ref()
+                        .map_or("no GPU".to_string(), |v| v.adapter_name()),
+                );
+                ui.separator();
+                match self.damping_meter.reading(&self.state.preset, ctx) {
+                    None => {
+                        ui.label("ζ_num: measuring…");
+                    }
+                    Some(Err(e)) => {
+                        ui.label(format!("ζ_num: {e}"));
+                    }
+                    Some(Ok(m)) => {
+                        let meter = format!(
+                            "ζ_num {:+.1e} of ζ {:.3} ({:+.1} %)",
+                            m.numerical(),
+                            m.zeta_reference,
+                            100.0 * m.share()
+                        );
+                        let hover = format!(
+                            "flap-mode damping identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
+                            m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
+                        );
+                        if m.share().abs() > 0.1 {
+                            ui.label(RichText::new(meter).color(Color32::YELLOW)).on_hover_text(hover);
+                        } else {
+                            ui.label(meter).on_hover_text(hover);
+                        }
+                    }
+                }
+                if let Some(e) = &error {
+                    ui.separator();
+                    ui.label(RichText::new(e).color(Color32::from_rgb(240, 90, 80)));
+                }
+                if let Some((m, is_err)) = &self.state.message {
+                    ui.separator();
+                    ui.label(RichText::new(m).color(if *is_err {
+                        Color32::from_rgb(240, 90, 80)
+                    } else {
+                        Color32::LIGHT_GREEN
+                    }));
+                }
+            });
+        });
+    }
+
+    /// The left column: controls and the analysis sections.
+    fn controls_panel(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
+        let available = run.available_s;
+        let duration = run.duration_s;
+        let rtf = run.real_time_factor;
+        let dt = run.time_step_s;
+        let latency = run.latency_s;
+        let equilibrium_deg = run.equilibrium_deg;
+        let error = &run.error;
+        let rows = &run.rows;
+        let table = &run.table;
+        let _ = (
+            available,
+            duration,
+            rtf,
+            dt,
+            latency,
+            equilibrium_deg,
+            error,
+            rows,
+            table,
+        );
+        egui::Panel::left("controls")
+            .default_size(330.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.heading("acmlab");
+                    panels::controls_ui(ui, &mut self.state);
+                    egui::CollapsingHeader::new("Frequency response")
+                        .default_open(self.options.opens("response"))
+                        .show(ui, |ui| self.sweep.ui(ui, &self.state.preset));
+                    egui::CollapsingHeader::new("Piezo hysteresis")
+                        .default_open(self.options.opens("hysteresis"))
+                        .show(ui, |ui| {
+                            let t = self.state.playback.time_s;
+                            hysteresis_panel::hysteresis_ui(ui, &mut self.state, rows, t);
+                        });
+                    egui::CollapsingHeader::new("Modes")
+                        .default_open(self.options.opens("modes"))
+                        .show(ui, |ui| self.modes.ui(ui, &self.state.preset));
+                    egui::CollapsingHeader::new("Measured data")
+                        .default_open(self.options.opens("measured"))
+                        .show(ui, |ui| {
+                            let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
+                            let y: Vec<f64> = rows.iter().map(|r| r.flap_deg).collect();
+                            panels::measured_ui(ui, &mut self.state, &t, &y);
+                        });
+                    egui::CollapsingHeader::new("View")
+                        .default_open(self.options.opens("view"))
+                        .show(ui, |ui| self.view_ui(ui));
+                    ui.horizontal(|ui| {
+                        if ui.button("export CSV").clicked() {
+                            self.state.message = Some(match &table {
+                                Some(t) => {
+                                    let path = std::path::Path::new("acmlab-run.csv");
+                                    match crate::io::AtomicFile::create(path)
+                                        .and_then(|f| t.save_csv(f))
+                                    {
+                                        Ok(()) => ("run written to acmlab-run.csv".into(), false),
+                                        Err(e) => (e.to_string(), true),
+                                    }
+                                }
+                                None => ("the run is still being simulated".into(), true),
+                            });
+                        }
+                        if ui.button("screenshot").on_hover_text("Ctrl+P").clicked() {
+                            self.request_screenshot(ctx);
+                        }
+                    });
+                });
+            });
+    }
+
+    /// The right column: the linked plots with the analytic overlay and a measurement.
+    fn plots_panel(&mut self, ui: &mut egui::Ui, run: &run_view::RunView) {
+        let available = run.available_s;
+        let duration = run.duration_s;
+        let rtf = run.real_time_factor;
+        let dt = run.time_step_s;
+        let latency = run.latency_s;
+        let equilibrium_deg = run.equilibrium_deg;
+        let error = &run.error;
+        let rows = &run.rows;
+        let table = &run.table;
+        let _ = (
+            available,
+            duration,
+            rtf,
+            dt,
+            latency,
+            equilibrium_deg,
+            error,
+            rows,
+            table,
+        );
+        egui::Panel::right("plots")
+            .default_size(420.0)
+            .show(ui, |ui| {
+                let analytic = self
+                    .overlay
+                    .points(
+                        &self.state.preset,
+                        self.state.analytic_damping_share,
+                        duration.max(1.0),
+                        equilibrium_deg,
+                    )
+                    .to_vec();
+                ui.checkbox(
+                    &mut self.state.decompose,
+                    "decompose analytic: step + harmonic + free (Eq. 16–17)",
+                );
+                let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
+                let parts = self.state.decompose.then(|| self.overlay.parts());
+                let measured: Option<Vec<[f64; 2]>> = self.state.measured.as_ref().map(|(_, m)| {
+                    m.t_s
+                        .iter()
+                        .zip(&m.angle_deg)
+                        .map(|(t, a)| [t + self.state.measured_offset_s, *a])
+                        .collect()
+                });
+                plots::plots_ui(
+                    ui,
+                    rows,
+                    &analytic,
+                    parts,
+                    measured.as_deref(),
+                    self.state.playback.time_s,
+                    h,
+                );
+            });
+    }
 }

@@ -37,6 +37,8 @@ pub struct PlotRow {
 pub struct Record {
     /// Incremented on every restart; a reader compares it to notice a new run.
     pub generation: u64,
+    /// The preset of this run: a reader draws its snapshots only on this preset's layout.
+    pub preset: Option<Box<Preset>>,
     /// Snapshots every [`SNAPSHOT_INTERVAL_S`].
     pub snapshots: Vec<Snapshot>,
     /// Plot rows, one per snapshot.
@@ -167,6 +169,7 @@ fn run(commands: Receiver<Command>, record: Arc<Mutex<Record>>) {
                         let mut r = lock(&record);
                         *r = Record {
                             generation,
+                            preset: Some(preset.clone()),
                             duration_s: duration,
                             equilibrium_flap_rad: sim.equilibrium_flap_angle_rad(),
                             time_step_s: sim.time_step_s(),
@@ -181,6 +184,7 @@ fn run(commands: Receiver<Command>, record: Arc<Mutex<Record>>) {
                     Err(e) => {
                         *lock(&record) = Record {
                             generation,
+                            preset: Some(preset.clone()),
                             error: Some(e.to_string()),
                             done: true,
                             ..Record::default()

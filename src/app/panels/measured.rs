@@ -1,0 +1,32 @@
+//! Measured data: import a flap-angle CSV, shift it in time, overlay it and show the RMS difference.
+use egui::Ui;
+
+use super::super::state::LabState;
+
+/// Import of a measured flap-angle CSV, its time offset and the RMS difference to the run.
+pub fn measured_ui(ui: &mut Ui, s: &mut LabState, sim_t: &[f64], sim_deg: &[f64]) {
+    ui.horizontal(|ui| {
+        let l = ui.label("measured CSV");
+        ui.add(egui::TextEdit::singleline(&mut s.measured_path).desired_width(150.0))
+            .labelled_by(l.id);
+        if ui.button("Import").clicked() {
+            let path = std::path::PathBuf::from(s.measured_path.trim());
+            s.load_measured(&path);
+        }
+        if s.measured.is_some() && ui.button("Clear").clicked() {
+            s.measured = None;
+        }
+    });
+    if let Some((name, m)) = &s.measured {
+        ui.add(
+            egui::Slider::new(&mut s.measured_offset_s, -2.0..=2.0)
+                .suffix(" s")
+                .text("time offset"),
+        );
+        let rms = crate::analysis::measured::rms_difference(m, s.measured_offset_s, sim_t, sim_deg);
+        ui.label(match rms {
+            Some(r) => format!("{name}: RMS difference to the simulation {r:.3}°"),
+            None => format!("{name}: no overlap with the simulated time"),
+        });
+    }
+}

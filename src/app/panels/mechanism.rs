@@ -1,0 +1,85 @@
+//! The mechanism panel: counterweight and, collapsed, every parameter with the derived Table 2.
+use egui::{RichText, Ui};
+
+use super::super::state::LabState;
+use super::params_table::advanced_params;
+use super::widgets::{number_field, report};
+use crate::model::Derived;
+
+/// Counterweight and, collapsed, every model parameter with the derived Table 2.
+pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
+    let mut m_g = s.preset.flap.counterweight_mass_kg * 1e3;
+    if ui
+        .add(
+            egui::Slider::new(&mut m_g, 0.0..=150.0)
+                .suffix(" g")
+                .text("counterweight"),
+        )
+        .changed()
+    {
+        let r = s.apply(|p| p.flap.counterweight_mass_kg = m_g * 1e-3);
+        report(s, r);
+    }
+    let mut x_mm = s.preset.flap.counterweight_position_m * 1e3;
+    if ui
+        .add(
+            egui::Slider::new(&mut x_mm, -300.0..=-20.0)
+                .suffix(" mm")
+                .text("position on shaft"),
+        )
+        .changed()
+    {
+        let r = s.apply(|p| p.flap.counterweight_position_m = x_mm * 1e-3);
+        report(s, r);
+    }
+    egui::CollapsingHeader::new("Advanced: every parameter")
+        .default_open(false)
+        .show(ui, |ui| {
+            for (group, params) in advanced_params() {
+                ui.label(RichText::new(group).strong());
+                egui::Grid::new(group)
+                    .num_columns(2)
+                    .striped(true)
+                    .show(ui, |ui| {
+                        for p in params {
+                            let v = (p.get)(&s.preset);
+                            ui.horizontal(|ui| number_field(ui, s, p.key, p.label, v, p.set));
+                            ui.label(p.unit);
+                            ui.end_row();
+                        }
+                    });
+            }
+            ui.separator();
+            ui.label(RichText::new("Derived, first active cell (the paper's Table 2)").strong());
+            let t = Derived::new(&s.preset).table2();
+            egui::Grid::new("table2").num_columns(2).show(ui, |ui| {
+                for (name, v, unit) in [
+                    (
+                        "torsion rigidity (each of 2)",
+                        t.torsion_rigidity_nmm_per_deg,
+                        "N·mm/°",
+                    ),
+                    (
+                        "torsion damping",
+                        t.torsion_damping_nmm_per_deg_s,
+                        "N·mm/(°/s)",
+                    ),
+                    (
+                        "traction rigidity k_l",
+                        t.traction_rigidity_n_per_mm,
+                        "N/mm",
+                    ),
+                    (
+                        "traction damping d_l",
+                        t.traction_damping_n_per_mm_s,
+                        "N/(mm/s)",
+                    ),
+                    ("stroke A_a", t.stroke_mm, "mm"),
+                ] {
+                    ui.label(name);
+                    ui.label(format!("{v:.5} {unit}"));
+                    ui.end_row();
+                }
+            });
+        });
+}

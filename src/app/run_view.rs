@@ -1,0 +1,65 @@
+//! What the window shows of the worker's current run, read once per frame under its lock.
+
+use super::state::LabState;
+use super::worker::{PlotRow, SNAPSHOT_INTERVAL_S};
+use crate::io::Table;
+use crate::sim::Snapshot;
+
+/// The current run as one frame sees it.
+#[derive(Default)]
+pub struct RunView {
+    /// Snapshot at the playback time (`None` while the run for the current preset has not started).
+    pub snapshot: Option<Snapshot>,
+    /// Plot rows so far.
+    pub rows: Vec<PlotRow>,
+    /// Simulated time reached, s.
+    pub available_s: f64,
+    /// Length of the run, s.
+    pub duration_s: f64,
+    /// Real-time factor of the worker.
+    pub real_time_factor: f64,
+    /// Whether the run is complete.
+    pub done: bool,
+    /// Why the run stopped early.
+    pub error: Option<String>,
+    /// Initial flap angle, °.
+    pub equilibrium_deg: f64,
+    /// Time step, s.
+    pub time_step_s: f64,
+    /// Restart latency, s.
+    pub latency_s: f64,
+    /// The recorded table once the run is complete.
+    pub table: Option<Table>,
+}
+
+impl RunView {
+    /// Reads the worker's record. A record of another preset (the worker has not yet picked up
+    /// the latest change) is shown as "starting": its snapshots belong to another layout.
+    pub fn read(state: &LabState) -> Self {
+        let Some(w) = &state.worker else {
+            return Self {
+                done: true,
+                ..Self::default()
+            };
+        };
+        let r = w.record.lock().unwrap_or_else(|p| p.into_inner());
+        if r.preset.as_deref() != Some(&state.preset) {
+            return Self::default();
+        }
+        let i = ((state.playback.time_s / SNAPSHOT_INTERVAL_S).round() as usize)
+            .min(r.snapshots.len().saturating_sub(1));
+        Self {
+            snapshot: r.snapshots.get(i).cloned(),
+            rows: r.rows.clone(),
+            available_s: r.simulated_s,
+            duration_s: r.duration_s,
+            real_time_factor: r.real_time_factor,
+            done: r.done,
+            error: r.error.clone(),
+            equilibrium_deg: r.equilibrium_flap_rad.to_degrees(),
+            time_step_s: r.time_step_s,
+            latency_s: r.restart_latency_s,
+            table: r.table.clone(),
+        }
+    }
+}
