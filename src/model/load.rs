@@ -153,17 +153,15 @@ pub fn apply_override(doc: &mut toml::Table, arg: &str) -> Result<(), ModelError
         .split_once('.')
         .ok_or_else(|| err(format!("'{key}' needs a table, e.g. flap.{key}")))?;
     let value = parse_value(raw);
-    let known_tables = [
-        "actuator",
-        "excitation",
-        "geometry",
-        "flap",
-        "environment",
-        "analytic",
-        "simulation",
-        "hysteresis",
-    ];
-    if !known_tables.contains(&table_name) {
+    // The tables of the schema itself (a default preset serialised), plus the optional ones.
+    let schema = toml::Table::try_from(Preset::demonstrator()).unwrap_or_default();
+    let mut known_tables: Vec<String> = schema.keys().cloned().collect();
+    for optional in ["analytic", "simulation", "hysteresis"] {
+        if !known_tables.iter().any(|t| t == optional) {
+            known_tables.push(optional.to_string());
+        }
+    }
+    if !known_tables.iter().any(|t| t == table_name) {
         return Err(err(format!(
             "unknown table '{table_name}' (tables: {})",
             known_tables.join(", ")

@@ -16,9 +16,17 @@ pub struct Param {
     pub set: fn(&mut Preset, f64),
 }
 
+/// A parameter from its field path: the dotted preset key is the path itself, so the key, the
+/// getter and the setter cannot disagree.
 macro_rules! param {
-    ($key:literal, $label:literal, $unit:literal, $($path:ident).+) => {
-        Param { key: $key, label: $label, unit: $unit, get: |p| p.$($path).+, set: |p, v| p.$($path).+ = v }
+    ($label:literal, $unit:literal, $table:ident . $field:ident) => {
+        Param {
+            key: concat!(stringify!($table), ".", stringify!($field)),
+            label: $label,
+            unit: $unit,
+            get: |p| p.$table.$field,
+            set: |p, v| p.$table.$field = v,
+        }
     };
 }
 
@@ -28,134 +36,43 @@ pub fn advanced_params() -> Vec<(&'static str, Vec<Param>)> {
         (
             "Actuator layers",
             vec![
-                param!(
-                    "actuator.passive_thickness_m",
-                    "CFC thickness H_p",
-                    "m",
-                    actuator.passive_thickness_m
-                ),
-                param!(
-                    "actuator.active_thickness_m",
-                    "MFC thickness H_a",
-                    "m",
-                    actuator.active_thickness_m
-                ),
-                param!(
-                    "actuator.passive_width_m",
-                    "CFC width B_p",
-                    "m",
-                    actuator.passive_width_m
-                ),
-                param!(
-                    "actuator.active_width_m",
-                    "MFC width B_a",
-                    "m",
-                    actuator.active_width_m
-                ),
-                param!(
-                    "actuator.passive_density_kg_m3",
-                    "CFC density ρ_p",
-                    "kg/m³",
-                    actuator.passive_density_kg_m3
-                ),
-                param!(
-                    "actuator.active_density_kg_m3",
-                    "MFC density ρ_a",
-                    "kg/m³",
-                    actuator.active_density_kg_m3
-                ),
-                param!(
-                    "actuator.passive_youngs_modulus_pa",
-                    "CFC modulus E_p",
-                    "Pa",
-                    actuator.passive_youngs_modulus_pa
-                ),
-                param!(
-                    "actuator.active_youngs_modulus_pa",
-                    "MFC modulus E_a",
-                    "Pa",
-                    actuator.active_youngs_modulus_pa
-                ),
-                param!(
-                    "actuator.passive_damping_grade",
-                    "damping grade D_p",
-                    "–",
-                    actuator.passive_damping_grade
-                ),
-                param!(
-                    "actuator.active_damping_grade",
-                    "damping grade D_a",
-                    "–",
-                    actuator.active_damping_grade
-                ),
-                param!(
-                    "actuator.d33_m_per_v",
-                    "piezo constant d33",
-                    "m/V",
-                    actuator.d33_m_per_v
-                ),
-                param!(
-                    "actuator.electrode_spacing_m",
-                    "electrode spacing t_IDE",
-                    "m",
-                    actuator.electrode_spacing_m
-                ),
+                param!("CFC thickness H_p", "m", actuator.passive_thickness_m),
+                param!("MFC thickness H_a", "m", actuator.active_thickness_m),
+                param!("CFC width B_p", "m", actuator.passive_width_m),
+                param!("MFC width B_a", "m", actuator.active_width_m),
+                param!("CFC density ρ_p", "kg/m³", actuator.passive_density_kg_m3),
+                param!("MFC density ρ_a", "kg/m³", actuator.active_density_kg_m3),
+                param!("CFC modulus E_p", "Pa", actuator.passive_youngs_modulus_pa),
+                param!("MFC modulus E_a", "Pa", actuator.active_youngs_modulus_pa),
+                param!("damping grade D_p", "–", actuator.passive_damping_grade),
+                param!("damping grade D_a", "–", actuator.active_damping_grade),
+                param!("piezo constant d33", "m/V", actuator.d33_m_per_v),
+                param!("electrode spacing t_IDE", "m", actuator.electrode_spacing_m),
             ],
         ),
         (
             "Geometry",
             vec![
-                param!(
-                    "geometry.frame_clamp_angle_deg",
-                    "λ12 at A0",
-                    "°",
-                    geometry.frame_clamp_angle_deg
-                ),
-                param!(
-                    "geometry.frame_actuator_curvature_per_m",
-                    "κ0 of A0A",
-                    "1/m",
-                    geometry.frame_actuator_curvature_per_m
-                ),
-                param!(
-                    "geometry.flap_clamp_angle_deg",
-                    "λ34 at B",
-                    "°",
-                    geometry.flap_clamp_angle_deg
-                ),
-                param!(
-                    "geometry.flap_actuator_curvature_per_m",
-                    "κ0 of AB",
-                    "1/m",
-                    geometry.flap_actuator_curvature_per_m
-                ),
+                param!("λ12 at A0", "°", geometry.frame_clamp_angle_deg),
+                param!("κ0 of A0A", "1/m", geometry.frame_actuator_curvature_per_m),
+                param!("λ34 at B", "°", geometry.flap_clamp_angle_deg),
+                param!("κ0 of AB", "1/m", geometry.flap_actuator_curvature_per_m),
             ],
         ),
         (
             "Flap",
             vec![
-                param!("flap.length_m", "length", "m", flap.length_m),
-                param!("flap.width_m", "width", "m", flap.width_m),
-                param!("flap.thickness_m", "thickness", "m", flap.thickness_m),
-                param!("flap.mass_kg", "plate mass", "kg", flap.mass_kg),
+                param!("length", "m", flap.length_m),
+                param!("width", "m", flap.width_m),
+                param!("thickness", "m", flap.thickness_m),
+                param!("plate mass", "kg", flap.mass_kg),
+                param!("clamp block mass", "kg", flap.clamp_mass_kg),
                 param!(
-                    "flap.clamp_mass_kg",
-                    "clamp block mass",
-                    "kg",
-                    flap.clamp_mass_kg
-                ),
-                param!(
-                    "flap.bearing_damping_n_m_s_per_rad",
                     "bearing damping",
                     "N·m·s/rad",
                     flap.bearing_damping_n_m_s_per_rad
                 ),
-                param!(
-                    "environment.gravity_m_s2",
-                    "gravity",
-                    "m/s²",
-                    environment.gravity_m_s2
-                ),
+                param!("gravity", "m/s²", environment.gravity_m_s2),
             ],
         ),
     ]
