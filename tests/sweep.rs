@@ -27,6 +27,15 @@ fn a_small_signal_sweep_peaks_near_f0_and_agrees_with_the_analytic_amplitude() {
         .iter()
         .filter(|q| q.frequency_hz <= 0.5 || q.frequency_hz >= 1.3)
     {
+        // The linear model of the mechanism (Bode, at the operating point) within 5 %.
+        let linear = q.amplitude_deg / q.linear_amplitude_deg;
+        assert!(
+            (linear - 1.0).abs() <= 0.05,
+            "{} Hz: simulated ±{}° vs linear model ±{}°",
+            q.frequency_hz,
+            q.amplitude_deg,
+            q.linear_amplitude_deg
+        );
         let ratio = q.amplitude_deg / q.analytic_amplitude_deg;
         assert!(
             (ratio - 1.0).abs() <= 0.3,
