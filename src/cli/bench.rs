@@ -23,6 +23,12 @@ pub struct BenchArgs {
     /// Instead: frames per second of the frame-sequence path (1280×720, MSAA 4, HUD).
     #[arg(long)]
     render: bool,
+    /// Instead: acmlab's whole process and stepping against the MuJoCo peer, side by side.
+    #[arg(long)]
+    peer: bool,
+    /// The peer's run_peer.py (default: ../shared/peers/mujoco/run_peer.py beside the crate).
+    #[arg(long, value_name = "FILE")]
+    peer_script: Option<std::path::PathBuf>,
     /// Time steps to test, s.
     #[arg(long, value_name = "S,...", value_delimiter = ',', default_values_t = [2e-3, 1e-3, 5e-4])]
     dts: Vec<f64>,
@@ -138,6 +144,13 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     check_range("--duration", args.duration, 0.1, 3600.0, "s")?;
     for &dt in &args.dts {
         check_range("--dts", dt, 1e-5, 1e-2, "s")?;
+    }
+    if args.peer {
+        let script = args
+            .peer_script
+            .clone()
+            .unwrap_or_else(super::bench_peer::default_peer_script);
+        return super::bench_peer::run(&script);
     }
     if args.render {
         return bench_render(&load_preset(&args.preset, &[])?);

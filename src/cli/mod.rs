@@ -3,6 +3,7 @@
 
 mod analytic;
 mod bench;
+mod bench_peer;
 mod common;
 mod compare;
 mod frame_sinks;

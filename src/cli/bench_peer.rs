@@ -1,0 +1,130 @@
+//! `acmlab bench --peer`: acmlab against the MuJoCo peer of the same condensed mechanism, side by
+//! side in one run on this machine: acmlab's whole `simulate … --csv` process (what a user waits
+//! for), acmlab's stepping alone (as the process reports it), and the peer's stepping (its
+//! `run_peer.py`, best of 3), with the RMS flap-angle difference between the two curves.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use anyhow::{Context, anyhow};
+
+/// The experiment: 750 V pulsating, 10 cycles at 0.5 Hz, then decay, 28 s.
+const ARGS: [&str; 8] = [
+    "--frequency",
+    "0.5",
+    "--cycles",
+    "10",
+    "--voltage",
+    "750",
+    "--duration",
+    "28",
+];
+const DURATION_S: f64 = 28.0;
+
+/// Where the peer script is looked for when `--peer-script` is not given.
+pub fn default_peer_script() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/peers/mujoco/run_peer.py")
+}
+
+fn number_after(text: &str, marker: &str) -> Option<f64> {
+    let rest = &text[text.find(marker)? + marker.len()..];
+    let num: String = rest
+        .trim_start()
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == 'e' || *c == '-')
+        .collect();
+    num.parse().ok()
+}
+
+/// Runs the comparison and prints the table.
+pub fn run(script: &Path) -> anyhow::Result<()> {
+    let exe = std::env::current_exe().context("cannot find the acmlab executable")?;
+    let dir = tempfile::tempdir()?;
+    let csv = dir.path().join("acmlab.csv");
+    let mut best_whole = f64::INFINITY;
+    let mut best_stepping = 0.0f64;
+    for _ in 0..3 {
+        let started = Instant::now();
+        let out = Command::new(&exe)
+            .arg("simulate")
+            .args(ARGS)
+            .arg("--csv")
+            .arg(&csv)
+            .output()
+            .context("cannot run acmlab simulate")?;
+        let wall = started.elapsed().as_secs_f64();
+        if !out.status.success() {
+            return Err(anyhow!(
+                "acmlab simulate failed: {}",
+                String::from_utf8_lossy(&out.stderr)
+            ));
+        }
+        best_whole = best_whole.min(wall);
+        let text = String::from_utf8_lossy(&out.stdout);
+        if let Some(rtf) = number_after(&text, "real-time factor") {
+            best_stepping = best_stepping.max(rtf);
+        }
+    }
+    println!(
+        "experiment: 750 V pulsating, 10 cycles at 0.5 Hz, then decay; {DURATION_S} s simulated"
+    );
+    println!("{:<50} {:>10} {:>16}", "", "wall (s)", "real-time factor");
+    println!(
+        "{:<50} {:>10.3} {:>15.1}×",
+        "acmlab simulate … --csv, whole process",
+        best_whole,
+        DURATION_S / best_whole
+    );
+    println!(
+        "{:<50} {:>10.3} {:>15.1}×",
+        "acmlab stepping alone (dt = 2 ms)",
+        DURATION_S / best_stepping.max(1e-9),
+        best_stepping
+    );
+    let peer = Command::new("python3")
+        .arg(script)
+        .args(["--duration", "28", "--compare"])
+        .arg(&csv)
+        .output();
+    match peer {
+        Ok(out) if out.status.success() => {
+            let text = String::from_utf8_lossy(&out.stdout);
+            let rtf = number_after(&text, "real-time factor")
+                .ok_or_else(|| anyhow!("the peer printed no real-time factor: {text}"))?;
+            let rms = number_after(&text, "RMS flap-angle difference to");
+            let rms = rms.or_else(|| {
+                text.split("RMS flap-angle difference")
+                    .nth(1)
+                    .and_then(|r| r.split(':').nth(1))
+                    .and_then(|v| v.split_whitespace().next())
+                    .and_then(|v| v.parse().ok())
+            });
+            println!(
+                "{:<50} {:>10.3} {:>15.1}×",
+                "MuJoCo peer stepping alone (dt = 1 ms, best of 3)",
+                DURATION_S / rtf,
+                rtf
+            );
+            println!(
+                "ratio acmlab whole process / peer stepping: {:.2}; acmlab stepping / peer stepping: {:.2}",
+                (DURATION_S / best_whole) / rtf,
+                best_stepping / rtf
+            );
+            if let Some(rms) = rms {
+                println!("RMS flap-angle difference acmlab vs peer: {rms:.4}°");
+            }
+        }
+        Ok(out) => println!(
+            "MuJoCo peer: not run ({}); install it with `pip install mujoco numpy`",
+            String::from_utf8_lossy(&out.stderr)
+                .lines()
+                .last()
+                .unwrap_or("failed")
+        ),
+        Err(e) => println!(
+            "MuJoCo peer: not run (python3: {e}); install it with `pip install mujoco numpy`"
+        ),
+    }
+    Ok(())
+}
