@@ -374,3 +374,31 @@ fn all_problems_are_reported_at_once() {
         );
     }
 }
+
+#[test]
+fn every_enum_name_is_the_same_in_files_on_the_command_line_and_in_errors() {
+    use acmlab::model::{CellFidelity, HysteresisKind, Waveform};
+    fn check<T>(all: &[T], what: &str)
+    where
+        T: Copy
+            + std::fmt::Display
+            + std::str::FromStr<Err = String>
+            + serde::Serialize
+            + PartialEq
+            + std::fmt::Debug,
+    {
+        for &v in all {
+            let serde_name = serde_json::to_string(&v).expect("serialises");
+            assert_eq!(serde_name, format!("\"{v}\""), "{what}");
+            assert_eq!(v.to_string().parse::<T>().expect("parses"), v);
+        }
+        let err = "nonsense".parse::<T>().expect_err("refused");
+        assert!(err.contains(what), "{err}");
+        for v in all {
+            assert!(err.contains(&v.to_string()), "{err} lacks {v}");
+        }
+    }
+    check(Waveform::ALL, "waveform");
+    check(CellFidelity::ALL, "cell model");
+    check(HysteresisKind::ALL, "hysteresis model");
+}

@@ -4,6 +4,7 @@
 
 pub mod derived;
 pub mod load;
+pub mod named_enum;
 pub mod params;
 pub mod validate;
 

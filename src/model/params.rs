@@ -29,25 +29,14 @@ pub struct Preset {
     pub hysteresis: HysteresisTable,
 }
 
-/// Which hysteresis model shapes the MFC's free stroke.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum HysteresisKind {
-    /// The free stroke is proportional to the voltage (Eq. 12): the paper's simulation.
-    #[default]
-    None,
-    /// Asymmetric Prandtl–Ishlinskii operator (play operators, a static field-dependent gain)
-    /// with optional logarithmic creep.
-    PrandtlIshlinskii,
-}
-
-impl HysteresisKind {
-    /// The name used in files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::None => "none",
-            Self::PrandtlIshlinskii => "prandtl-ishlinskii",
-        }
+crate::named_enum! {
+    /// Which hysteresis model shapes the MFC's free stroke.
+    pub enum HysteresisKind ("hysteresis model") {
+        /// The free stroke is proportional to the voltage (Eq. 12): the paper's simulation.
+        None = "none",
+        /// Asymmetric Prandtl–Ishlinskii operator (play operators, a static field-dependent gain)
+        /// with optional logarithmic creep.
+        PrandtlIshlinskii = "prandtl-ishlinskii",
     }
 }
 
@@ -138,20 +127,19 @@ pub struct ActuatorParams {
     pub electrode_spacing_m: f64,
 }
 
-/// Shape of the input voltage.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Waveform {
-    /// The paper's pulsating input 0…U: u = U/2·(1 − cos ωt) for N cycles, then 0 (Eq. 4).
-    #[default]
-    Pulsating,
-    /// U switched on at t = 0 and held.
-    Step,
-    /// Bipolar u = U·sin ωt for N cycles, then 0.
-    Sine,
-    /// Pulsating input whose frequency sweeps logarithmically from `frequency_hz`
-    /// to `chirp_end_frequency_hz` over N cycles of the start frequency's duration.
-    Chirp,
+crate::named_enum! {
+    /// Shape of the input voltage.
+    pub enum Waveform ("waveform") {
+        /// The paper's pulsating input 0…U: u = U/2·(1 − cos ωt) for N cycles, then 0 (Eq. 4).
+        Pulsating = "pulsating",
+        /// U switched on at t = 0 and held.
+        Step = "step",
+        /// Bipolar u = U·sin ωt for N cycles, then 0.
+        Sine = "sine",
+        /// Pulsating input whose frequency sweeps logarithmically from `frequency_hz`
+        /// to `chirp_end_frequency_hz` over N cycles of the start frequency's duration.
+        Chirp = "chirp",
+    }
 }
 
 /// The input voltage signal.
@@ -290,15 +278,14 @@ fn default_forcing_damping_share() -> f64 {
     1.0
 }
 
-/// Which cell model the multibody simulation builds.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum CellFidelity {
-    /// One revolute joint per element, the active layer statically condensed into it.
-    #[default]
-    Condensed,
-    /// The paper's two-layer cell: rocker, interface links, prismatic active layer.
-    Full,
+crate::named_enum! {
+    /// Which cell model the multibody simulation builds.
+    pub enum CellFidelity ("cell model") {
+        /// One revolute joint per element, the active layer statically condensed into it.
+        Condensed = "condensed",
+        /// The paper's two-layer cell: rocker, interface links, prismatic active layer.
+        Full = "full",
+    }
 }
 
 /// Numerical settings of the multibody simulation.
@@ -344,67 +331,5 @@ impl ActuatorParams {
     /// Total actuator length, m.
     pub fn length_m(&self) -> f64 {
         self.element_lengths_m.iter().sum()
-    }
-}
-
-impl CellFidelity {
-    /// The name used in files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Condensed => "condensed",
-            Self::Full => "full",
-        }
-    }
-}
-
-impl std::fmt::Display for CellFidelity {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for CellFidelity {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "condensed" => Ok(Self::Condensed),
-            "full" => Ok(Self::Full),
-            _ => Err(format!(
-                "unknown cell model '{s}' (allowed: condensed, full)"
-            )),
-        }
-    }
-}
-
-impl Waveform {
-    /// All waveforms, in display order.
-    pub const ALL: [Waveform; 4] = [Self::Pulsating, Self::Step, Self::Sine, Self::Chirp];
-
-    /// The name used in files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Pulsating => "pulsating",
-            Self::Step => "step",
-            Self::Sine => "sine",
-            Self::Chirp => "chirp",
-        }
-    }
-}
-
-impl std::fmt::Display for Waveform {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for Waveform {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL
-            .into_iter()
-            .find(|w| w.name() == s)
-            .ok_or_else(|| {
-                format!("unknown waveform '{s}' (allowed: pulsating, step, sine, chirp)")
-            })
     }
 }

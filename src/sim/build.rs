@@ -11,7 +11,7 @@ use glam::DVec2;
 use rapier3d_f64::prelude::*;
 
 use super::layout::Layout;
-use super::mechanism::{Link, LinkKind, Mechanism, WorldSettings};
+use super::mechanism::{Actuator, Link, LinkKind, Mechanism, WorldSettings};
 use super::rapier_util::{
     Dof, insert_dynamic, planar_pin, planar_pose, plate_mass_properties, revolute_z,
     set_spring_damper,
@@ -77,14 +77,14 @@ pub fn build(
     let e = 0.5 * thickness;
     let tips = [
         (
-            0,
+            Actuator::A0A,
             &layout.frame_chain,
             bracket,
             0.0,
             &config.frame_bends_rad,
         ),
         (
-            1,
+            Actuator::AB,
             &layout.flap_chain,
             flap,
             config.flap_angle_rad,
@@ -119,7 +119,10 @@ pub fn build(
     // indices), so damping set below stays where it belongs.
     let roots: Vec<MultibodyJointHandle> = [
         Some(flap_joint),
-        m.springs.iter().find(|s| s.actuator == 0).map(|s| s.joint),
+        m.springs
+            .iter()
+            .find(|s| s.actuator == Actuator::A0A)
+            .map(|s| s.joint),
     ]
     .into_iter()
     .flatten()

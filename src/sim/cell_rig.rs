@@ -75,7 +75,7 @@ impl CellRig {
                 lever: layer_offset_m,
                 stroke_per_volt_m_per_v: el.stroke_per_volt_m_per_v,
             }),
-            actuator: 0,
+            actuator: super::mechanism::Actuator::A0A,
             element: 0,
             // As in the mechanism: no inertia assumed in the centring limit.
             effective_inertia: 0.0,

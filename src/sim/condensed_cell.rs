@@ -5,7 +5,7 @@ use glam::DVec2;
 use rapier3d_f64::prelude::*;
 
 use super::layout::{Chain, rotate};
-use super::mechanism::{Link, LinkKind, Mechanism, SpringDof, Traction};
+use super::mechanism::{Actuator, Link, LinkKind, Mechanism, SpringDof, Traction};
 use super::rapier_util::{Dof, insert_dynamic, planar_pose, plate_mass_properties, revolute_z};
 use crate::model::Element;
 
@@ -15,7 +15,7 @@ use crate::model::Element;
 #[allow(clippy::too_many_arguments)]
 pub fn build_chain(
     m: &mut Mechanism,
-    actuator: usize,
+    actuator: Actuator,
     chain: &Chain,
     clamp_body: RigidBodyHandle,
     clamp_body_angle: f64,

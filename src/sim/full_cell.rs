@@ -9,7 +9,7 @@ use glam::DVec2;
 use rapier3d_f64::prelude::*;
 
 use super::layout::{Chain, PlanarMass, rotate};
-use super::mechanism::{Link, LinkKind, Mechanism, SpringDof, Traction};
+use super::mechanism::{Actuator, Link, LinkKind, Mechanism, SpringDof, Traction};
 use super::rapier_util::{
     Dof, insert_dynamic, planar_pin, planar_pose, plate_mass_properties, prismatic_x, revolute_z,
 };
@@ -41,7 +41,7 @@ impl NodeBody {
 #[allow(clippy::too_many_arguments)]
 pub fn build_chain(
     m: &mut Mechanism,
-    actuator: usize,
+    actuator: Actuator,
     chain: &Chain,
     clamp_body: RigidBodyHandle,
     e: f64,
@@ -224,7 +224,7 @@ fn torsion(
     joint: MultibodyJointHandle,
     rest: f64,
     el: &crate::model::Element,
-    actuator: usize,
+    actuator: Actuator,
     element: usize,
 ) -> SpringDof {
     SpringDof {

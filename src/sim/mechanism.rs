@@ -8,6 +8,36 @@ use super::layout::PlanarMass;
 use super::rapier_util::Dof;
 use crate::model::CellFidelity;
 
+/// One of the two bending actuators of the four-bar.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Actuator {
+    /// A0A, clamped to the frame.
+    A0A,
+    /// AB, clamped to the flap.
+    AB,
+}
+
+impl Actuator {
+    /// Both, in the order of the snapshots' arrays.
+    pub const BOTH: [Actuator; 2] = [Actuator::A0A, Actuator::AB];
+
+    /// Index into per-actuator arrays (0 = A0A, 1 = AB).
+    pub fn index(self) -> usize {
+        match self {
+            Self::A0A => 0,
+            Self::AB => 1,
+        }
+    }
+
+    /// The name used in CSV columns and on screen.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::A0A => "A0A",
+            Self::AB => "AB",
+        }
+    }
+}
+
 /// A traction spring-damper (the active layer) acting on a joint coordinate through a lever:
 /// its extension is x4 = lever·(q − q_rest) and it is pulled towards the exciter stroke x3.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -42,7 +72,7 @@ pub struct SpringDof {
     /// The active layer acting on this coordinate, if any.
     pub traction: Option<Traction>,
     /// Which actuator (0 = A0A, 1 = AB) and element (0-based) it belongs to.
-    pub actuator: usize,
+    pub actuator: Actuator,
     /// Element index within the actuator.
     pub element: usize,
     /// Apparent inertia of the coordinate with all others free (1/diag(M⁻¹)), kg·m² or kg;
@@ -89,28 +119,28 @@ pub enum LinkKind {
     /// A condensed actuator link: passive layer, with an MFC layer over `active` of its length.
     Condensed {
         /// Actuator index (0 = A0A, 1 = AB).
-        actuator: usize,
+        actuator: Actuator,
         /// Element index of the joint at its origin.
         element: usize,
     },
     /// Passive rocker of a full cell.
     Rocker {
         /// Actuator index.
-        actuator: usize,
+        actuator: Actuator,
         /// Element index.
         element: usize,
     },
     /// Interface link of a full cell.
     Interface {
         /// Actuator index.
-        actuator: usize,
+        actuator: Actuator,
         /// Node index (end of element).
         element: usize,
     },
     /// One half of a full cell's MFC layer (the prismatic pair).
     ActiveLayer {
         /// Actuator index.
-        actuator: usize,
+        actuator: Actuator,
         /// Element index.
         element: usize,
     },

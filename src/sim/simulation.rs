@@ -9,7 +9,7 @@ use super::energy::{DofState, Energies, EnergyLedger};
 pub use super::error::SimError;
 use super::integrator::Integrator;
 use super::layout::Layout;
-use super::mechanism::{Link, Mechanism, SpringDof, WorldSettings};
+use super::mechanism::{Actuator, Link, Mechanism, SpringDof, WorldSettings};
 pub use super::options::SimOptions;
 use super::piezo_drive::PiezoDrive;
 use super::rapier_util::joint_state;
@@ -416,8 +416,9 @@ impl Simulation {
         if self.options.fidelity != CellFidelity::Condensed {
             return Vec::new();
         }
-        (0..2)
-            .map(|a| self.link_poses().iter().filter(|(l, _, _)| matches!(l.kind, super::mechanism::LinkKind::Condensed { actuator, .. } if actuator == a)).map(|(_, p, _)| *p).collect())
+        Actuator::BOTH
+            .iter()
+            .map(|&a| self.link_poses().iter().filter(|(l, _, _)| matches!(l.kind, super::mechanism::LinkKind::Condensed { actuator, .. } if actuator == a)).map(|(_, p, _)| *p).collect())
             .collect()
     }
 

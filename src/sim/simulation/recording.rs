@@ -2,15 +2,12 @@
 //! sample, and the snapshot the renderer draws.
 
 use super::Simulation;
+use crate::sim::mechanism::Actuator;
 use crate::sim::piezo_drive::PiezoDrive;
 use crate::sim::rapier_util::Dof;
 use crate::sim::snapshot::Snapshot;
 
 impl Simulation {
-    fn actuator_name(a: usize) -> &'static str {
-        if a == 0 { "A0A" } else { "AB" }
-    }
-
     pub(super) fn column_names(&self) -> Vec<String> {
         let mut c: Vec<String> = [
             "t_s",
@@ -24,13 +21,13 @@ impl Simulation {
         .map(|s| s.to_string())
         .collect();
         for s in self.mech.springs.iter().filter(|s| s.traction.is_some()) {
-            let a = Self::actuator_name(s.actuator);
+            let a = s.actuator.name();
             c.push(format!("x3_{a}_e{}_m", s.element + 1));
             c.push(format!("x4_{a}_e{}_m", s.element + 1));
         }
-        for a in 0..2 {
+        for a in Actuator::BOTH {
             for j in 0..self.derived.elements.len() {
-                c.push(format!("bend_{}_e{}_deg", Self::actuator_name(a), j + 1));
+                c.push(format!("bend_{}_e{}_deg", a.name(), j + 1));
             }
         }
         for e in [
@@ -68,7 +65,7 @@ impl Simulation {
         let mut out = vec![vec![0.0; n]; 2];
         for (s, d) in self.mech.springs.iter().zip(&self.dofs) {
             if s.dof == Dof::Angular {
-                out[s.actuator][s.element] += d.q - s.rest;
+                out[s.actuator.index()][s.element] += d.q - s.rest;
             }
         }
         out
@@ -148,7 +145,7 @@ impl Simulation {
             traction_force_n: [vec![0.0; n], vec![0.0; n]],
         };
         for (s, d) in self.mech.springs.iter().zip(&self.dofs) {
-            let (a, e) = (s.actuator.min(1), s.element.min(n.saturating_sub(1)));
+            let (a, e) = (s.actuator.index(), s.element.min(n.saturating_sub(1)));
             let dq = d.q - s.rest;
             if s.dof == Dof::Angular {
                 snap.bends_rad[a][e] += dq;
