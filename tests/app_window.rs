@@ -16,30 +16,33 @@ impl Drop for KillOnDrop {
 
 #[test]
 fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
-    let display = format!(":{}", 90 + std::process::id() % 100);
-    let socket = format!("/tmp/.X11-unix/X{}", &display[1..]);
-    let xvfb = Command::new("Xvfb")
+    // Xvfb picks a free display itself and reports it (-displayfd): no clash with another
+    // server or a stale socket of an earlier one.
+    let mut xvfb = Command::new("Xvfb")
         .args([
-            display.as_str(),
+            "-displayfd",
+            "1",
             "-screen",
             "0",
             "1280x800x24",
             "-nolisten",
             "tcp",
         ])
-        .stdout(Stdio::null())
+        .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
         .expect("Xvfb (apt-get install xvfb)");
-    let _xvfb = KillOnDrop(xvfb);
-    let started = Instant::now();
-    while !std::path::Path::new(&socket).exists() {
-        assert!(
-            started.elapsed() < Duration::from_secs(10),
-            "Xvfb did not start"
-        );
-        std::thread::sleep(Duration::from_millis(100));
+    let mut number = String::new();
+    {
+        use std::io::BufRead;
+        let out = xvfb.stdout.take().expect("Xvfb stdout");
+        std::io::BufReader::new(out)
+            .read_line(&mut number)
+            .expect("Xvfb reports its display");
     }
+    let _xvfb = KillOnDrop(xvfb);
+    let display = format!(":{}", number.trim());
+    assert!(display.len() > 1, "Xvfb did not start");
     let runtime = tempfile::tempdir().expect("tmp");
     let mut app = Command::new(env!("CARGO_BIN_EXE_acmlab"))
         .args([
@@ -59,10 +62,14 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
         .spawn()
         .expect("acmlab starts");
     std::thread::sleep(Duration::from_secs(9));
-    assert!(
-        app.try_wait().expect("status").is_none(),
-        "the window closed early"
-    );
+    if let Some(status) = app.try_wait().expect("status") {
+        let mut err = String::new();
+        if let Some(mut e) = app.stderr.take() {
+            use std::io::Read;
+            let _ = e.read_to_string(&mut err);
+        }
+        panic!("the window closed early ({status}): {err}");
+    }
     let shot =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/ci-window-screenshot.png");
     let status = Command::new("import")

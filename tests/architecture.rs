@@ -48,8 +48,8 @@ fn crate_refs(text: &str) -> BTreeSet<String> {
 fn every_layer_imports_only_from_the_layers_above_it() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let allowed: BTreeMap<&str, &[&str]> = BTreeMap::from([
-        ("model", &[][..]),
-        ("excitation", &["model"][..]),
+        ("model", &["named_enum"][..]),
+        ("excitation", &["model", "named_enum"][..]),
         ("hysteresis", &[][..]),
         ("io", &[][..]),
         ("analytic", &["model", "excitation"][..]),
