@@ -6,14 +6,13 @@ use acmlab::analysis::summarize;
 use acmlab::analytic::Oscillator;
 use acmlab::excitation::Excitation;
 use acmlab::io::{AtomicFile, Table};
+use acmlab::model::Override;
 use acmlab::model::{Derived, Waveform};
 use acmlab::sim::FlapAnalogue;
 use anyhow::anyhow;
 
 use super::InputError;
-use super::common::{
-    ExcitationArgs, PresetArgs, check_range, load_preset, print_summary, toml_float,
-};
+use super::common::{ExcitationArgs, PresetArgs, check_range, load_preset, print_summary};
 
 #[derive(clap::Args, Debug)]
 pub struct AnalyticArgs {
@@ -47,23 +46,21 @@ pub struct AnalyticArgs {
 pub fn run(args: AnalyticArgs) -> anyhow::Result<()> {
     let mut overrides = args.excitation.overrides();
     if let Some(s) = args.damping_share {
-        overrides.push(format!("analytic.forcing_damping_share={}", toml_float(s)));
+        overrides.push(Override::float("analytic.forcing_damping_share", s));
     }
     let mut preset = load_preset(&args.preset, &overrides)?;
     if args.natural_frequency.is_some() || args.damping_ratio.is_some() {
         // An explicit override; the value not given comes from the flap mode.
         let derived = FlapAnalogue::of(&preset)?;
-        overrides.push("analytic.override_flap_mode=true".into());
-        overrides.push(format!(
-            "analytic.natural_frequency_hz={}",
-            toml_float(
-                args.natural_frequency
-                    .unwrap_or(derived.natural_frequency_hz)
-            )
+        overrides.push(Override::boolean("analytic.override_flap_mode", true));
+        overrides.push(Override::float(
+            "analytic.natural_frequency_hz",
+            args.natural_frequency
+                .unwrap_or(derived.natural_frequency_hz),
         ));
-        overrides.push(format!(
-            "analytic.damping_ratio={}",
-            toml_float(args.damping_ratio.unwrap_or(derived.damping_ratio))
+        overrides.push(Override::float(
+            "analytic.damping_ratio",
+            args.damping_ratio.unwrap_or(derived.damping_ratio),
         ));
         preset = load_preset(&args.preset, &overrides)?;
     }

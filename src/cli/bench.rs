@@ -5,6 +5,7 @@
 
 use std::time::Instant;
 
+use acmlab::model::Override;
 use acmlab::model::{CellFidelity, Preset};
 use acmlab::sim::{SimOptions, Simulation};
 
@@ -156,9 +157,9 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         return bench_render(&load_preset(&args.preset, &[])?);
     }
     let overrides = [
-        "excitation.frequency_hz=0.5".to_string(),
-        "excitation.cycles=10".to_string(),
-        "excitation.voltage_amplitude_v=750.0".to_string(),
+        Override::float("excitation.frequency_hz", 0.5),
+        Override::integer("excitation.cycles", 10),
+        Override::float("excitation.voltage_amplitude_v", 750.0),
     ];
     let preset = load_preset(&args.preset, &overrides)?;
     let sample = 0.01;

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use acmlab::io::OutputError;
-use acmlab::model::{self, ModelError, Preset, Waveform};
+use acmlab::model::{self, ModelError, Override, Preset, Waveform};
 
 /// Where the parameters come from.
 #[derive(clap::Args, Debug, Clone, Default)]
@@ -46,47 +46,31 @@ const FLAG_OF_KEY: [(&str, &str); 5] = [
 ];
 
 impl ExcitationArgs {
-    /// The flags as `--set` overrides.
-    pub fn overrides(&self) -> Vec<String> {
+    /// The flags as typed overrides.
+    pub fn overrides(&self) -> Vec<Override> {
         let mut out = Vec::new();
         if let Some(f) = self.frequency {
-            out.push(format!("excitation.frequency_hz={}", toml_float(f)));
+            out.push(Override::float("excitation.frequency_hz", f));
         }
         if let Some(n) = self.cycles {
-            out.push(format!("excitation.cycles={n}"));
+            out.push(Override::integer("excitation.cycles", n));
         }
         if let Some(v) = self.voltage {
-            out.push(format!("excitation.voltage_amplitude_v={}", toml_float(v)));
+            out.push(Override::float("excitation.voltage_amplitude_v", v));
         }
         if let Some(w) = self.waveform {
-            out.push(format!("excitation.waveform=\"{w}\""));
+            out.push(Override::text("excitation.waveform", w.name()));
         }
         if let Some(f) = self.chirp_to {
-            out.push(format!(
-                "excitation.chirp_end_frequency_hz={}",
-                toml_float(f)
-            ));
+            out.push(Override::float("excitation.chirp_end_frequency_hz", f));
         }
         out
     }
 }
 
-/// A float as a TOML literal (TOML spells the non-finite ones nan/inf).
-pub fn toml_float(v: f64) -> String {
-    if v.is_nan() {
-        "nan".into()
-    } else if v.is_infinite() {
-        if v > 0.0 { "inf".into() } else { "-inf".into() }
-    } else {
-        format!("{v:?}")
-    }
-}
-
 /// Loads and validates the preset with all overrides; messages name the flags used.
-pub fn load_preset(preset: &PresetArgs, extra: &[String]) -> anyhow::Result<Preset> {
-    let mut overrides = preset.set.clone();
-    overrides.extend_from_slice(extra);
-    let preset = model::load(preset.preset.as_deref(), &overrides)
+pub fn load_preset(preset: &PresetArgs, extra: &[Override]) -> anyhow::Result<Preset> {
+    let preset = model::load_with(preset.preset.as_deref(), &preset.set, extra)
         .map_err(|e| anyhow::Error::new(annotate(e)))?;
     if let Some(note) = preset.analytic.notice() {
         eprintln!("{note}");

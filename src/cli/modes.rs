@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use acmlab::analysis::identify_free_decay;
 use acmlab::excitation::Excitation;
 use acmlab::io::AtomicFile;
+use acmlab::model::Override;
 use acmlab::model::{CellFidelity, Preset, Waveform};
 use acmlab::sim::{ModalAnalysis, Simulation};
 use anyhow::anyhow;
@@ -39,7 +40,7 @@ pub struct ModesArgs {
 pub fn run(args: ModesArgs) -> anyhow::Result<()> {
     let mut extra = Vec::new();
     if let Some(c) = args.cells {
-        extra.push(format!("simulation.cells=\"{c}\""));
+        extra.push(Override::text("simulation.cells", c.name()));
     }
     let preset = load_preset(&args.preset, &extra)?;
     let (lo, hi) = (

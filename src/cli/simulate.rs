@@ -4,6 +4,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use acmlab::analysis::summarize;
+use acmlab::model::Override;
 
 use acmlab::io::AtomicFile;
 use acmlab::model::{CellFidelity, Preset};
@@ -11,9 +12,7 @@ use acmlab::sim::{FlapAnalogue, SimOptions, Simulation};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use super::common::{
-    ExcitationArgs, PresetArgs, check_range, load_preset, print_summary, toml_float,
-};
+use super::common::{ExcitationArgs, PresetArgs, check_range, load_preset, print_summary};
 
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
@@ -58,20 +57,20 @@ pub struct NumericsArgs {
 }
 
 impl NumericsArgs {
-    /// The flags as `--set` overrides.
-    pub fn overrides(&self) -> Vec<String> {
+    /// The flags as typed overrides.
+    pub fn overrides(&self) -> Vec<Override> {
         let mut out = Vec::new();
         if let Some(c) = self.cells {
-            out.push(format!("simulation.cells=\"{c}\""));
+            out.push(Override::text("simulation.cells", c.name()));
         }
         if let Some(dt) = self.dt {
-            out.push(format!("simulation.time_step_s={}", toml_float(dt)));
+            out.push(Override::float("simulation.time_step_s", dt));
         }
         if let Some(n) = self.active_cells {
-            out.push(format!("simulation.active_cells={n}"));
+            out.push(Override::integer("simulation.active_cells", n));
         }
         if let Some(s) = self.output_interval {
-            out.push(format!("simulation.output_interval_s={}", toml_float(s)));
+            out.push(Override::float("simulation.output_interval_s", s));
         }
         out
     }

@@ -3,13 +3,14 @@
 use std::path::PathBuf;
 
 use acmlab::io::AtomicFile;
+use acmlab::model::Override;
 use acmlab::sim::{LinearModel, SimOptions};
 use acmlab::sweep::{linear_response, log_frequencies, sweep, to_table};
 use acmlab::view::sweep_chart::{Series, SweepChart};
 use anyhow::anyhow;
 
 use super::InputError;
-use super::common::{PresetArgs, check_range, load_preset, toml_float};
+use super::common::{PresetArgs, check_range, load_preset};
 use super::simulate::{LateProgress, NumericsArgs};
 
 #[derive(clap::Args, Debug)]
@@ -56,12 +57,9 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
         .into());
     }
     let mut overrides = vec![
-        format!(
-            "excitation.voltage_amplitude_v={}",
-            toml_float(args.voltage)
-        ),
-        format!("excitation.cycles={}", args.cycles),
-        format!("excitation.frequency_hz={}", toml_float(args.to)),
+        Override::float("excitation.voltage_amplitude_v", args.voltage),
+        Override::integer("excitation.cycles", args.cycles),
+        Override::float("excitation.frequency_hz", args.to),
     ];
     overrides.extend(args.numerics.overrides());
     let preset = load_preset(&args.preset, &overrides)?;

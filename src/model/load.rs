@@ -80,6 +80,88 @@ impl Preset {
     }
 }
 
+/// A typed override of one preset key (what a command-line flag sets): the dotted key and
+/// its TOML value, applied without formatting and re-parsing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Override {
+    /// `table.key`, e.g. `excitation.frequency_hz`.
+    pub key: String,
+    /// The value.
+    pub value: toml::Value,
+}
+
+impl Override {
+    /// A float value.
+    pub fn float(key: &str, v: f64) -> Self {
+        Self {
+            key: key.to_string(),
+            value: toml::Value::Float(v),
+        }
+    }
+
+    /// An integer value.
+    pub fn integer(key: &str, v: i64) -> Self {
+        Self {
+            key: key.to_string(),
+            value: toml::Value::Integer(v),
+        }
+    }
+
+    /// A string value (an enum's name).
+    pub fn text(key: &str, v: &str) -> Self {
+        Self {
+            key: key.to_string(),
+            value: toml::Value::String(v.to_string()),
+        }
+    }
+
+    /// A boolean value.
+    pub fn boolean(key: &str, v: bool) -> Self {
+        Self {
+            key: key.to_string(),
+            value: toml::Value::Boolean(v),
+        }
+    }
+}
+
+/// Loads `path` (else the built-in demonstrator), applies the `--set` texts, then the typed
+/// overrides, and validates.
+pub fn load_with(
+    path: Option<&Path>,
+    set: &[String],
+    typed: &[Override],
+) -> Result<Preset, ModelError> {
+    let (text, origin) = match path {
+        Some(p) => (
+            std::fs::read_to_string(p).map_err(|source| ModelError::Read {
+                path: p.to_path_buf(),
+                source,
+            })?,
+            p.display().to_string(),
+        ),
+        None => (
+            DEMONSTRATOR_TOML.to_string(),
+            "<built-in demonstrator>".to_string(),
+        ),
+    };
+    let mut table = parse_table(&text, &origin)?;
+    for arg in set {
+        apply_override(&mut table, arg)?;
+    }
+    for o in typed {
+        insert_value(&mut table, &o.key, o.value.clone(), &o.key)?;
+    }
+    from_table(table)?.validated()
+}
+
+fn parse_table(text: &str, origin: &str) -> Result<toml::Table, ModelError> {
+    text.parse()
+        .map_err(|e: toml::de::Error| ModelError::Syntax {
+            origin: origin.to_string(),
+            message: one_line(&e.to_string()),
+        })
+}
+
 /// Loads a preset file, applies `overrides` (`table.key=value`) and validates it.
 pub fn load_file(path: &Path, overrides: &[String]) -> Result<Preset, ModelError> {
     let text = std::fs::read_to_string(path).map_err(|source| ModelError::Read {
@@ -99,12 +181,7 @@ pub fn load(path: Option<&Path>, overrides: &[String]) -> Result<Preset, ModelEr
 
 /// Parses preset text (`origin` names it in messages), applies overrides, validates.
 pub fn from_toml_str(text: &str, origin: &str, overrides: &[String]) -> Result<Preset, ModelError> {
-    let mut table: toml::Table = text
-        .parse()
-        .map_err(|e: toml::de::Error| ModelError::Syntax {
-            origin: origin.to_string(),
-            message: one_line(&e.to_string()),
-        })?;
+    let mut table = parse_table(text, origin)?;
     for arg in overrides {
         apply_override(&mut table, arg)?;
     }
@@ -140,19 +217,27 @@ fn from_table(table: toml::Table) -> Result<Preset, ModelError> {
 /// Sets `table.key = value` in the document. The value is read as a TOML value
 /// (`0.07`, `5`, `true`, `[0.1, -0.1]`), or as a string if it is not one (`full`).
 pub fn apply_override(doc: &mut toml::Table, arg: &str) -> Result<(), ModelError> {
+    let (key, raw) = arg.split_once('=').ok_or_else(|| ModelError::Override {
+        arg: arg.to_string(),
+        message: "expected table.key=value".into(),
+    })?;
+    insert_value(doc, key.trim(), parse_value(raw.trim()), arg)
+}
+
+/// Sets `table.field = value` in the document; `arg` names the request in messages.
+fn insert_value(
+    doc: &mut toml::Table,
+    key: &str,
+    value: toml::Value,
+    arg: &str,
+) -> Result<(), ModelError> {
     let err = |message: String| ModelError::Override {
         arg: arg.to_string(),
         message,
     };
-    let (key, raw) = arg
-        .split_once('=')
-        .ok_or_else(|| err("expected table.key=value".into()))?;
-    let key = key.trim();
-    let raw = raw.trim();
     let (table_name, field) = key
         .split_once('.')
         .ok_or_else(|| err(format!("'{key}' needs a table, e.g. flap.{key}")))?;
-    let value = parse_value(raw);
     // The tables of the schema itself (a default preset serialised), plus the optional ones.
     let schema = toml::Table::try_from(Preset::demonstrator()).unwrap_or_default();
     let mut known_tables: Vec<String> = schema.keys().cloned().collect();

@@ -9,6 +9,6 @@ pub mod params;
 pub mod validate;
 
 pub use derived::{Derived, Element, Table2};
-pub use load::{ModelError, load, load_file};
+pub use load::{ModelError, Override, load, load_file, load_with};
 pub use params::*;
 pub use validate::{MFC_VOLTAGE_RANGE_V, Problem, validate};
