@@ -1,10 +1,9 @@
-//! A small raster chart (PNG) of a frequency sweep: forced amplitude and mean opening over a
-//! logarithmic frequency axis, the analytic 1-DOF curve, f0 and √2·f0, the under-/over-critical
-//! regions and the paper's Sec. 7 values. CPU only, no GPU needed.
+//! A raster chart (PNG) of a frequency sweep, drawn with `plotters` on its bitmap backend:
+//! series over a logarithmic frequency axis, f0 and √2·f0 marked, the over-critical region
+//! shaded. CPU only, no GPU needed; text in egui's bundled Hack font (no system fonts).
 
-use image::{Rgba, RgbaImage};
-
-use crate::render::hud::Hud;
+use image::RgbaImage;
+use plotters::prelude::*;
 
 /// A series to draw.
 pub struct Series<'a> {
@@ -32,191 +31,121 @@ pub struct SweepChart<'a> {
     pub y_range: (f64, f64),
 }
 
-fn put(img: &mut RgbaImage, x: i64, y: i64, c: [u8; 3]) {
-    if x >= 0 && y >= 0 && (x as u32) < img.width() && (y as u32) < img.height() {
-        *img.get_pixel_mut(x as u32, y as u32) = Rgba([c[0], c[1], c[2], 255]);
-    }
-}
-
-fn line(img: &mut RgbaImage, (x0, y0): (f64, f64), (x1, y1): (f64, f64), c: [u8; 3], width: i64) {
-    let steps = ((x1 - x0).abs().max((y1 - y0).abs()).ceil() as i64).max(1);
-    for s in 0..=steps {
-        let t = s as f64 / steps as f64;
-        let (x, y) = (
-            (x0 + t * (x1 - x0)).round() as i64,
-            (y0 + t * (y1 - y0)).round() as i64,
-        );
-        for dx in -(width / 2)..=(width / 2) {
-            for dy in -(width / 2)..=(width / 2) {
-                put(img, x + dx, y + dy, c);
-            }
-        }
-    }
+/// The bundled font, registered with plotters once.
+fn register_font() -> bool {
+    static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *REGISTERED.get_or_init(|| {
+        plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            epaint_default_fonts::HACK_REGULAR,
+        )
+        .is_ok()
+    })
 }
 
 impl SweepChart<'_> {
-    /// Draws the chart at `width`×`height` px.
+    /// Draws the chart at `width`×`height` px (white if plotters fails, which it does not on a
+    /// bitmap of this size).
     pub fn draw(&self, width: u32, height: u32) -> RgbaImage {
-        let mut img = RgbaImage::from_pixel(width, height, Rgba([255, 255, 255, 255]));
-        let hud = Hud::new();
-        let (l, r, t, b) = (70.0, width as f64 - 20.0, 40.0, height as f64 - 50.0);
-        let (x_lo, x_hi) = (self.x_range.0.ln(), self.x_range.1.ln());
-        let (y_lo, y_hi) = self.y_range;
-        let px = |x: f64| l + (x.ln() - x_lo) / (x_hi - x_lo) * (r - l);
-        let py = |y: f64| b - (y - y_lo) / (y_hi - y_lo) * (b - t);
-        // Over-critical region shaded.
-        let f0x = px(self.f0_hz).clamp(l, r);
-        for x in f0x as u32..r as u32 {
-            for y in t as u32..b as u32 {
-                *img.get_pixel_mut(x, y) = Rgba([244, 246, 252, 255]);
-            }
-        }
-        // Grid: decades and y ticks.
-        let mut decade = 10f64.powf(self.x_range.0.log10().floor());
-        while decade <= self.x_range.1 {
-            for m in 1..10 {
-                let f = decade * f64::from(m);
-                if f >= self.x_range.0 && f <= self.x_range.1 {
-                    let x = px(f);
-                    line(
-                        &mut img,
-                        (x, t),
-                        (x, b),
-                        if m == 1 {
-                            [200, 200, 200]
-                        } else {
-                            [232, 232, 232]
-                        },
-                        1,
-                    );
-                    if m == 1
-                        && let Some(h) = &hud
-                    {
-                        h.text(
-                            &mut img,
-                            x as f32 - 10.0,
-                            b as f32 + 6.0,
-                            14.0,
-                            &format!("{f}"),
-                            [40, 40, 40],
-                        );
-                    }
-                }
-            }
-            decade *= 10.0;
-        }
-        let y_step = ((y_hi - y_lo) / 8.0).max(1e-9);
-        let y_step = [1.0, 2.0, 5.0, 10.0, 20.0]
-            .iter()
-            .copied()
-            .find(|s| *s >= y_step)
-            .unwrap_or(y_step);
-        let mut y = (y_lo / y_step).ceil() * y_step;
-        while y <= y_hi {
-            line(&mut img, (l, py(y)), (r, py(y)), [225, 225, 225], 1);
-            if let Some(h) = &hud {
-                h.text(
-                    &mut img,
-                    20.0,
-                    py(y) as f32 - 8.0,
-                    14.0,
-                    &format!("{y:>4}"),
-                    [40, 40, 40],
-                );
-            }
-            y += y_step;
-        }
-        line(&mut img, (l, b), (r, b), [60, 60, 60], 1);
-        line(&mut img, (l, t), (l, b), [60, 60, 60], 1);
-        // f0 and √2·f0.
-        line(&mut img, (f0x, t), (f0x, b), [120, 60, 160], 2);
-        let s2 = px(self.f0_hz * std::f64::consts::SQRT_2);
-        for yy in (t as i64..b as i64).step_by(8) {
-            line(
-                &mut img,
-                (s2, yy as f64),
-                (s2, (yy + 4) as f64),
-                [120, 60, 160],
-                1,
-            );
-        }
-        for s in &self.series {
-            let pts: Vec<(f64, f64)> = s
-                .points
-                .iter()
-                .filter(|(x, y)| x.is_finite() && y.is_finite() && *x > 0.0)
-                .map(|(x, y)| (px(*x), py(*y)))
-                .collect();
-            if s.markers {
-                for p in &pts {
-                    for d in -4..=4 {
-                        put(&mut img, p.0 as i64 + d, p.1 as i64, s.color);
-                        put(&mut img, p.0 as i64, p.1 as i64 + d, s.color);
-                        put(&mut img, p.0 as i64 + d, p.1 as i64 + d, s.color);
-                        put(&mut img, p.0 as i64 + d, p.1 as i64 - d, s.color);
-                    }
-                }
-            } else {
-                for w in pts.windows(2) {
-                    line(&mut img, w[0], w[1], s.color, 2);
-                }
-            }
-        }
-        if let Some(h) = &hud {
-            h.text(&mut img, l as f32, 10.0, 18.0, &self.title, [20, 20, 20]);
-            h.text(
-                &mut img,
-                ((l + r) / 2.0) as f32 - 60.0,
-                b as f32 + 26.0,
-                14.0,
-                "excitation frequency, Hz",
-                [40, 40, 40],
-            );
-            h.text(
-                &mut img,
-                f0x as f32 + 4.0,
-                t as f32 + 4.0,
-                13.0,
-                &format!("f0 = {:.3} Hz", self.f0_hz),
-                [120, 60, 160],
-            );
-            h.text(
-                &mut img,
-                s2 as f32 + 4.0,
-                t as f32 + 20.0,
-                13.0,
-                "√2·f0",
-                [120, 60, 160],
-            );
-            h.text(
-                &mut img,
-                l as f32 + 8.0,
-                t as f32 + 4.0,
-                13.0,
-                "under-critical",
-                [90, 90, 90],
-            );
-            h.text(
-                &mut img,
-                (r as f32 - 110.0).max(f0x as f32 + 60.0),
-                t as f32 + 36.0,
-                13.0,
-                "over-critical",
-                [90, 90, 90],
-            );
-            for (i, s) in self.series.iter().enumerate() {
-                let y = b as f32 - 20.0 - 18.0 * (self.series.len() - 1 - i) as f32 - 10.0;
-                let x = r as f32 - 360.0;
-                line(
-                    &mut img,
-                    (f64::from(x), f64::from(y) + 7.0),
-                    (f64::from(x) + 24.0, f64::from(y) + 7.0),
-                    s.color,
-                    3,
-                );
-                h.text(&mut img, x + 30.0, y, 13.0, s.name, [30, 30, 30]);
-            }
+        let mut rgb = vec![255u8; (width * height * 3) as usize];
+        let _ = self.draw_into(&mut rgb, width, height);
+        let mut img = RgbaImage::new(width, height);
+        for (px, c) in img.pixels_mut().zip(rgb.chunks_exact(3)) {
+            *px = image::Rgba([c[0], c[1], c[2], 255]);
         }
         img
+    }
+
+    fn draw_into(
+        &self,
+        rgb: &mut [u8],
+        width: u32,
+        height: u32,
+    ) -> Result<(), Box<dyn std::error::Error + '_>> {
+        let text = register_font();
+        let root = BitMapBackend::with_buffer(rgb, (width, height)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let (x0, x1) = self.x_range;
+        let (y0, y1) = self.y_range;
+        let mut builder = ChartBuilder::on(&root);
+        builder
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(56);
+        if text {
+            builder.caption(&self.title, ("sans-serif", 18));
+        }
+        let mut chart = builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1)?;
+        // The over-critical region, then the grid and the axes.
+        let f0 = self.f0_hz.clamp(x0, x1);
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(f0, y0), (x1, y1)],
+            RGBColor(238, 241, 250).filled(),
+        )))?;
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc("excitation frequency, Hz")
+            .light_line_style(RGBColor(235, 235, 235));
+        if !text {
+            mesh.disable_x_axis().disable_y_axis();
+        }
+        mesh.draw()?;
+        let marker = RGBColor(120, 60, 160);
+        chart.draw_series(LineSeries::new(
+            [(f0, y0), (f0, y1)],
+            marker.stroke_width(2),
+        ))?;
+        let s2 = (self.f0_hz * std::f64::consts::SQRT_2).clamp(x0, x1);
+        chart.draw_series(LineSeries::new(
+            [(s2, y0), (s2, y1)],
+            marker.stroke_width(1),
+        ))?;
+        if text {
+            let label = |x: f64, y: f64, t: String| {
+                Text::new(t, (x, y), ("sans-serif", 13).into_font().color(&marker))
+            };
+            let top = y1 - 0.03 * (y1 - y0);
+            chart.draw_series([
+                label(f0, top, format!(" f0 = {:.3} Hz", self.f0_hz)),
+                label(s2, top - 0.05 * (y1 - y0), " √2·f0".to_string()),
+                label(x0, top, " under-critical".to_string()),
+                label(f0, top - 0.1 * (y1 - y0), " over-critical".to_string()),
+            ])?;
+        }
+        for s in &self.series {
+            let color = RGBColor(s.color[0], s.color[1], s.color[2]);
+            let points: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite() && *x > 0.0)
+                .map(|(x, y)| (x, y.clamp(y0, y1)))
+                .collect();
+            let drawn = if s.markers {
+                chart.draw_series(
+                    points
+                        .iter()
+                        .map(|p| Cross::new(*p, 5, color.stroke_width(2))),
+                )?
+            } else {
+                chart.draw_series(LineSeries::new(points, color.stroke_width(2)))?
+            };
+            if text {
+                drawn.label(s.name).legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], color.stroke_width(3))
+                });
+            }
+        }
+        if text {
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(200, 200, 200))
+                .label_font(("sans-serif", 13))
+                .draw()?;
+        }
+        root.present()?;
+        Ok(())
     }
 }
