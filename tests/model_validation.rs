@@ -402,3 +402,31 @@ fn every_enum_name_is_the_same_in_files_on_the_command_line_and_in_errors() {
     check(CellFidelity::ALL, "cell model");
     check(HysteresisKind::ALL, "hysteresis model");
 }
+
+#[test]
+fn every_number_of_the_schema_is_validated_under_its_own_key() {
+    // The validator spells field names itself; this ties each of them to the schema: every
+    // float key of the preset, set to NaN, is reported under exactly that key.
+    let schema = toml::Table::try_from(Preset::demonstrator()).expect("serialises");
+    let mut checked = 0;
+    for (table, values) in &schema {
+        let toml::Value::Table(values) = values else {
+            continue;
+        };
+        for (key, value) in values {
+            if !value.is_float() {
+                continue;
+            }
+            let name = format!("{table}.{key}");
+            match model::load(None, &[format!("{name}=nan")]) {
+                Err(ModelError::Invalid(problems)) => assert!(
+                    problems.iter().any(|p| p.field == name),
+                    "{name}=nan reported as {problems:?}"
+                ),
+                other => panic!("{name}=nan was not refused: {other:?}"),
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 30, "only {checked} keys checked");
+}
