@@ -2,11 +2,14 @@
 //! the renderer and the panels.
 
 pub mod damping_meter;
+pub mod frame_budget;
 pub mod hysteresis_panel;
+pub mod launch;
 pub mod modes_panel;
 pub mod panels;
 pub mod plots;
 pub mod run_view;
+pub mod screenshot;
 pub mod state;
 pub mod sweep_panel;
 pub mod viewport;
@@ -16,6 +19,9 @@ use std::time::{Duration, Instant};
 
 use egui::{Color32, RichText};
 
+use self::frame_budget::FrameBudget;
+pub use self::launch::{display_available, run};
+use self::screenshot::save_screenshot;
 use self::state::LabState;
 use self::viewport::Viewport;
 use self::worker::SNAPSHOT_INTERVAL_S;
@@ -46,42 +52,6 @@ pub struct GuiOptions {
 impl GuiOptions {
     fn opens(&self, panel: &str) -> bool {
         self.open_panels.iter().any(|p| p == panel)
-    }
-}
-
-/// Where a frame's time goes (exponential moving averages), ms.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct FrameBudget {
-    /// Reading the worker's record (snapshots and plot rows).
-    pub simulation_ms: f64,
-    /// The side panels (controls, analyses).
-    pub panels_ms: f64,
-    /// The plots.
-    pub plots_ms: f64,
-    /// The 3D view (scene build and render).
-    pub view_ms: f64,
-    /// Whole frame interval, including egui's paint and the present.
-    pub frame_ms: f64,
-}
-
-impl FrameBudget {
-    fn blend(old: f64, new: f64) -> f64 {
-        if old == 0.0 {
-            new
-        } else {
-            0.9 * old + 0.1 * new
-        }
-    }
-
-    /// The budget as one line.
-    pub fn line(&self) -> String {
-        let rest =
-            (self.frame_ms - self.simulation_ms - self.panels_ms - self.plots_ms - self.view_ms)
-                .max(0.0);
-        format!(
-            "frame {:.1} ms = simulation read {:.1} + panels {:.1} + plots {:.1} + 3D {:.1} + paint/present {:.1}",
-            self.frame_ms, self.simulation_ms, self.panels_ms, self.plots_ms, self.view_ms, rest
-        )
     }
 }
 
@@ -133,7 +103,11 @@ impl LabApp {
         });
     }
 
-    fn new(cc: &eframe::CreationContext<'_>, preset: Preset, options: GuiOptions) -> Self {
+    pub(crate) fn new(
+        cc: &eframe::CreationContext<'_>,
+        preset: Preset,
+        options: GuiOptions,
+    ) -> Self {
         let viewport = cc.wgpu_render_state.as_ref().map(Viewport::new);
         if let Some(v) = &viewport {
             log::info!("window renders on {}", v.adapter_name());
@@ -205,34 +179,6 @@ impl LabApp {
                 .text("analytic: damping share σ"),
         );
     }
-}
-
-fn save_screenshot(
-    image: &egui::ColorImage,
-    path: Option<&std::path::Path>,
-) -> Result<String, String> {
-    let name = match path {
-        Some(p) => p.display().to_string(),
-        None => format!(
-            "acmlab-screenshot-{}.png",
-            std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map_or(0, |d| d.as_secs())
-        ),
-    };
-    let rgba: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
-    let img = image::RgbaImage::from_raw(image.size[0] as u32, image.size[1] as u32, rgba)
-        .ok_or("bad screenshot size")?;
-    let mut bytes = Vec::new();
-    img.write_to(
-        &mut std::io::Cursor::new(&mut bytes),
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| e.to_string())?;
-    crate::io::AtomicFile::create(std::path::Path::new(&name))
-        .and_then(|f| f.write_all_and_commit(&bytes))
-        .map_err(|e| e.to_string())?;
-    Ok(name)
 }
 
 impl eframe::App for LabApp {
@@ -403,43 +349,6 @@ impl eframe::App for LabApp {
             ctx.request_repaint();
         }
     }
-}
-
-/// Whether a display is available for a window.
-pub fn display_available() -> bool {
-    ["DISPLAY", "WAYLAND_DISPLAY"]
-        .iter()
-        .any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()))
-}
-
-/// Opens the window and runs until it is closed.
-pub fn run(preset: Preset, options: GuiOptions) -> Result<(), String> {
-    let native = eframe::NativeOptions {
-        renderer: eframe::Renderer::Wgpu,
-        viewport: egui::ViewportBuilder::default()
-            .with_inner_size([1280.0, 800.0])
-            .with_title("acmlab — active compliant mechanism lab")
-            .with_drag_and_drop(true),
-        multisampling: 1,
-        depth_buffer: 0,
-        // Dithering costs a noise function per pixel of the whole window on a software rasteriser.
-        dithering: false,
-        wgpu_options: eframe::egui_wgpu::WgpuConfiguration {
-            // No vsync: on a software rasteriser the FIFO pacing alone capped the window at 10 frames/s.
-            surface: eframe::egui_wgpu::SurfaceConfig {
-                present_mode: wgpu::PresentMode::AutoNoVsync,
-                desired_maximum_frame_latency: Some(2),
-            },
-            ..Default::default()
-        },
-        ..Default::default()
-    };
-    eframe::run_native(
-        "acmlab",
-        native,
-        Box::new(move |cc| Ok(Box::new(LabApp::new(cc, preset, options)))),
-    )
-    .map_err(|e| e.to_string())
 }
 
 impl LabApp {
