@@ -2,6 +2,7 @@
 //! Needs Xvfb and ImageMagick (`.ci/run` installs them). The screenshot is kept in
 //! target/ci-window-screenshot.png.
 
+mod common;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -193,16 +194,5 @@ fn flap_angle_in_window(img: &image::RgbImage) -> f64 {
         .filter(|p| p.0 > xmax - 0.35 * (xmax - xmin))
         .collect();
     assert!(pts.len() > 20, "flap not found ({} pixels)", pts.len());
-    let n = pts.len() as f64;
-    let (mx, my) = (
-        pts.iter().map(|p| p.0).sum::<f64>() / n,
-        pts.iter().map(|p| p.1).sum::<f64>() / n,
-    );
-    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
-    for (x, y) in &pts {
-        sxx += (x - mx) * (x - mx);
-        syy += (y - my) * (y - my);
-        sxy += (x - mx) * (y - my);
-    }
-    (0.5 * (2.0 * sxy).atan2(sxx - syy)).to_degrees()
+    common::principal_axis_angle_deg(&pts)
 }

@@ -2,6 +2,7 @@
 //! angle measured back from the picture, and the frame sequence of `acmlab render`.
 //! `UPDATE_GOLDEN=1 cargo test --test render_golden` rewrites the references.
 
+mod common;
 use std::path::{Path, PathBuf};
 
 use acmlab::model::Preset;
@@ -130,18 +131,7 @@ fn measured_flap_angle_deg(img: &image::RgbaImage, camera: &Camera) -> f64 {
         }
     }
     assert!(pts.len() > 50, "flap not found ({} pixels)", pts.len());
-    let n = pts.len() as f64;
-    let (mx, my) = (
-        pts.iter().map(|p| p.0).sum::<f64>() / n,
-        pts.iter().map(|p| p.1).sum::<f64>() / n,
-    );
-    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
-    for (x, y) in &pts {
-        sxx += (x - mx) * (x - mx);
-        syy += (y - my) * (y - my);
-        sxy += (x - mx) * (y - my);
-    }
-    (0.5 * (2.0 * sxy).atan2(sxx - syy)).to_degrees()
+    common::principal_axis_angle_deg(&pts)
 }
 
 #[test]

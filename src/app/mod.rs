@@ -354,38 +354,22 @@ impl eframe::App for LabApp {
 impl LabApp {
     /// The status bar: times, speeds, the adapter, the damping meter and messages.
     fn status_bar(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
-        let available = run.available_s;
-        let duration = run.duration_s;
-        let rtf = run.real_time_factor;
-        let dt = run.time_step_s;
-        let latency = run.latency_s;
-        let equilibrium_deg = run.equilibrium_deg;
-        let error = &run.error;
-        let rows = &run.rows;
-        let table = &run.table;
-        let _ = (
-            available,
-            duration,
-            rtf,
-            dt,
-            latency,
-            equilibrium_deg,
-            error,
-            rows,
-            table,
-        );
         egui::Panel::bottom("status").show(ui, |ui| {
             ui.horizontal(|ui| {
                 ui.label(format!(
                     "t = {:.3} s / simulated {:.2} s",
-                    self.state.playback.time_s, available
+                    self.state.playback.time_s, run.available_s
                 ));
                 ui.separator();
-                ui.label(format!("sim {rtf:.0}× real time, dt = {} ms", dt * 1e3));
+                ui.label(format!(
+                    "sim {:.0}× real time, dt = {} ms",
+                    run.real_time_factor,
+                    run.time_step_s * 1e3
+                ));
                 ui.separator();
                 ui.label(format!("{:.0} frames/s", self.fps));
                 ui.separator();
-                ui.label(format!("restart {:.0} ms", latency * 1e3));
+                ui.label(format!("restart {:.0} ms", run.latency_s * 1e3));
                 ui.separator();
                 ui.label(
                     self.viewport
@@ -418,7 +402,7 @@ impl LabApp {
                         }
                     }
                 }
-                if let Some(e) = &error {
+                if let Some(e) = &run.error {
                     ui.separator();
                     ui.label(RichText::new(e).color(Color32::from_rgb(240, 90, 80)));
                 }
@@ -436,26 +420,6 @@ impl LabApp {
 
     /// The left column: controls and the analysis sections.
     fn controls_panel(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
-        let available = run.available_s;
-        let duration = run.duration_s;
-        let rtf = run.real_time_factor;
-        let dt = run.time_step_s;
-        let latency = run.latency_s;
-        let equilibrium_deg = run.equilibrium_deg;
-        let error = &run.error;
-        let rows = &run.rows;
-        let table = &run.table;
-        let _ = (
-            available,
-            duration,
-            rtf,
-            dt,
-            latency,
-            equilibrium_deg,
-            error,
-            rows,
-            table,
-        );
         egui::Panel::left("controls")
             .default_size(330.0)
             .show(ui, |ui| {
@@ -464,12 +428,19 @@ impl LabApp {
                     panels::controls_ui(ui, &mut self.state);
                     egui::CollapsingHeader::new("Frequency response")
                         .default_open(self.options.opens("response"))
-                        .show(ui, |ui| self.sweep.ui(ui, &self.state.preset));
+                        .show(ui, |ui| {
+                            let f0 = self
+                                .state
+                                .analogue
+                                .as_ref()
+                                .map_or(f64::NAN, |a| a.natural_frequency_hz);
+                            self.sweep.ui(ui, &self.state.preset, f0)
+                        });
                     egui::CollapsingHeader::new("Piezo hysteresis")
                         .default_open(self.options.opens("hysteresis"))
                         .show(ui, |ui| {
                             let t = self.state.playback.time_s;
-                            hysteresis_panel::hysteresis_ui(ui, &mut self.state, rows, t);
+                            hysteresis_panel::hysteresis_ui(ui, &mut self.state, &run.rows, t);
                         });
                     egui::CollapsingHeader::new("Modes")
                         .default_open(self.options.opens("modes"))
@@ -477,8 +448,8 @@ impl LabApp {
                     egui::CollapsingHeader::new("Measured data")
                         .default_open(self.options.opens("measured"))
                         .show(ui, |ui| {
-                            let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
-                            let y: Vec<f64> = rows.iter().map(|r| r.flap_deg).collect();
+                            let t: Vec<f64> = run.rows.iter().map(|r| r.t).collect();
+                            let y: Vec<f64> = run.rows.iter().map(|r| r.flap_deg).collect();
                             panels::measured_ui(ui, &mut self.state, &t, &y);
                         });
                     egui::CollapsingHeader::new("View")
@@ -486,7 +457,7 @@ impl LabApp {
                         .show(ui, |ui| self.view_ui(ui));
                     ui.horizontal(|ui| {
                         if ui.button("export CSV").clicked() {
-                            self.state.message = Some(match &table {
+                            self.state.message = Some(match &run.table {
                                 Some(t) => {
                                     let path = std::path::Path::new("acmlab-run.csv");
                                     match crate::io::AtomicFile::create(path)
@@ -509,26 +480,6 @@ impl LabApp {
 
     /// The right column: the linked plots with the analytic overlay and a measurement.
     fn plots_panel(&mut self, ui: &mut egui::Ui, run: &run_view::RunView) {
-        let available = run.available_s;
-        let duration = run.duration_s;
-        let rtf = run.real_time_factor;
-        let dt = run.time_step_s;
-        let latency = run.latency_s;
-        let equilibrium_deg = run.equilibrium_deg;
-        let error = &run.error;
-        let rows = &run.rows;
-        let table = &run.table;
-        let _ = (
-            available,
-            duration,
-            rtf,
-            dt,
-            latency,
-            equilibrium_deg,
-            error,
-            rows,
-            table,
-        );
         egui::Panel::right("plots")
             .default_size(420.0)
             .show(ui, |ui| {
@@ -536,9 +487,10 @@ impl LabApp {
                     .overlay
                     .points(
                         &self.state.preset,
+                        self.state.analogue.as_ref().ok(),
                         self.state.analytic_damping_share,
-                        duration.max(1.0),
-                        equilibrium_deg,
+                        run.duration_s.max(1.0),
+                        run.equilibrium_deg,
                     )
                     .to_vec();
                 ui.checkbox(
@@ -556,7 +508,7 @@ impl LabApp {
                 });
                 plots::plots_ui(
                     ui,
-                    rows,
+                    &run.rows,
                     &analytic,
                     parts,
                     measured.as_deref(),

@@ -20,17 +20,22 @@ pub struct AnalyticOverlay {
 }
 
 impl AnalyticOverlay {
-    /// The curve for `preset` over `duration_s` with damping share `share`.
+    /// The curve for `preset` (whose flap analogue is `analogue`) over `duration_s` with
+    /// damping share `share`.
     pub fn points(
         &mut self,
         preset: &Preset,
+        analogue: Option<&FlapAnalogue>,
         share: f64,
         duration_s: f64,
         equilibrium_deg: f64,
     ) -> &[[f64; 2]] {
         let key = (preset.clone(), share.to_bits() ^ duration_s.to_bits());
         if self.key.as_ref() != Some(&key) {
-            (self.points, self.parts) = compute(preset, share, duration_s, equilibrium_deg);
+            (self.points, self.parts) = match analogue {
+                Some(a) => compute(preset, a, share, duration_s, equilibrium_deg),
+                None => (Vec::new(), Default::default()),
+            };
             self.key = Some(key);
         }
         &self.points
@@ -45,15 +50,18 @@ impl AnalyticOverlay {
 
 type Curves = (Vec<[f64; 2]>, [Vec<[f64; 2]>; 3]);
 
-fn compute(preset: &Preset, share: f64, duration_s: f64, equilibrium_deg: f64) -> Curves {
+fn compute(
+    preset: &Preset,
+    analogue: &FlapAnalogue,
+    share: f64,
+    duration_s: f64,
+    equilibrium_deg: f64,
+) -> Curves {
     let exc = Excitation::from_params(&preset.excitation);
     let g = Derived::new(preset)
         .first_active()
         .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
     // f0, ζ and the static gain from the flap mode at the run's operating point.
-    let Ok(analogue) = FlapAnalogue::of(preset) else {
-        return (Vec::new(), Default::default());
-    };
     let gain = analogue.gain_deg_per_m;
     let osc = Oscillator {
         forcing_damping_share: share,

@@ -58,7 +58,8 @@ impl Default for SweepPanel {
 
 impl SweepPanel {
     /// Controls, progress and the plot (log frequency axis).
-    pub fn ui(&mut self, ui: &mut Ui, preset: &Preset) {
+    /// `f0_hz` is the analogue's f0 the lab already holds for `preset` (marked on the plots).
+    pub fn ui(&mut self, ui: &mut Ui, preset: &Preset, f0_hz: f64) {
         let running = self.running.lock().map(|r| *r).unwrap_or(false);
         ui.horizontal(|ui| {
             ui.add(
@@ -113,7 +114,7 @@ impl SweepPanel {
                 PlotPoints::from(c.iter().map(|p| [log(p[0]), p[k]]).collect::<Vec<_>>()),
             )
         };
-        let f0 = crate::sim::FlapAnalogue::of(preset).map_or(f64::NAN, |a| a.natural_frequency_hz);
+        let f0 = f0_hz;
         Plot::new("sweep")
             .height(150.0)
             .legend(Legend::default())

@@ -242,12 +242,7 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
     }
     prepare_dir(&out)?;
     let gif_file = args.gif.as_deref().map(AtomicFile::create).transpose()?;
-    if args.mp4.is_some() && which_ffmpeg().is_none() {
-        return Err(InputError(anyhow!(
-            "--mp4 needs ffmpeg on PATH (apt-get install ffmpeg), or leave it out"
-        ))
-        .into());
-    }
+    check_mp4(&args)?;
     let mp4_probe = args.mp4.as_deref().map(AtomicFile::create).transpose()?;
     drop(mp4_probe);
 
@@ -316,6 +311,17 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// `--mp4` needs ffmpeg: refused before any work when it is missing.
+fn check_mp4(args: &RenderArgs) -> anyhow::Result<()> {
+    if args.mp4.is_some() && which_ffmpeg().is_none() {
+        return Err(InputError(anyhow!(
+            "--mp4 needs ffmpeg on PATH (apt-get install ffmpeg), or leave it out"
+        ))
+        .into());
+    }
+    Ok(())
+}
+
 /// `render --mode N`: one animated mode of the linearised mechanism, two displayed periods.
 fn render_mode(
     args: &RenderArgs,
@@ -379,12 +385,7 @@ fn render_mode(
             args.mode_period
         );
     }
-    if args.mp4.is_some() && which_ffmpeg().is_none() {
-        return Err(InputError(anyhow!(
-            "--mp4 needs ffmpeg on PATH (apt-get install ffmpeg), or leave it out"
-        ))
-        .into());
-    }
+    check_mp4(args)?;
     let mut frames = FrameRenderer::new(args.view.width, args.view.height, args.view.msaa)?;
     let mut sinks = FrameSinks::open(
         Some(out.clone()),

@@ -224,6 +224,21 @@ pub fn apply_override(doc: &mut toml::Table, arg: &str) -> Result<(), ModelError
     insert_value(doc, key.trim(), parse_value(raw.trim()), arg)
 }
 
+/// The tables of the schema itself (the default preset serialised once), plus the optional ones.
+fn known_tables() -> &'static [String] {
+    static TABLES: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    TABLES.get_or_init(|| {
+        let schema = toml::Table::try_from(Preset::demonstrator()).unwrap_or_default();
+        let mut tables: Vec<String> = schema.keys().cloned().collect();
+        for optional in ["analytic", "simulation", "hysteresis"] {
+            if !tables.iter().any(|t| t == optional) {
+                tables.push(optional.to_string());
+            }
+        }
+        tables
+    })
+}
+
 /// Sets `table.field = value` in the document; `arg` names the request in messages.
 fn insert_value(
     doc: &mut toml::Table,
@@ -238,14 +253,7 @@ fn insert_value(
     let (table_name, field) = key
         .split_once('.')
         .ok_or_else(|| err(format!("'{key}' needs a table, e.g. flap.{key}")))?;
-    // The tables of the schema itself (a default preset serialised), plus the optional ones.
-    let schema = toml::Table::try_from(Preset::demonstrator()).unwrap_or_default();
-    let mut known_tables: Vec<String> = schema.keys().cloned().collect();
-    for optional in ["analytic", "simulation", "hysteresis"] {
-        if !known_tables.iter().any(|t| t == optional) {
-            known_tables.push(optional.to_string());
-        }
-    }
+    let known_tables = known_tables();
     if !known_tables.iter().any(|t| t == table_name) {
         return Err(err(format!(
             "unknown table '{table_name}' (tables: {})",

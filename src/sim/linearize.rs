@@ -93,40 +93,16 @@ impl LinearModel {
         // Closure multiplier from the equilibrium: ∇U + Jᵀλ = 0 (least squares).
         let grad = statics.gradient(&q0);
         let (_, jac) = statics.closure(&q0);
-        let mut jjt = [[0.0; 2]; 2];
-        let mut jg = [0.0; 2];
-        for (ji, gi) in jac.iter().zip(&grad) {
-            let j = [ji.x, ji.y];
-            for a in 0..2 {
-                jg[a] += j[a] * gi;
-                for b in 0..2 {
-                    jjt[a][b] += j[a] * j[b];
-                }
-            }
-        }
-        let det = jjt[0][0] * jjt[1][1] - jjt[0][1] * jjt[1][0];
-        if det.abs() < 1e-30 {
-            return Err(StaticsError::NoConvergence("closure Jacobian is singular".into()).into());
-        }
-        let lambda = DVec2::new(
-            -(jjt[1][1] * jg[0] - jjt[0][1] * jg[1]) / det,
-            -(-jjt[1][0] * jg[0] + jjt[0][0] * jg[1]) / det,
-        );
+        let jg = jac
+            .iter()
+            .zip(&grad)
+            .fold(DVec2::ZERO, |acc, (j, g)| acc + *j * *g);
+        let lambda = -statics::solve_closure_normal(&jac, jg)
+            .ok_or_else(|| StaticsError::NoConvergence("closure Jacobian is singular".into()))?;
 
         // Stiffness: Hessian of the Lagrangian by central differences of its analytic gradient.
-        let h = 1e-6;
-        let mut stiffness = DMatrix::zeros(dim, dim);
-        for j in 0..dim {
-            let mut qp = q0.clone();
-            let mut qm = q0.clone();
-            qp[j] += h;
-            qm[j] -= h;
-            let gp = statics.lagrangian_gradient(&qp, lambda);
-            let gm = statics.lagrangian_gradient(&qm, lambda);
-            for i in 0..dim {
-                stiffness[(i, j)] = (gp[i] - gm[i]) / (2.0 * h);
-            }
-        }
+        let stiffness =
+            DMatrix::from_row_slice(dim, dim, &statics.lagrangian_hessian(&q0, lambda, 1e-6));
         let largest = stiffness.amax().max(1e-300);
         let stiffness_asymmetry = (&stiffness - stiffness.transpose()).amax() / largest;
         let stiffness = 0.5 * (&stiffness + stiffness.transpose());
@@ -224,22 +200,10 @@ impl LinearModel {
             if gap.length() < 1e-12 {
                 break;
             }
-            let mut jjt = [[0.0; 2]; 2];
-            for j in &jac {
-                jjt[0][0] += j.x * j.x;
-                jjt[0][1] += j.x * j.y;
-                jjt[1][1] += j.y * j.y;
-            }
-            jjt[1][0] = jjt[0][1];
-            let det = jjt[0][0] * jjt[1][1] - jjt[0][1] * jjt[1][0];
-            if det.abs() < 1e-30 {
-                break;
-            }
             // Minimum-norm correction: Δq = −Jᵀ (J Jᵀ)⁻¹ gap.
-            let mu = DVec2::new(
-                (jjt[1][1] * gap.x - jjt[0][1] * gap.y) / det,
-                (-jjt[1][0] * gap.x + jjt[0][0] * gap.y) / det,
-            );
+            let Some(mu) = statics::solve_closure_normal(&jac, gap) else {
+                break;
+            };
             for (qi, j) in q.iter_mut().zip(&jac) {
                 *qi -= j.dot(mu);
             }

@@ -205,6 +205,25 @@ impl<'a> Statics<'a> {
         g
     }
 
+    /// Hessian of the Lagrangian U + λ·gap at `q` by central differences (step `h`, rad) of its
+    /// analytic gradient, row-major dim × dim.
+    pub(super) fn lagrangian_hessian(&self, q: &[f64], lambda: DVec2, h: f64) -> Vec<f64> {
+        let dim = q.len();
+        let mut hessian = vec![0.0; dim * dim];
+        for j in 0..dim {
+            let mut qp = q.to_vec();
+            let mut qm = q.to_vec();
+            qp[j] += h;
+            qm[j] -= h;
+            let gp = self.lagrangian_gradient(&qp, lambda);
+            let gm = self.lagrangian_gradient(&qm, lambda);
+            for i in 0..dim {
+                hessian[i * dim + j] = (gp[i] - gm[i]) / (2.0 * h);
+            }
+        }
+        hessian
+    }
+
     /// The equilibrium nearest to `start` (Newton on the KKT system; Hessian by central
     /// differences of the analytic gradient).
     pub fn solve(&self, start: &Configuration) -> Result<Configuration, StaticsError> {
@@ -218,16 +237,9 @@ impl<'a> Statics<'a> {
             let (gap, jac) = self.closure(&q);
             let size = dim + 2;
             let mut a = vec![0.0; size * size];
-            for j in 0..dim {
-                let mut qp = q.clone();
-                let mut qm = q.clone();
-                qp[j] += h;
-                qm[j] -= h;
-                let gp = self.lagrangian_gradient(&qp, lambda);
-                let gm = self.lagrangian_gradient(&qm, lambda);
-                for i in 0..dim {
-                    a[i * size + j] = (gp[i] - gm[i]) / (2.0 * h);
-                }
+            let hessian = self.lagrangian_hessian(&q, lambda, h);
+            for i in 0..dim {
+                a[i * size..i * size + dim].copy_from_slice(&hessian[i * dim..(i + 1) * dim]);
             }
             for i in 0..dim {
                 a[i * size + dim] = jac[i].x;
@@ -292,4 +304,23 @@ pub fn static_flap_angle_rad(
     voltage_v: f64,
 ) -> Result<f64, StaticsError> {
     Ok(static_configuration(preset, voltage_v)?.flap_angle_rad)
+}
+
+/// Solves (J·Jᵀ)·x = b for the two-row closure Jacobian given by its per-coordinate columns
+/// `jac` (Cramer's rule); `None` when J·Jᵀ is singular.
+pub(super) fn solve_closure_normal(jac: &[DVec2], b: DVec2) -> Option<DVec2> {
+    let (mut a00, mut a01, mut a11) = (0.0, 0.0, 0.0);
+    for j in jac {
+        a00 += j.x * j.x;
+        a01 += j.x * j.y;
+        a11 += j.y * j.y;
+    }
+    let det = a00 * a11 - a01 * a01;
+    if det.abs() < 1e-30 {
+        return None;
+    }
+    Some(DVec2::new(
+        (a11 * b.x - a01 * b.y) / det,
+        (-a01 * b.x + a00 * b.y) / det,
+    ))
 }

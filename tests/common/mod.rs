@@ -47,3 +47,20 @@ pub fn rk4(
         probe(t, State { x, v });
     }
 }
+
+/// Angle of the principal axis of a cloud of points (x right, y up), °: the direction of a line
+/// of pixels, e.g. the flap plate in a picture.
+pub fn principal_axis_angle_deg(pts: &[(f64, f64)]) -> f64 {
+    let n = pts.len() as f64;
+    let (mx, my) = (
+        pts.iter().map(|p| p.0).sum::<f64>() / n,
+        pts.iter().map(|p| p.1).sum::<f64>() / n,
+    );
+    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+    for (x, y) in pts {
+        sxx += (x - mx) * (x - mx);
+        syy += (y - my) * (y - my);
+        sxy += (x - mx) * (y - my);
+    }
+    (0.5 * (2.0 * sxy).atan2(sxx - syy)).to_degrees()
+}
