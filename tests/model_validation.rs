@@ -331,6 +331,20 @@ fn rule_element_flags_must_match_the_element_lengths() {
 }
 
 #[test]
+fn rule_at_least_one_element_carries_an_mfc() {
+    let n = acmlab::model::Preset::demonstrator()
+        .actuator
+        .element_active
+        .len();
+    let none = format!("actuator.element_active=[{}]", vec!["false"; n].join(", "));
+    assert_rejected(
+        &[none.as_str()],
+        "actuator.element_active",
+        "at least one element",
+    );
+}
+
+#[test]
 fn rule_counterweight_position_stays_on_the_shaft() {
     assert_rejected(
         &["flap.counterweight_position_m=0.1"],

@@ -188,6 +188,64 @@ pub fn rms_difference(
     (n > 0).then(|| (sum / n as f64).sqrt())
 }
 
+/// The time shift within `range_s` (measured t + offset = simulated t) that makes the RMS
+/// difference smallest, with that RMS, s and °: a scan in 10 ms steps, then a golden-section
+/// search between the neighbours of the best step. Shifts that leave fewer than half of the
+/// measured samples inside the simulated span are not considered. None without overlap.
+pub fn best_offset(
+    measured: &Measured,
+    sim_t: &[f64],
+    sim_y: &[f64],
+    range_s: (f64, f64),
+) -> Option<(f64, f64)> {
+    let (lo, hi) = (*sim_t.first()?, *sim_t.last()?);
+    let enough = measured.t_s.len().div_ceil(2);
+    let cost = |offset: f64| -> f64 {
+        let inside = measured
+            .t_s
+            .iter()
+            .filter(|&&t| (lo..=hi).contains(&(t + offset)))
+            .count();
+        if inside < enough {
+            return f64::INFINITY;
+        }
+        rms_difference(measured, offset, sim_t, sim_y).unwrap_or(f64::INFINITY)
+    };
+    const STEP_S: f64 = 0.01;
+    let steps = ((range_s.1 - range_s.0) / STEP_S).ceil().max(0.0) as usize;
+    let (mut best, mut best_cost) = (range_s.0, f64::INFINITY);
+    for i in 0..=steps {
+        let offset = (range_s.0 + i as f64 * STEP_S).min(range_s.1);
+        let c = cost(offset);
+        if c < best_cost {
+            (best, best_cost) = (offset, c);
+        }
+    }
+    if !best_cost.is_finite() {
+        return None;
+    }
+    let (mut a, mut b) = (
+        (best - STEP_S).max(range_s.0),
+        (best + STEP_S).min(range_s.1),
+    );
+    let golden = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..40 {
+        let (c, d) = (b - golden * (b - a), a + golden * (b - a));
+        if cost(c) < cost(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let refined = 0.5 * (a + b);
+    let refined_cost = cost(refined);
+    Some(if refined_cost <= best_cost {
+        (refined, refined_cost)
+    } else {
+        (best, best_cost)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -234,5 +292,22 @@ mod tests {
         };
         assert!(rms_difference(&m, 0.0, &t, &y).expect("overlap") < 1e-12);
         assert!(rms_difference(&m, 0.05, &t, &y).expect("overlap") > 0.1);
+    }
+
+    #[test]
+    fn the_best_offset_recovers_a_known_time_shift() {
+        let t: Vec<f64> = (0..400).map(|i| i as f64 * 0.01).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|t| (3.0 * t).sin() * (-0.3 * t).exp())
+            .collect();
+        // The "measurement" was recorded 0.237 s late: measured t = simulated t + 0.237.
+        let m = Measured {
+            t_s: t.iter().map(|t| t + 0.237).collect(),
+            angle_deg: y.clone(),
+        };
+        let (offset, rms) = best_offset(&m, &t, &y, (-1.0, 1.0)).expect("overlap");
+        assert!((offset + 0.237).abs() < 1e-3, "offset {offset}");
+        assert!(rms < 1e-3, "rms {rms}");
     }
 }

@@ -2,8 +2,9 @@
 //! the inverse compensation, their parameters, and the live loop voltage → free stroke.
 
 use egui::{RichText, Ui};
-use egui_plot::{Line, Plot, PlotPoints, Points};
+use egui_plot::{Line, PlotPoints, Points};
 
+use super::plot_style::lab_plot;
 use super::state::LabState;
 use super::worker::PlotRow;
 use crate::model::HysteresisKind;
@@ -89,8 +90,7 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
     let shown = &rows[..upto];
     let loop_points: Vec<[f64; 2]> = shown.iter().map(|r| [r.command_v, r.x3_free_um]).collect();
     let now = shown.last().map(|r| [r.command_v, r.x3_free_um]);
-    Plot::new("hysteresis-loop")
-        .height(170.0)
+    lab_plot("hysteresis-loop", 170.0)
         .x_axis_label("MFC voltage, V")
         .y_axis_label("free stroke x3, µm")
         .show(ui, |p| {

@@ -2,11 +2,14 @@
 //! the renderer and the panels.
 
 pub mod damping_meter;
+pub mod file_dialog;
 pub mod frame_budget;
+pub mod frame_rate;
 pub mod hysteresis_panel;
 pub mod launch;
 pub mod modes_panel;
 pub mod panels;
+pub mod plot_style;
 pub mod plots;
 pub mod run_view;
 pub mod screenshot;
@@ -15,7 +18,7 @@ pub mod sweep_panel;
 pub mod viewport;
 pub mod worker;
 
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use egui::{Color32, RichText};
 
@@ -43,7 +46,7 @@ pub struct GuiOptions {
     pub start_time_s: f64,
     /// Save the window to this PNG just before exiting.
     pub screenshot: Option<std::path::PathBuf>,
-    /// Side panels open at start (response, modes, hysteresis, measured, view, advanced).
+    /// Sections open at start (response, modes, hysteresis, measured, view, advanced, performance).
     pub open_panels: Vec<String>,
     /// Animate this mode (1-based) from the start.
     pub show_mode: Option<usize>,
@@ -73,13 +76,10 @@ pub struct LabApp {
     /// The preset `layout` was derived from (rebuilt only when the preset changes).
     layout_preset: Preset,
     last_frame: Instant,
-    fps: f64,
-    frames: u32,
-    fps_since: Instant,
+    frame_rate: frame_rate::FrameRate,
     started: Instant,
     options: GuiOptions,
     budget: FrameBudget,
-    total_frames: u64,
     closing: bool,
     /// The --time asked for, until the worker has simulated that far.
     pending_time_s: Option<f64>,
@@ -124,6 +124,7 @@ impl LabApp {
         }
         let mut state = LabState::new(preset.clone(), true);
         state.playback.playing = !options.paused;
+        state.advanced_open = options.opens("advanced");
         let pending_time_s = (options.start_time_s > 0.0).then_some(options.start_time_s);
         Self {
             state,
@@ -132,12 +133,9 @@ impl LabApp {
             layout,
             layout_preset: preset,
             last_frame: Instant::now(),
-            fps: 0.0,
-            frames: 0,
-            fps_since: Instant::now(),
+            frame_rate: frame_rate::FrameRate::new(options.report_fps),
             started: Instant::now(),
             budget: FrameBudget::default(),
-            total_frames: 0,
             pending_time_s,
             closing: false,
             exit_screenshot: ExitScreenshot::default(),
@@ -181,20 +179,32 @@ impl LabApp {
     }
 }
 
+/// A side panel's frame without its fill: the clear colour is the background.
+fn clear_frame(style: &egui::Style) -> egui::Frame {
+    egui::Frame::side_top_panel(style).fill(Color32::TRANSPARENT)
+}
+
 impl eframe::App for LabApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        // The panels draw no background of their own (a filled full-window rectangle costs a
+        // software rasteriser ~10 ms a frame): the clear colour is their background.
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         let now = Instant::now();
         let frame_dt = now.duration_since(self.last_frame).as_secs_f64();
         let real_dt = frame_dt.min(0.1);
         self.last_frame = now;
-        self.total_frames += 1;
+        if self.frame_rate.tick() {
+            // The empty-window phase of --report-fps: the floor of this machine's renderer.
+            ctx.request_repaint();
+            return;
+        }
         self.budget.frame_ms = FrameBudget::blend(self.budget.frame_ms, frame_dt * 1e3);
-        self.frames += 1;
-        if self.fps_since.elapsed() >= Duration::from_secs(1) {
-            self.fps = f64::from(self.frames) / self.fps_since.elapsed().as_secs_f64();
-            self.frames = 0;
-            self.fps_since = Instant::now();
+        if let Some(cpu_s) = frame.info().cpu_usage {
+            self.budget.cpu_ms = FrameBudget::blend(self.budget.cpu_ms, f64::from(cpu_s) * 1e3);
         }
 
         // Files dropped onto the window, screenshots, shortcuts.
@@ -211,8 +221,17 @@ impl eframe::App for LabApp {
         let screenshots: Vec<std::sync::Arc<egui::ColorImage>> =
             self.screenshots.1.try_iter().collect();
         for path in dropped {
-            self.state.load_preset(&path);
+            // A CSV is a measurement to overlay; anything else is read as a preset.
+            let is_csv = path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("csv") || e.eq_ignore_ascii_case("txt"));
+            if is_csv {
+                self.state.load_measured(&path);
+            } else {
+                self.state.load_preset(&path);
+            }
         }
+        self.state.poll_dialogs();
         for shot in screenshots {
             if self.exit_screenshot == ExitScreenshot::Requested
                 && let Some(path) = self.options.screenshot.clone()
@@ -255,15 +274,17 @@ impl eframe::App for LabApp {
         }
 
         self.status_bar(ui, &ctx, &run);
-        egui::Panel::bottom("transport").show(ui, |ui| {
-            panels::transport_ui(
-                ui,
-                &mut self.state,
-                available,
-                duration,
-                SNAPSHOT_INTERVAL_S,
-            );
-        });
+        egui::Panel::bottom("transport")
+            .frame(clear_frame(ui.style()))
+            .show(ui, |ui| {
+                panels::transport_ui(
+                    ui,
+                    &mut self.state,
+                    available,
+                    duration,
+                    SNAPSHOT_INTERVAL_S,
+                );
+            });
         let t_panels = Instant::now();
         self.controls_panel(ui, &ctx, &run);
         self.budget.panels_ms = FrameBudget::blend(
@@ -276,49 +297,51 @@ impl eframe::App for LabApp {
             FrameBudget::blend(self.budget.plots_ms, t_plots.elapsed().as_secs_f64() * 1e3);
         let t_view = Instant::now();
         let mode_animation = self.modes.animation(&self.state.preset);
-        egui::CentralPanel::default().show(ui, |ui| match (&mut self.viewport, &snap) {
-            (Some(v), _) if mode_animation.is_some() => {
-                if let Some((mode_snap, text)) = &mode_animation {
-                    ui.label(RichText::new(text).strong());
+        egui::CentralPanel::default()
+            .frame(egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT))
+            .show(ui, |ui| match (&mut self.viewport, &snap) {
+                (Some(v), _) if mode_animation.is_some() => {
+                    if let Some((mode_snap, text)) = &mode_animation {
+                        ui.label(RichText::new(text).strong());
+                        v.ui(
+                            ui,
+                            &self.state.preset,
+                            &self.layout,
+                            mode_snap,
+                            &[],
+                            &mut self.state.camera,
+                            &self.state.overlays,
+                        );
+                    }
+                }
+                (Some(v), Some(snap)) => {
+                    let i = (self.state.playback.time_s / SNAPSHOT_INTERVAL_S) as usize;
+                    let trace: Vec<f64> = rows
+                        [i.saturating_sub(200).min(rows.len())..(i + 1).min(rows.len())]
+                        .iter()
+                        .map(|r| r.flap_deg.to_radians())
+                        .collect();
                     v.ui(
                         ui,
                         &self.state.preset,
                         &self.layout,
-                        mode_snap,
-                        &[],
+                        snap,
+                        &trace,
                         &mut self.state.camera,
                         &self.state.overlays,
                     );
                 }
-            }
-            (Some(v), Some(snap)) => {
-                let i = (self.state.playback.time_s / SNAPSHOT_INTERVAL_S) as usize;
-                let trace: Vec<f64> = rows
-                    [i.saturating_sub(200).min(rows.len())..(i + 1).min(rows.len())]
-                    .iter()
-                    .map(|r| r.flap_deg.to_radians())
-                    .collect();
-                v.ui(
-                    ui,
-                    &self.state.preset,
-                    &self.layout,
-                    snap,
-                    &trace,
-                    &mut self.state.camera,
-                    &self.state.overlays,
-                );
-            }
-            (None, _) => {
-                ui.label("no wgpu renderer");
-            }
-            (_, None) => {
-                ui.label(
-                    error
-                        .clone()
-                        .unwrap_or_else(|| "starting the simulation…".into()),
-                );
-            }
-        });
+                (None, _) => {
+                    ui.label("no wgpu renderer");
+                }
+                (_, None) => {
+                    ui.label(
+                        error
+                            .clone()
+                            .unwrap_or_else(|| "starting the simulation…".into()),
+                    );
+                }
+            });
 
         self.budget.view_ms =
             FrameBudget::blend(self.budget.view_ms, t_view.elapsed().as_secs_f64() * 1e3);
@@ -334,8 +357,9 @@ impl eframe::App for LabApp {
             {
                 if self.options.report_fps && !self.closing {
                     self.closing = true;
-                    let mean = self.total_frames as f64 / self.started.elapsed().as_secs_f64();
-                    println!("frames/s: {mean:.1}");
+                    for line in self.frame_rate.report() {
+                        println!("{line}");
+                    }
                     println!("budget: {}", self.budget.line());
                 }
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
@@ -352,9 +376,53 @@ impl eframe::App for LabApp {
 }
 
 impl LabApp {
+    /// The "Performance" section: where a frame's time goes, and why on a software rasteriser.
+    fn performance_ui(&self, ui: &mut egui::Ui) {
+        let b = &self.budget;
+        ui.label(format!(
+            "{:.0} frames/s, a frame every {:.1} ms",
+            self.frame_rate.recent, b.frame_ms
+        ));
+        egui::Grid::new("frame budget")
+            .num_columns(3)
+            .show(ui, |ui| {
+                for (name, ms) in b.parts() {
+                    ui.label(name);
+                    ui.label(format!("{ms:.1} ms"));
+                    ui.label(format!("{:.0} %", 100.0 * ms / b.frame_ms.max(1e-9)));
+                    ui.end_row();
+                }
+            });
+        if let Some(floor) = self.frame_rate.floor_fps() {
+            ui.label(format!(
+                "empty window on this machine, same run: {floor:.0} frames/s (the lab: {:.2} ×)",
+                self.frame_rate.lab_mean_fps() / floor.max(1e-9)
+            ));
+        }
+        let software = self.viewport.as_ref().is_some_and(Viewport::is_software);
+        let adapter = self
+            .viewport
+            .as_ref()
+            .map_or("no GPU".to_string(), |v| v.adapter_name());
+        ui.label(format!("renders on {adapter}"));
+        if software {
+            ui.label(
+                RichText::new(
+                    "A software rasteriser: the CPU shades every pixel, so \"rasterise + present\" \
+                     grows with the window's size and with what is drawn (plots, open sections). A \
+                     smaller window or closed sections make it faster; paused, the window draws \
+                     nothing.",
+                )
+                .small(),
+            );
+        }
+    }
+
     /// The status bar: times, speeds, the adapter, the damping meter and messages.
     fn status_bar(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
-        egui::Panel::bottom("status").show(ui, |ui| {
+        egui::Panel::bottom("status")
+            .frame(clear_frame(ui.style()))
+            .show(ui, |ui| {
             ui.horizontal(|ui| {
                 ui.label(format!(
                     "t = {:.3} s / simulated {:.2} s",
@@ -367,7 +435,7 @@ impl LabApp {
                     run.time_step_s * 1e3
                 ));
                 ui.separator();
-                ui.label(format!("{:.0} frames/s", self.fps));
+                ui.label(format!("{:.0} frames/s", self.frame_rate.recent));
                 ui.separator();
                 ui.label(format!("restart {:.0} ms", run.latency_s * 1e3));
                 ui.separator();
@@ -421,6 +489,7 @@ impl LabApp {
     /// The left column: controls and the analysis sections.
     fn controls_panel(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
         egui::Panel::left("controls")
+            .frame(clear_frame(ui.style()))
             .default_size(330.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
@@ -434,7 +503,11 @@ impl LabApp {
                                 .analogue
                                 .as_ref()
                                 .map_or(f64::NAN, |a| a.natural_frequency_hz);
-                            self.sweep.ui(ui, &self.state.preset, f0)
+                            if let Some(f) = self.sweep.ui(ui, &self.state.preset, f0) {
+                                let r = self.state.apply(|p| p.excitation.frequency_hz = f);
+                                panels::widgets::report(&mut self.state, r);
+                                self.state.entries.clear();
+                            }
                         });
                     egui::CollapsingHeader::new("Piezo hysteresis")
                         .default_open(self.options.opens("hysteresis"))
@@ -455,6 +528,9 @@ impl LabApp {
                     egui::CollapsingHeader::new("View")
                         .default_open(self.options.opens("view"))
                         .show(ui, |ui| self.view_ui(ui));
+                    egui::CollapsingHeader::new("Performance")
+                        .default_open(self.options.opens("performance"))
+                        .show(ui, |ui| self.performance_ui(ui));
                     ui.horizontal(|ui| {
                         if ui.button("export CSV").clicked() {
                             self.state.message = Some(match &run.table {
@@ -481,6 +557,7 @@ impl LabApp {
     /// The right column: the linked plots with the analytic overlay and a measurement.
     fn plots_panel(&mut self, ui: &mut egui::Ui, run: &run_view::RunView) {
         egui::Panel::right("plots")
+            .frame(clear_frame(ui.style()))
             .default_size(420.0)
             .show(ui, |ui| {
                 let analytic = self

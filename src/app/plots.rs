@@ -2,7 +2,9 @@
 //! (voltage, x3, x4), and the energies; the playback time is marked.
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use egui_plot::{Legend, Line, PlotUi, VLine};
+
+use super::plot_style::{lab_plot, screen_line};
 
 use super::worker::PlotRow;
 use crate::analytic::Oscillator;
@@ -82,25 +84,19 @@ fn compute(
     (total, parts)
 }
 
-/// At most about this many points per line: the plots stay cheap to draw.
-const MAX_POINTS: usize = 800;
-
-fn line(name: &str, rows: &[PlotRow], f: impl Fn(&PlotRow) -> f64) -> Line<'static> {
-    let every = rows.len().div_ceil(MAX_POINTS).max(1);
-    Line::new(
-        name.to_string(),
-        PlotPoints::from(
-            rows.iter()
-                .step_by(every)
-                .map(|r| [r.t, f(r)])
-                .collect::<Vec<_>>(),
-        ),
-    )
+fn line(
+    p: &PlotUi<'_>,
+    name: &str,
+    rows: &[PlotRow],
+    f: impl Fn(&PlotRow) -> f64,
+) -> Line<'static> {
+    let points: Vec<[f64; 2]> = rows.iter().map(|r| [r.t, f(r)]).collect();
+    screen_line(p, name, &points)
 }
 
-fn thinned(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let every = points.len().div_ceil(MAX_POINTS).max(1);
-    points.iter().step_by(every).copied().collect()
+/// The playback time: a marker line, not a series (no legend entry).
+fn now_marker(now_s: f64) -> VLine {
+    VLine::new("", now_s).color(egui::Color32::from_gray(160))
 }
 
 /// The three plots, `height` each; `parts` adds the decomposition of the analytic response.
@@ -114,22 +110,18 @@ pub fn plots_ui(
     height: f32,
 ) {
     let link = ui.scope_id().with("time axis");
-    Plot::new("flap")
-        .height(height)
+    lab_plot("flap", height)
         .link_axis(link, [true, false])
         .legend(Legend::default())
         .y_axis_label("flap °")
         .show(ui, |p| {
-            p.line(line("simulated φ", rows, |r| r.flap_deg));
+            p.line(line(p, "simulated φ", rows, |r| r.flap_deg));
             p.line(
-                Line::new("analytic 1-DOF", PlotPoints::from(thinned(analytic)))
+                screen_line(p, "analytic 1-DOF", analytic)
                     .style(egui_plot::LineStyle::dashed_loose()),
             );
             if let Some(points) = measured {
-                p.line(
-                    Line::new("measured", PlotPoints::from(thinned(points)))
-                        .color(egui::Color32::WHITE),
-                );
+                p.line(screen_line(p, "measured", points).color(egui::Color32::WHITE));
             }
             if let Some(parts) = parts {
                 let names = [
@@ -138,24 +130,22 @@ pub fn plots_ui(
                     "free oscillation",
                 ];
                 for (name, points) in names.iter().zip(parts) {
-                    p.line(Line::new(*name, PlotPoints::from(thinned(points))));
+                    p.line(screen_line(p, name, points));
                 }
             }
-            p.vline(VLine::new("now", now_s));
+            p.vline(now_marker(now_s));
         });
-    Plot::new("input")
-        .height(height)
+    lab_plot("input", height)
         .link_axis(link, [true, false])
         .legend(Legend::default())
         .y_axis_label("V / 50, µm")
         .show(ui, |p| {
-            p.line(line("voltage / 50", rows, |r| r.voltage_v / 50.0));
-            p.line(line("x3 µm", rows, |r| r.x3_um));
-            p.line(line("x4 µm", rows, |r| r.x4_um));
-            p.vline(VLine::new("now", now_s));
+            p.line(line(p, "voltage / 50", rows, |r| r.voltage_v / 50.0));
+            p.line(line(p, "x3 µm", rows, |r| r.x3_um));
+            p.line(line(p, "x4 µm", rows, |r| r.x4_um));
+            p.vline(now_marker(now_s));
         });
-    Plot::new("energy")
-        .height(height)
+    lab_plot("energy", height)
         .link_axis(link, [true, false])
         .legend(Legend::default())
         .y_axis_label("mJ")
@@ -171,8 +161,8 @@ pub fn plots_ui(
             .iter()
             .enumerate()
             {
-                p.line(line(name, rows, |r| r.energies_mj[i]));
+                p.line(line(p, name, rows, |r| r.energies_mj[i]));
             }
-            p.vline(VLine::new("now", now_s));
+            p.vline(now_marker(now_s));
         });
 }

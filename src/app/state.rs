@@ -3,6 +3,7 @@
 
 use std::collections::BTreeMap;
 
+use super::file_dialog::{DialogPurpose, FileDialogs};
 use super::worker::Worker;
 use crate::model::{self, Preset, Waveform};
 use crate::render::{Camera, CameraPreset};
@@ -68,6 +69,10 @@ pub struct LabState {
     /// The flap's 1-DOF analogue of the current preset (flap mode at the start and at the
     /// operating point), recomputed whenever the preset changes; the error if it cannot be.
     pub analogue: Result<crate::sim::FlapAnalogue, String>,
+    /// The native file dialog that is open, if one is.
+    pub dialogs: FileDialogs,
+    /// Whether "Advanced: every parameter" starts open (`gui --open advanced`).
+    pub advanced_open: bool,
 }
 
 impl LabState {
@@ -90,6 +95,8 @@ impl LabState {
             measured_path: "measured.csv".into(),
             measured_offset_s: 0.0,
             analogue: Err("not computed yet".into()),
+            dialogs: FileDialogs::default(),
+            advanced_open: false,
         };
         s.restart();
         s
@@ -161,6 +168,34 @@ impl LabState {
                 self.message = Some((format!("loaded {}", path.display()), false));
             }
             Err(e) => self.message = Some((e.lines().join("; "), true)),
+        }
+    }
+
+    /// Acts on the answer of a native file dialog once the user has chosen (call every frame).
+    pub fn poll_dialogs(&mut self) {
+        let Some((purpose, path)) = self.dialogs.poll() else {
+            return;
+        };
+        let Some(path) = path else {
+            self.message = Some((
+                "no file chosen (if no dialog appeared, type the path or drop the file)".into(),
+                false,
+            ));
+            return;
+        };
+        match purpose {
+            DialogPurpose::LoadPreset => {
+                self.preset_path = path.display().to_string();
+                self.load_preset(&path);
+            }
+            DialogPurpose::SavePreset => {
+                self.preset_path = path.display().to_string();
+                self.save_preset(&path);
+            }
+            DialogPurpose::ImportMeasured => {
+                self.measured_path = path.display().to_string();
+                self.load_measured(&path);
+            }
         }
     }
 

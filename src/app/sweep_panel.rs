@@ -4,7 +4,9 @@
 use std::sync::{Arc, Mutex};
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
+use egui_plot::{Legend, Line, PlotPoints, Points, VLine};
+
+use super::plot_style::lab_plot;
 
 use crate::model::Preset;
 use crate::sweep::{SweepPoint, log_frequencies, sweep};
@@ -19,7 +21,13 @@ pub struct SweepPanel {
     /// Bode curves of the linear model for a preset: (f Hz, amplitude °, lag °) at the
     /// operating point and at the start.
     bode: Option<(Preset, BodeCurves)>,
+    /// Where the simulated points were drawn last frame (screen position, frequency Hz), for
+    /// clicking one.
+    drawn_points: Vec<(egui::Pos2, f64)>,
 }
+
+/// How close a click must be to a simulated point to run its frequency, points.
+const CLICK_RADIUS: f32 = 12.0;
 
 /// (f Hz, amplitude °, lag °) at the operating point, then at the start (0 V).
 type BodeCurves = (Vec<[f64; 3]>, Vec<[f64; 3]>);
@@ -52,14 +60,36 @@ impl Default for SweepPanel {
             results: Arc::default(),
             running: Arc::default(),
             bode: None,
+            drawn_points: Vec::new(),
         }
     }
 }
 
 impl SweepPanel {
+    /// Where the simulated points were drawn in the last frame: (screen position, frequency Hz).
+    pub fn drawn_points(&self) -> &[(egui::Pos2, f64)] {
+        &self.drawn_points
+    }
+
+    /// Whether a sweep is running.
+    pub fn is_running(&self) -> bool {
+        self.running.lock().map(|r| *r).unwrap_or(false)
+    }
+
+    /// The simulated points so far.
+    pub fn results(&self) -> Vec<SweepPoint> {
+        self.results.lock().map(|r| r.clone()).unwrap_or_default()
+    }
+
+    /// Sets the sweep's range and number of points.
+    pub fn set_range(&mut self, from_hz: f64, to_hz: f64, points: usize) {
+        (self.from_hz, self.to_hz, self.points) = (from_hz, to_hz, points);
+    }
+
     /// Controls, progress and the plot (log frequency axis).
     /// `f0_hz` is the analogue's f0 the lab already holds for `preset` (marked on the plots).
-    pub fn ui(&mut self, ui: &mut Ui, preset: &Preset, f0_hz: f64) {
+    /// Returns the frequency of a simulated point the user clicked, Hz: the caller runs it.
+    pub fn ui(&mut self, ui: &mut Ui, preset: &Preset, f0_hz: f64) -> Option<f64> {
         let running = self.running.lock().map(|r| *r).unwrap_or(false);
         ui.horizontal(|ui| {
             ui.add(
@@ -115,8 +145,7 @@ impl SweepPanel {
             )
         };
         let f0 = f0_hz;
-        Plot::new("sweep")
-            .height(150.0)
+        let shown = lab_plot("sweep", 150.0)
             .legend(Legend::default())
             .x_axis_label("log10 f, Hz")
             .y_axis_label("±°")
@@ -156,8 +185,33 @@ impl SweepPanel {
                 p.vline(VLine::new("f0", log(f0)));
                 p.vline(VLine::new("√2·f0", log(f0 * std::f64::consts::SQRT_2)));
             });
-        Plot::new("sweep-phase")
-            .height(110.0)
+        self.drawn_points = results
+            .iter()
+            .map(|q| {
+                let at = egui_plot::PlotPoint::new(log(q.frequency_hz), q.amplitude_deg);
+                (shown.transform.position_from_point(&at), q.frequency_hz)
+            })
+            .collect();
+        let mut clicked = None;
+        if shown.response.clicked()
+            && let Some(pos) = shown.response.interact_pointer_pos()
+        {
+            clicked = self
+                .drawn_points
+                .iter()
+                .map(|(p, f)| (p.distance(pos), *f))
+                .filter(|(d, _)| *d <= CLICK_RADIUS)
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .map(|(_, f)| f);
+        }
+        if !results.is_empty() {
+            ui.label(
+                egui::RichText::new("click a simulated point to run that frequency")
+                    .small()
+                    .weak(),
+            );
+        }
+        lab_plot("sweep-phase", 110.0)
             .legend(Legend::default())
             .x_axis_label("log10 f, Hz")
             .y_axis_label("lag °")
@@ -178,6 +232,7 @@ impl SweepPanel {
                 p.line(bode_line("linear, start (0 V)", &bode_start, 2));
                 p.vline(VLine::new("f0", log(f0)));
             });
+        clicked
     }
 
     fn start(&mut self, preset: &Preset, ctx: egui::Context) {

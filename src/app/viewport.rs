@@ -16,7 +16,13 @@ pub struct Viewport {
     renderer: Renderer,
     target: Option<(OffscreenTarget, egui::TextureId)>,
     egui_renderer: std::sync::Arc<egui::mutex::RwLock<eframe::egui_wgpu::Renderer>>,
+    /// What the texture shows now: the scene and camera it was last rendered with.
+    shown: Option<(crate::render::Scene, Camera)>,
 }
+
+/// Side of the window's shadow map on a software rasteriser, texels: about one texel per pixel
+/// of the view, where the files' 1024 would cost a third of the frame to clear and fill.
+const SOFTWARE_SHADOW_SIZE: u32 = 512;
 
 /// Colour format of the viewport texture (egui samples native textures as Rgba8Unorm).
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -27,13 +33,25 @@ impl Viewport {
         let gpu = Gpu::shared(rs.adapter.clone(), rs.device.clone(), rs.queue.clone());
         // 2× MSAA keeps a software rasteriser above 20 frames/s; files use 4×.
         let samples = crate::render::gpu::supported_samples(&gpu.adapter, FORMAT, 2);
-        let renderer = Renderer::new(&gpu.device, FORMAT, samples);
+        let software = gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu;
+        let shadow_size = if software {
+            SOFTWARE_SHADOW_SIZE
+        } else {
+            crate::render::renderer::SHADOW_SIZE
+        };
+        let renderer = Renderer::with_shadow_map(&gpu.device, FORMAT, samples, shadow_size);
         Self {
             gpu,
             renderer,
             target: None,
             egui_renderer: rs.renderer.clone(),
+            shown: None,
         }
+    }
+
+    /// Whether the adapter is a software rasteriser (lavapipe, llvmpipe).
+    pub fn is_software(&self) -> bool {
+        self.gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu
     }
 
     /// Adapter description.
@@ -84,18 +102,27 @@ impl Viewport {
                 ),
             };
             self.target = Some((target, id));
+            self.shown = None;
         }
         let Some((target, id)) = &self.target else {
             return;
         };
         let scene = build_scene(preset, layout, snap, trace, overlays);
-        self.renderer.render(
-            &self.gpu.device,
-            &self.gpu.queue,
-            &scene,
-            camera,
-            &target.target(),
-        );
+        // Playing slowly, or paused, most frames show the snapshot the texture already holds.
+        let unchanged = self
+            .shown
+            .as_ref()
+            .is_some_and(|(s, c)| s == &scene && c == camera);
+        if !unchanged {
+            self.renderer.render(
+                &self.gpu.device,
+                &self.gpu.queue,
+                &scene,
+                camera,
+                &target.target(),
+            );
+            self.shown = Some((scene.clone(), *camera));
+        }
         let response = ui.add(egui::Image::new((*id, size)).sense(Sense::click_and_drag()));
         let delta = response.drag_delta();
         if response.dragged_by(egui::PointerButton::Primary) {

@@ -13,7 +13,8 @@ pub struct GuiArgs {
     /// Quit cleanly after this many seconds (scripted checks; --quit-after is the old name).
     #[arg(long, value_name = "S", alias = "quit-after")]
     exit_after: Option<f64>,
-    /// On exit print `frames/s: X` (the mean over the run) and the frame budget.
+    /// First draw nothing for 2 s (the empty window's frames/s, this machine's floor), then on exit
+    /// print `frames/s: X` (the lab's mean), the floor and the ratio, and the frame budget.
     #[arg(long)]
     report_fps: bool,
     /// Start with playback paused.
@@ -25,7 +26,7 @@ pub struct GuiArgs {
     /// Save a PNG of the window just before exiting (with --exit-after).
     #[arg(long, value_name = "FILE")]
     screenshot: Option<std::path::PathBuf>,
-    /// Open these side panels at start (comma-separated: response, modes, hysteresis, measured, view, advanced).
+    /// Open these side panels at start (comma-separated: response, modes, hysteresis, measured, view, advanced, performance).
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     open: Vec<String>,
     /// Animate mode N (1 = lowest) in the 3D view from the start.
@@ -51,13 +52,14 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     if let Some(path) = &args.screenshot {
         drop(acmlab::io::AtomicFile::create(path)?);
     }
-    const PANELS: [&str; 6] = [
+    const PANELS: [&str; 7] = [
         "response",
         "modes",
         "hysteresis",
         "measured",
         "view",
         "advanced",
+        "performance",
     ];
     if let Some(bad) = args.open.iter().find(|p| !PANELS.contains(&p.as_str())) {
         return Err(InputError(anyhow!("--open {bad}: allowed {}", PANELS.join(", "))).into());

@@ -149,6 +149,13 @@ fn check_actuator(p: &Preset, c: &mut Checker) {
             ),
         );
     }
+    if !a.element_active.is_empty() && !a.element_active.contains(&true) {
+        c.push(
+            "actuator.element_active",
+            "no active element",
+            "needs at least one element with an MFC layer (true), or nothing drives the flap",
+        );
+    }
     for (field, v, unit) in [
         ("actuator.passive_thickness_m", a.passive_thickness_m, "m"),
         ("actuator.active_thickness_m", a.active_thickness_m, "m"),

@@ -12,8 +12,8 @@ use super::scene::{Instance, Scene};
 
 /// Depth format of the main and shadow passes.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// Side of the square shadow map, texels.
-const SHADOW_SIZE: u32 = 1024;
+/// Side of the square shadow map of files and GPU windows, texels.
+pub const SHADOW_SIZE: u32 = 1024;
 /// Background colour (linear).
 pub const CLEAR: wgpu::Color = wgpu::Color {
     r: 0.62,
@@ -70,6 +70,8 @@ pub struct Renderer {
     batches: Vec<(MeshKind, u32, u32)>,
     /// Sample count of the main pass.
     pub sample_count: u32,
+    /// Side of the shadow map, texels.
+    pub shadow_size: u32,
     /// Colour format of the main pass.
     pub color_format: wgpu::TextureFormat,
 }
@@ -93,11 +95,22 @@ fn vertex_layouts() -> [wgpu::VertexBufferLayout<'static>; 2] {
 }
 
 impl Renderer {
-    /// Pipelines for `color_format` with `sample_count` samples.
+    /// Pipelines for `color_format` with `sample_count` samples and a [`SHADOW_SIZE`] shadow map.
     pub fn new(
         device: &wgpu::Device,
         color_format: wgpu::TextureFormat,
         sample_count: u32,
+    ) -> Self {
+        Self::with_shadow_map(device, color_format, sample_count, SHADOW_SIZE)
+    }
+
+    /// Pipelines for `color_format` with `sample_count` samples and a square shadow map of
+    /// `shadow_size` texels a side (clearing and filling it is a fixed cost of every frame).
+    pub fn with_shadow_map(
+        device: &wgpu::Device,
+        color_format: wgpu::TextureFormat,
+        sample_count: u32,
+        shadow_size: u32,
     ) -> Self {
         let scene_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene.wgsl"),
@@ -161,8 +174,8 @@ impl Renderer {
         let shadow_tex = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("shadow map"),
             size: wgpu::Extent3d {
-                width: SHADOW_SIZE,
-                height: SHADOW_SIZE,
+                width: shadow_size,
+                height: shadow_size,
                 depth_or_array_layers: 1,
             },
             mip_level_count: 1,
@@ -321,6 +334,7 @@ impl Renderer {
             shadow_view,
             batches: Vec::new(),
             sample_count,
+            shadow_size,
             color_format,
         }
     }
@@ -380,7 +394,7 @@ impl Renderer {
             params: [
                 0.22,
                 if encode { 1.0 } else { 0.0 },
-                1.0 / SHADOW_SIZE as f32,
+                1.0 / self.shadow_size as f32,
                 0.0,
             ],
             eye: camera.eye().extend(1.0).to_array(),

@@ -3,6 +3,7 @@
 //! [`crate::render::Scene`] with its HUD, renders frames of it offscreen, and draws the sweep
 //! chart. `render` below it knows only meshes, instances, cameras and targets.
 
+pub mod decimate;
 pub mod frames;
 pub mod mechanism_scene;
 pub mod overlays;

@@ -3,6 +3,7 @@ use egui::{RichText, Ui};
 
 use super::super::state::LabState;
 use super::params_table::advanced_params;
+use super::vector_params::vector_params_ui;
 use super::widgets::{number_field, report};
 use crate::model::Derived;
 
@@ -33,7 +34,7 @@ pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
         report(s, r);
     }
     egui::CollapsingHeader::new("Advanced: every parameter")
-        .default_open(false)
+        .default_open(s.advanced_open)
         .show(ui, |ui| {
             for (group, params) in advanced_params() {
                 ui.label(RichText::new(group).strong());
@@ -49,6 +50,8 @@ pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
                         }
                     });
             }
+            ui.separator();
+            vector_params_ui(ui, s);
             ui.separator();
             ui.label(RichText::new("Derived, first active cell (the paper's Table 2)").strong());
             let t = Derived::new(&s.preset).table2();

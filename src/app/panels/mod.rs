@@ -7,6 +7,7 @@ pub mod mechanism;
 pub mod params_table;
 pub mod presets;
 pub mod transport;
+pub mod vector_params;
 pub mod widgets;
 
 pub use controls::controls_ui;

@@ -1,0 +1,403 @@
+//! The window's panels driven headlessly as a user drives them (egui_kittest): the transport,
+//! the frequency response (run a sweep, click a point), measured data (import, estimate the
+//! offset), a preset's save → load round trip, a preset with another cell count loaded while
+//! the run plays, and the vector parameters of "Advanced".
+
+use std::time::{Duration, Instant};
+
+use acmlab::app::panels::{measured_ui, mechanism_ui, presets_ui, transport_keys, transport_ui};
+use acmlab::app::run_view::RunView;
+use acmlab::app::state::LabState;
+use acmlab::app::sweep_panel::SweepPanel;
+use acmlab::model::Preset;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+
+fn lab() -> LabState {
+    LabState::new(Preset::demonstrator(), false)
+}
+
+fn type_into<S>(h: &mut Harness<'_, S>, field: &str, text: &str) {
+    h.get_by_label(field).focus();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label(field).type_text(text);
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run();
+}
+
+const AVAILABLE_S: f64 = 5.0;
+const DURATION_S: f64 = 10.0;
+const STEP_S: f64 = 0.01;
+
+fn transport_harness(state: LabState) -> Harness<'static, LabState> {
+    Harness::builder()
+        .with_size(egui::vec2(900.0, 320.0))
+        .build_ui_state(
+            |ui, s: &mut LabState| {
+                transport_keys(ui.ctx(), s, AVAILABLE_S, STEP_S);
+                transport_ui(ui, s, AVAILABLE_S, DURATION_S, STEP_S);
+            },
+            state,
+        )
+}
+
+#[test]
+fn the_transport_keys_and_buttons_play_step_reset_change_speed_scrub_and_loop() {
+    let mut h = transport_harness(lab());
+    h.run();
+    assert!(h.state().playback.playing, "a new lab plays");
+    h.key_press(egui::Key::Space);
+    h.run();
+    assert!(!h.state().playback.playing, "Space pauses");
+    h.key_press(egui::Key::Space);
+    h.run();
+    assert!(h.state().playback.playing, "Space plays again");
+
+    h.state_mut().playback.time_s = 1.0;
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    assert!(!h.state().playback.playing, "→ pauses");
+    assert!(
+        (h.state().playback.time_s - 1.01).abs() < 1e-9,
+        "→ steps one snapshot"
+    );
+
+    let restarts = h.state().restarts;
+    h.key_press(egui::Key::Backspace);
+    h.run();
+    assert_eq!(h.state().restarts, restarts + 1, "Backspace restarts");
+    assert_eq!(h.state().playback.time_s, 0.0);
+
+    h.get_by_label("play").click();
+    h.run();
+    assert!(h.state().playback.playing, "the play button");
+    h.get_by_label("step").click();
+    h.run();
+    assert!(!h.state().playback.playing && (h.state().playback.time_s - 0.01).abs() < 1e-9);
+
+    h.get_by_role_and_label(Role::Slider, "time")
+        .set_value_accesskit(3.5);
+    h.run();
+    assert!((h.state().playback.time_s - 3.5).abs() < 1e-9, "scrubbing");
+    h.get_by_role_and_label(Role::Slider, "time")
+        .set_value_accesskit(9.0);
+    h.run();
+    assert!(
+        h.state().playback.time_s <= AVAILABLE_S,
+        "no scrubbing past what is simulated"
+    );
+
+    h.get_by_label("loop").click();
+    h.run();
+    assert!(h.state().playback.looping);
+    let s = h.state_mut();
+    s.playback.playing = true;
+    s.playback.time_s = DURATION_S - 1e-3;
+    s.advance(1.0, DURATION_S, DURATION_S);
+    assert_eq!(s.playback.time_s, 0.0, "looping starts again at the end");
+
+    h.get_by_label("speed").click();
+    h.run();
+    h.run();
+    h.get_by_label("2×").click();
+    h.run();
+    h.run();
+    assert_eq!(h.state().playback.speed, 2.0, "speed from the combo box");
+}
+
+struct ResponseLab {
+    lab: LabState,
+    sweep: SweepPanel,
+}
+
+#[test]
+fn a_sweep_fills_the_frequency_response_and_clicking_a_point_runs_that_frequency() {
+    let mut sweep = SweepPanel::default();
+    sweep.set_range(0.5, 3.0, 2);
+    let state = ResponseLab { lab: lab(), sweep };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(420.0, 420.0))
+        .build_ui_state(
+            |ui, s: &mut ResponseLab| {
+                let f0 = s
+                    .lab
+                    .analogue
+                    .as_ref()
+                    .map_or(f64::NAN, |a| a.natural_frequency_hz);
+                if let Some(f) = s.sweep.ui(ui, &s.lab.preset, f0) {
+                    s.lab
+                        .apply(|p| p.excitation.frequency_hz = f)
+                        .expect("a swept frequency is valid");
+                }
+            },
+            state,
+        );
+    h.run();
+    assert!(h.state().sweep.drawn_points().is_empty());
+    h.get_by_label("Run sweep").click();
+    h.run();
+    let deadline = Instant::now() + Duration::from_secs(300);
+    while h.state().sweep.is_running() || h.state().sweep.results().len() < 2 {
+        assert!(Instant::now() < deadline, "the sweep did not finish");
+        std::thread::sleep(Duration::from_millis(100));
+        h.run();
+    }
+    h.run();
+    let results = h.state().sweep.results();
+    assert_eq!(results.len(), 2, "both frequencies simulated");
+    assert!(
+        results.iter().all(|p| p.amplitude_deg > 0.0),
+        "the curve has amplitudes"
+    );
+    let drawn = h.state().sweep.drawn_points().to_vec();
+    assert_eq!(drawn.len(), 2, "both points drawn");
+    let (pos, f) = drawn[1];
+    assert_ne!(h.state().lab.preset.excitation.frequency_hz, f);
+    let restarts = h.state().lab.restarts;
+    // A real click: the pointer moves there, presses and releases.
+    h.hover_at(pos);
+    h.run();
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+    assert_eq!(
+        h.state().lab.preset.excitation.frequency_hz,
+        f,
+        "clicking the point runs its frequency"
+    );
+    assert!(h.state().lab.restarts > restarts, "the run restarts");
+}
+
+/// The "simulated" flap angle the measured-data test compares with, °.
+fn simulated_curve() -> (Vec<f64>, Vec<f64>) {
+    let t: Vec<f64> = (0..=1000).map(|i| i as f64 * 0.01).collect();
+    let y = t
+        .iter()
+        .map(|t| 10.0 * (1.0 - (-0.7 * t).exp() * (4.7 * t).cos()))
+        .collect();
+    (t, y)
+}
+
+struct MeasuredLab {
+    lab: LabState,
+    t: Vec<f64>,
+    y: Vec<f64>,
+}
+
+#[test]
+fn an_imported_measurement_with_a_known_delay_shows_that_offset_and_a_zero_rms() {
+    let (t, y) = simulated_curve();
+    // The tracker started 0.42 s before the simulation's t = 0 and adds a header line.
+    let dir = tempfile::tempdir().expect("tmp");
+    let path = dir.path().join("pontos.csv");
+    let mut text = String::from("time_s;flap_deg\n");
+    for (ti, yi) in t.iter().zip(&y).filter(|(ti, _)| **ti <= 8.0) {
+        text.push_str(&format!("{};{}\n", ti + 0.42, yi).replace('.', ","));
+    }
+    std::fs::write(&path, text).expect("write");
+    let state = MeasuredLab { lab: lab(), t, y };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(420.0, 300.0))
+        .build_ui_state(
+            |ui, s: &mut MeasuredLab| measured_ui(ui, &mut s.lab, &s.t, &s.y),
+            state,
+        );
+    h.run();
+    type_into(&mut h, "measured CSV", &path.display().to_string());
+    h.get_by_label("Import").click();
+    h.run();
+    assert!(
+        h.state().lab.measured.is_some(),
+        "{:?}",
+        h.state().lab.message
+    );
+    h.get_by_label("estimate offset").click();
+    h.run();
+    h.run();
+    assert!(
+        (h.state().lab.measured_offset_s + 0.42).abs() < 2e-3,
+        "offset {}",
+        h.state().lab.measured_offset_s
+    );
+    assert!(h.query_by_label_contains("offset -0.420 s").is_some());
+    assert!(
+        h.query_by_label_contains("RMS difference to the simulation 0.00")
+            .is_some(),
+        "the RMS at the estimated offset is the known zero"
+    );
+}
+
+#[test]
+fn a_saved_preset_loads_back_with_its_values() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let path = dir.path().join("heavier.toml");
+    let mut s = lab();
+    s.apply(|p| {
+        p.flap.counterweight_mass_kg = 0.0555;
+        p.excitation.frequency_hz = 1.25;
+    })
+    .expect("valid");
+    let saved = s.preset.clone();
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(420.0, 200.0))
+        .build_ui_state(|ui, s: &mut LabState| presets_ui(ui, s), s);
+    h.run();
+    type_into(&mut h, "file", &path.display().to_string());
+    h.get_by_label("Save").click();
+    h.run();
+    assert!(path.exists(), "{:?}", h.state().message);
+    h.state_mut()
+        .apply(|p| *p = Preset::demonstrator())
+        .expect("valid");
+    assert_ne!(h.state().preset, saved);
+    h.get_by_label("Load").click();
+    h.run();
+    assert_eq!(h.state().preset, saved, "{:?}", h.state().message);
+    assert!(
+        h.state()
+            .message
+            .as_ref()
+            .is_some_and(|(m, err)| !err && m.starts_with("loaded"))
+    );
+}
+
+/// Waits until the worker runs the lab's current preset and has simulated `at_least_s`.
+fn wait_for_run(s: &LabState, at_least_s: f64) -> RunView {
+    let deadline = Instant::now() + Duration::from_secs(120);
+    loop {
+        let run = RunView::read(s);
+        if let Some(e) = &run.error {
+            panic!("the run failed: {e}");
+        }
+        if run.snapshot.is_some() && (run.available_s >= at_least_s || run.done) {
+            return run;
+        }
+        assert!(Instant::now() < deadline, "no run of the current preset");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn a_preset_with_another_active_cell_count_loaded_while_playing_runs_on_its_own_layout() {
+    let mut s = LabState::new(Preset::demonstrator(), true);
+    let first = wait_for_run(&s, 0.2);
+    let cells_before = first.snapshot.as_ref().expect("snapshot").bends_rad[0].len();
+    let mut refined = Preset::demonstrator();
+    refined.simulation.active_cells = Some(4);
+    acmlab::model::validate(&refined).expect("4 active cells are valid");
+    let dir = tempfile::tempdir().expect("tmp");
+    let path = dir.path().join("refined.toml");
+    std::fs::write(&path, refined.to_toml_string()).expect("write");
+    s.playback.playing = true;
+    s.playback.time_s = 0.1;
+    s.load_preset(&path);
+    assert_eq!(s.preset, refined, "{:?}", s.message);
+    // Right after the load the old record must not be shown on the new layout.
+    let just_after = RunView::read(&s);
+    if let Some(snap) = &just_after.snapshot {
+        assert_eq!(snap.bends_rad[0].len(), refined_elements(&refined));
+    }
+    let run = wait_for_run(&s, 0.2);
+    let cells_after = run.snapshot.as_ref().expect("snapshot").bends_rad[0].len();
+    assert_eq!(cells_after, refined_elements(&refined));
+    assert_ne!(cells_after, cells_before, "the layout changed");
+    // The view builds its scene for the new layout without complaint.
+    let layout = acmlab::sim::layout::Layout::new(&s.preset);
+    let scene = acmlab::view::build_scene(
+        &s.preset,
+        &layout,
+        run.snapshot.as_ref().expect("snapshot"),
+        &[],
+        &s.overlays,
+    );
+    assert!(!scene.instances.is_empty());
+}
+
+fn refined_elements(p: &Preset) -> usize {
+    acmlab::sim::layout::Layout::new(p)
+        .frame_chain
+        .elements
+        .len()
+}
+
+fn advanced_harness(state: LabState) -> Harness<'static, LabState> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(520.0, 2400.0))
+        .build_ui_state(|ui, s: &mut LabState| mechanism_ui(ui, s), state);
+    h.run();
+    h.get_by_label("Advanced: every parameter").click();
+    h.run();
+    h
+}
+
+#[test]
+fn the_vector_parameters_are_edited_in_advanced_and_validated_like_the_scalars() {
+    let mut h = advanced_harness(lab());
+    let before = h.state().preset.actuator.element_lengths_m.clone();
+    let mut lengths: Vec<String> = before.iter().map(|l| format!("{}", l * 1e3)).collect();
+    lengths[0] = "15".into();
+    type_into(&mut h, "lengths L_j (mm)", &lengths.join(", "));
+    let after = &h.state().preset.actuator.element_lengths_m;
+    assert!((after[0] - 0.015).abs() < 1e-12, "{after:?}");
+    assert_eq!(after.len(), before.len());
+
+    let restarts = h.state().restarts;
+    lengths[1] = "-3".into();
+    type_into(&mut h, "lengths L_j (mm)", &lengths.join(", "));
+    assert!(
+        (h.state().preset.actuator.element_lengths_m[1] - before[1]).abs() < 1e-12,
+        "a negative length is refused"
+    );
+    assert_eq!(h.state().restarts, restarts, "no restart");
+    assert!(
+        h.query_by_label_contains("actuator.element_lengths_m[1]")
+            .is_some(),
+        "the reason names the element"
+    );
+
+    // The clamp positions, typed in mm.
+    let y0 = h.state().preset.geometry.frame_clamp_m[1];
+    type_into(&mut h, "A0 y (mm)", &format!("{}", y0 * 1e3 - 0.5));
+    assert!((h.state().preset.geometry.frame_clamp_m[1] - (y0 - 0.5e-3)).abs() < 1e-12);
+
+    // Switching every MFC off is refused with the validator's reason.
+    let active: Vec<usize> = h
+        .state()
+        .preset
+        .actuator
+        .element_active
+        .iter()
+        .enumerate()
+        .filter_map(|(j, a)| a.then_some(j))
+        .collect();
+    for j in &active {
+        h.get_by_role_and_label(Role::CheckBox, &format!("{}", j + 1))
+            .click();
+        h.run();
+    }
+    let still_active = h
+        .state()
+        .preset
+        .actuator
+        .element_active
+        .iter()
+        .filter(|a| **a)
+        .count();
+    assert!(still_active >= 1, "the last MFC cannot be switched off");
+    assert!(
+        h.state()
+            .entries
+            .get("actuator.element_active")
+            .is_some_and(|(_, e)| e.is_some()),
+        "the reason is shown"
+    );
+}
