@@ -1,18 +1,17 @@
 //! One look for every plot of the window, chosen for what a software rasteriser charges: no
 //! filled plot background (the panel's clear colour shows through), grid lines no closer than
 //! 32 px (egui_plot's default fades a full-width line in every 8 px), and lines reduced to what
-//! the screen can show — the visible part, a min/max pair per pixel column, then every point
-//! that is within half a pixel of the line kept dropped. On a GPU these cost nothing either
-//! way; on lavapipe they are most of the frame.
+//! the screen can show — the visible part, a min/max pair per pixel column. (Simplifying
+//! further, to long segments, was tried: without feathering egui draws long steep segments as
+//! dotted slivers.) On a GPU these cost nothing either way; on lavapipe they are most of the
+//! frame.
 
 use egui_plot::{Line, Plot, PlotPoints, PlotUi};
 
-use crate::view::decimate::{min_max_per_column, simplify};
+use crate::view::decimate::min_max_per_column;
 
 /// Closest grid spacing, px.
 pub const MIN_GRID_SPACING_PX: f32 = 32.0;
-/// How far a dropped point may lie from the drawn line, px.
-pub const LINE_TOLERANCE_PX: f64 = 0.5;
 
 /// A plot with the window's look, `height` points tall.
 pub fn lab_plot(id: &str, height: f32) -> Plot<'static> {
@@ -23,20 +22,24 @@ pub fn lab_plot(id: &str, height: f32) -> Plot<'static> {
 }
 
 /// The points of `points` (x ascending) worth drawing in the plot as it was last shown: the
-/// visible x range with one point beyond each side, a min/max pair per pixel column, and
-/// no point within [`LINE_TOLERANCE_PX`] of the line through the others.
+/// visible x range with one point beyond each side (all of it while the plot fits its x range
+/// to the data), and a min/max pair per pixel column.
 pub fn screen_points(plot: &PlotUi<'_>, points: &[[f64; 2]]) -> Vec<[f64; 2]> {
     let t = plot.transform();
-    let bounds = t.bounds();
-    let (x0, x1) = (bounds.min()[0], bounds.max()[0]);
-    let from = points.partition_point(|p| p[0] < x0).saturating_sub(1);
-    let to = (points.partition_point(|p| p[0] <= x1) + 1).min(points.len());
-    let visible = &points[from.min(to)..to];
+    // While the plot fits its x range to the data, all of it is visible: cutting to the last
+    // frame's range would keep the plot from ever growing to the whole record.
+    let visible = if plot.auto_bounds().x {
+        points
+    } else {
+        let bounds = t.bounds();
+        let (x0, x1) = (bounds.min()[0], bounds.max()[0]);
+        let from = points.partition_point(|p| p[0] < x0).saturating_sub(1);
+        let to = (points.partition_point(|p| p[0] <= x1) + 1).min(points.len());
+        &points[from.min(to)..to]
+    };
     let ppp = f64::from(plot.ctx().pixels_per_point());
     let columns = (f64::from(t.frame().width()) * ppp).max(16.0) as usize;
-    let thinned = min_max_per_column(visible, columns);
-    let [dx, dy] = t.dpos_dvalue();
-    simplify(&thinned, [dx * ppp, dy * ppp], LINE_TOLERANCE_PX)
+    min_max_per_column(visible, columns)
 }
 
 /// A named line of `points` (x ascending), reduced to what `plot` can show.

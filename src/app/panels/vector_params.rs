@@ -57,7 +57,12 @@ fn error_label(ui: &mut Ui, s: &LabState, key: &str) {
 }
 
 /// A clamp coordinate: (preset key, label, value m, setter taking mm).
-type ClampField = (&'static str, &'static str, f64, fn(&mut crate::model::Preset, f64));
+type ClampField = (
+    &'static str,
+    &'static str,
+    f64,
+    fn(&mut crate::model::Preset, f64),
+);
 
 /// The element lengths (mm, a list), the active flags (one checkbox per element) and the clamps.
 pub fn vector_params_ui(ui: &mut Ui, s: &mut LabState) {
