@@ -8,6 +8,7 @@ use acmlab::model::Override;
 
 use acmlab::io::AtomicFile;
 use acmlab::model::{CellFidelity, Preset};
+use acmlab::sim::numerical_damping::MeterMethod;
 use acmlab::sim::{FlapAnalogue, SimOptions, Simulation};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -31,6 +32,11 @@ pub struct SimulateArgs {
     /// Write the summary and run information as JSON.
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
+    /// Measure the numerical damping from two free decays of the rapier model (dt and a finer
+    /// step) instead of the scheme's one-step map; the only meter of the full cell. Costs about
+    /// 0.7 × the 28 s run's steps (condensed) or ≈ 3 s (full cell), on the other core.
+    #[arg(long)]
+    free_decay_meter: bool,
 }
 
 /// Numerical settings shared by the simulating subcommands.
@@ -151,11 +157,12 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     let csv_file = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     let json_file = args.json.as_deref().map(AtomicFile::create).transpose()?;
 
-    // The numerical-damping meter runs on the other core while the run steps.
-    let meter = {
+    // The free-decay meter (asked for) runs on the other core while the run steps; the
+    // condensed model's default meter is the scheme's one-step map (microseconds).
+    let meter = args.free_decay_meter.then(|| {
         let (p, o) = (preset.clone(), options);
-        std::thread::spawn(move || acmlab::sim::numerical_damping::measure(&p, o))
-    };
+        std::thread::spawn(move || acmlab::sim::numerical_damping::measure_free_decay(&p, o))
+    });
     let built = Instant::now();
     let mut sim =
         Simulation::with_options(&preset, options).context("cannot start the simulation")?;
@@ -255,14 +262,28 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         residual,
         100.0 * residual / energies.exciter_work_j.abs().max(1e-30)
     );
-    let meter = meter
-        .join()
-        .map_err(|_| anyhow::anyhow!("the damping meter thread panicked"))?;
+    let meter = match meter {
+        Some(thread) => Some(
+            thread
+                .join()
+                .map_err(|_| anyhow::anyhow!("the damping meter thread panicked"))?,
+        ),
+        None => match options.fidelity {
+            CellFidelity::Condensed => Some(acmlab::sim::numerical_damping::discrete_map(
+                &preset, options,
+            )),
+            CellFidelity::Full => None,
+        },
+    };
     match &meter {
-        Ok(m) => println!(
-            "numerical damping of the flap mode: ζ(dt = {} s) − ζ(dt = {} s) = {:+.2e} ({:+.2} % of ζ = {:.4}){}",
+        Some(Ok(m)) => println!(
+            "numerical damping of the flap mode: ζ(dt = {} s) − ζ({}) = {:+.2e} ({:+.2} % of ζ = {:.4}){}",
             m.time_step_s,
-            m.reference_step_s,
+            match m.method {
+                MeterMethod::DiscreteMap =>
+                    "continuous, from the scheme's one-step map".to_string(),
+                MeterMethod::FreeDecay => format!("dt = {} s, free decays", m.reference_step_s),
+            },
             m.numerical(),
             100.0 * m.share(),
             m.zeta_reference,
@@ -272,7 +293,10 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
                 ""
             }
         ),
-        Err(e) => println!("numerical damping of the flap mode: not measured ({e})"),
+        Some(Err(e)) => println!("numerical damping of the flap mode: not measured ({e})"),
+        None => println!(
+            "numerical damping of the flap mode: not measured for the full cell (--free-decay-meter: two free decays, ≈ 3 s on the other core)"
+        ),
     }
     println!("wall time {wall_s:.3} s (+ {build_s:.3} s to build), real-time factor {rtf:.1}×");
 
@@ -300,7 +324,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             "energy_residual_j": residual,
             "wall_time_s": wall_s,
             "real_time_factor": rtf,
-            "numerical_damping": meter.as_ref().ok(),
+            "numerical_damping": meter.as_ref().and_then(|m| m.as_ref().ok()),
         });
         file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
         println!("wrote {path}");

@@ -103,7 +103,7 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
         );
     }
     println!(
-        "numerical damping of the flap mode at dt = {} s: ζ(dt) − ζ(finer) = {:+.2e} vs ζ = {:.4}{}",
+        "numerical damping of the flap mode at dt = {} s: ζ(dt) − ζ(reference) = {:+.2e} vs ζ = {:.4}{}",
         meter.time_step_s,
         meter.numerical(),
         meter.zeta_reference,

@@ -30,11 +30,17 @@ impl Integrator {
     /// Centring γ_j actually used on a spring-damper: the global γ, limited so that explicit
     /// stiffness stays stable (per DoF: dt²·K < 2·M + (1 − γ)·C·dt, with a safety factor 2).
     pub fn centering(&self, s: &SpringDof) -> f64 {
-        let (k, c, h) = (s.stiffness(), s.damping(), self.dt_s);
+        self.centering_of(s.stiffness(), s.damping(), s.effective_inertia)
+    }
+
+    /// [`Integrator::centering`] of a spring-damper with stiffness `k`, damping `c` and
+    /// apparent inertia `effective_inertia` (SI units of the coordinate).
+    pub fn centering_of(&self, k: f64, c: f64, effective_inertia: f64) -> f64 {
+        let h = self.dt_s;
         if c <= 0.0 {
             return 0.0;
         }
-        let limit = 1.0 - 2.0 * (h * h * k - 2.0 * s.effective_inertia) / (c * h);
+        let limit = 1.0 - 2.0 * (h * h * k - 2.0 * effective_inertia) / (c * h);
         self.gamma * limit.clamp(0.0, 1.0)
     }
 
@@ -43,7 +49,11 @@ impl Integrator {
     /// cannot absorb the explicit stiffness (an undamped CFC, `passive_damping_grade = 0`)
     /// keeps that share of rapier's implicit spring: stable, with some numerical damping.
     pub fn compensation(&self, s: &SpringDof) -> f64 {
-        let (k, c) = (s.stiffness(), s.damping());
+        self.compensation_of(s.stiffness(), s.damping())
+    }
+
+    /// [`Integrator::compensation`] of a spring-damper with stiffness `k` and damping `c`.
+    pub fn compensation_of(&self, k: f64, c: f64) -> f64 {
         if k <= 0.0 {
             return self.beta;
         }
