@@ -125,17 +125,28 @@ impl Table {
         Some(self.rows.iter().map(|r| r[i]).collect())
     }
 
-    /// Writes the table as CSV (shortest round-trip number format).
+    /// Writes the table as CSV (shortest round-trip number format, see [`format_number`]):
+    /// the header through the csv writer (quoting), the rows formatted with `ryu` straight
+    /// into the output (numbers never need quoting).
     pub fn write_csv(&self, out: impl Write) -> Result<(), csv::Error> {
         let mut w = csv::Writer::from_writer(out);
         w.write_record(&self.columns)?;
-        let mut buf = Vec::with_capacity(self.columns.len());
-        for row in &self.rows {
-            buf.clear();
-            buf.extend(row.iter().map(|&v| format_number(v)));
-            w.write_record(&buf)?;
-        }
         w.flush()?;
+        let mut out = w.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+        let mut line = Vec::with_capacity(32 * self.columns.len());
+        let mut ryu = ryu::Buffer::new();
+        for row in &self.rows {
+            line.clear();
+            for (i, &v) in row.iter().enumerate() {
+                if i > 0 {
+                    line.push(b',');
+                }
+                push_number(&mut line, &mut ryu, v);
+            }
+            line.push(b'\n');
+            out.write_all(&line)?;
+        }
+        out.flush()?;
         Ok(())
     }
 
@@ -159,6 +170,84 @@ pub fn format_number(v: f64) -> String {
     }
 }
 
+/// Appends [`format_number`]'s text of `v` to `out`, from `ryu`'s shortest digits (the same
+/// digits as Rust's own shortest formatting, about three times faster).
+pub fn push_number(out: &mut Vec<u8>, ryu: &mut ryu::Buffer, v: f64) {
+    if !v.is_finite() || v == 0.0 {
+        out.extend_from_slice(v.to_string().as_bytes());
+        return;
+    }
+    if v < 0.0 {
+        out.push(b'-');
+    }
+    let text = ryu.format_finite(v.abs()).as_bytes();
+    // ryu gives "123.45", "0.00012" or "1.2345e-7": split into digits D and exponent E with
+    // |v| = 0.D × 10^E.
+    let (mantissa, exp) = match text.iter().position(|&c| c == b'e') {
+        Some(i) => (&text[..i], parse_exponent(&text[i + 1..])),
+        None => (text, 0),
+    };
+    let mut digits = [0u8; 40];
+    let mut len = 0;
+    let mut point = None;
+    for &c in mantissa {
+        if c == b'.' {
+            point = Some(len);
+        } else if len < digits.len() {
+            digits[len] = c;
+            len += 1;
+        }
+    }
+    let mut e = exp + point.unwrap_or(len) as i32;
+    // Strip leading zeros (shifting the exponent) and trailing zeros.
+    let mut start = 0;
+    while start + 1 < len && digits[start] == b'0' {
+        start += 1;
+        e -= 1;
+    }
+    while len > start + 1 && digits[len - 1] == b'0' {
+        len -= 1;
+    }
+    let d = &digits[start..len];
+    let a = v.abs();
+    if (1e-3..1e7).contains(&a) {
+        // Rust's Display: plain decimal, no exponent.
+        if e <= 0 {
+            out.extend_from_slice(b"0.");
+            out.extend(std::iter::repeat_n(b'0', (-e) as usize));
+            out.extend_from_slice(d);
+        } else if e as usize >= d.len() {
+            out.extend_from_slice(d);
+            out.extend(std::iter::repeat_n(b'0', e as usize - d.len()));
+        } else {
+            out.extend_from_slice(&d[..e as usize]);
+            out.push(b'.');
+            out.extend_from_slice(&d[e as usize..]);
+        }
+    } else {
+        // Rust's LowerExp: d.ddde±x.
+        out.push(d[0]);
+        if d.len() > 1 {
+            out.push(b'.');
+            out.extend_from_slice(&d[1..]);
+        }
+        out.push(b'e');
+        out.extend_from_slice((e - 1).to_string().as_bytes());
+    }
+}
+
+fn parse_exponent(s: &[u8]) -> i32 {
+    let (neg, digits) = match s.first() {
+        Some(b'-') => (true, &s[1..]),
+        Some(b'+') => (false, &s[1..]),
+        _ => (false, s),
+    };
+    let n = digits
+        .iter()
+        .fold(0i32, |acc, &c| acc * 10 + i32::from(c.wrapping_sub(b'0')));
+    if neg { -n } else { n }
+}
+
 /// Gives a finished output file the usual rw-r--r-- (temporary files are created private).
 pub fn make_readable(path: &Path) {
     #[cfg(unix)]
@@ -168,4 +257,48 @@ pub fn make_readable(path: &Path) {
     }
     #[cfg(not(unix))]
     let _ = path;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ryu_numbers_are_written_as_format_number_writes_them() {
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut buf = ryu::Buffer::new();
+        let mut specials = vec![
+            0.0, -0.0, 1.0, -1.0, 0.5, 1e-3, 9.999e-4, 1e7, 9_999_999.5, 1e-7, 1.5e-5, 2e7, 123.456,
+            1e300, 5e-324, 0.1, 100.0, 1e6, f64::NAN, f64::INFINITY, -f64::INFINITY,
+        ];
+        for _ in 0..200_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            // Mostly plausible magnitudes, some random bit patterns.
+            let v = if x % 4 == 0 {
+                f64::from_bits(x)
+            } else {
+                let m = (x >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+                m * 10f64.powi((x % 40) as i32 - 20)
+            };
+            specials.push(v);
+        }
+        let mut differ = 0;
+        let total = specials.len();
+        for v in specials {
+            let mut out = Vec::new();
+            push_number(&mut out, &mut buf, v);
+            let (got, want) = (String::from_utf8_lossy(&out).to_string(), format_number(v));
+            if got != want {
+                // Only a tie between two shortest 17-digit texts may be broken differently:
+                // the same length and notation, and the same number read back.
+                differ += 1;
+                assert_eq!(got.len(), want.len(), "{got} vs {want}");
+                assert_eq!(got.contains('e'), want.contains('e'), "{got} vs {want}");
+                assert_eq!(got.parse::<f64>().ok(), Some(v), "{got} vs {want}");
+            }
+        }
+        assert!(differ * 100 < total, "{differ} of {total} differ");
+    }
 }
