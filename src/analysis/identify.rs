@@ -50,6 +50,54 @@ pub enum IdentifyError {
     NoOscillation,
 }
 
+/// Samples between re-anchoring a phasor recurrence on a directly evaluated value (bounds the
+/// rounding drift of the recurrence to ≈ 64 ulp).
+const REANCHOR: usize = 64;
+
+/// The step of a uniform time grid (every sample within 1e-6 steps of t0 + k·h), if `t` is one.
+fn uniform_step(t: &[f64]) -> Option<f64> {
+    let n = t.len();
+    if n < 2 {
+        return None;
+    }
+    let h = (t[n - 1] - t[0]) / (n - 1) as f64;
+    if !(h.is_finite() && h > 0.0) {
+        return None;
+    }
+    let tol = 1e-6 * h;
+    t.iter()
+        .enumerate()
+        .all(|(k, &tk)| (tk - t[0] - k as f64 * h).abs() <= tol)
+        .then_some(h)
+}
+
+/// Calls `f(k, e^{s·(t_k − t0)})` for every sample: by the recurrence z_{k+1} = z_k·e^{s·h} on a
+/// uniform grid (one complex product a sample, re-anchored every [`REANCHOR`] samples), by
+/// direct evaluation otherwise.
+fn for_each_phasor(t: &[f64], t0: f64, s: Complex64, mut f: impl FnMut(usize, Complex64)) {
+    let direct = |tk: f64| (s * (tk - t0)).exp();
+    match uniform_step(t) {
+        Some(h) => {
+            let step = (s * h).exp();
+            let base = t[0];
+            let mut z = Complex64::new(0.0, 0.0);
+            for k in 0..t.len() {
+                z = if k % REANCHOR == 0 {
+                    direct(base + k as f64 * h)
+                } else {
+                    z * step
+                };
+                f(k, z);
+            }
+        }
+        None => {
+            for (k, &tk) in t.iter().enumerate() {
+                f(k, direct(tk));
+            }
+        }
+    }
+}
+
 /// The dominant frequency of `y − mean` in Hz (periodogram peak on a log grid, refined),
 /// searched between `f_lo` and `f_hi`.
 pub fn dominant_frequency_hz(t: &[f64], y: &[f64], f_lo: f64, f_hi: f64) -> Option<f64> {
@@ -58,14 +106,11 @@ pub fn dominant_frequency_hz(t: &[f64], y: &[f64], f_lo: f64, f_hi: f64) -> Opti
     }
     let mean = y.iter().sum::<f64>() / y.len() as f64;
     let power = |f: f64| {
-        let w = TAU * f;
-        let s = t
-            .iter()
-            .zip(y)
-            .fold(Complex64::new(0.0, 0.0), |acc, (&ti, &yi)| {
-                acc + (yi - mean) * Complex64::from_polar(1.0, -w * ti)
-            });
-        s.norm_sqr()
+        let mut sum = Complex64::new(0.0, 0.0);
+        for_each_phasor(t, 0.0, Complex64::new(0.0, -TAU * f), |k, z| {
+            sum += (y[k] - mean) * z;
+        });
+        sum.norm_sqr()
     };
     let n = 400;
     let grid: Vec<f64> = (0..n)
@@ -87,8 +132,37 @@ pub fn dominant_frequency_hz(t: &[f64], y: &[f64], f_lo: f64, f_hi: f64) -> Opti
     Some(0.5 * (a + b))
 }
 
-/// Residual sum of squares and linear coefficients (c, p, q) of a decay with given σ, ω_d.
+/// Residual sum of squares and linear coefficients (c, p, q) of a decay with given σ, ω_d: the
+/// 3 × 3 normal equations accumulated in one pass (phasor recurrence), the residual summed in a
+/// second; the SVD of the whole system where the normal equations are ill-conditioned.
 fn decay_lsq(t: &[f64], y: &[f64], t0: f64, sigma: f64, wd: f64) -> Option<(Vec<f64>, f64)> {
+    let s = Complex64::new(-sigma, wd);
+    let mut gram = nalgebra::Matrix3::<f64>::zeros();
+    let mut rhs = nalgebra::Vector3::<f64>::zeros();
+    for_each_phasor(t, t0, s, |k, z| {
+        let a = nalgebra::Vector3::new(1.0, z.re, z.im);
+        gram += a * a.transpose();
+        rhs += a * y[k];
+    });
+    let eig = gram.symmetric_eigen();
+    let (lo, hi) = (eig.eigenvalues.min(), eig.eigenvalues.max());
+    if hi.is_finite() && hi > 0.0 && lo > 1e-12 * hi {
+        let x = eig.eigenvectors
+            * nalgebra::Matrix3::from_diagonal(&eig.eigenvalues.map(|l| 1.0 / l))
+            * eig.eigenvectors.transpose()
+            * rhs;
+        let mut rss = 0.0;
+        for_each_phasor(t, t0, s, |k, z| {
+            let r = y[k] - (x[0] + x[1] * z.re + x[2] * z.im);
+            rss += r * r;
+        });
+        return Some((x.iter().copied().collect(), rss));
+    }
+    decay_lsq_svd(t, y, t0, sigma, wd)
+}
+
+/// [`decay_lsq`] by the SVD of the whole system (robust to near-collinear columns).
+fn decay_lsq_svd(t: &[f64], y: &[f64], t0: f64, sigma: f64, wd: f64) -> Option<(Vec<f64>, f64)> {
     let mut ls = LeastSquares::new(3);
     for (&ti, &yi) in t.iter().zip(y) {
         let tau = ti - t0;
@@ -302,15 +376,21 @@ pub fn fit_harmonic(
     }
     let w = TAU * frequency_hz;
     let mut ls = LeastSquares::new(n);
+    let mut forced = vec![Complex64::new(0.0, 0.0); t.len()];
+    for_each_phasor(t, 0.0, Complex64::new(0.0, w), |k, z| forced[k] = z);
+    let mut free = Vec::new();
+    if let Some((sigma, fd)) = free_mode {
+        free.resize(t.len(), Complex64::new(0.0, 0.0));
+        for_each_phasor(t, 0.0, Complex64::new(-sigma, TAU * fd), |k, z| free[k] = z);
+    }
     let mut row = vec![0.0; n];
-    for (&ti, &yi) in t.iter().zip(y) {
+    for (k, &yi) in y.iter().enumerate() {
         row[0] = 1.0;
-        row[1] = (w * ti).cos();
-        row[2] = (w * ti).sin();
-        if let Some((sigma, fd)) = free_mode {
-            let e = (-sigma * ti).exp();
-            row[3] = e * (TAU * fd * ti).cos();
-            row[4] = e * (TAU * fd * ti).sin();
+        row[1] = forced[k].re;
+        row[2] = forced[k].im;
+        if let Some(z) = free.get(k) {
+            row[3] = z.re;
+            row[4] = z.im;
         }
         ls.add_row(&row, yi);
     }
@@ -398,6 +478,27 @@ mod tests {
         assert!((fit.amplitude / amp - 1.0).abs() < 0.01, "{fit:?}");
         let got = fit.phase_lag_rad(Complex64::new(-1.0, 0.0));
         assert!((got - lag).abs() < 0.01, "lag {got}");
+    }
+
+    #[test]
+    fn the_phasor_recurrence_matches_direct_evaluation_on_a_long_grid() {
+        // Accumulated like a run's clock (t += dt), so the grid is uniform only to rounding.
+        let mut t = vec![0.0f64; 20_000];
+        for k in 1..t.len() {
+            t[k] = t[k - 1] + 0.002;
+        }
+        assert!(uniform_step(&t).is_some());
+        let s = Complex64::new(-0.7, TAU * 3.3);
+        let mut worst = 0.0f64;
+        for_each_phasor(&t, 1.0, s, |k, z| {
+            let direct = (s * (t[k] - 1.0)).exp();
+            worst = worst.max((z - direct).norm() / direct.norm());
+        });
+        // (Mostly the clock's own rounding: the recurrence follows t0 + k·h.)
+        assert!(worst < 1e-9, "relative drift {worst:e}");
+        // A non-uniform grid is evaluated directly.
+        t[10] += 1e-4;
+        assert!(uniform_step(&t).is_none());
     }
 
     #[test]
