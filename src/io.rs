@@ -132,7 +132,9 @@ impl Table {
         let mut w = csv::Writer::from_writer(out);
         w.write_record(&self.columns)?;
         w.flush()?;
-        let mut out = w.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+        let mut out = w
+            .into_inner()
+            .map_err(|e| csv::Error::from(e.into_error()))?;
         let mut line = Vec::with_capacity(32 * self.columns.len());
         let mut ryu = ryu::Buffer::new();
         for row in &self.rows {
@@ -268,8 +270,27 @@ mod tests {
         let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
         let mut buf = ryu::Buffer::new();
         let mut specials = vec![
-            0.0, -0.0, 1.0, -1.0, 0.5, 1e-3, 9.999e-4, 1e7, 9_999_999.5, 1e-7, 1.5e-5, 2e7, 123.456,
-            1e300, 5e-324, 0.1, 100.0, 1e6, f64::NAN, f64::INFINITY, -f64::INFINITY,
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            1e-3,
+            9.999e-4,
+            1e7,
+            9_999_999.5,
+            1e-7,
+            1.5e-5,
+            2e7,
+            123.456,
+            1e300,
+            5e-324,
+            0.1,
+            100.0,
+            1e6,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
         ];
         for _ in 0..200_000 {
             x ^= x << 13;

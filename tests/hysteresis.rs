@@ -78,6 +78,8 @@ fn without_hysteresis_a_condensed_run_is_bit_identical_to_the_paper_model() {
             "excitation.frequency_hz=1",
             "excitation.cycles=5",
             "hysteresis.model=\"none\"",
+            // The step the golden run was recorded at (the shipped default then).
+            "simulation.time_step_s=0.002",
         ],
     );
     assert_matches_golden("none_1hz_condensed.csv", &p, 8.0);
@@ -107,6 +109,8 @@ fn with_hysteresis_the_flap_does_not_regain_the_horizontal() {
     let hyst = run(&hysteresis_preset(&burst), 13.0);
     let mut plain = burst.to_vec();
     plain.push("hysteresis.model=\"none\"");
+    // At the hysteretic runs' step (the default caps it at 2 ms with hysteresis, 4 ms without).
+    plain.push("simulation.time_step_s=0.002");
     let mech = run(&hysteresis_preset(&plain), 13.0);
     let final_hyst = *column(&hyst, "flap_deg").last().expect("rows");
     let final_mech = *column(&mech, "flap_deg").last().expect("rows");
@@ -183,6 +187,8 @@ fn compensation_brings_the_mechanical_curve_back() {
     let hyst = run(&hysteresis_preset(&burst), 13.0);
     let mut plain = burst.to_vec();
     plain.push("hysteresis.model=\"none\"");
+    // At the hysteretic runs' step (the default caps it at 2 ms with hysteresis, 4 ms without).
+    plain.push("simulation.time_step_s=0.002");
     let mech = run(&hysteresis_preset(&plain), 13.0);
     let (c, h, m) = (
         column(&comp, "flap_deg"),

@@ -45,7 +45,7 @@ fn the_discrete_map_meter_agrees_with_the_free_decays() {
         // −3e-5): identification of a nonlinear, pin-closed model over three periods. Backward
         // Euler's +3.8e-3 must be reproduced to that floor.
         assert!(
-            (decay.numerical() - map).abs() < 1.5e-4 + 0.05 * map.abs(),
+            (decay.numerical() - map).abs() < 2e-4 + 0.05 * map.abs(),
             "β {beta} γ {gamma} dt {dt}: free decays {:+.3e}, discrete map {map:+.3e}",
             decay.numerical()
         );

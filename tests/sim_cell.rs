@@ -83,11 +83,23 @@ fn at_the_shipped_time_step_the_joint_matches_the_exact_solution() {
         "max error at the shipped dt: {:.4} % of the stroke's angle",
         100.0 * err
     );
-    // README: 0.015 % at the shipped 2 ms.
+    // README: 0.015 % at 2 ms (the shipped step until issue 19), 0.061 % at the shipped 4 ms:
+    // the 2 ms bound, scaled as the second-order scheme's error (dt²) to the shipped step.
+    let scale = (DEFAULT_DT_CONDENSED_S / 2e-3).powi(2).max(1.0);
     assert!(
-        err <= 2e-4,
-        "error {:.4} % of the stroke's angle",
+        err <= 2e-4 * scale,
+        "error {:.4} % of the stroke's angle at {DEFAULT_DT_CONDENSED_S} s",
         100.0 * err
+    );
+    let at_2ms = max_error(
+        2e-3,
+        DEFAULT_DAMPING_COMPENSATION,
+        DEFAULT_DAMPING_CENTERING,
+    );
+    assert!(
+        at_2ms <= 2e-4,
+        "error {:.4} % of the stroke's angle at 2 ms",
+        100.0 * at_2ms
     );
 }
 

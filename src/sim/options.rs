@@ -3,8 +3,13 @@
 
 use crate::model::{CellFidelity, Preset};
 
-/// Shipped time step of the condensed model, s (see the accuracy table in the README).
-pub const DEFAULT_DT_CONDENSED_S: f64 = 2.0e-3;
+/// Shipped time step of the condensed model, s (see the accuracy table in the README): the cap
+/// of the default, which also keeps at least 20 steps per excitation period.
+pub const DEFAULT_DT_CONDENSED_S: f64 = 4.0e-3;
+/// Cap of the condensed model's default step with the MFC's hysteresis on, s: the play
+/// operators put kinks into the stroke, and the energy ledger's midpoint rule needs the finer
+/// step to balance to 0.1 % (0.2 % at 4 ms).
+pub const DEFAULT_DT_CONDENSED_HYSTERESIS_S: f64 = 2.0e-3;
 /// Shipped time step of the full-cell model, s.
 pub const DEFAULT_DT_FULL_S: f64 = 1.0e-3;
 /// Shipped damping compensation β: the dampers are set to C − β·K·dt, so that with β = 1 the
@@ -57,6 +62,9 @@ impl SimOptions {
     pub fn from_preset(preset: &Preset) -> Self {
         let fidelity = preset.simulation.cells;
         let default_dt = match fidelity {
+            CellFidelity::Condensed if preset.hysteresis.is_active() => {
+                DEFAULT_DT_CONDENSED_HYSTERESIS_S
+            }
             CellFidelity::Condensed => DEFAULT_DT_CONDENSED_S,
             CellFidelity::Full => DEFAULT_DT_FULL_S,
         };
