@@ -297,7 +297,7 @@ mod tests {
             x ^= x >> 7;
             x ^= x << 17;
             // Mostly plausible magnitudes, some random bit patterns.
-            let v = if x % 4 == 0 {
+            let v = if x.is_multiple_of(4) {
                 f64::from_bits(x)
             } else {
                 let m = (x >> 11) as f64 / (1u64 << 53) as f64 - 0.5;

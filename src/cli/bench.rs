@@ -31,7 +31,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "FILE")]
     peer_script: Option<std::path::PathBuf>,
     /// Time steps to test, s.
-    #[arg(long, value_name = "S,...", value_delimiter = ',', default_values_t = [2e-3, 1e-3, 5e-4])]
+    #[arg(long, value_name = "S,...", value_delimiter = ',', default_values_t = [4e-3, 2e-3, 1e-3, 5e-4])]
     dts: Vec<f64>,
 }
 

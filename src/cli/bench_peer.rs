@@ -78,7 +78,10 @@ pub fn run(script: &Path) -> anyhow::Result<()> {
     );
     println!(
         "{:<50} {:>10.3} {:>15.1}×",
-        "acmlab stepping alone (dt = 2 ms)",
+        &format!(
+            "acmlab stepping alone (dt = {} ms)",
+            1e3 * acmlab::sim::options::DEFAULT_DT_CONDENSED_S
+        ),
         DURATION_S / best_stepping.max(1e-9),
         best_stepping
     );
