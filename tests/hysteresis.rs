@@ -94,6 +94,8 @@ fn without_hysteresis_a_full_cell_run_is_bit_identical_to_the_paper_model() {
             "excitation.cycles=3",
             "excitation.voltage_amplitude_v=500",
             "simulation.cells=\"full\"",
+            // The step the golden run was recorded at (the shipped default then).
+            "simulation.time_step_s=0.001",
         ],
     );
     assert_matches_golden("none_2hz_full.csv", &p, 4.0);

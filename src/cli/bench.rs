@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use acmlab::model::Override;
 use acmlab::model::{CellFidelity, Preset};
+use acmlab::sim::options::DEFAULT_DT_FULL_S;
 use acmlab::sim::{SimOptions, Simulation};
 
 use super::common::{PresetArgs, check_range, load_preset};
@@ -184,7 +185,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         };
         let dts: Vec<f64> = match fidelity {
             CellFidelity::Condensed => args.dts.clone(),
-            CellFidelity::Full => vec![1e-3],
+            CellFidelity::Full => vec![DEFAULT_DT_FULL_S],
         };
         for &(beta, gamma) in schemes {
             for &dt in &dts {

@@ -11,7 +11,7 @@ pub const DEFAULT_DT_CONDENSED_S: f64 = 4.0e-3;
 /// step to balance to 0.1 % (0.2 % at 4 ms).
 pub const DEFAULT_DT_CONDENSED_HYSTERESIS_S: f64 = 2.0e-3;
 /// Shipped time step of the full-cell model, s.
-pub const DEFAULT_DT_FULL_S: f64 = 1.0e-3;
+pub const DEFAULT_DT_FULL_S: f64 = 2.0e-3;
 /// Shipped damping compensation β: the dampers are set to C − β·K·dt, so that with β = 1 the
 /// stiffness acts explicitly (no numerical damping) while the damping stays implicit.
 pub const DEFAULT_DAMPING_COMPENSATION: f64 = 1.0;
