@@ -290,10 +290,12 @@ fn simulate_writes_the_over_critical_run_with_the_documented_header() {
         "{}",
         &text[..80]
     );
+    // One row per output interval (2 ms), but never finer than the step (4 ms at 2 Hz since
+    // issue 19): one row per 4 ms over 4 s.
     assert_eq!(
         text.lines().count(),
-        1 + 2001,
-        "header + one row per 2 ms over 4 s"
+        1 + 1001,
+        "header + one row per 4 ms over 4 s"
     );
     let doc: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
