@@ -391,10 +391,16 @@ impl LabApp {
                             m.zeta_reference,
                             100.0 * m.share()
                         );
-                        let hover = format!(
-                            "flap-mode damping identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
-                            m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
-                        );
+                        let hover = match m.method {
+                            crate::sim::numerical_damping::MeterMethod::DiscreteMap => format!(
+                                "flap-mode damping of the scheme's one-step map at dt = {} s ({:.5}) against the continuous pole ({:.5}), linearised at 0 V",
+                                m.time_step_s, m.zeta_at_step, m.zeta_reference
+                            ),
+                            crate::sim::numerical_damping::MeterMethod::FreeDecay => format!(
+                                "flap-mode damping identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
+                                m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
+                            ),
+                        };
                         if m.share().abs() > 0.1 {
                             ui.label(RichText::new(meter).color(Color32::YELLOW)).on_hover_text(hover);
                         } else {
