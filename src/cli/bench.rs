@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use acmlab::model::Override;
 use acmlab::model::{CellFidelity, Preset};
+use acmlab::sim::options::DEFAULT_DT_FULL_S;
 use acmlab::sim::{SimOptions, Simulation};
 
 use super::common::{PresetArgs, check_range, load_preset};
@@ -31,7 +32,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "FILE")]
     peer_script: Option<std::path::PathBuf>,
     /// Time steps to test, s.
-    #[arg(long, value_name = "S,...", value_delimiter = ',', default_values_t = [2e-3, 1e-3, 5e-4])]
+    #[arg(long, value_name = "S,...", value_delimiter = ',', default_values_t = [4e-3, 2e-3, 1e-3, 5e-4])]
     dts: Vec<f64>,
 }
 
@@ -184,7 +185,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         };
         let dts: Vec<f64> = match fidelity {
             CellFidelity::Condensed => args.dts.clone(),
-            CellFidelity::Full => vec![1e-3],
+            CellFidelity::Full => vec![DEFAULT_DT_FULL_S],
         };
         for &(beta, gamma) in schemes {
             for &dt in &dts {
