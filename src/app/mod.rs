@@ -315,7 +315,10 @@ impl eframe::App for LabApp {
                     }
                 }
                 (Some(v), Some(snap)) => {
-                    let i = (self.state.playback.time_s / SNAPSHOT_INTERVAL_S) as usize;
+                    // The rows up to the playback time (found by time: their spacing follows
+                    // the time step), the last 200 of them.
+                    let t = self.state.playback.time_s;
+                    let i = rows.partition_point(|r| r.t <= t).saturating_sub(1);
                     let trace: Vec<f64> = rows
                         [i.saturating_sub(200).min(rows.len())..(i + 1).min(rows.len())]
                         .iter()

@@ -1,7 +1,7 @@
 //! What the window shows of the worker's current run, read once per frame under its lock.
 
 use super::state::LabState;
-use super::worker::{PlotRow, SNAPSHOT_INTERVAL_S};
+use super::worker::PlotRow;
 use crate::io::Table;
 use crate::sim::Snapshot;
 
@@ -46,8 +46,17 @@ impl RunView {
         if r.preset.as_deref() != Some(&state.preset) {
             return Self::default();
         }
-        let i = ((state.playback.time_s / SNAPSHOT_INTERVAL_S).round() as usize)
-            .min(r.snapshots.len().saturating_sub(1));
+        // By time, not by index: with a time step that does not divide the snapshot interval
+        // the snapshots are not exactly `SNAPSHOT_INTERVAL_S` apart.
+        let t = state.playback.time_s;
+        let after = r.snapshots.partition_point(|s| s.time_s < t);
+        let i = match (after.checked_sub(1), r.snapshots.get(after)) {
+            (Some(before), Some(next)) if t - r.snapshots[before].time_s < next.time_s - t => {
+                before
+            }
+            (Some(before), None) => before,
+            _ => after,
+        };
         Self {
             snapshot: r.snapshots.get(i).cloned(),
             rows: r.rows.clone(),

@@ -147,12 +147,17 @@ impl Viewport {
             *camera = Camera::preset(preset);
         }
         // HUD line over the image.
+        // Wrapped to the view's width: at the window's default size one line would be cut off.
         let hud = scene.hud.join("   ");
-        ui.painter().text(
-            response.rect.left_top() + egui::vec2(8.0, 6.0),
-            egui::Align2::LEFT_TOP,
+        let galley = ui.painter().layout(
             hud,
             egui::FontId::monospace(13.0),
+            egui::Color32::from_rgb(20, 22, 28),
+            (response.rect.width() - 16.0).max(40.0),
+        );
+        ui.painter().galley(
+            response.rect.left_top() + egui::vec2(8.0, 6.0),
+            galley,
             egui::Color32::from_rgb(20, 22, 28),
         );
     }

@@ -1,0 +1,93 @@
+//! The claim the lessons rest on (MODEL.md §4): at 750 V a 1 Hz burst lies between 1 and √2
+//! against the flap mode at the horizontal start (r ≈ 1.32) but above √2 against the mode at
+//! the operating point (r ≈ 1.75), and it is the operating point's that decides the regime.
+//! Checked where a user reads it: `simulate`'s regime line and the window's.
+
+use acmlab::app::panels::controls_ui;
+use acmlab::app::state::LabState;
+use acmlab::model::Preset;
+use assert_cmd::Command;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT, Queryable};
+
+/// The two ratios in a regime sentence: (× the start mode, × the operating-point mode).
+fn ratios(sentence: &str) -> (f64, f64) {
+    let numbers: Vec<f64> = sentence
+        .split(" × ")
+        .filter_map(|part| part.rsplit(' ').next()?.parse().ok())
+        .collect();
+    assert_eq!(numbers.len(), 2, "two ratios in: {sentence}");
+    (numbers[0], numbers[1])
+}
+
+fn assert_judged_at_the_operating_point(sentence: &str) {
+    let (r_start, r_op) = ratios(sentence);
+    assert!(
+        (r_start - 1.32).abs() < 0.02,
+        "start ratio {r_start}: {sentence}"
+    );
+    assert!(
+        (r_op - 1.75).abs() < 0.03,
+        "operating-point ratio {r_op}: {sentence}"
+    );
+    assert!(r_op > std::f64::consts::SQRT_2 && r_start < std::f64::consts::SQRT_2);
+    assert!(
+        sentence.contains("the operating-point mode")
+            && sentence.contains("over-critical (r ≥ √2)"),
+        "judged against the operating point: {sentence}"
+    );
+}
+
+#[test]
+fn simulate_judges_1_hz_at_750_v_against_the_operating_point_mode() {
+    let out = Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args([
+            "simulate",
+            "--frequency",
+            "1",
+            "--cycles",
+            "5",
+            "--voltage",
+            "750",
+            "--duration",
+            "1",
+        ])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with("regime: "))
+        .unwrap_or_else(|| panic!("no regime line in:\n{stdout}"));
+    assert_judged_at_the_operating_point(line);
+}
+
+#[test]
+fn the_window_s_regime_line_judges_1_hz_at_750_v_against_the_operating_point_mode() {
+    let mut s = LabState::new(Preset::demonstrator(), false);
+    s.apply(|p| {
+        p.excitation.frequency_hz = 1.0;
+        p.excitation.voltage_amplitude_v = 750.0;
+    })
+    .expect("valid");
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(420.0, 900.0))
+        .build_ui_state(|ui, s: &mut LabState| controls_ui(ui, s), s);
+    h.run();
+    let node = h
+        .query_by_label_contains("× the operating-point mode")
+        .expect("the regime line is shown");
+    let n = node.accesskit_node();
+    let text = [n.label(), n.value()]
+        .into_iter()
+        .flatten()
+        .find(|t| t.contains("× the operating-point mode"))
+        .unwrap_or_default();
+    assert_judged_at_the_operating_point(&text);
+}
