@@ -21,6 +21,7 @@ pub mod app;
 pub mod excitation;
 pub mod hysteresis;
 pub mod io;
+pub mod lessons;
 pub mod model;
 pub mod render;
 pub mod sim;

@@ -127,7 +127,8 @@ fn a_sweep_fills_the_frequency_response_and_clicking_a_point_runs_that_frequency
                     .analogue
                     .as_ref()
                     .map_or(f64::NAN, |a| a.natural_frequency_hz);
-                if let Some(f) = s.sweep.ui(ui, &s.lab.preset, f0) {
+                let current = s.lab.preset.excitation.frequency_hz;
+                if let Some(f) = s.sweep.ui(ui, &s.lab.preset, f0, current, 150.0) {
                     s.lab
                         .apply(|p| p.excitation.frequency_hz = f)
                         .expect("a swept frequency is valid");

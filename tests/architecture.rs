@@ -69,6 +69,10 @@ fn every_layer_imports_only_from_the_layers_above_it() {
             "sweep",
             &["model", "excitation", "analytic", "analysis", "io", "sim"][..],
         ),
+        (
+            "lessons",
+            &["model", "excitation", "analytic", "analysis", "sim"][..],
+        ),
         ("render", &[][..]),
         ("view", &["model", "excitation", "sim", "render", "io"][..]),
         (
@@ -82,6 +86,7 @@ fn every_layer_imports_only_from_the_layers_above_it() {
                 "io",
                 "sim",
                 "sweep",
+                "lessons",
                 "render",
                 "view",
             ][..],

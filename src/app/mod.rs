@@ -7,6 +7,7 @@ pub mod frame_budget;
 pub mod frame_rate;
 pub mod hysteresis_panel;
 pub mod launch;
+pub mod lessons_panel;
 pub mod modes_panel;
 pub mod panels;
 pub mod plot_style;
@@ -50,12 +51,24 @@ pub struct GuiOptions {
     pub open_panels: Vec<String>,
     /// Animate this mode (1-based) from the start.
     pub show_mode: Option<usize>,
+    /// Open this lesson (1-based) at the start.
+    pub lesson: Option<usize>,
 }
 
 impl GuiOptions {
     fn opens(&self, panel: &str) -> bool {
         self.open_panels.iter().any(|p| p == panel)
     }
+}
+
+/// What the main (central) area shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum MainView {
+    /// The mechanism in 3D.
+    #[default]
+    Mechanism,
+    /// The frequency response: sweep, analytic and linear curves, the regimes.
+    FrequencyResponse,
 }
 
 /// Progress of the screenshot taken before exiting.
@@ -85,6 +98,8 @@ pub struct LabApp {
     pending_time_s: Option<f64>,
     exit_screenshot: ExitScreenshot,
     sweep: sweep_panel::SweepPanel,
+    lessons: lessons_panel::LessonsPanel,
+    main_view: MainView,
     modes: modes_panel::ModesPanel,
     damping_meter: damping_meter::DampingMeter,
     screenshots: (
@@ -126,6 +141,16 @@ impl LabApp {
         state.playback.playing = !options.paused;
         state.advanced_open = options.opens("advanced");
         let pending_time_s = (options.start_time_s > 0.0).then_some(options.start_time_s);
+        let mut lessons = lessons_panel::LessonsPanel::default();
+        if let Some(n) = options.lesson {
+            lessons.open(n, &mut state);
+            state.playback.playing = !options.paused;
+        }
+        let main_view = if options.opens("response") {
+            MainView::FrequencyResponse
+        } else {
+            MainView::Mechanism
+        };
         Self {
             state,
             viewport,
@@ -144,6 +169,8 @@ impl LabApp {
             ),
             options,
             sweep: sweep_panel::SweepPanel::default(),
+            lessons,
+            main_view,
             damping_meter: damping_meter::DampingMeter::default(),
             screenshots: std::sync::mpsc::channel(),
         }
@@ -299,50 +326,75 @@ impl eframe::App for LabApp {
         let mode_animation = self.modes.animation(&self.state.preset);
         egui::CentralPanel::default()
             .frame(egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT))
-            .show(ui, |ui| match (&mut self.viewport, &snap) {
-                (Some(v), _) if mode_animation.is_some() => {
-                    if let Some((mode_snap, text)) = &mode_animation {
-                        ui.label(RichText::new(text).strong());
+            .show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    ui.selectable_value(&mut self.main_view, MainView::Mechanism, "3D view");
+                    ui.selectable_value(
+                        &mut self.main_view,
+                        MainView::FrequencyResponse,
+                        "Frequency response",
+                    );
+                });
+                if self.main_view == MainView::FrequencyResponse {
+                    let f0 = self
+                        .state
+                        .analogue
+                        .as_ref()
+                        .map_or(f64::NAN, |a| a.natural_frequency_hz);
+                    let current = self.state.preset.excitation.frequency_hz;
+                    let height = ((ui.available_height() - 120.0) / 1.6).max(120.0);
+                    if let Some(f) = self.sweep.ui(ui, &self.state.preset, f0, current, height) {
+                        let r = self.state.apply(|p| p.excitation.frequency_hz = f);
+                        panels::widgets::report(&mut self.state, r);
+                        self.state.entries.clear();
+                    }
+                    return;
+                }
+                match (&mut self.viewport, &snap) {
+                    (Some(v), _) if mode_animation.is_some() => {
+                        if let Some((mode_snap, text)) = &mode_animation {
+                            ui.label(RichText::new(text).strong());
+                            v.ui(
+                                ui,
+                                &self.state.preset,
+                                &self.layout,
+                                mode_snap,
+                                &[],
+                                &mut self.state.camera,
+                                &self.state.overlays,
+                            );
+                        }
+                    }
+                    (Some(v), Some(snap)) => {
+                        // The rows up to the playback time (found by time: their spacing follows
+                        // the time step), the last 200 of them.
+                        let t = self.state.playback.time_s;
+                        let i = rows.partition_point(|r| r.t <= t).saturating_sub(1);
+                        let trace: Vec<f64> = rows
+                            [i.saturating_sub(200).min(rows.len())..(i + 1).min(rows.len())]
+                            .iter()
+                            .map(|r| r.flap_deg.to_radians())
+                            .collect();
                         v.ui(
                             ui,
                             &self.state.preset,
                             &self.layout,
-                            mode_snap,
-                            &[],
+                            snap,
+                            &trace,
                             &mut self.state.camera,
                             &self.state.overlays,
                         );
                     }
-                }
-                (Some(v), Some(snap)) => {
-                    // The rows up to the playback time (found by time: their spacing follows
-                    // the time step), the last 200 of them.
-                    let t = self.state.playback.time_s;
-                    let i = rows.partition_point(|r| r.t <= t).saturating_sub(1);
-                    let trace: Vec<f64> = rows
-                        [i.saturating_sub(200).min(rows.len())..(i + 1).min(rows.len())]
-                        .iter()
-                        .map(|r| r.flap_deg.to_radians())
-                        .collect();
-                    v.ui(
-                        ui,
-                        &self.state.preset,
-                        &self.layout,
-                        snap,
-                        &trace,
-                        &mut self.state.camera,
-                        &self.state.overlays,
-                    );
-                }
-                (None, _) => {
-                    ui.label("no wgpu renderer");
-                }
-                (_, None) => {
-                    ui.label(
-                        error
-                            .clone()
-                            .unwrap_or_else(|| "starting the simulation…".into()),
-                    );
+                    (None, _) => {
+                        ui.label("no wgpu renderer");
+                    }
+                    (_, None) => {
+                        ui.label(
+                            error
+                                .clone()
+                                .unwrap_or_else(|| "starting the simulation…".into()),
+                        );
+                    }
                 }
             });
 
@@ -503,21 +555,26 @@ impl LabApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading("acmlab");
-                    panels::controls_ui(ui, &mut self.state);
-                    egui::CollapsingHeader::new("Frequency response")
-                        .default_open(self.options.opens("response"))
+                    egui::CollapsingHeader::new("Lessons")
+                        .default_open(
+                            self.options.lesson.is_some() || self.options.opens("lessons"),
+                        )
                         .show(ui, |ui| {
-                            let f0 = self
-                                .state
-                                .analogue
-                                .as_ref()
-                                .map_or(f64::NAN, |a| a.natural_frequency_hz);
-                            if let Some(f) = self.sweep.ui(ui, &self.state.preset, f0) {
-                                let r = self.state.apply(|p| p.excitation.frequency_hz = f);
-                                panels::widgets::report(&mut self.state, r);
-                                self.state.entries.clear();
-                            }
+                            self.lessons.ui(ui, &mut self.state, &run.rows, run.done);
                         });
+                    panels::controls_ui(ui, &mut self.state);
+                    ui.horizontal(|ui| {
+                        ui.label("Frequency response:");
+                        if ui
+                            .selectable_label(
+                                self.main_view == MainView::FrequencyResponse,
+                                "show in the main area",
+                            )
+                            .clicked()
+                        {
+                            self.main_view = MainView::FrequencyResponse;
+                        }
+                    });
                     egui::CollapsingHeader::new("Piezo hysteresis")
                         .default_open(self.options.opens("hysteresis"))
                         .show(ui, |ui| {

@@ -18,6 +18,8 @@ pub struct SweepPanel {
     points: usize,
     results: Arc<Mutex<Vec<SweepPoint>>>,
     running: Arc<Mutex<bool>>,
+    /// Set to stop a running sweep after the point it is simulating.
+    cancel: Arc<std::sync::atomic::AtomicBool>,
     /// Bode curves of the linear model for a preset: (f Hz, amplitude °, lag °) at the
     /// operating point and at the start.
     bode: Option<(Preset, BodeCurves)>,
@@ -51,6 +53,61 @@ fn bode_curves(preset: &Preset) -> BodeCurves {
     (curve(mean), curve(0.0))
 }
 
+/// The frequencies the axis is labelled at, Hz (a 1-2-5 sequence).
+const TICKS_HZ: [f64; 13] = [
+    0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0,
+];
+
+/// A plot whose x axis is log10 f, labelled and gridded in Hz.
+fn hz_axis(plot: egui_plot::Plot<'static>) -> egui_plot::Plot<'static> {
+    plot.x_axis_label("frequency, Hz (logarithmic)")
+        .x_grid_spacer(|input| {
+            let (lo, hi) = input.bounds;
+            TICKS_HZ
+                .iter()
+                .map(|f| f.log10())
+                .filter(|x| (lo..=hi).contains(x))
+                .map(|value| egui_plot::GridMark {
+                    value,
+                    step_size: 1.0,
+                })
+                .collect()
+        })
+        .x_axis_formatter(|mark, _| {
+            let f = 10f64.powf(mark.value);
+            if f >= 1.0 {
+                format!("{f:.0}")
+            } else {
+                format!("{f:.2}").trim_end_matches('0').to_string()
+            }
+        })
+}
+
+/// The regimes against the operating-point flap mode `f0_hz` shaded (under-critical below f0,
+/// the amplified over-critical band up to √2·f0), and the run's excitation `current_hz`.
+fn regions(p: &mut egui_plot::PlotUi<'_>, f0_hz: f64, current_hz: f64) {
+    if f0_hz.is_finite() && f0_hz > 0.0 {
+        let (f0, f1) = (f0_hz.log10(), (f0_hz * std::f64::consts::SQRT_2).log10());
+        p.span(
+            egui_plot::Span::new("under-critical (r < 1)", -3.0..=f0)
+                .fill(egui::Color32::from_rgba_unmultiplied(80, 160, 255, 18)),
+        );
+        p.span(
+            egui_plot::Span::new("1 ≤ r < √2: harmonic amplified", f0..=f1)
+                .fill(egui::Color32::from_rgba_unmultiplied(255, 170, 60, 24)),
+        );
+        p.vline(VLine::new("f0 (operating point)", f0));
+        p.vline(VLine::new("√2·f0", f1));
+    }
+    if current_hz.is_finite() && current_hz > 0.0 {
+        p.vline(
+            VLine::new("this run", current_hz.log10())
+                .color(egui::Color32::WHITE)
+                .width(2.0),
+        );
+    }
+}
+
 impl Default for SweepPanel {
     fn default() -> Self {
         Self {
@@ -59,6 +116,7 @@ impl Default for SweepPanel {
             points: 16,
             results: Arc::default(),
             running: Arc::default(),
+            cancel: Arc::default(),
             bode: None,
             drawn_points: Vec::new(),
         }
@@ -86,10 +144,19 @@ impl SweepPanel {
         (self.from_hz, self.to_hz, self.points) = (from_hz, to_hz, points);
     }
 
-    /// Controls, progress and the plot (log frequency axis).
-    /// `f0_hz` is the analogue's f0 the lab already holds for `preset` (marked on the plots).
-    /// Returns the frequency of a simulated point the user clicked, Hz: the caller runs it.
-    pub fn ui(&mut self, ui: &mut Ui, preset: &Preset, f0_hz: f64) -> Option<f64> {
+    /// Controls, progress and the plots (amplitude `height` points tall, the phase 0.6 of it)
+    /// on a logarithmic frequency axis labelled in Hz. `f0_hz` is the analogue's flap mode
+    /// at the operating point (the under-critical region below it and √2·f0 are shaded),
+    /// `current_hz` the run's excitation (marked). Returns the frequency of a simulated point
+    /// the user clicked, Hz: the caller runs it.
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        preset: &Preset,
+        f0_hz: f64,
+        current_hz: f64,
+        height: f32,
+    ) -> Option<f64> {
         let running = self.running.lock().map(|r| *r).unwrap_or(false);
         ui.horizontal(|ui| {
             ui.add(
@@ -120,6 +187,10 @@ impl SweepPanel {
             {
                 self.start(preset, ui.ctx().clone());
             }
+            if running && ui.button("Cancel").clicked() {
+                self.cancel
+                    .store(true, std::sync::atomic::Ordering::Relaxed);
+            }
         });
         let results = self.results.lock().map(|r| r.clone()).unwrap_or_default();
         if running {
@@ -145,9 +216,8 @@ impl SweepPanel {
             )
         };
         let f0 = f0_hz;
-        let shown = lab_plot("sweep", 150.0)
+        let shown = hz_axis(lab_plot("sweep", height))
             .legend(Legend::default())
-            .x_axis_label("log10 f, Hz")
             .y_axis_label("±°")
             .show(ui, |p| {
                 p.points(
@@ -182,8 +252,7 @@ impl SweepPanel {
                 ));
                 p.line(bode_line("linear, operating point", &bode_op, 1));
                 p.line(bode_line("linear, start (0 V)", &bode_start, 1));
-                p.vline(VLine::new("f0", log(f0)));
-                p.vline(VLine::new("√2·f0", log(f0 * std::f64::consts::SQRT_2)));
+                regions(p, f0, current_hz);
             });
         self.drawn_points = results
             .iter()
@@ -211,9 +280,8 @@ impl SweepPanel {
                     .weak(),
             );
         }
-        lab_plot("sweep-phase", 110.0)
-            .legend(Legend::default())
-            .x_axis_label("log10 f, Hz")
+        hz_axis(lab_plot("sweep-phase", 0.6 * height))
+            .legend(Legend::default().position(egui_plot::Corner::RightBottom))
             .y_axis_label("lag °")
             .show(ui, |p| {
                 p.points(
@@ -230,7 +298,7 @@ impl SweepPanel {
                 );
                 p.line(bode_line("linear, operating point", &bode_op, 2));
                 p.line(bode_line("linear, start (0 V)", &bode_start, 2));
-                p.vline(VLine::new("f0", log(f0)));
+                regions(p, f0, current_hz);
             });
         clicked
     }
@@ -246,8 +314,13 @@ impl SweepPanel {
             *r = true;
         }
         let preset = preset.clone();
+        let cancel = self.cancel.clone();
+        cancel.store(false, std::sync::atomic::Ordering::Relaxed);
         std::thread::spawn(move || {
             for f in frequencies {
+                if cancel.load(std::sync::atomic::Ordering::Relaxed) {
+                    break;
+                }
                 // One point at a time so the plot fills progressively; the simulation worker keeps the other core.
                 if let Ok(mut points) = sweep(&preset, &[f], 0.0, 1, &|_| {})
                     && let Ok(mut r) = results.lock()

@@ -32,6 +32,9 @@ pub struct GuiArgs {
     /// Animate mode N (1 = lowest) in the 3D view from the start.
     #[arg(long, value_name = "N")]
     show_mode: Option<usize>,
+    /// Open lesson N (1…5) at the start: it sets up its run and explains it.
+    #[arg(long, value_name = "N")]
+    lesson: Option<usize>,
 }
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
@@ -41,6 +44,15 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     }
     if let Some(t) = args.time {
         check_range("--time", t, 0.0, 600.0, "s")?;
+    }
+    if let Some(n) = args.lesson
+        && !(1..=acmlab::lessons::LESSON_COUNT).contains(&n)
+    {
+        return Err(InputError(anyhow!(
+            "--lesson {n}: allowed 1 … {}",
+            acmlab::lessons::LESSON_COUNT
+        ))
+        .into());
     }
     if args.screenshot.is_some() && args.exit_after.is_none() {
         return Err(InputError(anyhow!(
@@ -52,7 +64,8 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     if let Some(path) = &args.screenshot {
         drop(acmlab::io::AtomicFile::create(path)?);
     }
-    const PANELS: [&str; 7] = [
+    const PANELS: [&str; 8] = [
+        "lessons",
         "response",
         "modes",
         "hysteresis",
@@ -80,6 +93,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             screenshot: args.screenshot,
             open_panels: args.open,
             show_mode: args.show_mode,
+            lesson: args.lesson,
         },
     )
     .map_err(|e| anyhow!("the window failed: {e}"))
