@@ -3,6 +3,8 @@
 //! offset), a preset's save → load round trip, a preset with another cell count loaded while
 //! the run plays, and the vector parameters of "Advanced".
 
+mod common;
+use common::type_into;
 use std::time::{Duration, Instant};
 
 use acmlab::app::panels::{measured_ui, mechanism_ui, presets_ui, transport_keys, transport_ui};
@@ -16,16 +18,6 @@ use egui_kittest::kittest::Queryable;
 
 fn lab() -> LabState {
     LabState::new(Preset::demonstrator(), false)
-}
-
-fn type_into<S>(h: &mut Harness<'_, S>, field: &str, text: &str) {
-    h.get_by_label(field).focus();
-    h.run();
-    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    h.get_by_label(field).type_text(text);
-    h.run();
-    h.key_press(egui::Key::Enter);
-    h.run();
 }
 
 const AVAILABLE_S: f64 = 5.0;

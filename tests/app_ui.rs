@@ -1,9 +1,11 @@
 //! The panels driven headlessly (egui_kittest): what the user does reaches the parameters the
 //! simulation receives, and invalid input is refused with its reason.
 
+mod common;
 use acmlab::app::panels::controls_ui;
 use acmlab::app::state::LabState;
 use acmlab::model::{Preset, Waveform};
+use common::type_into;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -16,16 +18,6 @@ fn harness(state: LabState) -> Harness<'static, LabState> {
 
 fn lab() -> LabState {
     LabState::new(Preset::demonstrator(), false)
-}
-
-fn type_into(h: &mut Harness<'_, LabState>, field: &str, text: &str) {
-    h.get_by_label(field).focus();
-    h.run();
-    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    h.get_by_label(field).type_text(text);
-    h.run();
-    h.key_press(egui::Key::Enter);
-    h.run();
 }
 
 #[test]

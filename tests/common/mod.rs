@@ -64,3 +64,16 @@ pub fn principal_axis_angle_deg(pts: &[(f64, f64)]) -> f64 {
     }
     (0.5 * (2.0 * sxy).atan2(sxx - syy)).to_degrees()
 }
+
+/// Types `text` into the field labelled `field` of a kittest harness, replacing what it held,
+/// and presses Enter.
+pub fn type_into<S>(h: &mut egui_kittest::Harness<'_, S>, field: &str, text: &str) {
+    use egui_kittest::kittest::Queryable;
+    h.get_by_label(field).focus();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label(field).type_text(text);
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run();
+}
