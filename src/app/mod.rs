@@ -657,6 +657,9 @@ impl LabApp {
                     measured.as_deref(),
                     self.state.playback.time_s,
                     h,
+                    crate::model::Derived::new(&self.state.preset)
+                        .first_active()
+                        .map_or(f64::NAN, |e| e.stroke_per_volt_m_per_v * 1e6),
                 );
             });
     }

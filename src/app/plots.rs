@@ -100,6 +100,10 @@ fn now_marker(now_s: f64) -> VLine {
 }
 
 /// The three plots, `height` each; `parts` adds the decomposition of the analytic response.
+/// `stroke_um_per_v` (the MFC's free stroke per volt, µm/V) scales the voltage onto the strokes'
+/// axis, so the input plot has one quantity per axis: strokes in µm on the left, the voltage
+/// in V on the right.
+#[allow(clippy::too_many_arguments)]
 pub fn plots_ui(
     ui: &mut Ui,
     rows: &[PlotRow],
@@ -108,7 +112,13 @@ pub fn plots_ui(
     measured: Option<&[[f64; 2]]>,
     now_s: f64,
     height: f32,
+    stroke_um_per_v: f64,
 ) {
+    let k = if stroke_um_per_v.is_finite() && stroke_um_per_v > 0.0 {
+        stroke_um_per_v
+    } else {
+        1.0 / 50.0
+    };
     let link = ui.scope_id().with("time axis");
     lab_plot("flap", height)
         .link_axis(link, [true, false])
@@ -138,11 +148,20 @@ pub fn plots_ui(
     lab_plot("input", height)
         .link_axis(link, [true, false])
         .legend(Legend::default())
-        .y_axis_label("V / 50, µm")
+        .custom_y_axes(vec![
+            egui_plot::AxisHints::new_y().label("stroke, µm"),
+            egui_plot::AxisHints::new_y()
+                .label("voltage, V")
+                .placement(egui_plot::HPlacement::Right)
+                .formatter(move |mark, _| format!("{:.0}", mark.value / k)),
+        ])
         .show(ui, |p| {
-            p.line(line(p, "voltage / 50", rows, |r| r.voltage_v / 50.0));
-            p.line(line(p, "x3 µm", rows, |r| r.x3_um));
-            p.line(line(p, "x4 µm", rows, |r| r.x4_um));
+            p.line(
+                line(p, "voltage (right axis)", rows, |r| r.voltage_v * k)
+                    .style(egui_plot::LineStyle::dashed_dense()),
+            );
+            p.line(line(p, "x3, the motor's stroke", rows, |r| r.x3_um));
+            p.line(line(p, "x4, the MFC layer's extension", rows, |r| r.x4_um));
             p.vline(now_marker(now_s));
         });
     lab_plot("energy", height)
