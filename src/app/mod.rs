@@ -1,9 +1,11 @@
 //! The interactive lab window (eframe + wgpu + egui): only wiring of the simulation worker,
 //! the renderer and the panels.
 
+mod central;
 pub mod damping_meter;
 pub mod file_dialog;
 pub mod frame_budget;
+mod frame_io;
 pub mod frame_rate;
 pub mod hysteresis_panel;
 pub mod launch;
@@ -15,17 +17,17 @@ pub mod plots;
 pub mod run_view;
 pub mod screenshot;
 pub mod state;
+mod status;
 pub mod sweep_panel;
 pub mod viewport;
 pub mod worker;
 
 use std::time::Instant;
 
-use egui::{Color32, RichText};
+use egui::Color32;
 
 use self::frame_budget::FrameBudget;
 pub use self::launch::{display_available, run};
-use self::screenshot::save_screenshot;
 use self::state::LabState;
 use self::viewport::Viewport;
 use self::worker::SNAPSHOT_INTERVAL_S;
@@ -234,55 +236,12 @@ impl eframe::App for LabApp {
             self.budget.cpu_ms = FrameBudget::blend(self.budget.cpu_ms, f64::from(cpu_s) * 1e3);
         }
 
-        // Files dropped onto the window, screenshots, shortcuts.
-        let (dropped, ctrl_p) = ctx.input(|i| {
-            (
-                i.raw
-                    .dropped_files
-                    .iter()
-                    .map(|f| f.path().to_path_buf())
-                    .collect::<Vec<_>>(),
-                i.modifiers.command && i.key_pressed(egui::Key::P),
-            )
-        });
-        let screenshots: Vec<std::sync::Arc<egui::ColorImage>> =
-            self.screenshots.1.try_iter().collect();
-        for path in dropped {
-            // A CSV is a measurement to overlay; anything else is read as a preset.
-            let is_csv = path
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("csv") || e.eq_ignore_ascii_case("txt"));
-            if is_csv {
-                self.state.load_measured(&path);
-            } else {
-                self.state.load_preset(&path);
-            }
-        }
-        self.state.poll_dialogs();
-        for shot in screenshots {
-            if self.exit_screenshot == ExitScreenshot::Requested
-                && let Some(path) = self.options.screenshot.clone()
-            {
-                if let Err(e) = save_screenshot(&shot, Some(&path)) {
-                    eprintln!("error: screenshot {}: {e}", path.display());
-                }
-                self.exit_screenshot = ExitScreenshot::Saved;
-                continue;
-            }
-            self.state.message = Some(match save_screenshot(&shot, None) {
-                Ok(name) => (format!("screenshot saved to {name}"), false),
-                Err(e) => (format!("screenshot failed: {e}"), true),
-            });
-        }
-        if ctrl_p {
-            self.request_screenshot(&ctx);
-        }
+        self.handle_input(&ctx);
 
         let t_read = Instant::now();
         // What the worker has produced.
         let run = run_view::RunView::read(&self.state);
         let (available, duration, done) = (run.available_s, run.duration_s, run.done);
-        let (snap, rows, error) = (&run.snapshot, &run.rows, &run.error);
         self.budget.simulation_ms = FrameBudget::blend(
             self.budget.simulation_ms,
             t_read.elapsed().as_secs_f64() * 1e3,
@@ -324,102 +283,11 @@ impl eframe::App for LabApp {
             FrameBudget::blend(self.budget.plots_ms, t_plots.elapsed().as_secs_f64() * 1e3);
         let t_view = Instant::now();
         let mode_animation = self.modes.animation(&self.state.preset);
-        egui::CentralPanel::default()
-            .frame(egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT))
-            .show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    ui.selectable_value(&mut self.main_view, MainView::Mechanism, "3D view");
-                    ui.selectable_value(
-                        &mut self.main_view,
-                        MainView::FrequencyResponse,
-                        "Frequency response",
-                    );
-                });
-                if self.main_view == MainView::FrequencyResponse {
-                    let f0 = self
-                        .state
-                        .analogue
-                        .as_ref()
-                        .map_or(f64::NAN, |a| a.natural_frequency_hz);
-                    let current = self.state.preset.excitation.frequency_hz;
-                    let height = ((ui.available_height() - 120.0) / 1.6).max(120.0);
-                    if let Some(f) = self.sweep.ui(ui, &self.state.preset, f0, current, height) {
-                        let r = self.state.apply(|p| p.excitation.frequency_hz = f);
-                        panels::widgets::report(&mut self.state, r);
-                        self.state.entries.clear();
-                    }
-                    return;
-                }
-                match (&mut self.viewport, &snap) {
-                    (Some(v), _) if mode_animation.is_some() => {
-                        if let Some((mode_snap, text)) = &mode_animation {
-                            ui.label(RichText::new(text).strong());
-                            v.ui(
-                                ui,
-                                &self.state.preset,
-                                &self.layout,
-                                mode_snap,
-                                &[],
-                                &mut self.state.camera,
-                                &self.state.overlays,
-                            );
-                        }
-                    }
-                    (Some(v), Some(snap)) => {
-                        // The rows up to the playback time (found by time: their spacing follows
-                        // the time step), the last 200 of them.
-                        let t = self.state.playback.time_s;
-                        let i = rows.partition_point(|r| r.t <= t).saturating_sub(1);
-                        let trace: Vec<f64> = rows
-                            [i.saturating_sub(200).min(rows.len())..(i + 1).min(rows.len())]
-                            .iter()
-                            .map(|r| r.flap_deg.to_radians())
-                            .collect();
-                        v.ui(
-                            ui,
-                            &self.state.preset,
-                            &self.layout,
-                            snap,
-                            &trace,
-                            &mut self.state.camera,
-                            &self.state.overlays,
-                        );
-                    }
-                    (None, _) => {
-                        ui.label("no wgpu renderer");
-                    }
-                    (_, None) => {
-                        ui.label(
-                            error
-                                .clone()
-                                .unwrap_or_else(|| "starting the simulation…".into()),
-                        );
-                    }
-                }
-            });
+        self.central_ui(ui, &run, mode_animation.as_ref());
 
         self.budget.view_ms =
             FrameBudget::blend(self.budget.view_ms, t_view.elapsed().as_secs_f64() * 1e3);
-        if let Some(limit) = self.options.quit_after_s
-            && self.started.elapsed().as_secs_f64() > limit
-        {
-            if self.options.screenshot.is_some() && self.exit_screenshot == ExitScreenshot::NotYet {
-                self.exit_screenshot = ExitScreenshot::Requested;
-                self.request_screenshot(&ctx);
-            } else if self.options.screenshot.is_none()
-                || self.exit_screenshot == ExitScreenshot::Saved
-                || self.started.elapsed().as_secs_f64() > limit + 5.0
-            {
-                if self.options.report_fps && !self.closing {
-                    self.closing = true;
-                    for line in self.frame_rate.report() {
-                        println!("{line}");
-                    }
-                    println!("budget: {}", self.budget.line());
-                }
-                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-            }
-        }
+        self.exit_when_due(&ctx);
         if self.state.playback.playing
             || !done
             || self.options.quit_after_s.is_some()
@@ -431,122 +299,6 @@ impl eframe::App for LabApp {
 }
 
 impl LabApp {
-    /// The "Performance" section: where a frame's time goes, and why on a software rasteriser.
-    fn performance_ui(&self, ui: &mut egui::Ui) {
-        let b = &self.budget;
-        ui.label(format!(
-            "{:.0} frames/s, a frame every {:.1} ms",
-            self.frame_rate.recent, b.frame_ms
-        ));
-        egui::Grid::new("frame budget")
-            .num_columns(3)
-            .show(ui, |ui| {
-                for (name, ms) in b.parts() {
-                    ui.label(name);
-                    ui.label(format!("{ms:.1} ms"));
-                    ui.label(format!("{:.0} %", 100.0 * ms / b.frame_ms.max(1e-9)));
-                    ui.end_row();
-                }
-            });
-        if let Some(floor) = self.frame_rate.floor_fps() {
-            ui.label(format!(
-                "empty window on this machine, same run: {floor:.0} frames/s (the lab: {:.2} ×)",
-                self.frame_rate.lab_mean_fps() / floor.max(1e-9)
-            ));
-        }
-        let software = self.viewport.as_ref().is_some_and(Viewport::is_software);
-        let adapter = self
-            .viewport
-            .as_ref()
-            .map_or("no GPU".to_string(), |v| v.adapter_name());
-        ui.label(format!("renders on {adapter}"));
-        if software {
-            ui.label(
-                RichText::new(
-                    "A software rasteriser: the CPU shades every pixel, so \"rasterise + present\" \
-                     grows with the window's size and with what is drawn (plots, open sections). A \
-                     smaller window or closed sections make it faster; paused, the window draws \
-                     nothing.",
-                )
-                .small(),
-            );
-        }
-    }
-
-    /// The status bar: times, speeds, the adapter, the damping meter and messages.
-    fn status_bar(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
-        egui::Panel::bottom("status")
-            .frame(clear_frame(ui.style()))
-            .show(ui, |ui| {
-            ui.horizontal(|ui| {
-                ui.label(format!(
-                    "t = {:.3} s / simulated {:.2} s",
-                    self.state.playback.time_s, run.available_s
-                ));
-                ui.separator();
-                ui.label(format!(
-                    "sim {:.0}× real time, dt = {} ms",
-                    run.real_time_factor,
-                    run.time_step_s * 1e3
-                ));
-                ui.separator();
-                ui.label(format!("{:.0} frames/s", self.frame_rate.recent));
-                ui.separator();
-                ui.label(format!("restart {:.0} ms", run.latency_s * 1e3));
-                ui.separator();
-                ui.label(
-                    self.viewport
-                        .as_ref()
-                        .map_or("no GPU".to_string(), |v| v.adapter_name()),
-                );
-                ui.separator();
-                match self.damping_meter.reading(&self.state.preset, ctx) {
-                    None => {
-                        ui.label("ζ_num: measuring…");
-                    }
-                    Some(Err(e)) => {
-                        ui.label(format!("ζ_num: {e}"));
-                    }
-                    Some(Ok(m)) => {
-                        let meter = format!(
-                            "ζ_num {:+.1e} of ζ {:.3} ({:+.1} %)",
-                            m.numerical(),
-                            m.zeta_reference,
-                            100.0 * m.share()
-                        );
-                        let hover = match m.method {
-                            crate::sim::numerical_damping::MeterMethod::DiscreteMap => format!(
-                                "flap-mode damping of the scheme's one-step map at dt = {} s ({:.5}) against the continuous pole ({:.5}), linearised at 0 V",
-                                m.time_step_s, m.zeta_at_step, m.zeta_reference
-                            ),
-                            crate::sim::numerical_damping::MeterMethod::FreeDecay => format!(
-                                "flap-mode damping identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
-                                m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
-                            ),
-                        };
-                        if m.share().abs() > 0.1 {
-                            ui.label(RichText::new(meter).color(Color32::YELLOW)).on_hover_text(hover);
-                        } else {
-                            ui.label(meter).on_hover_text(hover);
-                        }
-                    }
-                }
-                if let Some(e) = &run.error {
-                    ui.separator();
-                    ui.label(RichText::new(e).color(Color32::from_rgb(240, 90, 80)));
-                }
-                if let Some((m, is_err)) = &self.state.message {
-                    ui.separator();
-                    ui.label(RichText::new(m).color(if *is_err {
-                        Color32::from_rgb(240, 90, 80)
-                    } else {
-                        Color32::LIGHT_GREEN
-                    }));
-                }
-            });
-        });
-    }
-
     /// The left column: controls and the analysis sections.
     fn controls_panel(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
         egui::Panel::left("controls")

@@ -141,6 +141,14 @@ impl LabState {
         }
     }
 
+    /// Runs `frequency_hz` (a clicked sweep point): applied if valid, else the reason shown.
+    pub fn set_frequency(&mut self, frequency_hz: f64) {
+        if let Err(e) = self.apply(|p| p.excitation.frequency_hz = frequency_hz) {
+            self.message = Some((e, true));
+        }
+        self.entries.clear();
+    }
+
     /// One of the paper's cases: 750 V pulsating at `frequency_hz`, 5 cycles, default counterweight.
     pub fn paper_case(&mut self, frequency_hz: f64) {
         let default = Preset::demonstrator();

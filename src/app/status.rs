@@ -1,0 +1,126 @@
+//! The status bar (times, speeds, the adapter, the damping meter, messages) and the
+//! "Performance" section (where a frame's time goes).
+
+use egui::{Color32, RichText};
+
+use super::run_view::RunView;
+use super::viewport::Viewport;
+use super::{LabApp, clear_frame};
+
+impl LabApp {
+    /// The "Performance" section: where a frame's time goes, and why on a software rasteriser.
+    pub(super) fn performance_ui(&self, ui: &mut egui::Ui) {
+        let b = &self.budget;
+        ui.label(format!(
+            "{:.0} frames/s, a frame every {:.1} ms",
+            self.frame_rate.recent, b.frame_ms
+        ));
+        egui::Grid::new("frame budget")
+            .num_columns(3)
+            .show(ui, |ui| {
+                for (name, ms) in b.parts() {
+                    ui.label(name);
+                    ui.label(format!("{ms:.1} ms"));
+                    ui.label(format!("{:.0} %", 100.0 * ms / b.frame_ms.max(1e-9)));
+                    ui.end_row();
+                }
+            });
+        if let Some(floor) = self.frame_rate.floor_fps() {
+            ui.label(format!(
+                "empty window on this machine, same run: {floor:.0} frames/s (the lab: {:.2} ×)",
+                self.frame_rate.lab_mean_fps() / floor.max(1e-9)
+            ));
+        }
+        let software = self.viewport.as_ref().is_some_and(Viewport::is_software);
+        let adapter = self
+            .viewport
+            .as_ref()
+            .map_or("no GPU".to_string(), |v| v.adapter_name());
+        ui.label(format!("renders on {adapter}"));
+        if software {
+            ui.label(
+                RichText::new(
+                    "A software rasteriser: the CPU shades every pixel, so \"rasterise + present\" \
+                     grows with the window's size and with what is drawn (plots, open sections). A \
+                     smaller window or closed sections make it faster; paused, the window draws \
+                     nothing.",
+                )
+                .small(),
+            );
+        }
+    }
+
+    /// The status bar: times, speeds, the adapter, the damping meter and messages.
+    pub(super) fn status_bar(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &RunView) {
+        egui::Panel::bottom("status")
+            .frame(clear_frame(ui.style()))
+            .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.label(format!(
+                    "t = {:.3} s / simulated {:.2} s",
+                    self.state.playback.time_s, run.available_s
+                ));
+                ui.separator();
+                ui.label(format!(
+                    "sim {:.0}× real time, dt = {} ms",
+                    run.real_time_factor,
+                    run.time_step_s * 1e3
+                ));
+                ui.separator();
+                ui.label(format!("{:.0} frames/s", self.frame_rate.recent));
+                ui.separator();
+                ui.label(format!("restart {:.0} ms", run.latency_s * 1e3));
+                ui.separator();
+                ui.label(
+                    self.viewport
+                        .as_ref()
+                        .map_or("no GPU".to_string(), |v| v.adapter_name()),
+                );
+                ui.separator();
+                match self.damping_meter.reading(&self.state.preset, ctx) {
+                    None => {
+                        ui.label("ζ_num: measuring…");
+                    }
+                    Some(Err(e)) => {
+                        ui.label(format!("ζ_num: {e}"));
+                    }
+                    Some(Ok(m)) => {
+                        let meter = format!(
+                            "ζ_num {:+.1e} of ζ {:.3} ({:+.1} %)",
+                            m.numerical(),
+                            m.zeta_reference,
+                            100.0 * m.share()
+                        );
+                        let hover = match m.method {
+                            crate::sim::numerical_damping::MeterMethod::DiscreteMap => format!(
+                                "flap-mode damping of the scheme's one-step map at dt = {} s ({:.5}) against the continuous pole ({:.5}), linearised at 0 V",
+                                m.time_step_s, m.zeta_at_step, m.zeta_reference
+                            ),
+                            crate::sim::numerical_damping::MeterMethod::FreeDecay => format!(
+                                "flap-mode damping identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
+                                m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
+                            ),
+                        };
+                        if m.share().abs() > 0.1 {
+                            ui.label(RichText::new(meter).color(Color32::YELLOW)).on_hover_text(hover);
+                        } else {
+                            ui.label(meter).on_hover_text(hover);
+                        }
+                    }
+                }
+                if let Some(e) = &run.error {
+                    ui.separator();
+                    ui.label(RichText::new(e).color(Color32::from_rgb(240, 90, 80)));
+                }
+                if let Some((m, is_err)) = &self.state.message {
+                    ui.separator();
+                    ui.label(RichText::new(m).color(if *is_err {
+                        Color32::from_rgb(240, 90, 80)
+                    } else {
+                        Color32::LIGHT_GREEN
+                    }));
+                }
+            });
+        });
+    }
+}
