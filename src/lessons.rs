@@ -62,8 +62,7 @@ pub fn setup(n: usize, base: &Preset) -> Result<Preset, SimError> {
             e.cycles = 1;
         }
         2 | 3 => {
-            e.cycles = 5;
-            e.frequency_hz = 1.0;
+            // The operating point depends on the burst's mean voltage only, not on its frequency.
             let f0 = FlapAnalogue::of(&p)?.natural_frequency_hz;
             let e = &mut p.excitation;
             if n == 2 {
