@@ -7,6 +7,7 @@ mod common;
 use common::type_into;
 use std::time::{Duration, Instant};
 
+use acmlab::app::compare::AbCompare;
 use acmlab::app::panels::{measured_ui, mechanism_ui, presets_ui, transport_keys, transport_ui};
 use acmlab::app::run_view::RunView;
 use acmlab::app::state::LabState;
@@ -393,4 +394,98 @@ fn the_vector_parameters_are_edited_in_advanced_and_validated_like_the_scalars()
             .is_some_and(|(_, e)| e.is_some()),
         "the reason is shown"
     );
+}
+
+/// Waits, running the harness, until the lab's current preset has its complete run.
+fn wait_until_complete<T>(h: &mut Harness<'_, T>, lab: impl Fn(&T) -> &LabState) -> RunView {
+    let deadline = Instant::now() + Duration::from_secs(120);
+    loop {
+        h.run();
+        let run = RunView::read(lab(h.state()));
+        if let Some(e) = &run.error {
+            panic!("the run failed: {e}");
+        }
+        if run.complete_for(&lab(h.state()).preset) {
+            return run;
+        }
+        assert!(Instant::now() < deadline, "the run did not complete");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn a_run_pinned_as_b_is_summarised_beside_the_next_one_until_cleared() {
+    // The paper's case buttons come before the comparison in the same frame, as in the window:
+    // a click there must not let A be summarised from the previous run's rows.
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(520.0, 700.0))
+        .build_ui_state(
+            |ui, (s, ab): &mut (LabState, AbCompare)| {
+                let run = RunView::read(s);
+                presets_ui(ui, s);
+                let done = run.complete_for(&s.preset);
+                ab.ui(ui, s, &run.rows, done);
+            },
+            (
+                LabState::new(Preset::demonstrator(), true),
+                AbCompare::default(),
+            ),
+        );
+    wait_until_complete(&mut h, |t| &t.0);
+    h.run();
+    h.get_by_label("Pin as B").click();
+    h.run();
+    let b_frequency = h
+        .state()
+        .1
+        .pinned
+        .as_ref()
+        .map(|b| b.preset.excitation.frequency_hz);
+    assert_eq!(b_frequency, Some(2.0), "the default run (2 Hz) is B");
+
+    h.get_by_label("0.5 Hz").click();
+    let a_run = wait_until_complete(&mut h, |t| &t.0);
+    h.run();
+    assert!(
+        h.query_by_label_contains("B (ghost, dashed): 750 V pulsating 2.000 Hz")
+            .is_some(),
+        "B is named"
+    );
+    let (lab, ab) = h.state_mut();
+    let lines = ab
+        .summary_lines(&lab.preset, &a_run.rows, true)
+        .expect("A and B are summarised");
+    let t: Vec<f64> = a_run.rows.iter().map(|r| r.t).collect();
+    let y: Vec<f64> = a_run.rows.iter().map(|r| r.flap_deg).collect();
+    let a = acmlab::lessons::LessonRun::analyse(&lab.preset, &t, &y).expect("A analyses");
+    let b = ab
+        .pinned
+        .as_ref()
+        .and_then(|b| b.analysis.as_ref().ok())
+        .expect("B analysed");
+    let peak = lines.iter().find(|l| l.0 == "peak").expect("a peak line");
+    assert_eq!(
+        peak.1,
+        format!("{:.2}°", a.summary.peak),
+        "A's peak is this run's"
+    );
+    assert_eq!(
+        peak.2,
+        format!("{:.2}°", b.summary.peak),
+        "B's peak is the pinned run's"
+    );
+    let mean = lines
+        .iter()
+        .find(|l| l.0 == "mean opening")
+        .expect("a mean line");
+    assert_eq!(mean.1, format!("{:.2}°", a.summary.mean));
+    assert_ne!(mean.1, mean.2, "0.5 Hz and 2 Hz open the flap differently");
+    assert!(
+        (a.summary.peak - b.summary.peak).abs() > 0.5,
+        "the two runs have the same peak: A is not the new run"
+    );
+
+    h.get_by_label("clear B").click();
+    h.run();
+    assert!(h.state().1.pinned.is_none(), "clear B drops it");
 }

@@ -15,8 +15,8 @@ impl Drop for KillOnDrop {
     }
 }
 
-#[test]
-fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
+/// Starts Xvfb on a free display; returns it (killed on drop) and the display's name.
+fn start_xvfb() -> (KillOnDrop, String) {
     // Xvfb picks a free display itself and reports it (-displayfd): no clash with another
     // server or a stale socket of an earlier one.
     let mut xvfb = Command::new("Xvfb")
@@ -41,9 +41,14 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
             .read_line(&mut number)
             .expect("Xvfb reports its display");
     }
-    let _xvfb = KillOnDrop(xvfb);
     let display = format!(":{}", number.trim());
     assert!(display.len() > 1, "Xvfb did not start");
+    (KillOnDrop(xvfb), display)
+}
+
+#[test]
+fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
+    let (_xvfb, display) = start_xvfb();
     let runtime = tempfile::tempdir().expect("tmp");
     let mut app = Command::new(env!("CARGO_BIN_EXE_acmlab"))
         .args([
@@ -81,11 +86,11 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
     assert!(status.success(), "screenshot failed");
     let img = image::open(&shot).expect("screenshot decodes").to_rgb8();
     let mut colours = std::collections::HashSet::new();
-    let mut dark_panel = 0usize;
+    let mut light_panel = 0usize;
     for p in img.pixels() {
         colours.insert(p.0);
-        if p.0.iter().all(|&c| c < 60) {
-            dark_panel += 1;
+        if p.0.iter().all(|&c| c > 235) {
+            light_panel += 1;
         }
     }
     assert!(
@@ -93,7 +98,7 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
         "the screen looks blank ({} colours)",
         colours.len()
     );
-    assert!(dark_panel > 10_000, "the dark egui panels are missing");
+    assert!(light_panel > 10_000, "the light egui panels are missing");
     // The 3D view shows the mechanism at the paused time: the flap's angle measured from the
     // picture against the simulation's at t = 6 s (a 750 V step, the flap near 20°).
     let measured = flap_angle_in_window(&img);
@@ -122,6 +127,77 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
         let _ = o.read_to_string(&mut out);
     }
     assert!(out.contains("frames/s: "), "no --report-fps line: {out}");
+}
+
+#[test]
+fn record_writes_a_clip_with_one_frame_per_step_of_playback_time() {
+    let (_xvfb, display) = start_xvfb();
+    let runtime = tempfile::tempdir().expect("tmp");
+    let clip = runtime.path().join("clip.mp4");
+    let out = Command::new(env!("CARGO_BIN_EXE_acmlab"))
+        .args(["gui", "--exit-after", "6", "--record"])
+        .arg(&clip)
+        .env("DISPLAY", &display)
+        .env("XDG_RUNTIME_DIR", runtime.path())
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("acmlab starts");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // "recorded N frames (D s at 25 frames/s; playback T0 … T1 s) to FILE"
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with("recorded "))
+        .unwrap_or_else(|| panic!("no 'recorded' line: {stdout}"));
+    let numbers: Vec<f64> = line
+        .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .filter_map(|w| w.trim_matches('.').parse().ok())
+        .collect();
+    let (frames, rate, t0, t1) = (numbers[0], numbers[2], numbers[3], numbers[4]);
+    assert_eq!(rate, 25.0, "{line}");
+    assert!(frames >= 25.0, "under a second recorded: {line}");
+    // At the default speed of 1/4, one frame every 0.25 / 25 = 0.01 s of playback.
+    let expected = ((t1 - t0) / 0.01).round() + 1.0;
+    assert!(
+        (frames - expected).abs() <= 1.0,
+        "{frames} frames for {t0} … {t1} s of playback: {line}"
+    );
+    let probe = Command::new("ffprobe")
+        .args(["-v", "error", "-count_frames", "-select_streams", "v:0"])
+        .args(["-show_entries", "stream=nb_read_frames", "-of", "csv=p=0"])
+        .arg(&clip)
+        .output()
+        .expect("ffprobe (apt-get install ffmpeg)");
+    let counted: f64 = String::from_utf8_lossy(&probe.stdout)
+        .trim()
+        .parse()
+        .expect("ffprobe counts frames");
+    assert_eq!(counted, frames, "the clip holds another number of frames");
+    let duration = Command::new("ffprobe")
+        .args([
+            "-v",
+            "error",
+            "-show_entries",
+            "format=duration",
+            "-of",
+            "csv=p=0",
+        ])
+        .arg(&clip)
+        .output()
+        .expect("ffprobe");
+    let seconds: f64 = String::from_utf8_lossy(&duration.stdout)
+        .trim()
+        .parse()
+        .expect("a duration");
+    assert!(
+        (seconds * 25.0 - frames).abs() <= 1.0,
+        "{seconds} s × 25 frames/s ≠ {frames} frames"
+    );
 }
 
 /// φ(t) of the same run from `acmlab simulate`, °.

@@ -233,3 +233,91 @@ fn render_refuses_absurd_requests_before_starting() {
     }
     assert!(!Path::new("/tmp/acmlab-never-written").exists());
 }
+
+#[test]
+fn a_ghost_is_drawn_translucent_over_the_run_and_casts_no_opaque_pixels() {
+    let p = Preset::demonstrator();
+    let sim = Simulation::new(&p).expect("builds");
+    let mut held = Simulation::new(&p).expect("builds");
+    held.settle_at(750.0).expect("settles");
+    let camera = Camera::preset(CameraPreset::Front);
+    let a = acmlab::view::build_scene(&p, sim.layout(), &sim.snapshot(), &[], &Overlays::default());
+    let b = acmlab::view::build_scene(
+        &p,
+        held.layout(),
+        &held.snapshot(),
+        &[],
+        &Overlays::default(),
+    );
+    let ghost = acmlab::view::ghost(b.clone());
+    assert_eq!(ghost.len(), b.instances.len());
+    assert!(
+        ghost.iter().all(|i| i.color[3] < 1.0),
+        "a ghost is translucent"
+    );
+    let mut with_ghost = a.clone();
+    with_ghost.instances.extend(ghost.iter().copied());
+    let mut opaque_ghost = a.clone();
+    opaque_ghost
+        .instances
+        .extend(ghost.iter().map(|i| acmlab::render::Instance {
+            color: [i.color[0], i.color[1], i.color[2], 1.0],
+            ..*i
+        }));
+    let mut r = frames();
+    let plain = r.scene_frame(&a, &camera, false).expect("renders");
+    let both = r.scene_frame(&with_ghost, &camera, false).expect("renders");
+    let opaque_b = r
+        .scene_frame(&opaque_ghost, &camera, false)
+        .expect("renders");
+    // Where the ghost shows (the flap held open at 750 V), the picture is neither the run
+    // alone nor the ghost drawn opaque: it is seen, and seen through.
+    let (mut changed, mut between) = (0usize, 0usize);
+    for ((p0, p1), pb) in plain.pixels().zip(both.pixels()).zip(opaque_b.pixels()) {
+        let d = |x: &image::Rgba<u8>, y: &image::Rgba<u8>| {
+            (0..3)
+                .map(|i| (i32::from(x[i]) - i32::from(y[i])).abs())
+                .sum::<i32>()
+        };
+        if d(p0, p1) > 24 {
+            changed += 1;
+            if d(p1, pb) > 24 {
+                between += 1;
+            }
+        }
+    }
+    assert!(
+        changed > 200,
+        "the ghost is not visible ({changed} pixels changed)"
+    );
+    assert!(
+        // (Thin parts' edge pixels are mostly background either way.)
+        between * 2 > changed,
+        "the ghost is drawn opaque ({between} of {changed} changed pixels differ from B opaque)"
+    );
+}
+
+#[test]
+fn framing_fits_the_mechanism_to_a_wide_and_a_narrow_view() {
+    let p = Preset::demonstrator();
+    let sim = Simulation::new(&p).expect("builds");
+    let scene =
+        acmlab::view::build_scene(&p, sim.layout(), &sim.snapshot(), &[], &Overlays::default());
+    let (lo, hi) = scene.framing_box().expect("a box to frame");
+    for aspect in [2.0f32, 0.7] {
+        let camera = Camera::preset(CameraPreset::Front).framing(lo, hi, aspect);
+        let m = camera.view_proj(aspect);
+        let (a, b) = (m.project_point3(lo), m.project_point3(hi));
+        // In clip space the view spans −1…1: the box fills one direction to within the margin
+        // and stays inside in the other.
+        let (wx, wy) = ((b.x - a.x).abs() / 2.0, (b.y - a.y).abs() / 2.0);
+        assert!(
+            wx <= 1.0 && wy <= 1.0,
+            "aspect {aspect}: box {wx} × {wy} of the view"
+        );
+        assert!(
+            wx.max(wy) > 0.9,
+            "aspect {aspect}: the box fills only {wx} × {wy}"
+        );
+    }
+}

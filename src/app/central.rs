@@ -1,12 +1,56 @@
-//! The main area: the 3D view (the run, or an animated mode) or the frequency-response tab.
+//! The main area: the 3D view (the run with the ghost of a pinned run, or an animated mode)
+//! or the frequency-response tab; and the Record button with the frames it takes.
 
 use egui::{Color32, RichText};
 
-use super::run_view::RunView;
+use super::recorder::{ClipFormat, Recorder};
+use super::run_view::{RunView, nearest_snapshot};
+use super::worker::PlotRow;
 use super::{LabApp, MainView};
+use crate::render::Scene;
 use crate::sim::Snapshot;
+use crate::view::{Overlays, build_scene, ghost};
+
+/// Rows of the flap trace drawn behind the flap.
+const TRACE_ROWS: usize = 200;
 
 impl LabApp {
+    /// The scene of the run at playback time `t_s`: `snap` of the current run with the flap
+    /// trace from `rows`, and the pinned run B at the same time as a ghost.
+    fn run_scene(&self, snap: &Snapshot, rows: &[PlotRow], t_s: f64) -> Scene {
+        // The rows up to the playback time (found by time: their spacing follows the time step).
+        let i = rows.partition_point(|r| r.t <= t_s).saturating_sub(1);
+        let trace: Vec<f64> = rows
+            [i.saturating_sub(TRACE_ROWS).min(rows.len())..(i + 1).min(rows.len())]
+            .iter()
+            .map(|r| r.flap_deg.to_radians())
+            .collect();
+        let mut scene = build_scene(
+            &self.state.preset,
+            &self.layout,
+            snap,
+            &trace,
+            &self.state.overlays,
+        );
+        if let Some(b) = &self.compare.pinned
+            && let Some(b_snap) = b.snapshot_at(t_s)
+        {
+            let plain = Overlays {
+                trace: false,
+                springs: false,
+                ..self.state.overlays
+            };
+            let b_scene = build_scene(&b.preset, &b.layout, b_snap, &[], &plain);
+            scene.hud.push(format!(
+                "ghost B: {}   φ = {:+.2}°",
+                b.label(),
+                b_snap.flap_angle_rad.to_degrees()
+            ));
+            scene.instances.extend(ghost(b_scene));
+        }
+        scene
+    }
+
     /// The central panel with its tab row. `mode_animation`: a mode being animated (its
     /// snapshot and the line that states its exaggeration), shown instead of the run.
     pub(super) fn central_ui(
@@ -15,7 +59,6 @@ impl LabApp {
         run: &RunView,
         mode_animation: Option<&(Snapshot, String)>,
     ) {
-        let (snap, rows, error) = (&run.snapshot, &run.rows, &run.error);
         egui::CentralPanel::default()
             .frame(egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT))
             .show(ui, |ui| {
@@ -26,6 +69,8 @@ impl LabApp {
                         MainView::FrequencyResponse,
                         "Frequency response",
                     );
+                    ui.separator();
+                    self.record_button(ui);
                 });
                 if self.main_view == MainView::FrequencyResponse {
                     let f0 = self
@@ -40,52 +85,127 @@ impl LabApp {
                     }
                     return;
                 }
-                match (&mut self.viewport, &snap) {
-                    (Some(v), _) if mode_animation.is_some() => {
-                        if let Some((mode_snap, text)) = mode_animation {
-                            ui.label(RichText::new(text).strong());
-                            v.ui(
-                                ui,
-                                &self.state.preset,
-                                &self.layout,
-                                mode_snap,
-                                &[],
-                                &mut self.state.camera,
-                                &self.state.overlays,
-                            );
-                        }
-                    }
-                    (Some(v), Some(snap)) => {
-                        // The rows up to the playback time (found by time: their spacing follows
-                        // the time step), the last 200 of them.
-                        let t = self.state.playback.time_s;
-                        let i = rows.partition_point(|r| r.t <= t).saturating_sub(1);
-                        let trace: Vec<f64> = rows
-                            [i.saturating_sub(200).min(rows.len())..(i + 1).min(rows.len())]
-                            .iter()
-                            .map(|r| r.flap_deg.to_radians())
-                            .collect();
-                        v.ui(
-                            ui,
+                let scene = match (mode_animation, &run.snapshot) {
+                    (Some((mode_snap, text)), _) => {
+                        ui.label(RichText::new(text).strong());
+                        Some(build_scene(
                             &self.state.preset,
                             &self.layout,
-                            snap,
-                            &trace,
-                            &mut self.state.camera,
+                            mode_snap,
+                            &[],
                             &self.state.overlays,
-                        );
+                        ))
+                    }
+                    (None, Some(snap)) => {
+                        Some(self.run_scene(snap, &run.rows, self.state.playback.time_s))
+                    }
+                    (None, None) => None,
+                };
+                match (&mut self.viewport, scene) {
+                    (Some(v), Some(scene)) => {
+                        v.ui(ui, &scene, &mut self.state.camera, &mut self.state.framing);
                     }
                     (None, _) => {
                         ui.label("no wgpu renderer");
                     }
                     (_, None) => {
                         ui.label(
-                            error
+                            run.error
                                 .clone()
                                 .unwrap_or_else(|| "starting the simulation…".into()),
                         );
                     }
                 }
             });
+    }
+
+    /// "Record" / "Stop recording" (Ctrl+R).
+    fn record_button(&mut self, ui: &mut egui::Ui) {
+        let recording = self
+            .recorder
+            .as_ref()
+            .map(|r| (r.frame_count(), r.duration_s()));
+        let text = match recording {
+            Some((n, s)) => RichText::new(format!("Stop recording ({n} frames, {s:.1} s)"))
+                .color(Color32::from_rgb(200, 40, 40)),
+            None => RichText::new("Record"),
+        };
+        if ui
+            .add_enabled(self.viewport.is_some(), egui::Button::new(text))
+            .on_hover_text(
+                "Ctrl+R: record the 3D view with its HUD line to an MP4 (or a .gif named in View) while the run plays",
+            )
+            .on_disabled_hover_text("no wgpu renderer")
+            .clicked()
+        {
+            self.toggle_recording();
+        }
+    }
+
+    /// Starts a clip, or stops the one being recorded.
+    pub(super) fn toggle_recording(&mut self) {
+        if let Some(rec) = self.recorder.take() {
+            self.state.message = Some(match rec.finish() {
+                Ok(line) => (line, false),
+                Err(e) => (e, true),
+            });
+            return;
+        }
+        let path = if self.clip_path.trim().is_empty() {
+            ClipFormat::default_path()
+        } else {
+            self.clip_path.trim().into()
+        };
+        self.start_recording(&path);
+    }
+
+    /// Starts recording the 3D view to `path`; the status bar says why not, if it cannot.
+    pub(super) fn start_recording(&mut self, path: &std::path::Path) {
+        let Some(v) = &self.viewport else {
+            self.state.message = Some(("no wgpu renderer to record".into(), true));
+            return;
+        };
+        let view_px = v.view_px().unwrap_or((960, 720));
+        match Recorder::start(v.shared_gpu(), path, view_px, self.state.playback.time_s) {
+            Ok(rec) => {
+                self.state.message = Some((format!("recording to {}", path.display()), false));
+                self.recorder = Some(rec);
+            }
+            Err(e) => self.state.message = Some((e, true)),
+        }
+    }
+
+    /// Records the frames due since the last one: the run at each due playback time.
+    pub(super) fn record_due_frames(&mut self, run: &RunView) {
+        let Some(mut rec) = self.recorder.take() else {
+            return;
+        };
+        let due = rec.due(self.state.playback.time_s, self.state.playback.speed);
+        let snapshots: Vec<Snapshot> = match &self.state.worker {
+            Some(w) if !due.is_empty() => {
+                let r = w.record.lock().unwrap_or_else(|p| p.into_inner());
+                if r.preset.as_deref() == Some(&self.state.preset) {
+                    due.iter()
+                        .filter_map(|t| nearest_snapshot(&r.snapshots, *t).cloned())
+                        .collect()
+                } else {
+                    Vec::new()
+                }
+            }
+            _ => Vec::new(),
+        };
+        for (t, snap) in due.iter().zip(&snapshots) {
+            let scene = self.run_scene(snap, &run.rows, *t);
+            if let Err(e) = rec.push(*t, &scene, &self.state.camera) {
+                self.state.message = Some((e, true));
+                return; // the clip is dropped: its temporary file never becomes the target
+            }
+        }
+        self.recorder = Some(rec);
+    }
+
+    /// Finishes the clip being recorded, if any (on exit); returns what was written.
+    pub(super) fn finish_recording(&mut self) -> Option<Result<String, String>> {
+        self.recorder.take().map(|r| r.finish())
     }
 }

@@ -8,7 +8,7 @@ impl LabApp {
     /// Files dropped onto the window, the answer of a file dialog, finished screenshots, Ctrl+P.
     pub(super) fn handle_input(&mut self, ctx: &egui::Context) {
         // Files dropped onto the window, screenshots, shortcuts.
-        let (dropped, ctrl_p) = ctx.input(|i| {
+        let (dropped, ctrl_p, ctrl_r) = ctx.input(|i| {
             (
                 i.raw
                     .dropped_files
@@ -16,8 +16,12 @@ impl LabApp {
                     .map(|f| f.path().to_path_buf())
                     .collect::<Vec<_>>(),
                 i.modifiers.command && i.key_pressed(egui::Key::P),
+                i.modifiers.command && i.key_pressed(egui::Key::R),
             )
         });
+        if ctrl_r {
+            self.toggle_recording();
+        }
         let screenshots: Vec<std::sync::Arc<egui::ColorImage>> =
             self.screenshots.1.try_iter().collect();
         for path in dropped {
@@ -65,15 +69,29 @@ impl LabApp {
                 || self.exit_screenshot == ExitScreenshot::Saved
                 || self.started.elapsed().as_secs_f64() > limit + 5.0
             {
-                if self.options.report_fps && !self.closing {
+                if !self.closing {
                     self.closing = true;
-                    for line in self.frame_rate.report() {
-                        println!("{line}");
+                    self.report_recording();
+                    if self.options.report_fps {
+                        for line in self.frame_rate.report() {
+                            println!("{line}");
+                        }
+                        println!("budget: {}", self.budget.line());
                     }
-                    println!("budget: {}", self.budget.line());
                 }
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }
+        }
+    }
+}
+
+impl LabApp {
+    /// Closes the clip being recorded, if any, and prints what was written (or why not).
+    pub(super) fn report_recording(&mut self) {
+        match self.finish_recording() {
+            Some(Ok(line)) => println!("{line}"),
+            Some(Err(e)) => eprintln!("error: {e}"),
+            None => {}
         }
     }
 }

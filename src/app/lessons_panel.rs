@@ -65,6 +65,7 @@ impl LessonsPanel {
 
     /// The section: lesson buttons, Back/Next, title, text and the live ratio sentence.
     pub fn ui(&mut self, ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], done: bool) {
+        let before = s.preset.clone();
         ui.horizontal_wrapped(|ui| {
             for n in 1..=LESSON_COUNT {
                 if ui
@@ -99,6 +100,8 @@ impl LessonsPanel {
             return;
         };
         ui.label(RichText::new(lessons::title(n)).strong());
+        // A lesson opened just now: `rows` are still the previous run's.
+        let done = done && s.preset == before;
         match self.text(s, rows, done) {
             None => {
                 ui.label(RichText::new("simulating the lesson's run…").weak());

@@ -2,6 +2,7 @@
 //! the renderer and the panels.
 
 mod central;
+pub mod compare;
 pub mod damping_meter;
 pub mod file_dialog;
 pub mod frame_budget;
@@ -14,6 +15,7 @@ pub mod modes_panel;
 pub mod panels;
 pub mod plot_style;
 pub mod plots;
+pub mod recorder;
 pub mod run_view;
 pub mod screenshot;
 pub mod state;
@@ -55,6 +57,8 @@ pub struct GuiOptions {
     pub show_mode: Option<usize>,
     /// Open this lesson (1-based) at the start.
     pub lesson: Option<usize>,
+    /// Record the 3D view to this clip (.mp4 or .gif) from the start until the window closes.
+    pub record: Option<std::path::PathBuf>,
 }
 
 impl GuiOptions {
@@ -104,6 +108,12 @@ pub struct LabApp {
     main_view: MainView,
     modes: modes_panel::ModesPanel,
     damping_meter: damping_meter::DampingMeter,
+    /// The run pinned as B and the A/B summary.
+    compare: compare::AbCompare,
+    /// The clip being recorded.
+    recorder: Option<recorder::Recorder>,
+    /// Where the next clip goes (typed in View; empty: a new name each time).
+    clip_path: String,
     screenshots: (
         std::sync::mpsc::Sender<std::sync::Arc<egui::ColorImage>>,
         std::sync::mpsc::Receiver<std::sync::Arc<egui::ColorImage>>,
@@ -130,6 +140,8 @@ impl LabApp {
             log::info!("window renders on {}", v.adapter_name());
         }
         let layout = Layout::new(&preset);
+        // One theme for the panels, the plots and the 3D view, whose background is light.
+        cc.egui_ctx.set_theme(egui::Theme::Light);
         // On a software rasteriser anti-aliased (feathered) edges cost a third of the frame.
         if cc
             .wgpu_render_state
@@ -174,6 +186,9 @@ impl LabApp {
             lessons,
             main_view,
             damping_meter: damping_meter::DampingMeter::default(),
+            compare: compare::AbCompare::default(),
+            recorder: None,
+            clip_path: String::new(),
             screenshots: std::sync::mpsc::channel(),
         }
     }
@@ -182,10 +197,20 @@ impl LabApp {
         ui.horizontal(|ui| {
             if ui.button("front").clicked() {
                 self.state.camera = Camera::preset(CameraPreset::Front);
+                self.state.framing.request();
             }
             if ui.button("perspective").clicked() {
                 self.state.camera = Camera::preset(CameraPreset::Perspective);
+                self.state.framing.request();
             }
+        });
+        ui.horizontal(|ui| {
+            ui.label("clip file");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.clip_path)
+                    .hint_text("acmlab-clip-….mp4 / .gif")
+                    .desired_width(180.0),
+            );
         });
         let o = &mut self.state.overlays;
         ui.checkbox(&mut o.springs, "springs (coloured by load)");
@@ -214,6 +239,11 @@ fn clear_frame(style: &egui::Style) -> egui::Frame {
 }
 
 impl eframe::App for LabApp {
+    fn on_exit(&mut self) {
+        // A clip still recording when the window closes is finished, not lost.
+        self.report_recording();
+    }
+
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
         // The panels draw no background of their own (a filled full-window rectangle costs a
         // software rasteriser ~10 ms a frame): the clear colour is their background.
@@ -255,7 +285,12 @@ impl eframe::App for LabApp {
         self.state.advance(real_dt, available, duration);
         panels::transport_keys(&ctx, &mut self.state, available, SNAPSHOT_INTERVAL_S);
         if self.layout_preset != self.state.preset {
-            self.layout = Layout::new(&self.state.preset);
+            let layout = Layout::new(&self.state.preset);
+            if layout != self.layout {
+                // Unless the user has moved the camera since.
+                self.state.framing.pending |= self.state.framing.auto;
+            }
+            self.layout = layout;
             self.layout_preset = self.state.preset.clone();
         }
 
@@ -284,6 +319,16 @@ impl eframe::App for LabApp {
         let t_view = Instant::now();
         let mode_animation = self.modes.animation(&self.state.preset);
         self.central_ui(ui, &run, mode_animation.as_ref());
+        if let Some(path) = self.options.record.clone()
+            && self
+                .viewport
+                .as_ref()
+                .is_some_and(|v| v.view_px().is_some())
+        {
+            self.options.record = None;
+            self.start_recording(&path);
+        }
+        self.record_due_frames(&run);
 
         self.budget.view_ms =
             FrameBudget::blend(self.budget.view_ms, t_view.elapsed().as_secs_f64() * 1e3);
@@ -312,9 +357,16 @@ impl LabApp {
                             self.options.lesson.is_some() || self.options.opens("lessons"),
                         )
                         .show(ui, |ui| {
-                            self.lessons.ui(ui, &mut self.state, &run.rows, run.done);
+                            let done = run.complete_for(&self.state.preset);
+                            self.lessons.ui(ui, &mut self.state, &run.rows, done);
                         });
                     panels::controls_ui(ui, &mut self.state);
+                    egui::CollapsingHeader::new("Compare A/B")
+                        .default_open(self.options.opens("compare"))
+                        .show(ui, |ui| {
+                            let done = run.complete_for(&self.state.preset);
+                            self.compare.ui(ui, &mut self.state, &run.rows, done);
+                        });
                     ui.horizontal(|ui| {
                         ui.label("Frequency response:");
                         if ui
@@ -401,9 +453,17 @@ impl LabApp {
                         .map(|(t, a)| [t + self.state.measured_offset_s, *a])
                         .collect()
                 });
+                let pinned = self.compare.pinned.as_ref();
+                if let Some(b) = pinned {
+                    ui.label(
+                        egui::RichText::new(format!("dashed: B = {}", b.label()))
+                            .color(plot_style::GHOST_COLOR),
+                    );
+                }
                 plots::plots_ui(
                     ui,
                     &run.rows,
+                    pinned.map(|b| b.rows.as_slice()),
                     &analytic,
                     parts,
                     measured.as_deref(),

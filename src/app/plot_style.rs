@@ -10,6 +10,17 @@ use egui_plot::{Line, Plot, PlotPoints, PlotUi};
 
 use crate::view::decimate::min_max_per_column;
 
+/// The colour of the text that names the pinned run B (its lines keep their series' colours).
+pub const GHOST_COLOR: egui::Color32 = egui::Color32::from_rgb(40, 90, 220);
+
+/// The colour of series `i` of a plot: egui_plot's own sequence (golden-ratio hues), fixed so
+/// that a pinned run's dashed line has the colour of the current run's line it is compared with.
+pub fn series_color(i: usize) -> egui::Color32 {
+    let golden_ratio = (5.0_f32.sqrt() - 1.0) / 2.0;
+    let h = i as f32 * golden_ratio;
+    egui::epaint::Hsva::new(h, 0.85, 0.5, 1.0).into()
+}
+
 /// Closest grid spacing, px.
 pub const MIN_GRID_SPACING_PX: f32 = 32.0;
 

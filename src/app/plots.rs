@@ -4,7 +4,7 @@
 use egui::Ui;
 use egui_plot::{Legend, Line, PlotUi, VLine};
 
-use super::plot_style::{lab_plot, screen_line};
+use super::plot_style::{lab_plot, screen_line, series_color};
 
 use super::worker::PlotRow;
 use crate::analytic::Oscillator;
@@ -94,12 +94,26 @@ fn line(
     screen_line(p, name, &points)
 }
 
+/// The pinned run's counterpart of a line: the same name (one legend entry) and colour, dashed.
+fn pinned_line(
+    p: &PlotUi<'_>,
+    name: &str,
+    rows: &[PlotRow],
+    color: egui::Color32,
+    f: impl Fn(&PlotRow) -> f64,
+) -> Line<'static> {
+    line(p, name, rows, f)
+        .color(color)
+        .style(egui_plot::LineStyle::dashed_dense())
+}
+
 /// The playback time: a marker line, not a series (no legend entry).
 fn now_marker(now_s: f64) -> VLine {
     VLine::new("", now_s).color(egui::Color32::from_gray(160))
 }
 
-/// The three plots, `height` each; `parts` adds the decomposition of the analytic response.
+/// The three plots, `height` each; `pinned` (the rows of run B) adds B's lines dashed in the
+/// colours of the current run's; `parts` adds the decomposition of the analytic response.
 /// `stroke_um_per_v` (the MFC's free stroke per volt, µm/V) scales the voltage onto the strokes'
 /// axis, so the input plot has one quantity per axis: strokes in µm on the left, the voltage
 /// in V on the right.
@@ -107,6 +121,7 @@ fn now_marker(now_s: f64) -> VLine {
 pub fn plots_ui(
     ui: &mut Ui,
     rows: &[PlotRow],
+    pinned: Option<&[PlotRow]>,
     analytic: &[[f64; 2]],
     parts: Option<&[Vec<[f64; 2]>; 3]>,
     measured: Option<&[[f64; 2]]>,
@@ -125,13 +140,18 @@ pub fn plots_ui(
         .legend(Legend::default())
         .y_axis_label("flap °")
         .show(ui, |p| {
-            p.line(line(p, "simulated φ", rows, |r| r.flap_deg));
+            let phi = "simulated φ";
+            p.line(line(p, phi, rows, |r| r.flap_deg).color(series_color(0)));
+            if let Some(b) = pinned {
+                p.line(pinned_line(p, phi, b, series_color(0), |r| r.flap_deg));
+            }
             p.line(
                 screen_line(p, "analytic 1-DOF", analytic)
+                    .color(series_color(1))
                     .style(egui_plot::LineStyle::dashed_loose()),
             );
             if let Some(points) = measured {
-                p.line(screen_line(p, "measured", points).color(egui::Color32::WHITE));
+                p.line(screen_line(p, "measured", points).color(egui::Color32::BLACK));
             }
             if let Some(parts) = parts {
                 let names = [
@@ -158,10 +178,16 @@ pub fn plots_ui(
         .show(ui, |p| {
             p.line(
                 line(p, "voltage (right axis)", rows, |r| r.voltage_v * k)
+                    .color(series_color(0))
                     .style(egui_plot::LineStyle::dashed_dense()),
             );
-            p.line(line(p, "x3, the motor's stroke", rows, |r| r.x3_um));
-            p.line(line(p, "x4, the MFC layer's extension", rows, |r| r.x4_um));
+            let (x3, x4) = ("x3, the motor's stroke", "x4, the MFC layer's extension");
+            p.line(line(p, x3, rows, |r| r.x3_um).color(series_color(1)));
+            p.line(line(p, x4, rows, |r| r.x4_um).color(series_color(2)));
+            if let Some(b) = pinned {
+                p.line(pinned_line(p, x3, b, series_color(1), |r| r.x3_um));
+                p.line(pinned_line(p, x4, b, series_color(2), |r| r.x4_um));
+            }
             p.vline(now_marker(now_s));
         });
     lab_plot("energy", height)
@@ -180,7 +206,12 @@ pub fn plots_ui(
             .iter()
             .enumerate()
             {
-                p.line(line(p, name, rows, |r| r.energies_mj[i]));
+                p.line(line(p, name, rows, |r| r.energies_mj[i]).color(series_color(i)));
+                if let Some(b) = pinned {
+                    p.line(pinned_line(p, name, b, series_color(i), |r| {
+                        r.energies_mj[i]
+                    }));
+                }
             }
             p.vline(now_marker(now_s));
         });

@@ -30,6 +30,16 @@ pub struct RunView {
     pub latency_s: f64,
     /// The recorded table once the run is complete.
     pub table: Option<Table>,
+    /// The preset this run is of (a panel may change the lab's preset later in the frame).
+    pub preset: Option<crate::model::Preset>,
+}
+
+impl RunView {
+    /// Whether this is the complete run of `preset`: false once a panel has changed the
+    /// preset after the frame read the run (its rows then belong to the previous one).
+    pub fn complete_for(&self, preset: &crate::model::Preset) -> bool {
+        self.done && self.preset.as_ref() == Some(preset)
+    }
 }
 
 impl RunView {
@@ -46,19 +56,9 @@ impl RunView {
         if r.preset.as_deref() != Some(&state.preset) {
             return Self::default();
         }
-        // By time, not by index: with a time step that does not divide the snapshot interval
-        // the snapshots are not exactly `SNAPSHOT_INTERVAL_S` apart.
-        let t = state.playback.time_s;
-        let after = r.snapshots.partition_point(|s| s.time_s < t);
-        let i = match (after.checked_sub(1), r.snapshots.get(after)) {
-            (Some(before), Some(next)) if t - r.snapshots[before].time_s < next.time_s - t => {
-                before
-            }
-            (Some(before), None) => before,
-            _ => after,
-        };
+        let snapshot = nearest_snapshot(&r.snapshots, state.playback.time_s).cloned();
         Self {
-            snapshot: r.snapshots.get(i).cloned(),
+            snapshot,
             rows: r.rows.clone(),
             available_s: r.simulated_s,
             duration_s: r.duration_s,
@@ -69,6 +69,20 @@ impl RunView {
             time_step_s: r.time_step_s,
             latency_s: r.restart_latency_s,
             table: r.table.clone(),
+            preset: Some(state.preset.clone()),
         }
     }
+}
+
+/// The snapshot nearest to `t_s` (s) of `snapshots` (in time order). By time, not by index:
+/// with a time step that does not divide the snapshot interval the snapshots are not exactly
+/// `SNAPSHOT_INTERVAL_S` apart.
+pub fn nearest_snapshot(snapshots: &[Snapshot], t_s: f64) -> Option<&Snapshot> {
+    let after = snapshots.partition_point(|s| s.time_s < t_s);
+    let i = match (after.checked_sub(1), snapshots.get(after)) {
+        (Some(before), Some(next)) if t_s - snapshots[before].time_s < next.time_s - t_s => before,
+        (Some(before), None) => before,
+        _ => after,
+    };
+    snapshots.get(i)
 }

@@ -46,6 +46,8 @@ pub struct LabState {
     pub playback: Playback,
     /// Camera of the viewport.
     pub camera: Camera,
+    /// Whether the camera is framed on the mechanism (and when next).
+    pub framing: super::viewport::Framing,
     /// Overlays of the viewport.
     pub overlays: Overlays,
     /// Path typed for loading/saving a preset.
@@ -84,6 +86,7 @@ impl LabState {
             entries: BTreeMap::new(),
             playback: Playback::default(),
             camera: Camera::preset(CameraPreset::Front),
+            framing: super::viewport::Framing::default(),
             overlays: Overlays::default(),
             preset_path: "my_preset.toml".into(),
             message: None,

@@ -3,12 +3,34 @@
 
 use egui::{Sense, Ui};
 
-use crate::model::Preset;
 use crate::render::renderer::Renderer;
-use crate::render::{Camera, CameraPreset, Gpu, OffscreenTarget};
-use crate::sim::Snapshot;
-use crate::sim::layout::Layout;
-use crate::view::{Overlays, build_scene};
+use crate::render::{Camera, CameraPreset, Gpu, OffscreenTarget, Scene};
+
+/// Whether the camera follows the mechanism: framed to fill the view on start, when the
+/// layout changes, when the view is resized and on double-click, until the user moves it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Framing {
+    /// Reframe whenever the view's size changes (off once the user orbits, pans or zooms).
+    pub auto: bool,
+    /// Reframe on the next frame.
+    pub pending: bool,
+}
+
+impl Default for Framing {
+    fn default() -> Self {
+        Self {
+            auto: true,
+            pending: true,
+        }
+    }
+}
+
+impl Framing {
+    /// Asks for the camera to be framed again and to follow the view's size.
+    pub fn request(&mut self) {
+        *self = Self::default();
+    }
+}
 
 /// GPU resources of the viewport.
 pub struct Viewport {
@@ -54,23 +76,28 @@ impl Viewport {
         self.gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu
     }
 
+    /// Another handle on the window's device (for the recorder's offscreen frames).
+    pub fn shared_gpu(&self) -> Gpu {
+        Gpu::shared(
+            self.gpu.adapter.clone(),
+            self.gpu.device.clone(),
+            self.gpu.queue.clone(),
+        )
+    }
+
+    /// Size of the view's texture, px (once it has been drawn).
+    pub fn view_px(&self) -> Option<(u32, u32)> {
+        self.target.as_ref().map(|(t, _)| (t.width, t.height))
+    }
+
     /// Adapter description.
     pub fn adapter_name(&self) -> String {
         self.gpu.adapter_name()
     }
 
-    /// Draws the scene into the available space and handles camera input.
-    #[allow(clippy::too_many_arguments)]
-    pub fn ui(
-        &mut self,
-        ui: &mut Ui,
-        preset: &Preset,
-        layout: &Layout,
-        snap: &Snapshot,
-        trace: &[f64],
-        camera: &mut Camera,
-        overlays: &Overlays,
-    ) {
+    /// Draws `scene` into the available space and handles camera input; frames the camera
+    /// on the scene's framing box when `framing` asks for it.
+    pub fn ui(&mut self, ui: &mut Ui, scene: &Scene, camera: &mut Camera, framing: &mut Framing) {
         let size = ui.available_size();
         let ppp = ui.ctx().pixels_per_point();
         let (w, h) = (
@@ -103,21 +130,27 @@ impl Viewport {
             };
             self.target = Some((target, id));
             self.shown = None;
+            framing.pending |= framing.auto;
         }
         let Some((target, id)) = &self.target else {
             return;
         };
-        let scene = build_scene(preset, layout, snap, trace, overlays);
+        if framing.pending {
+            if let Some((lo, hi)) = scene.framing_box() {
+                *camera = camera.framing(lo, hi, w as f32 / h as f32);
+            }
+            framing.pending = false;
+        }
         // Playing slowly, or paused, most frames show the snapshot the texture already holds.
         let unchanged = self
             .shown
             .as_ref()
-            .is_some_and(|(s, c)| s == &scene && c == camera);
+            .is_some_and(|(s, c)| s == scene && c == camera);
         if !unchanged {
             self.renderer.render(
                 &self.gpu.device,
                 &self.gpu.queue,
-                &scene,
+                scene,
                 camera,
                 &target.target(),
             );
@@ -125,6 +158,9 @@ impl Viewport {
         }
         let response = ui.add(egui::Image::new((*id, size)).sense(Sense::click_and_drag()));
         let delta = response.drag_delta();
+        if response.dragged() && delta != egui::Vec2::ZERO {
+            framing.auto = false;
+        }
         if response.dragged_by(egui::PointerButton::Primary) {
             camera.orbit(-delta.x * 0.01, delta.y * 0.01);
         } else if response.dragged_by(egui::PointerButton::Secondary)
@@ -135,6 +171,7 @@ impl Viewport {
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             if scroll != 0.0 {
+                framing.auto = false;
                 camera.zoom((scroll * 0.003).exp());
             }
         }
@@ -145,6 +182,7 @@ impl Viewport {
                 CameraPreset::Perspective
             };
             *camera = Camera::preset(preset);
+            framing.request();
         }
         // HUD line over the image.
         // Wrapped to the view's width: at the window's default size one line would be cut off.

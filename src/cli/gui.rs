@@ -26,7 +26,7 @@ pub struct GuiArgs {
     /// Save a PNG of the window just before exiting (with --exit-after).
     #[arg(long, value_name = "FILE")]
     screenshot: Option<std::path::PathBuf>,
-    /// Open these side panels at start (comma-separated: response, modes, hysteresis, measured, view, advanced, performance).
+    /// Open these side panels at start (comma-separated: lessons, compare, response, modes, hysteresis, measured, view, advanced, performance).
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     open: Vec<String>,
     /// Animate mode N (1 = lowest) in the 3D view from the start.
@@ -35,6 +35,10 @@ pub struct GuiArgs {
     /// Open lesson N (1…5) at the start: it sets up its run and explains it.
     #[arg(long, value_name = "N")]
     lesson: Option<usize>,
+    /// Record the 3D view from the start to this clip (.mp4 needs ffmpeg, or .gif), until the
+    /// window closes (Record / Ctrl+R in the window does the same).
+    #[arg(long, value_name = "FILE")]
+    record: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
@@ -64,8 +68,14 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     if let Some(path) = &args.screenshot {
         drop(acmlab::io::AtomicFile::create(path)?);
     }
-    const PANELS: [&str; 8] = [
+    if let Some(path) = &args.record {
+        acmlab::app::recorder::ClipFormat::of(path)
+            .map_err(|e| InputError(anyhow!("--record {e}")))?;
+        drop(acmlab::io::AtomicFile::create(path)?);
+    }
+    const PANELS: [&str; 9] = [
         "lessons",
+        "compare",
         "response",
         "modes",
         "hysteresis",
@@ -94,6 +104,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             open_panels: args.open,
             show_mode: args.show_mode,
             lesson: args.lesson,
+            record: args.record,
         },
     )
     .map_err(|e| anyhow!("the window failed: {e}"))

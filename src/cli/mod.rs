@@ -6,7 +6,6 @@ mod bench;
 mod bench_peer;
 mod common;
 mod compare;
-mod frame_sinks;
 mod gui;
 mod modes;
 mod params;

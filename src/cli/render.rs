@@ -10,7 +10,7 @@ use acmlab::render::{Camera, CameraPreset, offscreen::MAX_SIDE};
 use acmlab::sim::{Simulation, Snapshot};
 use acmlab::view::{FrameRenderer, LayerColoring, Overlays};
 
-use super::frame_sinks::{FrameSinks, which_ffmpeg, write_png};
+use acmlab::view::frame_sinks::{FrameSinks, which_ffmpeg, write_png};
 use anyhow::{Context, anyhow};
 
 use super::InputError;
@@ -291,7 +291,7 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         )?;
         if let Err(e) = sinks.push(i, image) {
             sinks.finish()?;
-            return Err(e);
+            return Err(e.into());
         }
         progress.set(i as u64 + 1);
     }
@@ -402,7 +402,7 @@ fn render_mode(
             frames.frame_labelled(preset, &modal.linear.layout, &snap, camera, overlays, &hud)?;
         if let Err(e) = sinks.push(i, img) {
             sinks.finish()?;
-            return Err(e);
+            return Err(e.into());
         }
     }
     sinks.finish()?;

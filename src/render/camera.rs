@@ -48,7 +48,16 @@ pub struct Camera {
     pub distance_m: f32,
     /// Projection.
     pub projection: Projection,
+    /// Orthographic: the least half-width shown however narrow the view, m (0: none).
+    pub min_half_width_m: f32,
 }
+
+/// Half the width of the whole rig (the ground plate), m: a preset's front view keeps it in.
+const RIG_HALF_WIDTH_M: f32 = 0.27;
+/// Vertical field of view of the perspective projection, rad.
+const FOV_Y_RAD: f32 = 35.0 * std::f32::consts::PI / 180.0;
+/// Room left around a framed box, as a share of its size.
+const FRAMING_MARGIN: f32 = 0.06;
 
 /// Centre of the mechanism for framing, m.
 pub const MECHANISM_CENTRE: Vec3 = Vec3::new(0.03, -0.05, 0.0);
@@ -63,6 +72,7 @@ impl Camera {
                 pitch_rad: 0.0,
                 distance_m: 0.16,
                 projection: Projection::Orthographic,
+                min_half_width_m: RIG_HALF_WIDTH_M,
             },
             CameraPreset::Perspective => Self {
                 target: MECHANISM_CENTRE,
@@ -70,6 +80,7 @@ impl Camera {
                 pitch_rad: 22f32.to_radians(),
                 distance_m: 0.62,
                 projection: Projection::Perspective,
+                min_half_width_m: 0.0,
             },
         }
     }
@@ -93,11 +104,12 @@ impl Camera {
         let view = glam::camera::rh::view::look_at_mat4(self.eye(), self.target, Vec3::Y);
         let proj = match self.projection {
             Projection::Perspective => {
-                glam::camera::rh::proj::directx::perspective(35f32.to_radians(), aspect, 0.01, 10.0)
+                glam::camera::rh::proj::directx::perspective(FOV_Y_RAD, aspect, 0.01, 10.0)
             }
             Projection::Orthographic => {
-                // Keep the whole rig (about 0.52 m wide) in a narrow viewport.
-                let h = self.distance_m.max(0.27 / aspect.max(1e-3));
+                let h = self
+                    .distance_m
+                    .max(self.min_half_width_m / aspect.max(1e-3));
                 glam::camera::rh::proj::directx::orthographic(
                     -h * aspect,
                     h * aspect,
@@ -109,6 +121,39 @@ impl Camera {
             }
         };
         proj * view
+    }
+
+    /// This camera's view direction and projection, moved and zoomed so that the box
+    /// `min`…`max` (m) fills a view of `aspect` = width/height, with a small margin.
+    pub fn framing(&self, min: Vec3, max: Vec3, aspect: f32) -> Self {
+        let aspect = aspect.max(1e-3);
+        let centre = 0.5 * (min + max);
+        let mut framed = Self {
+            target: centre,
+            min_half_width_m: 0.0,
+            ..*self
+        };
+        let forward = (framed.target - framed.eye()).normalize_or_zero();
+        let right = forward.cross(Vec3::Y).normalize_or(Vec3::X);
+        let up = right.cross(forward);
+        // Half-extents of the box's projection on the screen's axes and along the view.
+        let (mut half_x, mut half_y, mut half_z) = (0.0f32, 0.0f32, 0.0f32);
+        for k in 0..8 {
+            let corner = Vec3::new(
+                if k & 1 == 0 { min.x } else { max.x },
+                if k & 2 == 0 { min.y } else { max.y },
+                if k & 4 == 0 { min.z } else { max.z },
+            ) - centre;
+            half_x = half_x.max(corner.dot(right).abs());
+            half_y = half_y.max(corner.dot(up).abs());
+            half_z = half_z.max(corner.dot(forward).abs());
+        }
+        let half_height = (half_y.max(half_x / aspect) * (1.0 + FRAMING_MARGIN)).max(1e-3);
+        framed.distance_m = match self.projection {
+            Projection::Orthographic => half_height,
+            Projection::Perspective => half_height / (0.5 * FOV_Y_RAD).tan() + half_z,
+        };
+        framed
     }
 
     /// Orbits by the given angles, rad.

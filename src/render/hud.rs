@@ -22,6 +22,37 @@ fn to_srgb8(c: f32) -> u8 {
     (s * 255.0 + 0.5) as u8
 }
 
+/// `line` broken into lines of at most `columns` characters where its fields allow it: a
+/// field starts after three or more spaces with a letter (a number after "t =   " is padding).
+fn wrap(line: &str, columns: usize) -> Vec<String> {
+    if line.chars().count() <= columns {
+        return vec![line.to_string()];
+    }
+    let chars: Vec<char> = line.chars().collect();
+    let mut fields: Vec<String> = Vec::new();
+    let (mut start, mut i) = (0, 0);
+    while i < chars.len() {
+        let run = chars[i..].iter().take_while(|c| **c == ' ').count();
+        if run >= 3 && chars.get(i + run).is_some_and(|c| c.is_alphabetic()) {
+            fields.push(chars[start..i].iter().collect());
+            start = i + run;
+        }
+        i += run.max(1);
+    }
+    fields.push(chars[start..].iter().collect());
+    let mut out: Vec<String> = Vec::new();
+    for field in fields {
+        match out.last_mut() {
+            Some(last) if last.chars().count() + 3 + field.chars().count() <= columns => {
+                last.push_str("   ");
+                last.push_str(&field);
+            }
+            _ => out.push(field),
+        }
+    }
+    out
+}
+
 fn blend(px: &mut Rgba<u8>, color: [u8; 3], alpha: f32) {
     let a = alpha.clamp(0.0, 1.0);
     for i in 0..3 {
@@ -65,9 +96,16 @@ impl Hud {
         }
     }
 
-    /// Darkens a band at the top and writes the HUD lines into it; draws the legend if any.
+    /// Darkens a band at the top and writes the HUD lines into it, each wrapped at its fields
+    /// (runs of three spaces) to the frame's width; draws the legend if any.
     pub fn draw(&self, img: &mut RgbaImage, lines: &[String], legend: Option<&Legend>) {
         let size = (img.height() as f32 / 30.0).clamp(11.0, 26.0);
+        let advance = self
+            .font
+            .as_scaled(PxScale::from(size))
+            .h_advance(self.font.glyph_id('M'));
+        let columns = ((img.width() as f32 - 1.2 * size) / advance.max(1.0)).max(8.0) as usize;
+        let lines: Vec<String> = lines.iter().flat_map(|l| wrap(l, columns)).collect();
         let band = ((lines.len() as f32) * size * 1.3 + size * 0.6) as u32;
         for y in 0..band.min(img.height()) {
             for x in 0..img.width() {
@@ -127,5 +165,20 @@ impl Hud {
                 [20, 20, 24],
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap;
+
+    #[test]
+    fn hud_lines_wrap_at_their_fields() {
+        let line = "t =   1.000 s   U = 750.0 V   φ = +6.30°";
+        assert_eq!(wrap(line, 80), vec![line.to_string()]);
+        assert_eq!(
+            wrap(line, 28),
+            vec!["t =   1.000 s   U = 750.0 V", "φ = +6.30°"]
+        );
     }
 }

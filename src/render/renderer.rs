@@ -55,6 +55,8 @@ pub struct Target<'a> {
 /// GPU resources for drawing scenes.
 pub struct Renderer {
     pipeline: wgpu::RenderPipeline,
+    /// The same shading without depth writes, for translucent instances (drawn last).
+    translucent_pipeline: wgpu::RenderPipeline,
     shadow_pipeline: wgpu::RenderPipeline,
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
@@ -67,7 +69,8 @@ pub struct Renderer {
     shadow_bind_group: wgpu::BindGroup,
     shadow_view: wgpu::TextureView,
     /// (mesh, first instance, count) of the prepared frame.
-    batches: Vec<(MeshKind, u32, u32)>,
+    /// (mesh, translucent, first instance, count), opaque batches first.
+    batches: Vec<(MeshKind, bool, u32, u32)>,
     /// Sample count of the main pass.
     pub sample_count: u32,
     /// Side of the shadow map, texels.
@@ -234,40 +237,48 @@ impl Renderer {
             cull_mode: None,
             ..Default::default()
         };
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("scene"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &scene_shader,
-                entry_point: Some("vs_main"),
-                buffers: &buffers,
-                compilation_options: Default::default(),
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &scene_shader,
-                entry_point: Some("fs_main"),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: color_format,
-                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-                compilation_options: Default::default(),
-            }),
-            primitive,
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: sample_count,
-                ..Default::default()
-            },
-            multiview_mask: None,
-            cache: None,
-        });
+        let scene_pipeline = |depth_write: bool| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(if depth_write {
+                    "scene"
+                } else {
+                    "scene, translucent"
+                }),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &scene_shader,
+                    entry_point: Some("vs_main"),
+                    buffers: &buffers,
+                    compilation_options: Default::default(),
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &scene_shader,
+                    entry_point: Some("fs_main"),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: color_format,
+                        blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                    compilation_options: Default::default(),
+                }),
+                primitive,
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(depth_write),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: sample_count,
+                    ..Default::default()
+                },
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let pipeline = scene_pipeline(true);
+        let translucent_pipeline = scene_pipeline(false);
         let shadow_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("shadow"),
             layout: Some(&shadow_layout),
@@ -322,6 +333,7 @@ impl Renderer {
         let instances = Self::instance_buffer(device, instance_capacity);
         Self {
             pipeline,
+            translucent_pipeline,
             shadow_pipeline,
             vertices,
             indices,
@@ -357,13 +369,16 @@ impl Renderer {
         camera: &Camera,
         aspect: f32,
     ) {
+        // Opaque first, then the translucent ones (a ghost) over them without writing depth.
+        let translucent = |i: &Instance| i.color[3] < 1.0;
         let mut sorted: Vec<&Instance> = scene.instances.iter().collect();
-        sorted.sort_by_key(|i| i.mesh);
+        sorted.sort_by_key(|i| (translucent(i), i.mesh));
         self.batches.clear();
         for (i, inst) in sorted.iter().enumerate() {
+            let key = (inst.mesh, translucent(inst));
             match self.batches.last_mut() {
-                Some((mesh, _, count)) if *mesh == inst.mesh => *count += 1,
-                _ => self.batches.push((inst.mesh, i as u32, 1)),
+                Some((mesh, t, _, count)) if (*mesh, *t) == key => *count += 1,
+                _ => self.batches.push((key.0, key.1, i as u32, 1)),
             }
         }
         let data: Vec<GpuInstance> = sorted
@@ -402,11 +417,12 @@ impl Renderer {
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
     }
 
-    fn draw_batches(&self, pass: &mut wgpu::RenderPass<'_>) {
+    /// Draws the batches that are (`translucent`) or are not translucent.
+    fn draw_batches(&self, pass: &mut wgpu::RenderPass<'_>, translucent: bool) {
         pass.set_vertex_buffer(0, self.vertices.slice(..));
         pass.set_vertex_buffer(1, self.instances.slice(..));
         pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
-        for &(mesh, first, count) in &self.batches {
+        for &(mesh, _, first, count) in self.batches.iter().filter(|b| b.1 == translucent) {
             let (start, len) =
                 self.ranges[MeshKind::ALL.iter().position(|m| *m == mesh).unwrap_or(0)];
             pass.draw_indexed(start..start + len, 0, first..first + count);
@@ -433,7 +449,8 @@ impl Renderer {
             });
             pass.set_pipeline(&self.shadow_pipeline);
             pass.set_bind_group(0, &self.shadow_bind_group, &[]);
-            self.draw_batches(&mut pass);
+            // A translucent ghost casts no shadow.
+            self.draw_batches(&mut pass, false);
         }
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("scene"),
@@ -464,7 +481,11 @@ impl Renderer {
         });
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.bind_group, &[]);
-        self.draw_batches(&mut pass);
+        self.draw_batches(&mut pass, false);
+        if self.batches.iter().any(|b| b.1) {
+            pass.set_pipeline(&self.translucent_pipeline);
+            self.draw_batches(&mut pass, true);
+        }
     }
 
     /// Prepares and renders `scene` into `target`, submitting the work.

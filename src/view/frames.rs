@@ -8,6 +8,7 @@ use crate::render::gpu::{Gpu, RenderError};
 use crate::render::hud::Hud;
 use crate::render::offscreen::OffscreenTarget;
 use crate::render::renderer::Renderer;
+use crate::render::scene::Scene;
 use crate::sim::Snapshot;
 use crate::sim::layout::Layout;
 
@@ -61,9 +62,19 @@ impl FrameRenderer {
         with_hud: bool,
     ) -> Result<image::RgbaImage, RenderError> {
         let scene = build_scene(preset, layout, snap, trace, overlays);
+        self.scene_frame(&scene, camera, with_hud)
+    }
+
+    /// One frame of a built `scene` (e.g. with a ghost added) and, if `with_hud`, its HUD band.
+    pub fn scene_frame(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        with_hud: bool,
+    ) -> Result<image::RgbaImage, RenderError> {
         let mut img = self
             .target
-            .render_rgba(&self.gpu, &mut self.renderer, &scene, camera)?;
+            .render_rgba(&self.gpu, &mut self.renderer, scene, camera)?;
         if with_hud && let Some(hud) = &self.hud {
             hud.draw(&mut img, &scene.hud, scene.legend.as_ref());
         }

@@ -313,6 +313,8 @@ pub fn build_scene(
         }
     }
 
+    let focus = focus_box(&b.out[1..], f.length_m, shaft_end);
+
     if overlays.trace {
         for (i, angle) in trace.iter().enumerate() {
             let p = rotate(DVec2::X, *angle) * f.length_m;
@@ -366,5 +368,46 @@ pub fn build_scene(
         instances: b.out,
         hud,
         legend,
+        focus,
     }
+}
+
+/// How far the flap may swing either way that framing keeps in view, rad (the paper's largest
+/// openings are about 25°).
+const FRAMED_SWING_RAD: f64 = 0.5;
+
+/// The box to frame: the mechanism without the ground plate (`parts`), grown to hold the flap's
+/// tip (`flap_length_m`) and the shaft's end (`shaft_end_m`, negative) swung ±[`FRAMED_SWING_RAD`].
+fn focus_box(parts: &[Instance], flap_length_m: f64, shaft_end_m: f64) -> Option<(Vec3, Vec3)> {
+    let (mut lo, mut hi) = crate::render::scene::bounds(parts)?;
+    for angle in [-FRAMED_SWING_RAD, FRAMED_SWING_RAD] {
+        for r in [flap_length_m, shaft_end_m] {
+            let p = rotate(DVec2::X, angle) * r;
+            let p = Vec3::new(p.x as f32, p.y as f32, lo.z);
+            lo = lo.min(p);
+            hi = hi.max(p);
+        }
+    }
+    Some((lo, hi))
+}
+
+/// Opacity of a ghost (a pinned run drawn over the current one).
+pub const GHOST_ALPHA: f32 = 0.4;
+/// The hue a ghost is tinted towards (linear RGB), so that it reads as "the other run".
+const GHOST_TINT: [f32; 4] = [0.1, 0.3, 0.95, 1.0];
+
+/// `scene`'s instances as a translucent, blue-tinted ghost to draw over another run. Parts that
+/// coincide with the other run's (the ground, the posts) are hidden by its depth.
+pub fn ghost(scene: Scene) -> Vec<Instance> {
+    scene
+        .instances
+        .into_iter()
+        .map(|i| {
+            let c = mix(i.color, GHOST_TINT, 0.55);
+            Instance {
+                color: [c[0], c[1], c[2], GHOST_ALPHA],
+                ..i
+            }
+        })
+        .collect()
 }

@@ -4,11 +4,12 @@
 //! chart. `render` below it knows only meshes, instances, cameras and targets.
 
 pub mod decimate;
+pub mod frame_sinks;
 pub mod frames;
 pub mod mechanism_scene;
 pub mod overlays;
 pub mod sweep_chart;
 
 pub use frames::FrameRenderer;
-pub use mechanism_scene::build_scene;
+pub use mechanism_scene::{build_scene, ghost};
 pub use overlays::{LayerColoring, Overlays};

@@ -8,28 +8,46 @@ use std::path::{Path, PathBuf};
 use std::sync::mpsc::{self, Receiver, SyncSender};
 use std::thread::JoinHandle;
 
-use acmlab::io::AtomicFile;
-use anyhow::{Context, anyhow};
+use crate::io::{AtomicFile, OutputError};
+
+/// A frame sink failed: an encoder, ffmpeg, or the file it writes. One line, for the user.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct SinkError(pub String);
+
+impl From<OutputError> for SinkError {
+    fn from(e: OutputError) -> Self {
+        Self(e.to_string())
+    }
+}
+
+/// `what` failed because of `e`.
+fn failed(what: &str, e: impl std::fmt::Display) -> SinkError {
+    SinkError(format!("{what}: {e}"))
+}
 
 /// Frames waiting in each queue at most.
 const QUEUE: usize = 3;
 
-type Worker = JoinHandle<anyhow::Result<()>>;
+type Worker = JoinHandle<Result<(), SinkError>>;
 /// The PNG queue and its encoder threads.
 type PngSink = (SyncSender<(usize, image::RgbaImage)>, Vec<Worker>);
+
+/// The GIF queue and its encoder thread, which hands back the file to commit.
+type GifSink = (
+    SyncSender<image::RgbaImage>,
+    JoinHandle<Result<AtomicFile, SinkError>>,
+);
 
 /// The open sinks of one frame sequence.
 pub struct FrameSinks {
     png: Option<PngSink>,
-    gif: Option<(
-        SyncSender<image::RgbaImage>,
-        JoinHandle<anyhow::Result<AtomicFile>>,
-    )>,
+    gif: Option<GifSink>,
     mp4: Option<(SyncSender<image::RgbaImage>, Worker)>,
 }
 
 /// Writes `img` as a PNG atomically.
-pub fn write_png(path: &Path, img: &image::RgbaImage) -> anyhow::Result<()> {
+pub fn write_png(path: &Path, img: &image::RgbaImage) -> Result<(), SinkError> {
     let mut file = AtomicFile::create(path)?;
     let encoder = image::codecs::png::PngEncoder::new_with_quality(
         &mut file,
@@ -43,7 +61,7 @@ pub fn write_png(path: &Path, img: &image::RgbaImage) -> anyhow::Result<()> {
         img.height(),
         image::ExtendedColorType::Rgba8,
     )
-    .with_context(|| format!("cannot encode {}", path.display()))?;
+    .map_err(|e| failed(&format!("cannot encode {}", path.display()), e))?;
     file.commit()?;
     Ok(())
 }
@@ -64,11 +82,11 @@ fn png_workers(dir: PathBuf) -> PngSink {
         .map(|_| {
             let rx = rx.clone();
             let dir = dir.clone();
-            std::thread::spawn(move || -> anyhow::Result<()> {
+            std::thread::spawn(move || -> Result<(), SinkError> {
                 loop {
                     let job = match rx.lock() {
                         Ok(guard) => guard.recv(),
-                        Err(_) => return Err(anyhow!("encoder queue poisoned")),
+                        Err(_) => return Err(SinkError("encoder queue poisoned".into())),
                     };
                     let Ok((index, image)) = job else {
                         return Ok(());
@@ -85,20 +103,24 @@ fn gif_writer(
     mut file: AtomicFile,
     rx: Receiver<image::RgbaImage>,
     fps: f64,
-) -> anyhow::Result<AtomicFile> {
+) -> Result<AtomicFile, SinkError> {
     let delay = (100.0 / fps).round().max(1.0) as u16;
     let Ok(first) = rx.recv() else {
         return Ok(file);
     };
     let (w, h) = (first.width() as u16, first.height() as u16);
     {
-        let mut encoder = gif::Encoder::new(&mut file, w, h, &[]).context("gif")?;
-        encoder.set_repeat(gif::Repeat::Infinite).context("gif")?;
+        let mut encoder = gif::Encoder::new(&mut file, w, h, &[]).map_err(|e| failed("gif", e))?;
+        encoder
+            .set_repeat(gif::Repeat::Infinite)
+            .map_err(|e| failed("gif", e))?;
         for img in std::iter::once(first).chain(rx) {
             let mut rgba = img.into_raw();
             let mut frame = gif::Frame::from_rgba_speed(w, h, &mut rgba, 20);
             frame.delay = delay;
-            encoder.write_frame(&frame).context("gif frame")?;
+            encoder
+                .write_frame(&frame)
+                .map_err(|e| failed("gif frame", e))?;
         }
     }
     Ok(file)
@@ -109,7 +131,7 @@ fn mp4_writer(
     rx: Receiver<image::RgbaImage>,
     (width, height): (u32, u32),
     fps: f64,
-) -> anyhow::Result<()> {
+) -> Result<(), SinkError> {
     let parent = mp4
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -118,7 +140,8 @@ fn mp4_writer(
     let temp = tempfile::Builder::new()
         .prefix(".acmlab-")
         .suffix(".mp4")
-        .tempfile_in(&parent)?;
+        .tempfile_in(&parent)
+        .map_err(|e| failed(&format!("cannot write in {}", parent.display()), e))?;
     let mut child = std::process::Command::new("ffmpeg")
         .args([
             "-loglevel",
@@ -147,24 +170,24 @@ fn mp4_writer(
         .arg(temp.path())
         .stdin(std::process::Stdio::piped())
         .spawn()
-        .context("cannot run ffmpeg")?;
+        .map_err(|e| failed("cannot run ffmpeg", e))?;
     let mut stdin = child
         .stdin
         .take()
-        .ok_or_else(|| anyhow!("no stdin for ffmpeg"))?;
+        .ok_or_else(|| SinkError("no stdin for ffmpeg".into()))?;
     for img in rx {
         stdin
             .write_all(img.as_raw())
-            .context("ffmpeg stopped reading frames")?;
+            .map_err(|e| failed("ffmpeg stopped reading frames", e))?;
     }
     drop(stdin);
-    let status = child.wait().context("ffmpeg")?;
+    let status = child.wait().map_err(|e| failed("ffmpeg", e))?;
     if !status.success() {
-        return Err(anyhow!("ffmpeg failed ({status})"));
+        return Err(SinkError(format!("ffmpeg failed ({status})")));
     }
     temp.persist(&mp4)
-        .map_err(|e| anyhow!("cannot write {}: {}", mp4.display(), e.error))?;
-    acmlab::io::make_readable(&mp4);
+        .map_err(|e| SinkError(format!("cannot write {}: {}", mp4.display(), e.error)))?;
+    crate::io::make_readable(&mp4);
     Ok(())
 }
 
@@ -194,8 +217,8 @@ impl FrameSinks {
     }
 
     /// Hands frame `index` to every sink (blocks while their queues are full).
-    pub fn push(&mut self, index: usize, img: image::RgbaImage) -> anyhow::Result<()> {
-        let closed = || anyhow!("an encoder stopped early");
+    pub fn push(&mut self, index: usize, img: image::RgbaImage) -> Result<(), SinkError> {
+        let closed = || SinkError("an encoder stopped early".into());
         if let Some((tx, _)) = &self.gif {
             tx.send(img.clone()).map_err(|_| closed())?;
         }
@@ -209,10 +232,10 @@ impl FrameSinks {
     }
 
     /// Closes the queues, waits for the encoders, commits the GIF; the first error wins.
-    pub fn finish(self) -> anyhow::Result<()> {
+    pub fn finish(self) -> Result<(), SinkError> {
         let joined = |h: Worker| {
             h.join()
-                .map_err(|_| anyhow!("an encoder thread panicked"))?
+                .map_err(|_| SinkError("an encoder thread panicked".into()))?
         };
         if let Some((tx, workers)) = self.png {
             drop(tx);
@@ -224,7 +247,7 @@ impl FrameSinks {
             drop(tx);
             let file = h
                 .join()
-                .map_err(|_| anyhow!("the GIF encoder panicked"))??;
+                .map_err(|_| SinkError("the GIF encoder panicked".into()))??;
             file.commit()?;
         }
         if let Some((tx, h)) = self.mp4 {
