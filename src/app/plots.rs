@@ -159,8 +159,8 @@ pub fn plots_ui(
                     "forced harmonic",
                     "free oscillation",
                 ];
-                for (name, points) in names.iter().zip(parts) {
-                    p.line(screen_line(p, name, points));
+                for (i, (name, points)) in names.iter().zip(parts).enumerate() {
+                    p.line(screen_line(p, name, points).color(series_color(2 + i)));
                 }
             }
             p.vline(now_marker(now_s));
