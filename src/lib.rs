@@ -13,6 +13,8 @@
 //! - [`sim`]: the rapier3d multibody model (condensed or full cells), statics, recorder.
 //! - [`view`]: turns a simulation state into a scene (instances, HUD, legend), frames, charts.
 //! - [`render`]: wgpu meshes, instances, cameras, targets and the HUD band (no domain types).
+//! - [`sweep`], [`study`]: many runs — a frequency sweep; design studies over any preset keys
+//!   (grid, Latin hypercube, Sobol, Morris screening), sharded and merged.
 //! - [`app`]: the eframe window: panels, plots and the simulation worker.
 
 pub mod analysis;
@@ -25,5 +27,6 @@ pub mod lessons;
 pub mod model;
 pub mod render;
 pub mod sim;
+pub mod study;
 pub mod sweep;
 pub mod view;

@@ -70,6 +70,10 @@ fn every_layer_imports_only_from_the_layers_above_it() {
             &["model", "excitation", "analytic", "analysis", "io", "sim"][..],
         ),
         (
+            "study",
+            &["model", "excitation", "analytic", "analysis", "io", "sim"][..],
+        ),
+        (
             "lessons",
             &["model", "excitation", "analytic", "analysis", "sim"][..],
         ),

@@ -11,6 +11,7 @@ mod modes;
 mod params;
 mod render;
 mod simulate;
+mod study;
 mod sweep;
 
 use std::process::ExitCode;
@@ -43,6 +44,9 @@ enum Command {
     Render(render::RenderArgs),
     /// Frequency response: simulate a burst per frequency, fit mean, amplitude, phase; CSV and PNG.
     Sweep(sweep::SweepArgs),
+    /// Design studies: vary preset keys (grid, lhs/sobol sampling, Morris screening), on all
+    /// cores or in shards across machines; `study merge` joins the shards.
+    Study(Box<study::StudyArgs>),
     /// Modal analysis at an operating point: linearised modes, the flap mode, JSON.
     Modes(modes::ModesArgs),
     /// Compare a measured flap-angle CSV with the simulation of the same input.
@@ -67,6 +71,7 @@ pub fn run() -> ExitCode {
         Command::Sweep(a) => sweep::run(a),
         Command::Compare(a) => compare::run(a),
         Command::Modes(a) => modes::run(a),
+        Command::Study(a) => study::run(*a),
         Command::Render(a) => render::run(a),
     };
     match result {

@@ -8,6 +8,7 @@ pub mod frame_sinks;
 pub mod frames;
 pub mod mechanism_scene;
 pub mod overlays;
+pub mod study_chart;
 pub mod sweep_chart;
 
 pub use frames::FrameRenderer;

@@ -32,7 +32,7 @@ pub struct SweepChart<'a> {
 }
 
 /// The bundled font, registered with plotters once.
-fn register_font() -> bool {
+pub(crate) fn register_font() -> bool {
     static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
     *REGISTERED.get_or_init(|| {
         plotters::style::register_font(
