@@ -101,6 +101,32 @@ fn three_shards_merged_are_the_whole_study_bit_for_bit_and_merge_refuses_gaps_an
         .arg(&merged)
         .output()
         .expect("merge"));
+    // The same merge as Parquet reads back with the same values, typed.
+    let parquet = dir.path().join("merged.parquet");
+    ok(acmlab()
+        .args(["study", "merge"])
+        .args(&parts)
+        .arg("--out")
+        .arg(&parquet)
+        .output()
+        .expect("merge"));
+    let (ph, prows) = acmlab::study::parquet_table::read(&parquet).expect("parquet reads");
+    let mut csv_reader = csv::Reader::from_path(&merged).expect("csv");
+    let csv_header: Vec<String> = csv_reader
+        .headers()
+        .expect("h")
+        .iter()
+        .map(String::from)
+        .collect();
+    assert_eq!(ph, csv_header);
+    for (rec, (i, prow)) in csv_reader.records().zip(&prows) {
+        let cells: Vec<String> = rec.expect("row").iter().map(String::from).collect();
+        assert_eq!(
+            &cells, prow,
+            "point {i} differs between the CSV and the Parquet file"
+        );
+    }
+    assert_eq!(prows.len(), 6);
     let (h, a) = rows(&whole);
     let (_, b) = rows(&merged);
     assert_eq!(a.len(), 6);

@@ -25,6 +25,9 @@ pub struct BenchArgs {
     /// Instead: frames per second of the frame-sequence path (1280×720, MSAA 4, HUD).
     #[arg(long)]
     render: bool,
+    /// Instead: the study's targets (study vs one simulate per point, --jobs 2 vs 1, overhead).
+    #[arg(long)]
+    study: bool,
     /// Instead: acmlab's whole process and stepping against the MuJoCo peer, side by side.
     #[arg(long)]
     peer: bool,
@@ -153,6 +156,9 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
             .clone()
             .unwrap_or_else(super::bench_peer::default_peer_script);
         return super::bench_peer::run(&script);
+    }
+    if args.study {
+        return super::bench_study::run();
     }
     if args.render {
         return bench_render(&load_preset(&args.preset, &[])?);

@@ -4,6 +4,7 @@
 mod analytic;
 mod bench;
 mod bench_peer;
+mod bench_study;
 mod common;
 mod compare;
 mod gui;

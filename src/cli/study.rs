@@ -38,7 +38,7 @@ struct MergeArgs {
     /// The parts' tables (each with its .manifest.json beside it).
     #[arg(required = true, value_name = "PARTS")]
     parts: Vec<PathBuf>,
-    /// The merged table.
+    /// The merged table (CSV, or Parquet if the name ends in .parquet).
     #[arg(long, value_name = "FILE")]
     out: PathBuf,
     /// A chart of the merged study (PNG).
@@ -76,7 +76,7 @@ struct RunArgs {
     /// Simulated time of each run, s (default: the burst plus 6 s, as simulate).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     duration: Option<f64>,
-    /// The results table (CSV), one row per point.
+    /// The results table, one row per point: CSV, or Parquet if the name ends in .parquet.
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Runs in parallel (default: SLURM_CPUS_PER_TASK, else the CPUs this process may use).
@@ -94,6 +94,9 @@ struct RunArgs {
     /// Continue OUT.partial of an interrupted run of the same study, skipping its points.
     #[arg(long)]
     resume: bool,
+    /// Also write each run's time series to DIR/point_NNNNNN.csv.
+    #[arg(long, value_name = "DIR")]
+    keep_series: Option<PathBuf>,
     /// A chart (PNG): one key — a panel per result; two — a heat map; Morris — μ* vs σ.
     #[arg(long, value_name = "FILE")]
     plot: Option<PathBuf>,
@@ -298,6 +301,16 @@ fn run_study(args: RunArgs) -> anyhow::Result<()> {
         args.duration,
     )
     .map_err(|e| input(e.lines().join("; ")))?;
+    let mut base = base;
+    if let Some(dir) = &args.keep_series {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            input(format!(
+                "--keep-series {}: cannot create ({e})",
+                dir.display()
+            ))
+        })?;
+        base.keep_series = Some(dir.clone());
+    }
     let plan = plan(&factors, design, seed).map_err(input)?;
     // A key the preset does not have is a typo, not an invalid point: refuse the study.
     if let Err(e) = base.preset_at(&factors, &plan.levels[0])
@@ -391,7 +404,7 @@ fn run_study(args: RunArgs) -> anyhow::Result<()> {
         out.display()
     );
     if shard.count == 1 {
-        let (header, rows) = table::read_rows(&out, Some(&columns))?;
+        let (header, rows) = table::read_table(&out, Some(&columns))?;
         finish_whole(
             &out,
             &header,
@@ -618,7 +631,7 @@ fn write_morris(path: &Path, factors: &[Factor], effects: &[MorrisEffect]) -> an
 
 fn merge(args: MergeArgs) -> anyhow::Result<()> {
     let (header, rows, manifest) = table::merge(&args.parts).map_err(input)?;
-    table::write_rows(&args.out, &header, &rows)?;
+    table::write_table(&args.out, &header, &rows)?;
     manifest.write_beside(&args.out)?;
     println!(
         "merged {} parts: {} points → {}",

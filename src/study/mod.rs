@@ -10,6 +10,7 @@ pub mod design;
 pub mod factor;
 pub mod morris;
 pub mod outcome;
+pub mod parquet_table;
 pub mod runner;
 pub mod shard;
 pub mod table;

@@ -81,6 +81,8 @@ pub struct StudyBase {
     pub gamma: Option<f64>,
     /// Simulated time of each run, s (None: the burst plus 6 s, as `simulate`).
     pub duration_s: Option<f64>,
+    /// Write each run's time series to `point_NNNNNN.csv` in this folder.
+    pub keep_series: Option<PathBuf>,
     key_types: BTreeMap<String, KeyType>,
 }
 
@@ -128,6 +130,7 @@ impl StudyBase {
                 beta,
                 gamma,
                 duration_s,
+                keep_series: None,
                 key_types: types,
             },
             base,
@@ -190,15 +193,24 @@ impl StudyBase {
         })
     }
 
-    /// Runs one point; never fails: an invalid point or a failed run is an outcome with its
-    /// reason.
-    pub fn run(&self, factors: &[Factor], levels: &[Level]) -> PointOutcome {
+    /// Runs point `index`; never fails: an invalid point or a failed run is an outcome with
+    /// its reason.
+    pub fn run(&self, index: usize, factors: &[Factor], levels: &[Level]) -> PointOutcome {
         let started = Instant::now();
         let preset = match self.preset_at(factors, levels) {
             Ok(p) => p,
             Err(e) => return PointOutcome::failed(format!("invalid: {e}"), 0.0),
         };
-        match run_preset(&preset, self.options(&preset), self.duration_of(&preset)) {
+        let series = self
+            .keep_series
+            .as_ref()
+            .map(|dir| dir.join(format!("point_{index:06}.csv")));
+        match run_preset(
+            &preset,
+            self.options(&preset),
+            self.duration_of(&preset),
+            series.as_deref(),
+        ) {
             Ok(mut o) => {
                 o.wall_time_s = started.elapsed().as_secs_f64();
                 o
@@ -221,11 +233,12 @@ pub fn regime_name(r: Regime) -> &'static str {
 }
 
 /// Runs `preset` for `duration_s` (steps of the preset's dt, as `simulate` takes them) and
-/// reduces it to its outcome.
+/// reduces it to its outcome; with `series`, writes the recorded time series there (CSV).
 pub fn run_preset(
     preset: &Preset,
     options: SimOptions,
     duration_s: f64,
+    series: Option<&std::path::Path>,
 ) -> Result<PointOutcome, String> {
     let mut sim = Simulation::with_options(preset, options).map_err(|e| e.to_string())?;
     let steps = (duration_s / options.time_step_s).round() as u64;
@@ -233,6 +246,11 @@ pub fn run_preset(
         sim.step().map_err(|e| e.to_string())?;
     }
     let rec = sim.recorder();
+    if let Some(path) = series {
+        crate::io::AtomicFile::create(path)
+            .and_then(|f| rec.table().save_csv(f))
+            .map_err(|e| e.to_string())?;
+    }
     let t = rec.series("t_s").unwrap_or_default();
     let flap = rec.series("flap_deg").unwrap_or_default();
     let analogue =

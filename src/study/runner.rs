@@ -36,7 +36,7 @@ pub fn run_points<E>(
                     let Some(&i) = indices.get(position) else {
                         break;
                     };
-                    let outcome = base.run(factors, &plan.levels[i]);
+                    let outcome = base.run(i, factors, &plan.levels[i]);
                     if tx.send((position, outcome)).is_err() {
                         break;
                     }

@@ -229,7 +229,8 @@ impl TableWriter {
             .map_err(|e| err(&self.partial, e))
     }
 
-    /// Every point is in: the partial file becomes `OUT`.
+    /// Every point is in: the partial file becomes `OUT` (a `.parquet` OUT is written from
+    /// it, typed, and the partial file removed).
     pub fn complete(mut self) -> Result<(), TableError> {
         self.writer.flush().map_err(|e| err(&self.partial, e))?;
         let file = self
@@ -237,13 +238,45 @@ impl TableWriter {
             .into_inner()
             .map_err(|e| err(&self.partial, e.error()))?;
         file.sync_all().map_err(|e| err(&self.partial, e))?;
+        if super::parquet_table::is_parquet(&self.out) {
+            let (header, rows) = read_rows(&self.partial, None)?;
+            super::parquet_table::write(&self.out, &header, &rows)?;
+            std::fs::remove_file(&self.partial).map_err(|e| err(&self.partial, e))?;
+            return Ok(());
+        }
         std::fs::rename(&self.partial, &self.out).map_err(|e| err(&self.out, e))?;
         crate::io::make_readable(&self.out);
         Ok(())
     }
 }
 
-/// Writes `rows` (by point index) under `header` to `out`, atomically.
+/// Reads a complete table, CSV or Parquet by its name; checks the header is `expected`.
+pub fn read_table(
+    path: &Path,
+    expected: Option<&[String]>,
+) -> Result<(Vec<String>, Rows), TableError> {
+    if !super::parquet_table::is_parquet(path) {
+        return read_rows(path, expected);
+    }
+    let (header, rows) = super::parquet_table::read(path)?;
+    if let Some(cols) = expected
+        && header != cols
+    {
+        return Err(err(path, "its columns are not this study's"));
+    }
+    Ok((header, rows))
+}
+
+/// Writes a complete table, CSV or Parquet by its name, atomically.
+pub fn write_table(out: &Path, header: &[String], rows: &Rows) -> Result<(), TableError> {
+    if super::parquet_table::is_parquet(out) {
+        super::parquet_table::write(out, header, rows)
+    } else {
+        write_rows(out, header, rows)
+    }
+}
+
+/// Writes `rows` (by point index) under `header` to `out` as CSV, atomically.
 pub fn write_rows(out: &Path, header: &[String], rows: &Rows) -> Result<(), TableError> {
     let file = crate::io::AtomicFile::create(out).map_err(|e| TableError(e.to_string()))?;
     let mut w = csv::Writer::from_writer(file);
@@ -274,7 +307,7 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Vec<String>, Rows, Manifest), TableEr
                 parts[0].display()
             )));
         }
-        let (header, rows) = read_rows(path, Some(&manifest.columns))?;
+        let (header, rows) = read_table(path, Some(&manifest.columns))?;
         for (i, r) in rows {
             if let Some((_, other)) = merged.get(&i) {
                 return Err(TableError(format!(
