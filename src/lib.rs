@@ -14,13 +14,15 @@
 //! - [`view`]: turns a simulation state into a scene (instances, HUD, legend), frames, charts.
 //! - [`render`]: wgpu meshes, instances, cameras, targets and the HUD band (no domain types).
 //! - [`sweep`], [`study`]: many runs — a frequency sweep; design studies over any preset keys
-//!   (grid, Latin hypercube, Sobol, Morris screening), sharded and merged.
+//!   (grid, Latin hypercube, Sobol, Morris screening), sharded and merged; [`fit`]: preset keys
+//!   calibrated to a measured flap curve, with uncertainties.
 //! - [`app`]: the eframe window: panels, plots and the simulation worker.
 
 pub mod analysis;
 pub mod analytic;
 pub mod app;
 pub mod excitation;
+pub mod fit;
 pub mod hysteresis;
 pub mod io;
 pub mod lessons;

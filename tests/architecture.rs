@@ -74,6 +74,18 @@ fn every_layer_imports_only_from_the_layers_above_it() {
             &["model", "excitation", "analytic", "analysis", "io", "sim"][..],
         ),
         (
+            "fit",
+            &[
+                "model",
+                "excitation",
+                "analytic",
+                "analysis",
+                "io",
+                "sim",
+                "study",
+            ][..],
+        ),
+        (
             "lessons",
             &["model", "excitation", "analytic", "analysis", "sim"][..],
         ),

@@ -337,3 +337,47 @@ fn simulate_rejects_bad_input_with_exit_2_and_no_file() {
         assert!(!csv.exists(), "{args:?} wrote a file");
     }
 }
+
+#[test]
+fn devices_folders_fifos_and_huge_files_are_refused_at_once_not_read() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let fifo = dir.path().join("fifo.toml");
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .expect("mkfifo")
+            .success()
+    );
+    let huge = dir.path().join("huge.toml");
+    std::fs::File::create(&huge)
+        .and_then(|f| f.set_len(acmlab::model::load::MAX_PRESET_BYTES + 1))
+        .expect("sparse file");
+    let folder = dir.path().display().to_string();
+    for (args, says) in [
+        (
+            vec!["simulate", "--preset", "/dev/zero"],
+            "not a regular file",
+        ),
+        (
+            vec!["simulate", "--preset", fifo.to_str().expect("utf-8")],
+            "not a regular file",
+        ),
+        (vec!["simulate", "--preset", &folder], "is a folder"),
+        (
+            vec!["params", "--preset", huge.to_str().expect("utf-8")],
+            "over the limit",
+        ),
+        (
+            vec!["compare", "--measured", "/dev/zero", "--frequency", "1"],
+            "not a regular file",
+        ),
+    ] {
+        acmlab()
+            .args(&args)
+            .timeout(std::time::Duration::from_secs(20))
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(says));
+    }
+}

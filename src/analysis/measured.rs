@@ -106,10 +106,17 @@ pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredErro
                 ),
             ));
         }
-        match (
-            parse_number(&record[0], decimal_comma),
-            parse_number(&record[1], decimal_comma),
-        ) {
+        // A tracker that lost the marker writes NaN or nothing: kept as a masked sample.
+        let lost = |f: &str| {
+            let f = f.trim().trim_matches('"');
+            f.is_empty() || f.eq_ignore_ascii_case("nan")
+        };
+        let angle = match parse_number(&record[1], decimal_comma) {
+            Some(a) => Some(a),
+            None if lost(&record[1]) && (header_seen || !out.t_s.is_empty()) => Some(f64::NAN),
+            None => None,
+        };
+        match (parse_number(&record[0], decimal_comma), angle) {
             (Some(t), Some(a)) => {
                 if let Some(&last) = out.t_s.last()
                     && t <= last
@@ -131,10 +138,13 @@ pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredErro
             }
         }
     }
-    if out.t_s.len() < 4 {
+    if out.angle_deg.iter().filter(|a| a.is_finite()).count() < 4 {
         return Err(MeasuredError::Data {
             path: origin.to_string(),
-            message: format!("only {} data rows; need at least 4", out.t_s.len()),
+            message: format!(
+                "only {} data rows with an angle; need at least 4",
+                out.angle_deg.iter().filter(|a| a.is_finite()).count()
+            ),
         });
     }
     Ok(out)
@@ -142,12 +152,17 @@ pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredErro
 
 /// Reads a measurement file.
 pub fn load_measured(path: &Path) -> Result<Measured, MeasuredError> {
-    let text = std::fs::read_to_string(path).map_err(|e| MeasuredError::Read {
-        path: path.display().to_string(),
-        message: e.to_string(),
+    let text = crate::model::load::read_text_file(path, MAX_MEASURED_BYTES).map_err(|e| {
+        MeasuredError::Read {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        }
     })?;
     parse_measured(&text, &path.display().to_string())
 }
+
+/// Largest measurement file read, bytes: about two million rows of time and angle.
+pub const MAX_MEASURED_BYTES: u64 = 64 << 20;
 
 /// Linear interpolation of (t, y) at `at` (clamped to the ends).
 pub fn interpolate(t: &[f64], y: &[f64], at: f64) -> f64 {
@@ -179,7 +194,7 @@ pub fn rms_difference(
     let mut n = 0usize;
     for (&t, &a) in measured.t_s.iter().zip(&measured.angle_deg) {
         let ts = t + offset_s;
-        if (lo..=hi).contains(&ts) {
+        if (lo..=hi).contains(&ts) && a.is_finite() {
             let d = a - interpolate(sim_t, sim_y, ts);
             sum += d * d;
             n += 1;

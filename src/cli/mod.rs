@@ -7,6 +7,7 @@ mod bench_peer;
 mod bench_study;
 mod common;
 mod compare;
+mod fit;
 mod gui;
 mod modes;
 mod params;
@@ -52,6 +53,8 @@ enum Command {
     Modes(modes::ModesArgs),
     /// Compare a measured flap-angle CSV with the simulation of the same input.
     Compare(compare::CompareArgs),
+    /// Calibrate preset keys to a measured flap curve: values, deviations, correlations.
+    Fit(Box<fit::FitArgs>),
     /// Benchmark: real-time factor and accuracy-vs-time-step table of the multibody model.
     Bench(bench::BenchArgs),
 }
@@ -71,6 +74,7 @@ pub fn run() -> ExitCode {
         Command::Bench(a) => bench::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::Fit(a) => fit::run(*a),
         Command::Modes(a) => modes::run(a),
         Command::Study(a) => study::run(*a),
         Command::Render(a) => render::run(a),

@@ -121,7 +121,7 @@ type StudyFile = (Vec<Factor>, Option<String>, Option<String>, Option<u64>);
 
 /// The [vary] and [study] tables of a study file.
 fn read_spec(path: &Path) -> anyhow::Result<StudyFile> {
-    let text = std::fs::read_to_string(path)
+    let text = acmlab::model::load::read_text_file(path, acmlab::model::load::MAX_PRESET_BYTES)
         .map_err(|e| input(format!("{}: cannot read ({e})", path.display())))?;
     let doc: toml::Table = text
         .parse()

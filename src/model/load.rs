@@ -133,7 +133,7 @@ pub fn load_with(
 ) -> Result<Preset, ModelError> {
     let (text, origin) = match path {
         Some(p) => (
-            std::fs::read_to_string(p).map_err(|source| ModelError::Read {
+            read_text_file(p, MAX_PRESET_BYTES).map_err(|source| ModelError::Read {
                 path: p.to_path_buf(),
                 source,
             })?,
@@ -162,9 +162,49 @@ fn parse_table(text: &str, origin: &str) -> Result<toml::Table, ModelError> {
         })
 }
 
+/// Largest preset file read, bytes (the demonstrator is about 5 kB).
+pub const MAX_PRESET_BYTES: u64 = 1 << 20;
+
+/// Reads the text of `path` if it is a regular file of at most `limit` bytes: a folder, a
+/// device (`/dev/zero`), a FIFO or a file over the limit is refused at once, before reading.
+pub fn read_text_file(path: &Path, limit: u64) -> std::io::Result<String> {
+    use std::io::{Error, ErrorKind, Read};
+    let meta = std::fs::metadata(path)?;
+    if meta.is_dir() {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            "is a folder, not a file",
+        ));
+    }
+    if !meta.is_file() {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            "is not a regular file (a device, FIFO or socket)",
+        ));
+    }
+    if meta.len() > limit {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            format!("is {} bytes, over the limit of {limit}", meta.len()),
+        ));
+    }
+    // The file may grow while it is read: read at most one byte past the limit.
+    let mut text = String::new();
+    std::fs::File::open(path)?
+        .take(limit + 1)
+        .read_to_string(&mut text)?;
+    if text.len() as u64 > limit {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            format!("grew over the limit of {limit} bytes while read"),
+        ));
+    }
+    Ok(text)
+}
+
 /// Loads a preset file, applies `overrides` (`table.key=value`) and validates it.
 pub fn load_file(path: &Path, overrides: &[String]) -> Result<Preset, ModelError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ModelError::Read {
+    let text = read_text_file(path, MAX_PRESET_BYTES).map_err(|source| ModelError::Read {
         path: path.to_path_buf(),
         source,
     })?;

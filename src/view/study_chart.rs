@@ -309,3 +309,90 @@ fn draw_mu_sigma<'a>(
     root.present()?;
     Ok(())
 }
+
+/// A fit: the measured samples, the start and the fitted model over time, and the residuals
+/// (fitted − measured) below. `curves`: (t s, measured °, fitted °, start °) per sample.
+pub fn fit_chart(curves: &[(f64, f64, f64, f64)], width: u32, height: u32) -> RgbaImage {
+    let mut rgb = vec![255u8; (width * height * 3) as usize];
+    let _ = draw_fit(&mut rgb, (width, height), curves);
+    to_rgba(&rgb, width, height)
+}
+
+fn draw_fit<'a>(rgb: &'a mut [u8], size: (u32, u32), c: &[(f64, f64, f64, f64)]) -> DrawResult<'a> {
+    let text = register_font();
+    let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (top, bottom) = root.split_vertically(size.1 * 2 / 3);
+    let (t0, t1) = range(c.iter().map(|p| p.0));
+    let (y0, y1) = range(c.iter().flat_map(|p| [p.1, p.2, p.3]));
+    let mut builder = ChartBuilder::on(&top);
+    builder
+        .margin(12)
+        .x_label_area_size(30)
+        .y_label_area_size(60);
+    if text {
+        builder.caption("measured, start and fitted flap angle", ("sans-serif", 18));
+    }
+    let mut chart = builder.build_cartesian_2d(t0..t1, y0..y1)?;
+    let mut mesh = chart.configure_mesh();
+    mesh.y_desc("flap angle, °")
+        .light_line_style(RGBColor(235, 235, 235));
+    if !text {
+        mesh.disable_x_axis().disable_y_axis();
+    }
+    mesh.draw()?;
+    let grey = RGBColor(120, 120, 120);
+    let start = RGBColor(230, 140, 30);
+    let fitted = RGBColor(31, 119, 180);
+    let measured =
+        chart.draw_series(c.iter().map(|p| Circle::new((p.0, p.1), 1, grey.filled())))?;
+    if text {
+        measured
+            .label("measured")
+            .legend(move |(x, y)| Circle::new((x + 10, y), 3, grey.filled()));
+    }
+    let start_line = chart.draw_series(LineSeries::new(
+        c.iter().map(|p| (p.0, p.3)),
+        start.stroke_width(1),
+    ))?;
+    if text {
+        start_line
+            .label("model at the start values")
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], start.stroke_width(2)));
+    }
+    let fitted_line = chart.draw_series(LineSeries::new(
+        c.iter().map(|p| (p.0, p.2)),
+        fitted.stroke_width(2),
+    ))?;
+    if text {
+        fitted_line
+            .label("fitted model")
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], fitted.stroke_width(3)));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(200, 200, 200))
+            .label_font(("sans-serif", 13))
+            .draw()?;
+    }
+    let (r0, r1) = range(c.iter().map(|p| p.2 - p.1));
+    let mut rb = ChartBuilder::on(&bottom);
+    rb.margin(12).x_label_area_size(36).y_label_area_size(60);
+    let mut res = rb.build_cartesian_2d(t0..t1, r0..r1)?;
+    let mut rmesh = res.configure_mesh();
+    rmesh
+        .x_desc("recording time, s")
+        .y_desc("residual, °")
+        .light_line_style(RGBColor(235, 235, 235));
+    if !text {
+        rmesh.disable_x_axis().disable_y_axis();
+    }
+    rmesh.draw()?;
+    res.draw_series(
+        c.iter()
+            .map(|p| Circle::new((p.0, p.2 - p.1), 1, fitted.filled())),
+    )?;
+    root.present()?;
+    Ok(())
+}

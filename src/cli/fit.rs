@@ -1,0 +1,355 @@
+//! `acmlab fit`: calibrates preset keys to a measured flap curve (Levenberg–Marquardt with the
+//! recording's time shift and zero error as nuisances); table, JSON, calibrated preset, plot.
+
+use std::path::PathBuf;
+
+use acmlab::analysis::measured::{best_offset, load_measured};
+use acmlab::fit::{FitReport, FitSpec, FreeKey, Loss, Nuisance, fit};
+use acmlab::study::StudyBase;
+use anyhow::anyhow;
+
+use super::InputError;
+use super::common::{ExcitationArgs, PresetArgs, check_range};
+use super::simulate::NumericsArgs;
+
+#[derive(clap::Args, Debug)]
+pub struct FitArgs {
+    /// The measured flap angle: CSV of time (s) and angle (°), as `compare` reads it; NaN or
+    /// empty angles (the tracker lost the marker) are left out.
+    #[arg(long, value_name = "FILE")]
+    measured: PathBuf,
+    /// The preset keys to fit, e.g. actuator.passive_damping_grade,actuator.d33_m_per_v.
+    #[arg(long, value_name = "KEY,…", value_delimiter = ',', required = true)]
+    free: Vec<String>,
+    /// Bounds of a free key (default: a factor of 3 either side of its start).
+    #[arg(long, value_name = "KEY=LO:HI")]
+    bounds: Vec<String>,
+    /// Hold the recording time at which the burst starts, s (default: estimated).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    time_shift: Option<f64>,
+    /// Hold the tracker's zero error (measured − model), ° (default: estimated).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    angle_offset: Option<f64>,
+    /// Huber loss with this threshold, ° (outliers count linearly beyond it).
+    #[arg(long, value_name = "DEG")]
+    huber: Option<f64>,
+    #[command(flatten)]
+    excitation: ExcitationArgs,
+    #[command(flatten)]
+    preset: PresetArgs,
+    #[command(flatten)]
+    numerics: NumericsArgs,
+    /// Runs of a Jacobian in parallel (default: the CPUs this process may use).
+    #[arg(long, value_name = "N")]
+    jobs: Option<usize>,
+    /// Write the report as JSON.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+    /// Write the calibrated preset (the fitted keys tagged with their deviation and the data).
+    #[arg(long, value_name = "FILE")]
+    out_preset: Option<PathBuf>,
+    /// Plot measured, start and fitted curves and the residuals (PNG).
+    #[arg(long, value_name = "FILE")]
+    plot: Option<PathBuf>,
+}
+
+fn input(e: impl std::fmt::Display) -> anyhow::Error {
+    InputError(anyhow!("{e}")).into()
+}
+
+/// The value of dotted `key` in the TOML of `preset`.
+fn value_of(table: &toml::Table, key: &str) -> Option<f64> {
+    let mut v: &toml::Value = table.get(key.split('.').next()?)?;
+    for part in key.split('.').skip(1) {
+        v = v.get(part)?;
+    }
+    v.as_float().or_else(|| v.as_integer().map(|i| i as f64))
+}
+
+pub fn run(args: FitArgs) -> anyhow::Result<()> {
+    let measured = load_measured(&args.measured).map_err(input)?;
+    let json = args
+        .json
+        .as_deref()
+        .map(acmlab::io::AtomicFile::create)
+        .transpose()?;
+    let out_preset = args
+        .out_preset
+        .as_deref()
+        .map(acmlab::io::AtomicFile::create)
+        .transpose()?;
+    if let Some(p) = &args.plot {
+        drop(acmlab::io::AtomicFile::create(p)?);
+    }
+    if let Some(k) = args.huber {
+        check_range("--huber", k, 1e-6, 90.0, "°")?;
+    }
+    let mut typed = args.excitation.overrides();
+    typed.extend(args.numerics.overrides());
+    let (base, preset) = StudyBase::new(
+        args.preset.preset.clone(),
+        args.preset.set.clone(),
+        typed,
+        args.numerics.beta,
+        args.numerics.gamma,
+        None,
+    )
+    .map_err(|e| input(e.lines().join("; ")))?;
+    let table: toml::Table = preset
+        .to_toml_string()
+        .parse()
+        .map_err(|e| anyhow!("the preset does not serialise: {e}"))?;
+    let mut keys = Vec::new();
+    for key in &args.free {
+        let start = value_of(&table, key).ok_or_else(|| {
+            input(format!(
+                "--free {key}: not a numeric preset key (see acmlab params)"
+            ))
+        })?;
+        let (lower, upper) = if start > 0.0 {
+            (start / 3.0, start * 3.0)
+        } else if start < 0.0 {
+            (start * 3.0, start / 3.0)
+        } else {
+            (-1.0, 1.0)
+        };
+        keys.push(FreeKey {
+            key: key.clone(),
+            lower,
+            upper,
+            start,
+        });
+    }
+    for b in &args.bounds {
+        let (key, range) = b
+            .split_once('=')
+            .ok_or_else(|| input(format!("--bounds {b}: expected KEY=LO:HI")))?;
+        let k = keys
+            .iter_mut()
+            .find(|k| k.key == key)
+            .ok_or_else(|| input(format!("--bounds {key}: not one of the --free keys")))?;
+        let (lo, hi) = range
+            .split_once(':')
+            .and_then(|(l, h)| Some((l.trim().parse::<f64>().ok()?, h.trim().parse::<f64>().ok()?)))
+            .ok_or_else(|| input(format!("--bounds {b}: expected KEY=LO:HI with numbers")))?;
+        if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) || !(lo..=hi).contains(&k.start) {
+            return Err(input(format!(
+                "--bounds {b}: LO < HI must hold the start value {}",
+                k.start
+            )));
+        }
+        (k.lower, k.upper) = (lo, hi);
+    }
+    // A start for the time shift: the shift that best lays the start model over the data.
+    let time_shift_s = match args.time_shift {
+        Some(s) => Nuisance::Fixed(s),
+        None => {
+            let mut sim = acmlab::sim::Simulation::with_options(&preset, base.options(&preset))?;
+            let span = measured.t_s.last().copied().unwrap_or(1.0) - measured.t_s[0];
+            sim.run_until(span.max(1.0))?;
+            let rec = sim.recorder();
+            let (t, y) = (
+                rec.series("t_s").unwrap_or_default(),
+                rec.series("flap_deg").unwrap_or_default(),
+            );
+            let first = measured.t_s[0];
+            // measured t + offset = model t: the shift is −offset.
+            let guess = best_offset(
+                &measured,
+                &t,
+                &y,
+                (-span.max(1.0) - first, span.max(1.0) - first),
+            )
+            .map_or(0.0, |(o, _)| -o);
+            Nuisance::Free(guess)
+        }
+    };
+    let angle_offset_deg = args
+        .angle_offset
+        .map_or(Nuisance::Free(0.0), Nuisance::Fixed);
+    let jobs = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .clamp(1, 256);
+    let spec = FitSpec {
+        base,
+        keys,
+        time_shift_s,
+        angle_offset_deg,
+        measured,
+        loss: args.huber.map_or(Loss::Squares, Loss::Huber),
+        jobs,
+    };
+    eprintln!(
+        "fitting {} to {} ({} samples) …",
+        spec.keys
+            .iter()
+            .map(|k| k.key.as_str())
+            .collect::<Vec<_>>()
+            .join(", "),
+        args.measured.display(),
+        spec.measured.t_s.len()
+    );
+    let report = fit(&spec).map_err(|e| anyhow!("{e}"))?;
+    print_report(&report);
+    if let Some(file) = json {
+        let doc = serde_json::json!({
+            "parameters": report.parameters.iter().map(|p| (p.key.clone(), serde_json::json!({"start": p.start, "value": p.value, "std": finite_or_null(p.std)}))).collect::<serde_json::Map<_, _>>(),
+            "time_shift_s": report.time_shift_s.value,
+            "time_shift_std_s": finite_or_null(report.time_shift_s.std),
+            "angle_offset_deg": report.angle_offset_deg.value,
+            "angle_offset_std_deg": finite_or_null(report.angle_offset_deg.std),
+            "rms_deg": report.rms_deg,
+            "max_abs_deg": report.max_abs_deg,
+            "start_rms_deg": report.start_rms_deg,
+            "estimated": report.estimated,
+            "correlation": report.correlation,
+            "condition_number": finite_or_null(report.condition_number),
+            "residual_autocorrelation": report.residual_autocorrelation,
+            "termination": report.termination,
+            "n": report.n,
+            "p": report.p,
+            "runs": report.runs,
+            "wall_time_s": report.wall_time_s,
+            "warnings": report.warnings,
+        });
+        file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
+    }
+    if let Some(file) = out_preset {
+        file.write_all_and_commit(calibrated_preset(&preset, &report, &args.measured)?.as_bytes())?;
+        println!(
+            "calibrated preset → {}",
+            args.out_preset
+                .as_ref()
+                .map_or(String::new(), |p| p.display().to_string())
+        );
+    }
+    if let Some(p) = &args.plot {
+        let img = acmlab::view::study_chart::fit_chart(&report.curves, 1000, 800);
+        acmlab::view::frame_sinks::write_png(p, &img)?;
+        println!("plot → {}", p.display());
+    }
+    Ok(())
+}
+
+fn finite_or_null(v: f64) -> serde_json::Value {
+    if v.is_finite() {
+        serde_json::json!(v)
+    } else {
+        serde_json::Value::Null
+    }
+}
+
+fn print_report(r: &FitReport) {
+    println!("| parameter | start | fitted | std |");
+    println!("|---|---|---|---|");
+    for p in r
+        .parameters
+        .iter()
+        .chain([&r.time_shift_s, &r.angle_offset_deg])
+    {
+        let std = if !p.free {
+            "held".to_string()
+        } else if p.std.is_finite() {
+            format!("{:.4e}", p.std)
+        } else {
+            "∞ (not identifiable)".to_string()
+        };
+        println!("| {} | {:.6e} | {:.6e} | {std} |", p.key, p.start, p.value);
+    }
+    println!(
+        "RMS {:.4}° (start {:.4}°), max {:.4}°; n = {}, p = {}, condition {:.3e}, residual lag-1 autocorrelation {:.2}; {} model runs in {:.2} s; {}",
+        r.rms_deg,
+        r.start_rms_deg,
+        r.max_abs_deg,
+        r.n,
+        r.p,
+        r.condition_number,
+        r.residual_autocorrelation,
+        r.runs,
+        r.wall_time_s,
+        r.termination
+    );
+    if r.estimated.len() > 1 {
+        println!("correlation ({}):", r.estimated.join(", "));
+        for row in &r.correlation {
+            println!(
+                "  {}",
+                row.iter()
+                    .map(|c| format!("{c:+.3}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            );
+        }
+    }
+    for w in &r.warnings {
+        eprintln!("warning: {w}");
+    }
+}
+
+/// The start preset's TOML with the fitted keys set, each tagged with its deviation and the
+/// data it came from.
+fn calibrated_preset(
+    preset: &acmlab::model::Preset,
+    r: &FitReport,
+    measured: &std::path::Path,
+) -> anyhow::Result<String> {
+    let bytes = std::fs::read(measured).unwrap_or_default();
+    let hash = acmlab::study::table::fnv1a(&bytes);
+    let (t0, t1) = (
+        r.curves.first().map_or(0.0, |c| c.0),
+        r.curves.last().map_or(0.0, |c| c.0),
+    );
+    let mut p = preset.clone();
+    let mut table: toml::Table = p.to_toml_string().parse()?;
+    for f in &r.parameters {
+        let mut parts: Vec<&str> = f.key.split('.').collect();
+        let leaf = parts.pop().unwrap_or_default();
+        let mut t = &mut table;
+        for part in parts {
+            t = t
+                .get_mut(part)
+                .and_then(|v| v.as_table_mut())
+                .ok_or_else(|| anyhow!("{}: no such table", f.key))?;
+        }
+        t.insert(leaf.to_string(), toml::Value::Float(f.value));
+    }
+    p = acmlab::model::load::from_toml_str(&toml::to_string(&table)?, "<calibrated>", &[])
+        .map_err(|e| anyhow!("the calibrated preset is invalid: {}", e.lines().join("; ")))?;
+    let mut text = format!(
+        "# Calibrated by acmlab fit from {} (FNV-1a {hash:016x}, samples at {t0} … {t1} s): RMS {:.4}°, time shift {:.4} s, angle offset {:.4}°.\n",
+        measured.display(),
+        r.rms_deg,
+        r.time_shift_s.value,
+        r.angle_offset_deg.value
+    );
+    let body = p.to_toml_string();
+    let mut section = String::new();
+    for line in body.lines() {
+        let trimmed = line.trim();
+        if trimmed.starts_with('[') {
+            section = trimmed.trim_matches(|c| c == '[' || c == ']').to_string();
+        }
+        let tag = r.parameters.iter().find(|f| {
+            let key = format!(
+                "{section}.{}",
+                trimmed.split('=').next().unwrap_or("").trim()
+            );
+            f.key == key && trimmed.contains('=')
+        });
+        text.push_str(line);
+        if let Some(f) = tag {
+            text.push_str(&format!(
+                "  # [fitted: {}, ±{}]",
+                measured.display(),
+                if f.std.is_finite() {
+                    format!("{:.3e}", f.std)
+                } else {
+                    "∞".into()
+                }
+            ));
+        }
+        text.push('\n');
+    }
+    Ok(text)
+}

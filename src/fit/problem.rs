@@ -1,0 +1,412 @@
+//! The fit's least-squares problem and its solution.
+
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::time::Instant;
+
+use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
+use nalgebra034::{DMatrix, DVector, Dyn, Owned};
+
+use super::report::{FitReport, summarise};
+use crate::analysis::measured::{Measured, interpolate};
+use crate::study::{Factor, Level, StudyBase};
+
+/// A fit cannot start or did not produce a result.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct FitError(pub String);
+
+/// A preset key the fit frees, within bounds (in the key's SI unit).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FreeKey {
+    /// Dotted preset key, e.g. `actuator.passive_damping_grade`.
+    pub key: String,
+    /// Lower bound.
+    pub lower: f64,
+    /// Upper bound.
+    pub upper: f64,
+    /// Start value (the base preset's).
+    pub start: f64,
+}
+
+/// A nuisance parameter: estimated from `start`, or held.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Nuisance {
+    /// Estimated with the keys, from this start.
+    Free(f64),
+    /// Held at this value.
+    Fixed(f64),
+}
+
+impl Nuisance {
+    fn value(self) -> f64 {
+        match self {
+            Self::Free(v) | Self::Fixed(v) => v,
+        }
+    }
+    fn is_free(self) -> bool {
+        matches!(self, Self::Free(_))
+    }
+}
+
+/// The loss on each residual.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Loss {
+    /// Plain least squares.
+    Squares,
+    /// Huber: quadratic within `k` degrees, linear beyond (tracker outliers).
+    Huber(f64),
+}
+
+/// What to fit.
+pub struct FitSpec {
+    /// The preset, excitation and numerics every run shares.
+    pub base: StudyBase,
+    /// The free keys.
+    pub keys: Vec<FreeKey>,
+    /// Recording time at which the burst starts, s (model time = recording time − shift).
+    pub time_shift_s: Nuisance,
+    /// The tracker's zero error, ° (measured − model).
+    pub angle_offset_deg: Nuisance,
+    /// The measurement (NaN angles are samples where the tracker lost the marker: masked).
+    pub measured: Measured,
+    /// Loss on the residuals.
+    pub loss: Loss,
+    /// Runs of a Jacobian in parallel.
+    pub jobs: usize,
+}
+
+/// The model curve of one run: times, s, and flap angles, °.
+#[derive(Clone, Debug)]
+pub struct Curve {
+    /// Times, s.
+    pub t_s: Vec<f64>,
+    /// Flap angle, °.
+    pub flap_deg: Vec<f64>,
+}
+
+impl Curve {
+    /// φ at model time `tau` (before the burst: the rest angle), °.
+    pub fn at(&self, tau: f64) -> f64 {
+        if tau <= 0.0 {
+            return self.flap_deg.first().copied().unwrap_or(f64::NAN);
+        }
+        interpolate(&self.t_s, &self.flap_deg, tau)
+    }
+
+    /// dφ/dt at `tau`, °/s (central difference over neighbouring samples; 0 before the burst).
+    pub fn slope(&self, tau: f64) -> f64 {
+        if tau <= 0.0 || self.t_s.len() < 2 {
+            return 0.0;
+        }
+        let h = (self.t_s[1] - self.t_s[0]).max(1e-6);
+        (self.at(tau + h) - self.at((tau - h).max(0.0))) / (tau + h - (tau - h).max(0.0))
+    }
+}
+
+/// Logistic map of an unbounded u onto (lower, upper).
+pub fn from_unbounded(u: f64, lower: f64, upper: f64) -> f64 {
+    lower + (upper - lower) / (1.0 + (-u).exp())
+}
+
+/// The inverse of [`from_unbounded`].
+pub fn to_unbounded(p: f64, lower: f64, upper: f64) -> f64 {
+    let s = ((p - lower) / (upper - lower)).clamp(1e-12, 1.0 - 1e-12);
+    (s / (1.0 - s)).ln()
+}
+
+/// Relative finite-difference step in the unbounded space.
+pub const FD_STEP: f64 = 1e-3;
+
+/// The problem the LM solver sees: parameters u (keys unbounded, then the free nuisances).
+struct Problem<'a> {
+    spec: &'a FitSpec,
+    /// Measured samples used (finite angle).
+    samples: Vec<(f64, f64)>,
+    u: DVector<f64>,
+    cache: RefCell<HashMap<Vec<u64>, Option<Curve>>>,
+    runs: RefCell<usize>,
+}
+
+impl Problem<'_> {
+    fn keys_at(&self, u: &[f64]) -> Vec<f64> {
+        self.spec
+            .keys
+            .iter()
+            .zip(u)
+            .map(|(k, &x)| from_unbounded(x, k.lower, k.upper))
+            .collect()
+    }
+
+    fn nuisances_at(&self, u: &[f64]) -> (f64, f64) {
+        let mut i = self.spec.keys.len();
+        let mut take = |n: Nuisance| {
+            if n.is_free() {
+                i += 1;
+                u[i - 1]
+            } else {
+                n.value()
+            }
+        };
+        let shift = take(self.spec.time_shift_s);
+        let offset = take(self.spec.angle_offset_deg);
+        (shift, offset)
+    }
+
+    /// The model curves for several key vectors (runs not cached yet in parallel).
+    fn curves(&self, key_sets: &[Vec<f64>], duration_s: f64) -> Vec<Option<Curve>> {
+        let todo: Vec<&Vec<f64>> = key_sets
+            .iter()
+            .filter(|k| !self.cache.borrow().contains_key(&bits(k)))
+            .collect();
+        let spec = self.spec;
+        let results: Vec<(Vec<u64>, Option<Curve>)> = std::thread::scope(|s| {
+            let chunks: Vec<Vec<&Vec<f64>>> = (0..spec.jobs.max(1))
+                .map(|j| {
+                    todo.iter()
+                        .skip(j)
+                        .step_by(spec.jobs.max(1))
+                        .copied()
+                        .collect()
+                })
+                .collect();
+            let handles: Vec<_> = chunks
+                .into_iter()
+                .map(|chunk| {
+                    s.spawn(move || {
+                        chunk
+                            .into_iter()
+                            .map(|k| (bits(k), run(spec, k, duration_s)))
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .flat_map(|h| h.join().unwrap_or_default())
+                .collect()
+        });
+        *self.runs.borrow_mut() += results.len();
+        let mut cache = self.cache.borrow_mut();
+        for (k, c) in results {
+            cache.insert(k, c);
+        }
+        key_sets
+            .iter()
+            .map(|k| cache.get(&bits(k)).cloned().flatten())
+            .collect()
+    }
+
+    fn duration_s(&self, shift: f64) -> f64 {
+        let last = self.samples.last().map_or(1.0, |s| s.0);
+        (last - shift + 0.05).max(0.1)
+    }
+
+    /// Residuals (model + offset − measured) at `u`, with the loss applied, and the weights
+    /// d(loss residual)/d(raw residual).
+    fn weighted(&self, raw: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        match self.spec.loss {
+            Loss::Squares => (raw.to_vec(), vec![1.0; raw.len()]),
+            Loss::Huber(k) => raw
+                .iter()
+                .map(|&r| {
+                    if r.abs() <= k {
+                        (r, 1.0)
+                    } else {
+                        let t = (2.0 * k * r.abs() - k * k).sqrt();
+                        (t * r.signum(), k / t)
+                    }
+                })
+                .unzip(),
+        }
+    }
+
+    fn raw_residuals(&self, curve: &Curve, shift: f64, offset: f64) -> Vec<f64> {
+        self.samples
+            .iter()
+            .map(|&(t, y)| curve.at(t - shift) + offset - y)
+            .collect()
+    }
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+/// One run of the model with the free keys at `values`.
+fn run(spec: &FitSpec, values: &[f64], duration_s: f64) -> Option<Curve> {
+    let factors: Vec<Factor> = spec
+        .keys
+        .iter()
+        .map(|k| Factor {
+            key: k.key.clone(),
+            levels: crate::study::Levels::List(Vec::new()),
+        })
+        .collect();
+    let levels: Vec<Level> = values.iter().map(|&v| Level::Number(v)).collect();
+    let preset = spec.base.preset_at(&factors, &levels).ok()?;
+    let options = spec.base.options(&preset);
+    let mut sim = crate::sim::Simulation::with_options(&preset, options).ok()?;
+    sim.run_until(duration_s).ok()?;
+    let rec = sim.recorder();
+    Some(Curve {
+        t_s: rec.series("t_s")?,
+        flap_deg: rec.series("flap_deg")?,
+    })
+}
+
+impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
+    type ResidualStorage = Owned<f64, Dyn>;
+    type JacobianStorage = Owned<f64, Dyn, Dyn>;
+    type ParameterStorage = Owned<f64, Dyn>;
+
+    fn set_params(&mut self, u: &DVector<f64>) {
+        self.u.copy_from(u);
+    }
+
+    fn params(&self) -> DVector<f64> {
+        self.u.clone()
+    }
+
+    fn residuals(&self) -> Option<DVector<f64>> {
+        let u = self.u.as_slice();
+        let (shift, offset) = self.nuisances_at(u);
+        let curve = self
+            .curves(&[self.keys_at(u)], self.duration_s(shift))
+            .pop()??;
+        let raw = self.raw_residuals(&curve, shift, offset);
+        Some(DVector::from_vec(self.weighted(&raw).0))
+    }
+
+    fn jacobian(&self) -> Option<DMatrix<f64>> {
+        let u = self.u.as_slice().to_vec();
+        let (shift, offset) = self.nuisances_at(&u);
+        let nk = self.spec.keys.len();
+        let duration = self.duration_s(shift);
+        let mut sets = vec![self.keys_at(&u)];
+        let steps: Vec<f64> = (0..nk).map(|j| FD_STEP * u[j].abs().max(1.0)).collect();
+        for j in 0..nk {
+            let mut v = u.clone();
+            v[j] += steps[j];
+            sets.push(self.keys_at(&v));
+        }
+        let curves = self.curves(&sets, duration);
+        let base = curves[0].as_ref()?;
+        let raw = self.raw_residuals(base, shift, offset);
+        let (_, w) = self.weighted(&raw);
+        let n = self.samples.len();
+        let np = self.u.len();
+        let mut jac = DMatrix::zeros(n, np);
+        for j in 0..nk {
+            let c = curves[j + 1].as_ref()?;
+            let r = self.raw_residuals(c, shift, offset);
+            for i in 0..n {
+                jac[(i, j)] = w[i] * (r[i] - raw[i]) / steps[j];
+            }
+        }
+        let mut col = nk;
+        if self.spec.time_shift_s.is_free() {
+            for (i, &(t, _)) in self.samples.iter().enumerate() {
+                jac[(i, col)] = -w[i] * base.slope(t - shift);
+            }
+            col += 1;
+        }
+        if self.spec.angle_offset_deg.is_free() {
+            for i in 0..n {
+                jac[(i, col)] = w[i];
+            }
+        }
+        Some(jac)
+    }
+}
+
+/// Fits `spec`; `progress(runs)` after each solver step.
+pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
+    let started = Instant::now();
+    let samples: Vec<(f64, f64)> = spec
+        .measured
+        .t_s
+        .iter()
+        .zip(&spec.measured.angle_deg)
+        .filter(|(t, y)| t.is_finite() && y.is_finite())
+        .map(|(t, y)| (*t, *y))
+        .collect();
+    let np = spec.keys.len()
+        + usize::from(spec.time_shift_s.is_free())
+        + usize::from(spec.angle_offset_deg.is_free());
+    if samples.len() < (4 * np).max(20) {
+        return Err(FitError(format!(
+            "the measurement has {} usable samples: a fit of {np} parameters needs at least {}",
+            samples.len(),
+            (4 * np).max(20)
+        )));
+    }
+    for k in &spec.keys {
+        if k.lower.partial_cmp(&k.upper) != Some(std::cmp::Ordering::Less)
+            || !(k.lower..=k.upper).contains(&k.start)
+        {
+            return Err(FitError(format!(
+                "{}: the bounds {} … {} do not hold the start {}",
+                k.key, k.lower, k.upper, k.start
+            )));
+        }
+    }
+    let mut u0: Vec<f64> = spec
+        .keys
+        .iter()
+        .map(|k| to_unbounded(k.start, k.lower, k.upper))
+        .collect();
+    if spec.time_shift_s.is_free() {
+        u0.push(spec.time_shift_s.value());
+    }
+    if spec.angle_offset_deg.is_free() {
+        u0.push(spec.angle_offset_deg.value());
+    }
+    let problem = Problem {
+        spec,
+        samples,
+        u: DVector::from_vec(u0.clone()),
+        cache: RefCell::new(HashMap::new()),
+        runs: RefCell::new(0),
+    };
+    let start_residuals = problem
+        .residuals()
+        .ok_or_else(|| FitError("the model cannot run at the start values".into()))?;
+    let start_u = u0;
+    let (problem, lm) = LevenbergMarquardt::new()
+        .with_xtol(1e-8)
+        .with_ftol(1e-10)
+        .with_patience(30)
+        .minimize(problem);
+    let u = problem.u.as_slice().to_vec();
+    let jac = problem.jacobian();
+    let residuals = problem.residuals();
+    let (Some(jac), Some(residuals)) = (jac, residuals) else {
+        return Err(FitError(format!(
+            "the fit did not converge ({:?}): the model failed to run near the optimum",
+            lm.termination
+        )));
+    };
+    let keys = problem.keys_at(&u);
+    let (shift, offset) = problem.nuisances_at(&u);
+    let start_keys = problem.keys_at(&start_u);
+    let (start_shift, _) = problem.nuisances_at(&start_u);
+    let duration = problem.duration_s(shift.min(start_shift));
+    let curves = problem.curves(&[keys.clone(), start_keys], duration);
+    let runs = *problem.runs.borrow();
+    Ok(summarise(
+        spec,
+        &problem.samples,
+        &u,
+        &keys,
+        (shift, offset),
+        &jac,
+        &residuals,
+        &start_residuals,
+        &curves,
+        format!("{:?}", lm.termination),
+        lm.termination.was_successful(),
+        runs,
+        started.elapsed().as_secs_f64(),
+    ))
+}
