@@ -190,7 +190,10 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         args.measured.display(),
         spec.measured.t_s.len()
     );
-    let report = fit(&spec).map_err(|e| anyhow!("{e}"))?;
+    let report = fit(&spec).map_err(|e| match e {
+        acmlab::fit::FitError::Input(m) => input(m),
+        acmlab::fit::FitError::Failed(m) => anyhow!("{m}"),
+    })?;
     print_report(&report);
     if let Some(file) = json {
         let doc = serde_json::json!({

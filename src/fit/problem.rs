@@ -11,10 +11,16 @@ use super::report::{FitReport, summarise};
 use crate::analysis::measured::{Measured, interpolate};
 use crate::study::{Factor, Level, StudyBase};
 
-/// A fit cannot start or did not produce a result.
+/// A fit cannot start (its input) or did not produce a result (the model or the solver).
 #[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct FitError(pub String);
+pub enum FitError {
+    /// The measurement, keys or bounds do not make a fit.
+    #[error("{0}")]
+    Input(String),
+    /// The model failed to run or the solver to finish.
+    #[error("{0}")]
+    Failed(String),
+}
 
 /// A preset key the fit frees, within bounds (in the key's SI unit).
 #[derive(Clone, Debug, PartialEq)]
@@ -335,7 +341,7 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
         + usize::from(spec.time_shift_s.is_free())
         + usize::from(spec.angle_offset_deg.is_free());
     if samples.len() < (4 * np).max(20) {
-        return Err(FitError(format!(
+        return Err(FitError::Input(format!(
             "the measurement has {} usable samples: a fit of {np} parameters needs at least {}",
             samples.len(),
             (4 * np).max(20)
@@ -345,7 +351,7 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
         if k.lower.partial_cmp(&k.upper) != Some(std::cmp::Ordering::Less)
             || !(k.lower..=k.upper).contains(&k.start)
         {
-            return Err(FitError(format!(
+            return Err(FitError::Input(format!(
                 "{}: the bounds {} … {} do not hold the start {}",
                 k.key, k.lower, k.upper, k.start
             )));
@@ -371,7 +377,7 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     };
     let start_residuals = problem
         .residuals()
-        .ok_or_else(|| FitError("the model cannot run at the start values".into()))?;
+        .ok_or_else(|| FitError::Failed("the model cannot run at the start values".into()))?;
     let start_u = u0;
     let (problem, lm) = LevenbergMarquardt::new()
         .with_xtol(1e-8)
@@ -382,7 +388,7 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     let jac = problem.jacobian();
     let residuals = problem.residuals();
     let (Some(jac), Some(residuals)) = (jac, residuals) else {
-        return Err(FitError(format!(
+        return Err(FitError::Failed(format!(
             "the fit did not converge ({:?}): the model failed to run near the optimum",
             lm.termination
         )));

@@ -1,0 +1,250 @@
+//! `acmlab fit` as a user runs it: a measurement made by acmlab itself with two keys changed,
+//! resampled at 100 Hz with noise, a zero error, a recording that starts early and samples
+//! where the tracker lost the marker, is fitted back; two keys the data cannot tell apart are
+//! reported as such; bad input is one line and exit 2, with no output files.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn acmlab() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_acmlab"))
+}
+
+fn ok(out: Output) -> String {
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).to_string()
+}
+
+const TRUE_DAMPING: f64 = 26804.5 * 1.3;
+const TRUE_D33: f64 = 4.6e-10 * 0.9;
+const SHIFT_S: f64 = 0.8;
+const OFFSET_DEG: f64 = 0.5;
+const NOISE_DEG: f64 = 0.1;
+
+/// Gaussian numbers from a fixed seed (Box–Muller on a 64-bit LCG).
+fn gaussians(n: usize) -> Vec<f64> {
+    let mut s: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut uniform = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos())
+        .collect()
+}
+
+/// The measurement: the true run resampled at 100 Hz over 13 s of recording.
+fn make_measurement(dir: &Path) -> std::path::PathBuf {
+    let truth = dir.join("truth.csv");
+    ok(acmlab()
+        .args([
+            "simulate",
+            "--frequency=1",
+            "--cycles=5",
+            "--voltage=750",
+            "--duration=12.3",
+        ])
+        .args(["--output-interval=0.01"])
+        .arg(format!(
+            "--set=actuator.passive_damping_grade={TRUE_DAMPING}"
+        ))
+        .arg(format!("--set=actuator.d33_m_per_v={TRUE_D33}"))
+        .arg("--csv")
+        .arg(&truth)
+        .output()
+        .expect("simulate"));
+    let mut r = csv::Reader::from_path(&truth).expect("truth");
+    let h = r.headers().expect("h").clone();
+    let (it, iy) = (
+        h.iter().position(|c| c == "t_s").expect("t"),
+        h.iter().position(|c| c == "flap_deg").expect("flap"),
+    );
+    let (mut t, mut y) = (Vec::new(), Vec::new());
+    for rec in r.records() {
+        let rec = rec.expect("row");
+        t.push(rec[it].parse::<f64>().expect("t"));
+        y.push(rec[iy].parse::<f64>().expect("y"));
+    }
+    let noise = gaussians(1300);
+    let mut text = String::from("time_s,angle_deg\n");
+    for (i, e) in noise.iter().enumerate() {
+        let tr = i as f64 * 0.01;
+        if [300, 301, 302, 700].contains(&i) {
+            text.push_str(&format!("{tr:.2},NaN\n"));
+            continue;
+        }
+        let v = acmlab::analysis::measured::interpolate(&t, &y, (tr - SHIFT_S).max(0.0));
+        text.push_str(&format!("{tr:.2},{:.5}\n", v + OFFSET_DEG + NOISE_DEG * e));
+    }
+    let path = dir.join("measured.csv");
+    std::fs::write(&path, text).expect("write");
+    path
+}
+
+#[test]
+fn a_noisy_early_started_measurement_gives_back_its_parameters_and_nuisances() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let measured = make_measurement(dir.path());
+    let json = dir.path().join("fit.json");
+    let preset = dir.path().join("calibrated.toml");
+    let plot = dir.path().join("fit.png");
+    let out = ok(acmlab()
+        .args(["fit", "--measured"])
+        .arg(&measured)
+        .args(["--frequency=1", "--cycles=5", "--voltage=750"])
+        .args([
+            "--free",
+            "actuator.passive_damping_grade,actuator.d33_m_per_v",
+        ])
+        .arg("--json")
+        .arg(&json)
+        .arg("--out-preset")
+        .arg(&preset)
+        .arg("--plot")
+        .arg(&plot)
+        .output()
+        .expect("fit"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    for (key, truth) in [
+        ("actuator.passive_damping_grade", TRUE_DAMPING),
+        ("actuator.d33_m_per_v", TRUE_D33),
+    ] {
+        let p = &v["parameters"][key];
+        let (value, std) = (
+            p["value"].as_f64().expect("value"),
+            p["std"].as_f64().expect("std"),
+        );
+        assert!(
+            (value - truth).abs() < 4.0 * std && (value / truth - 1.0).abs() < 0.02,
+            "{key}: fitted {value} ± {std}, true {truth}\n{out}"
+        );
+    }
+    let shift = v["time_shift_s"].as_f64().expect("shift");
+    let offset = v["angle_offset_deg"].as_f64().expect("offset");
+    assert!(
+        (shift - SHIFT_S).abs() < 0.01,
+        "time shift {shift} s, true {SHIFT_S}"
+    );
+    assert!(
+        (offset - OFFSET_DEG).abs() < 0.1 * NOISE_DEG,
+        "offset {offset}°, true {OFFSET_DEG}"
+    );
+    let rms = v["rms_deg"].as_f64().expect("rms");
+    assert!(
+        (rms / NOISE_DEG - 1.0).abs() < 0.1,
+        "RMS {rms}° against noise {NOISE_DEG}°"
+    );
+    assert_eq!(
+        v["n"].as_u64(),
+        Some(1296),
+        "the four NaN samples are masked"
+    );
+    assert!(
+        v["warnings"].as_array().is_some_and(|w| w.is_empty()),
+        "{}",
+        v["warnings"]
+    );
+    // The calibrated preset loads and carries its tags.
+    let text = std::fs::read_to_string(&preset).expect("preset");
+    assert!(text.contains("[fitted: "), "{text}");
+    ok(acmlab()
+        .args(["params", "--preset"])
+        .arg(&preset)
+        .output()
+        .expect("params"));
+    assert!(image::open(&plot).is_ok(), "the plot decodes");
+}
+
+#[test]
+fn two_keys_the_data_cannot_tell_apart_are_reported_not_silently_fitted() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let measured = make_measurement(dir.path());
+    let json = dir.path().join("fit.json");
+    let out = acmlab()
+        .args(["fit", "--measured"])
+        .arg(&measured)
+        .args([
+            "--frequency=1",
+            "--cycles=5",
+            "--voltage=750",
+            "--time-shift=0.8",
+        ])
+        .arg(format!(
+            "--set=actuator.passive_damping_grade={TRUE_DAMPING}"
+        ))
+        // The stroke depends only on d33 / electrode spacing (Eq. 12).
+        .args([
+            "--free",
+            "actuator.d33_m_per_v,actuator.electrode_spacing_m",
+        ])
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .expect("fit");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("not separately identifiable"), "{err}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    let rho = v["correlation"][0][1].as_f64().expect("ρ");
+    assert!(rho > 0.95, "ρ(d33, spacing) = {rho}");
+}
+
+#[test]
+fn bad_fit_input_is_one_line_exit_2_and_no_files() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let few = dir.path().join("few.csv");
+    std::fs::write(&few, "t,a\n0,0\n0.1,0.1\n0.2,0.2\n0.3,0.1\n0.4,0\n").expect("write");
+    let good = dir.path().join("good.csv");
+    let rows: String = (0..200)
+        .map(|i| format!("{},{}\n", i as f64 * 0.05, 0.0))
+        .collect();
+    std::fs::write(&good, format!("t,a\n{rows}")).expect("write");
+    let json = dir.path().join("out.json");
+    for (measured, extra, says) in [
+        (&few, vec!["--free=actuator.d33_m_per_v"], "usable samples"),
+        (
+            &good,
+            vec!["--free=excitation.waveform"],
+            "not a numeric preset key",
+        ),
+        (
+            &good,
+            vec!["--free=actuator.no_such"],
+            "not a numeric preset key",
+        ),
+        (
+            &good,
+            vec![
+                "--free=actuator.d33_m_per_v",
+                "--bounds=actuator.d33_m_per_v=1e-9:2e-9",
+            ],
+            "must hold the start",
+        ),
+        (
+            &good,
+            vec!["--free=actuator.d33_m_per_v", "--huber=0"],
+            "--huber",
+        ),
+    ] {
+        let out = acmlab()
+            .args(["fit", "--measured"])
+            .arg(measured)
+            .args(&extra)
+            .arg("--json")
+            .arg(&json)
+            .output()
+            .expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains(says), "{extra:?}: {err}");
+        assert!(!json.exists(), "{extra:?} left {}", json.display());
+    }
+}
