@@ -489,3 +489,69 @@ fn a_run_pinned_as_b_is_summarised_beside_the_next_one_until_cleared() {
     h.run();
     assert!(h.state().1.pinned.is_none(), "clear B drops it");
 }
+
+#[test]
+fn fit_in_the_measured_data_section_finds_a_changed_d33_and_apply_puts_it_in_the_preset() {
+    use acmlab::app::fit_panel::FitPanel;
+    let mut preset = Preset::demonstrator();
+    preset.excitation.frequency_hz = 1.0;
+    preset.excitation.cycles = 3;
+    let mut truth = preset.clone();
+    truth.actuator.d33_m_per_v *= 0.9;
+    let mut sim = acmlab::sim::Simulation::new(&truth).expect("builds");
+    sim.run_until(7.0).expect("runs");
+    let rec = sim.recorder();
+    let (t, y) = (
+        rec.series("t_s").expect("t"),
+        rec.series("flap_deg").expect("φ"),
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let path = dir.path().join("m.csv");
+    let mut text = String::from("t_s,angle_deg\n");
+    for i in 0..650 {
+        let ti = i as f64 * 0.01;
+        let v = acmlab::analysis::measured::interpolate(&t, &y, ti);
+        text.push_str(&format!("{ti},{v}\n"));
+    }
+    std::fs::write(&path, text).expect("write");
+    let mut lab = LabState::new(preset, false);
+    lab.load_measured(&path);
+    assert!(lab.measured.is_some());
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(600.0, 500.0))
+        .build_ui_state(
+            |ui, (s, f): &mut (LabState, FitPanel)| f.ui(ui, s),
+            (lab, FitPanel::default()),
+        );
+    h.run();
+    h.get_by_label("MFC d33").click();
+    h.run();
+    h.get_by_label("Fit").click();
+    h.step();
+    h.step();
+    assert!(h.state().1.is_running(), "the fit runs in the background");
+    let deadline = Instant::now() + Duration::from_secs(300);
+    while h.state().1.result.is_none() {
+        assert!(Instant::now() < deadline, "the fit did not finish");
+        std::thread::sleep(Duration::from_millis(50));
+        h.step();
+    }
+    h.run();
+    let fitted = match &h.state().1.result {
+        Some(Ok(r)) => r.parameters[0].value,
+        Some(Err(e)) => panic!("no fit: {e}"),
+        None => unreachable!(),
+    };
+    let want = 4.6e-10 * 0.9;
+    assert!(
+        (fitted / want - 1.0).abs() < 0.01,
+        "d33 fitted {fitted}, true {want}"
+    );
+    h.get_by_label("Apply").click();
+    h.run();
+    let applied = h.state().0.preset.actuator.d33_m_per_v;
+    assert_eq!(
+        applied, fitted,
+        "Apply puts the fitted value into the preset"
+    );
+}

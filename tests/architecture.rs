@@ -102,6 +102,8 @@ fn every_layer_imports_only_from_the_layers_above_it() {
                 "io",
                 "sim",
                 "sweep",
+                "study",
+                "fit",
                 "lessons",
                 "render",
                 "view",

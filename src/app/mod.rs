@@ -5,6 +5,7 @@ mod central;
 pub mod compare;
 pub mod damping_meter;
 pub mod file_dialog;
+pub mod fit_panel;
 pub mod frame_budget;
 mod frame_io;
 pub mod frame_rate;
@@ -110,6 +111,8 @@ pub struct LabApp {
     damping_meter: damping_meter::DampingMeter,
     /// The run pinned as B and the A/B summary.
     compare: compare::AbCompare,
+    /// "Fit…" of the measured-data section.
+    fit: fit_panel::FitPanel,
     /// The clip being recorded.
     recorder: Option<recorder::Recorder>,
     /// Where the next clip goes (typed in View; empty: a new name each time).
@@ -187,6 +190,7 @@ impl LabApp {
             main_view,
             damping_meter: damping_meter::DampingMeter::default(),
             compare: compare::AbCompare::default(),
+            fit: fit_panel::FitPanel::default(),
             recorder: None,
             clip_path: String::new(),
             screenshots: std::sync::mpsc::channel(),
@@ -394,6 +398,10 @@ impl LabApp {
                             let t: Vec<f64> = run.rows.iter().map(|r| r.t).collect();
                             let y: Vec<f64> = run.rows.iter().map(|r| r.flap_deg).collect();
                             panels::measured_ui(ui, &mut self.state, &t, &y);
+                            if self.state.measured.is_some() {
+                                ui.separator();
+                                self.fit.ui(ui, &mut self.state);
+                            }
                         });
                     egui::CollapsingHeader::new("View")
                         .default_open(self.options.opens("view"))

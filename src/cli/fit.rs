@@ -179,6 +179,8 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         measured,
         loss: args.huber.map_or(Loss::Squares, Loss::Huber),
         jobs,
+        cancel: None,
+        progress: None,
     };
     eprintln!(
         "fitting {} to {} ({} samples) …",

@@ -80,6 +80,10 @@ pub struct FitSpec {
     pub loss: Loss,
     /// Runs of a Jacobian in parallel.
     pub jobs: usize,
+    /// Set to stop the fit (the window's Cancel); checked before each model run.
+    pub cancel: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
+    /// Model runs so far (the window's progress).
+    pub progress: Option<std::sync::Arc<std::sync::atomic::AtomicUsize>>,
 }
 
 /// The model curve of one run: times, s, and flap angles, °.
@@ -239,8 +243,19 @@ fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }
 
-/// One run of the model with the free keys at `values`.
+/// One run of the model with the free keys at `values` (None once cancelled).
 fn run(spec: &FitSpec, values: &[f64], duration_s: f64) -> Option<Curve> {
+    use std::sync::atomic::Ordering;
+    if spec
+        .cancel
+        .as_ref()
+        .is_some_and(|c| c.load(Ordering::Relaxed))
+    {
+        return None;
+    }
+    if let Some(p) = &spec.progress {
+        p.fetch_add(1, Ordering::Relaxed);
+    }
     let factors: Vec<Factor> = spec
         .keys
         .iter()
@@ -326,7 +341,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 }
 
-/// Fits `spec`; `progress(runs)` after each solver step.
+/// Fits `spec`.
 pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     let started = Instant::now();
     let samples: Vec<(f64, f64)> = spec
@@ -387,6 +402,13 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     let u = problem.u.as_slice().to_vec();
     let jac = problem.jacobian();
     let residuals = problem.residuals();
+    let cancelled = spec
+        .cancel
+        .as_ref()
+        .is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed));
+    if cancelled {
+        return Err(FitError::Failed("the fit was cancelled".into()));
+    }
     let (Some(jac), Some(residuals)) = (jac, residuals) else {
         return Err(FitError::Failed(format!(
             "the fit did not converge ({:?}): the model failed to run near the optimum",

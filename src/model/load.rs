@@ -144,7 +144,18 @@ pub fn load_with(
             "<built-in demonstrator>".to_string(),
         ),
     };
-    let mut table = parse_table(&text, &origin)?;
+    from_text_with(&text, &origin, set, typed)
+}
+
+/// Parses preset text (`origin` names it in messages), applies the `--set` texts, then the
+/// typed overrides, and validates.
+pub fn from_text_with(
+    text: &str,
+    origin: &str,
+    set: &[String],
+    typed: &[Override],
+) -> Result<Preset, ModelError> {
+    let mut table = parse_table(text, origin)?;
     for arg in set {
         apply_override(&mut table, arg)?;
     }

@@ -83,6 +83,8 @@ pub struct StudyBase {
     pub duration_s: Option<f64>,
     /// Write each run's time series to `point_NNNNNN.csv` in this folder.
     pub keep_series: Option<PathBuf>,
+    /// The base preset's own text, for a base that is not a file (the window's preset).
+    base_text: Option<String>,
     key_types: BTreeMap<String, KeyType>,
 }
 
@@ -131,10 +133,31 @@ impl StudyBase {
                 gamma,
                 duration_s,
                 keep_series: None,
+                base_text: None,
                 key_types: types,
             },
             base,
         ))
+    }
+
+    /// The base of runs of an in-memory `preset` (the window's), with nothing else set.
+    pub fn of_preset(preset: &Preset) -> Self {
+        let text = preset.to_toml_string();
+        let mut types = BTreeMap::new();
+        if let Ok(table) = text.parse::<toml::Table>() {
+            key_types(&table, "", &mut types);
+        }
+        Self {
+            preset_path: None,
+            set: Vec::new(),
+            typed: Vec::new(),
+            beta: None,
+            gamma: None,
+            duration_s: None,
+            keep_series: None,
+            base_text: Some(text),
+            key_types: types,
+        }
     }
 
     /// The typed override that sets `key` to `level`, or why it cannot be.
@@ -167,8 +190,13 @@ impl StudyBase {
         for (f, l) in factors.iter().zip(levels) {
             typed.push(self.override_for(&f.key, l)?);
         }
-        model::load_with(self.preset_path.as_deref(), &self.set, &typed)
-            .map_err(|e| e.lines().join("; "))
+        match &self.base_text {
+            Some(text) => {
+                model::load::from_text_with(text, "<the window's preset>", &self.set, &typed)
+            }
+            None => model::load_with(self.preset_path.as_deref(), &self.set, &typed),
+        }
+        .map_err(|e| e.lines().join("; "))
     }
 
     /// Simulation options of `preset` with this base's β and γ.

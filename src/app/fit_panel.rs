@@ -1,0 +1,223 @@
+//! "Fit…" in the measured-data section: tick the keys to free, fit them (with the recording's
+//! time shift and zero error) to the imported measurement on a background thread with its
+//! progress and a Cancel, see the table, and "Apply" the fitted values to the current preset.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::thread::JoinHandle;
+
+use egui::{RichText, Ui};
+
+use super::state::LabState;
+use crate::fit::{FitReport, FitSpec, FreeKey, Loss, Nuisance, fit};
+use crate::model::Override;
+use crate::study::StudyBase;
+
+/// The keys a user can free here: (preset key, what it is).
+pub const FIT_KEYS: [(&str, &str); 6] = [
+    ("actuator.passive_damping_grade", "CFC damping grade D_p"),
+    ("actuator.active_damping_grade", "MFC damping grade D_a"),
+    ("actuator.d33_m_per_v", "MFC d33"),
+    ("actuator.passive_youngs_modulus_pa", "CFC Young's modulus"),
+    ("flap.counterweight_mass_kg", "counterweight mass"),
+    ("flap.mass_kg", "flap plate mass"),
+];
+
+/// A fit running on its thread.
+struct Running {
+    handle: JoinHandle<Result<FitReport, String>>,
+    cancel: Arc<AtomicBool>,
+    runs: Arc<AtomicUsize>,
+}
+
+/// The section's state.
+#[derive(Default)]
+pub struct FitPanel {
+    /// Which of [`FIT_KEYS`] are free.
+    pub free: [bool; FIT_KEYS.len()],
+    running: Option<Running>,
+    /// The last result (or why there is none).
+    pub result: Option<Result<FitReport, String>>,
+}
+
+fn value_of(table: &toml::Table, key: &str) -> Option<f64> {
+    let mut parts = key.split('.');
+    let mut v = table.get(parts.next()?)?;
+    for p in parts {
+        v = v.get(p)?;
+    }
+    v.as_float().or_else(|| v.as_integer().map(|i| i as f64))
+}
+
+impl FitPanel {
+    /// Whether a fit is running.
+    pub fn is_running(&self) -> bool {
+        self.running.is_some()
+    }
+
+    /// Starts fitting the ticked keys of `s.preset` to its measurement.
+    pub fn start(&mut self, s: &LabState) -> Result<(), String> {
+        let (_, measured) = s.measured.as_ref().ok_or("import a measurement first")?;
+        let table: toml::Table = s
+            .preset
+            .to_toml_string()
+            .parse()
+            .map_err(|e| format!("the preset does not serialise: {e}"))?;
+        let keys: Vec<FreeKey> = FIT_KEYS
+            .iter()
+            .zip(self.free)
+            .filter(|(_, on)| *on)
+            .map(|((key, _), _)| {
+                let start = value_of(&table, key).unwrap_or(f64::NAN);
+                let (lower, upper) = if start > 0.0 {
+                    (start / 3.0, start * 3.0)
+                } else {
+                    (-1.0, 1.0)
+                };
+                FreeKey {
+                    key: key.to_string(),
+                    lower,
+                    upper,
+                    start,
+                }
+            })
+            .collect();
+        if keys.is_empty() {
+            return Err("tick at least one key to fit".into());
+        }
+        let cancel = Arc::new(AtomicBool::new(false));
+        let runs = Arc::new(AtomicUsize::new(0));
+        let spec = FitSpec {
+            base: StudyBase::of_preset(&s.preset),
+            keys,
+            // The window's offset is measured t + offset = simulated t: the shift is −offset.
+            time_shift_s: Nuisance::Free(-s.measured_offset_s),
+            angle_offset_deg: Nuisance::Free(0.0),
+            measured: measured.clone(),
+            loss: Loss::Squares,
+            jobs: std::thread::available_parallelism().map_or(1, |n| n.get()),
+            cancel: Some(cancel.clone()),
+            progress: Some(runs.clone()),
+        };
+        let handle = std::thread::Builder::new()
+            .name("acmlab-fit".into())
+            .spawn(move || fit(&spec).map_err(|e| e.to_string()))
+            .map_err(|e| format!("cannot start the fit: {e}"))?;
+        self.result = None;
+        self.running = Some(Running {
+            handle,
+            cancel,
+            runs,
+        });
+        Ok(())
+    }
+
+    /// Collects a finished fit (call every frame).
+    pub fn poll(&mut self) {
+        if self
+            .running
+            .as_ref()
+            .is_some_and(|r| r.handle.is_finished())
+            && let Some(r) = self.running.take()
+        {
+            self.result = Some(
+                r.handle
+                    .join()
+                    .unwrap_or_else(|_| Err("the fit thread panicked".into())),
+            );
+        }
+    }
+
+    /// Puts the fitted values into `s`'s preset (validated; the run restarts).
+    pub fn apply(&self, s: &mut LabState) {
+        let Some(Ok(r)) = &self.result else { return };
+        let typed: Vec<Override> = r
+            .parameters
+            .iter()
+            .map(|p| Override::float(&p.key, p.value))
+            .collect();
+        let text = s.preset.to_toml_string();
+        match crate::model::load::from_text_with(&text, "<fitted>", &[], &typed) {
+            Ok(p) => {
+                if let Err(e) = s.apply(|q| *q = p) {
+                    s.message = Some((e, true));
+                } else {
+                    s.measured_offset_s = -r.time_shift_s.value;
+                    s.entries.clear();
+                    s.message = Some((format!("applied the fit (RMS {:.3}°)", r.rms_deg), false));
+                }
+            }
+            Err(e) => s.message = Some((e.lines().join("; "), true)),
+        }
+    }
+
+    /// The section.
+    pub fn ui(&mut self, ui: &mut Ui, s: &mut LabState) {
+        self.poll();
+        ui.label(RichText::new("Fit… the model to the measurement").strong());
+        ui.horizontal_wrapped(|ui| {
+            for (i, (_, name)) in FIT_KEYS.iter().enumerate() {
+                ui.checkbox(&mut self.free[i], *name);
+            }
+        });
+        ui.horizontal(|ui| {
+            if let Some(r) = &self.running {
+                ui.spinner();
+                ui.label(format!("{} model runs", r.runs.load(Ordering::Relaxed)));
+                if ui.button("Cancel").clicked() {
+                    r.cancel.store(true, Ordering::Relaxed);
+                }
+                ui.ctx().request_repaint();
+            } else if ui
+                .add_enabled(s.measured.is_some(), egui::Button::new("Fit"))
+                .on_disabled_hover_text("import a measurement first")
+                .on_hover_text(
+                    "least squares over the ticked keys, the time shift and the zero error",
+                )
+                .clicked()
+                && let Err(e) = self.start(s)
+            {
+                s.message = Some((e, true));
+            }
+            if matches!(self.result, Some(Ok(_))) && ui.button("Apply").clicked() {
+                self.apply(s);
+            }
+        });
+        match &self.result {
+            Some(Ok(r)) => {
+                egui::Grid::new("fit table").striped(true).show(ui, |ui| {
+                    for t in ["parameter", "start", "fitted", "std"] {
+                        ui.label(RichText::new(t).strong());
+                    }
+                    ui.end_row();
+                    for p in r
+                        .parameters
+                        .iter()
+                        .chain([&r.time_shift_s, &r.angle_offset_deg])
+                    {
+                        ui.label(&p.key);
+                        ui.label(format!("{:.4e}", p.start));
+                        ui.label(format!("{:.4e}", p.value));
+                        ui.label(if p.std.is_finite() {
+                            format!("{:.2e}", p.std)
+                        } else {
+                            "∞".into()
+                        });
+                        ui.end_row();
+                    }
+                });
+                ui.label(format!(
+                    "RMS {:.3}° (start {:.3}°), {} runs, {:.1} s",
+                    r.rms_deg, r.start_rms_deg, r.runs, r.wall_time_s
+                ));
+                for w in &r.warnings {
+                    ui.label(RichText::new(w).color(egui::Color32::from_rgb(200, 120, 0)));
+                }
+            }
+            Some(Err(e)) => {
+                ui.label(RichText::new(e).color(egui::Color32::from_rgb(200, 60, 50)));
+            }
+            None => {}
+        }
+    }
+}
