@@ -248,3 +248,40 @@ fn bad_fit_input_is_one_line_exit_2_and_no_files() {
         assert!(!json.exists(), "{extra:?} left {}", json.display());
     }
 }
+
+#[test]
+fn the_fit_does_not_depend_on_its_step_and_multistart_finds_the_same_optimum() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let measured = make_measurement(dir.path());
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let json = dir.path().join("f.json");
+        ok(acmlab()
+            .args(["fit", "--measured"])
+            .arg(&measured)
+            .args(["--frequency=1", "--cycles=5", "--voltage=750"])
+            .args([
+                "--free",
+                "actuator.passive_damping_grade,actuator.d33_m_per_v",
+            ])
+            .args(extra)
+            .arg("--json")
+            .arg(&json)
+            .output()
+            .expect("fit"));
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses")
+    };
+    let a = run(&["--fd-step=1e-3"]);
+    let b = run(&["--fd-step=1e-2", "--starts=3"]);
+    assert_eq!(b["starts"].as_u64(), Some(3));
+    for key in ["actuator.passive_damping_grade", "actuator.d33_m_per_v"] {
+        let (va, vb) = (
+            a["parameters"][key]["value"].as_f64().expect("a"),
+            b["parameters"][key]["value"].as_f64().expect("b"),
+        );
+        let std = a["parameters"][key]["std"].as_f64().expect("std");
+        assert!(
+            (va - vb).abs() < 0.5 * std,
+            "{key}: {va} with a step of 1e-3, {vb} with 1e-2 and three starts (std {std})"
+        );
+    }
+}

@@ -98,6 +98,9 @@ impl FitPanel {
             jobs: std::thread::available_parallelism().map_or(1, |n| n.get()),
             cancel: Some(cancel.clone()),
             progress: Some(runs.clone()),
+            starts: 1,
+            seed: 1,
+            fd_step: crate::fit::problem::FD_STEP,
         };
         let handle = std::thread::Builder::new()
             .name("acmlab-fit".into())

@@ -30,6 +30,15 @@ pub struct FitArgs {
     /// Hold the tracker's zero error (measured − model), ° (default: estimated).
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     angle_offset: Option<f64>,
+    /// Solver starts: the start values, then seeded Latin-hypercube points inside the bounds.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    starts: usize,
+    /// Seed of the extra starts.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    seed: u64,
+    /// Relative finite-difference step of the Jacobian (in the keys' unbounded space).
+    #[arg(long, value_name = "H", default_value_t = acmlab::fit::problem::FD_STEP)]
+    fd_step: f64,
     /// Huber loss with this threshold, ° (outliers count linearly beyond it).
     #[arg(long, value_name = "DEG")]
     huber: Option<f64>,
@@ -81,6 +90,10 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     if let Some(p) = &args.plot {
         drop(acmlab::io::AtomicFile::create(p)?);
     }
+    if !(1..=1000).contains(&args.starts) {
+        return Err(input(format!("--starts {}: allowed 1 … 1000", args.starts)));
+    }
+    check_range("--fd-step", args.fd_step, 1e-8, 0.1, "")?;
     if let Some(k) = args.huber {
         check_range("--huber", k, 1e-6, 90.0, "°")?;
     }
@@ -181,6 +194,9 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         jobs,
         cancel: None,
         progress: None,
+        starts: args.starts,
+        seed: args.seed,
+        fd_step: args.fd_step,
     };
     eprintln!(
         "fitting {} to {} ({} samples) …",
@@ -215,6 +231,8 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
             "n": report.n,
             "p": report.p,
             "runs": report.runs,
+            "starts": report.starts.0,
+            "starts_at_best": report.starts.1,
             "wall_time_s": report.wall_time_s,
             "warnings": report.warnings,
         });

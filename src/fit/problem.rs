@@ -84,6 +84,12 @@ pub struct FitSpec {
     pub cancel: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
     /// Model runs so far (the window's progress).
     pub progress: Option<std::sync::Arc<std::sync::atomic::AtomicUsize>>,
+    /// Solver starts: the given start, then seeded Latin-hypercube points inside the bounds.
+    pub starts: usize,
+    /// Seed of the extra starts.
+    pub seed: u64,
+    /// Relative finite-difference step in the unbounded space (default [`FD_STEP`]).
+    pub fd_step: f64,
 }
 
 /// The model curve of one run: times, s, and flap angles, °.
@@ -305,7 +311,9 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         let nk = self.spec.keys.len();
         let duration = self.duration_s(shift);
         let mut sets = vec![self.keys_at(&u)];
-        let steps: Vec<f64> = (0..nk).map(|j| FD_STEP * u[j].abs().max(1.0)).collect();
+        let steps: Vec<f64> = (0..nk)
+            .map(|j| self.spec.fd_step * u[j].abs().max(1.0))
+            .collect();
         for j in 0..nk {
             let mut v = u.clone();
             v[j] += steps[j];
@@ -393,12 +401,67 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     let start_residuals = problem
         .residuals()
         .ok_or_else(|| FitError::Failed("the model cannot run at the start values".into()))?;
-    let start_u = u0;
-    let (problem, lm) = LevenbergMarquardt::new()
+    let start_u = u0.clone();
+    let mut starts = vec![u0];
+    if spec.starts > 1 {
+        let factors: Vec<Factor> = spec
+            .keys
+            .iter()
+            .map(|k| Factor {
+                key: k.key.clone(),
+                levels: crate::study::Levels::Linear {
+                    from: 0.0,
+                    to: 1.0,
+                    count: None,
+                },
+            })
+            .collect();
+        let lhs = crate::study::design::plan(
+            &factors,
+            crate::study::Design::Lhs { n: spec.starts - 1 },
+            spec.seed,
+        )
+        .map_err(|e| FitError::Input(e.to_string()))?;
+        for point in lhs.unit.unwrap_or_default() {
+            let mut u = start_u.clone();
+            for (j, k) in spec.keys.iter().enumerate() {
+                // Inside the bounds, away from their edges.
+                let p = k.lower + (0.05 + 0.9 * point[j]) * (k.upper - k.lower);
+                u[j] = to_unbounded(p, k.lower, k.upper);
+            }
+            starts.push(u);
+        }
+    }
+    let solver = LevenbergMarquardt::new()
         .with_xtol(1e-8)
         .with_ftol(1e-10)
-        .with_patience(30)
-        .minimize(problem);
+        .with_patience(30);
+    let mut problem = problem;
+    let mut ends: Vec<(f64, Vec<f64>, levenberg_marquardt::TerminationReason)> = Vec::new();
+    for u in &starts {
+        problem.set_params(&DVector::from_vec(u.clone()));
+        let (p, lm) = solver.minimize(problem);
+        problem = p;
+        let cost = if lm.objective_function.is_finite() {
+            lm.objective_function
+        } else {
+            f64::INFINITY
+        };
+        ends.push((cost, problem.u.as_slice().to_vec(), lm.termination));
+    }
+    let best = ends
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.0.total_cmp(&b.1.0))
+        .map_or(0, |(i, _)| i);
+    let best_cost = ends[best].0;
+    let at_best = ends
+        .iter()
+        .filter(|e| (e.0 - best_cost).abs() <= 1e-6 * best_cost.max(1e-300))
+        .count();
+    let best_u = ends[best].1.clone();
+    let lm_termination = ends.swap_remove(best).2;
+    problem.set_params(&DVector::from_vec(best_u));
     let u = problem.u.as_slice().to_vec();
     let jac = problem.jacobian();
     let residuals = problem.residuals();
@@ -411,8 +474,7 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     }
     let (Some(jac), Some(residuals)) = (jac, residuals) else {
         return Err(FitError::Failed(format!(
-            "the fit did not converge ({:?}): the model failed to run near the optimum",
-            lm.termination
+            "the fit did not converge ({lm_termination:?}): the model failed to run near the optimum"
         )));
     };
     let keys = problem.keys_at(&u);
@@ -432,9 +494,10 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
         &residuals,
         &start_residuals,
         &curves,
-        format!("{:?}", lm.termination),
-        lm.termination.was_successful(),
+        format!("{lm_termination:?}"),
+        lm_termination.was_successful(),
         runs,
         started.elapsed().as_secs_f64(),
-    ))
+    )
+    .with_starts(starts.len(), at_best))
 }

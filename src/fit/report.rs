@@ -60,6 +60,8 @@ pub struct FitReport {
     pub wall_time_s: f64,
     /// Warnings, one line each.
     pub warnings: Vec<String>,
+    /// Solver starts, and how many of them ended at the best optimum found.
+    pub starts: (usize, usize),
     /// The measured samples used (t, °), the fitted and the start model at them.
     #[serde(skip)]
     pub curves: Vec<(f64, f64, f64, f64)>,
@@ -268,7 +270,22 @@ pub(super) fn summarise(
         runs,
         wall_time_s,
         warnings,
+        starts: (1, 1),
         curves,
+    }
+}
+
+impl FitReport {
+    /// Records the multistart: `starts` solver starts, `at_best` of them ending at the best.
+    pub(super) fn with_starts(mut self, starts: usize, at_best: usize) -> Self {
+        self.starts = (starts, at_best);
+        if starts > 1 && at_best < starts {
+            self.warnings.push(format!(
+                "{} of {starts} starts ended elsewhere (local minima): the best is reported",
+                starts - at_best
+            ));
+        }
+        self
     }
 }
 
