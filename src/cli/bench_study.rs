@@ -33,6 +33,8 @@ fn frequencies(n: usize) -> Vec<f64> {
 }
 
 const MASSES_KG: [f64; 3] = [0.04, 0.048, 0.056];
+/// Repetitions of each measure (the fastest is kept).
+const REPEATS: usize = 3;
 
 /// One `acmlab simulate` per point, `parallel` at a time; wall time, s.
 fn obvious_way(points: &[(f64, f64)], parallel: usize) -> anyhow::Result<f64> {
@@ -111,15 +113,26 @@ pub fn run() -> anyhow::Result<()> {
         "study benchmark: 750 V pulsating, 5 cycles, burst + 6 s per run; {} threads available",
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
-    let obvious = obvious_way(&grid, 2)?;
-    let study = timed(&study_args(6, 2, &dir.path().join("g.csv")))?;
-    let sixty_1 = timed(&study_args(20, 1, &dir.path().join("s1.csv")))?;
-    let sixty_2 = timed(&study_args(20, 2, &dir.path().join("s2.csv")))?;
     let sixty: Vec<(f64, f64)> = frequencies(20)
         .into_iter()
         .flat_map(|f| MASSES_KG.map(|m| (f, m)))
         .collect();
-    let stepping = stepping_alone(&sixty)?;
+    // Each measure three times, interleaved, the fastest kept: this machine's timings jitter
+    // by ±20 % from one run to the next.
+    let (mut obvious, mut study, mut sixty_1, mut sixty_2, mut stepping) = (
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::INFINITY,
+    );
+    for _ in 0..REPEATS {
+        obvious = obvious.min(obvious_way(&grid, 2)?);
+        study = study.min(timed(&study_args(6, 2, &dir.path().join("g.csv")))?);
+        sixty_1 = sixty_1.min(timed(&study_args(20, 1, &dir.path().join("s1.csv")))?);
+        sixty_2 = sixty_2.min(timed(&study_args(20, 2, &dir.path().join("s2.csv")))?);
+        stepping = stepping.min(stepping_alone(&sixty)?);
+    }
     println!("| measure | value | target |");
     println!("|---|---|---|");
     println!("| 6 × 3 grid: `acmlab study --jobs 2`, whole process | {study:.2} s | |");
