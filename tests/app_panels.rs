@@ -508,9 +508,11 @@ fn fit_in_the_measured_data_section_finds_a_changed_d33_and_apply_puts_it_in_the
     let dir = tempfile::tempdir().expect("tmp");
     let path = dir.path().join("m.csv");
     let mut text = String::from("t_s,angle_deg\n");
-    for i in 0..650 {
+    // The recording starts 0.8 s before the burst: from a shift of 0 the solver lands in a
+    // wrong minimum (the window did, before it estimated the start shift like the CLI).
+    for i in 0..700 {
         let ti = i as f64 * 0.01;
-        let v = acmlab::analysis::measured::interpolate(&t, &y, ti);
+        let v = acmlab::analysis::measured::interpolate(&t, &y, (ti - 0.8).max(0.0));
         text.push_str(&format!("{ti},{v}\n"));
     }
     std::fs::write(&path, text).expect("write");

@@ -87,11 +87,18 @@ impl FitPanel {
         }
         let cancel = Arc::new(AtomicBool::new(false));
         let runs = Arc::new(AtomicUsize::new(0));
+        let base = StudyBase::of_preset(&s.preset);
+        // The window's offset is measured t + offset = simulated t: the shift is −offset. Not
+        // set yet, it is estimated like the command line's.
+        let shift = if s.measured_offset_s != 0.0 {
+            -s.measured_offset_s
+        } else {
+            crate::fit::problem::initial_time_shift(&s.preset, &base, measured)
+        };
         let spec = FitSpec {
-            base: StudyBase::of_preset(&s.preset),
+            base,
             keys,
-            // The window's offset is measured t + offset = simulated t: the shift is −offset.
-            time_shift_s: Nuisance::Free(-s.measured_offset_s),
+            time_shift_s: Nuisance::Free(shift),
             angle_offset_deg: Nuisance::Free(0.0),
             measured: measured.clone(),
             loss: Loss::Squares,

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use acmlab::analysis::measured::{best_offset, load_measured};
+use acmlab::analysis::measured::load_measured;
 use acmlab::fit::{FitReport, FitSpec, FreeKey, Loss, Nuisance, fit};
 use acmlab::study::StudyBase;
 use anyhow::anyhow;
@@ -156,26 +156,9 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     // A start for the time shift: the shift that best lays the start model over the data.
     let time_shift_s = match args.time_shift {
         Some(s) => Nuisance::Fixed(s),
-        None => {
-            let mut sim = acmlab::sim::Simulation::with_options(&preset, base.options(&preset))?;
-            let span = measured.t_s.last().copied().unwrap_or(1.0) - measured.t_s[0];
-            sim.run_until(span.max(1.0))?;
-            let rec = sim.recorder();
-            let (t, y) = (
-                rec.series("t_s").unwrap_or_default(),
-                rec.series("flap_deg").unwrap_or_default(),
-            );
-            let first = measured.t_s[0];
-            // measured t + offset = model t: the shift is −offset.
-            let guess = best_offset(
-                &measured,
-                &t,
-                &y,
-                (-span.max(1.0) - first, span.max(1.0) - first),
-            )
-            .map_or(0.0, |(o, _)| -o);
-            Nuisance::Free(guess)
-        }
+        None => Nuisance::Free(acmlab::fit::problem::initial_time_shift(
+            &preset, &base, &measured,
+        )),
     };
     let angle_offset_deg = args
         .angle_offset

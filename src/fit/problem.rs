@@ -120,6 +120,34 @@ impl Curve {
     }
 }
 
+/// A start for the time shift (the recording time at which the burst starts), s: the shift
+/// that best lays the start model of `preset` over `measured` (0 if none overlaps). From a
+/// shift of 0 a recording that starts a second early can lead the solver into a wrong minimum.
+pub fn initial_time_shift(
+    preset: &crate::model::Preset,
+    base: &StudyBase,
+    measured: &Measured,
+) -> f64 {
+    let (Some(&first), Some(&last)) = (measured.t_s.first(), measured.t_s.last()) else {
+        return 0.0;
+    };
+    let span = (last - first).max(1.0);
+    let Ok(mut sim) = crate::sim::Simulation::with_options(preset, base.options(preset)) else {
+        return 0.0;
+    };
+    if sim.run_until(span).is_err() {
+        return 0.0;
+    }
+    let rec = sim.recorder();
+    let (t, y) = (
+        rec.series("t_s").unwrap_or_default(),
+        rec.series("flap_deg").unwrap_or_default(),
+    );
+    // measured t + offset = model t: the shift is −offset.
+    crate::analysis::measured::best_offset(measured, &t, &y, (-span - first, span - first))
+        .map_or(0.0, |(o, _)| -o)
+}
+
 /// Logistic map of an unbounded u onto (lower, upper).
 pub fn from_unbounded(u: f64, lower: f64, upper: f64) -> f64 {
     lower + (upper - lower) / (1.0 + (-u).exp())
