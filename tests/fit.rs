@@ -4,21 +4,9 @@
 //! reported as such; bad input is one line and exit 2, with no output files.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn acmlab() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_acmlab"))
-}
-
-fn ok(out: Output) -> String {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).to_string()
-}
+mod common;
+use common::{acmlab_command as acmlab, succeeded as ok};
 
 const TRUE_DAMPING: f64 = 26804.5 * 1.3;
 const TRUE_D33: f64 = 4.6e-10 * 0.9;

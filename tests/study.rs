@@ -5,22 +5,10 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
-fn acmlab() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_acmlab"))
-}
-
-fn ok(out: Output) -> String {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).to_string()
-}
+mod common;
+use common::{acmlab_command as acmlab, succeeded as ok};
 
 /// A short study: 3 frequencies × 2 counterweights, 2 cycles, 4 s each.
 const GRID: [&str; 10] = [

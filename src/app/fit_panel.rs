@@ -40,15 +40,6 @@ pub struct FitPanel {
     pub result: Option<Result<FitReport, String>>,
 }
 
-fn value_of(table: &toml::Table, key: &str) -> Option<f64> {
-    let mut parts = key.split('.');
-    let mut v = table.get(parts.next()?)?;
-    for p in parts {
-        v = v.get(p)?;
-    }
-    v.as_float().or_else(|| v.as_integer().map(|i| i as f64))
-}
-
 impl FitPanel {
     /// Whether a fit is running.
     pub fn is_running(&self) -> bool {
@@ -68,7 +59,7 @@ impl FitPanel {
             .zip(self.free)
             .filter(|(_, on)| *on)
             .map(|((key, _), _)| {
-                let start = value_of(&table, key).unwrap_or(f64::NAN);
+                let start = crate::fit::problem::numeric_value(&table, key).unwrap_or(f64::NAN);
                 let (lower, upper) = if start > 0.0 {
                     (start / 3.0, start * 3.0)
                 } else {

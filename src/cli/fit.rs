@@ -5,7 +5,6 @@ use std::path::PathBuf;
 
 use acmlab::analysis::measured::load_measured;
 use acmlab::fit::{FitReport, FitSpec, FreeKey, Loss, Nuisance, fit};
-use acmlab::study::StudyBase;
 use anyhow::anyhow;
 
 use super::InputError;
@@ -66,15 +65,6 @@ fn input(e: impl std::fmt::Display) -> anyhow::Error {
     InputError(anyhow!("{e}")).into()
 }
 
-/// The value of dotted `key` in the TOML of `preset`.
-fn value_of(table: &toml::Table, key: &str) -> Option<f64> {
-    let mut v: &toml::Value = table.get(key.split('.').next()?)?;
-    for part in key.split('.').skip(1) {
-        v = v.get(part)?;
-    }
-    v.as_float().or_else(|| v.as_integer().map(|i| i as f64))
-}
-
 pub fn run(args: FitArgs) -> anyhow::Result<()> {
     let measured = load_measured(&args.measured).map_err(input)?;
     let json = args
@@ -97,24 +87,16 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     if let Some(k) = args.huber {
         check_range("--huber", k, 1e-6, 90.0, "°")?;
     }
-    let mut typed = args.excitation.overrides();
-    typed.extend(args.numerics.overrides());
-    let (base, preset) = StudyBase::new(
-        args.preset.preset.clone(),
-        args.preset.set.clone(),
-        typed,
-        args.numerics.beta,
-        args.numerics.gamma,
-        None,
-    )
-    .map_err(|e| input(e.lines().join("; ")))?;
+    let (base, preset) = args
+        .numerics
+        .study_base(&args.preset, &args.excitation, None)?;
     let table: toml::Table = preset
         .to_toml_string()
         .parse()
         .map_err(|e| anyhow!("the preset does not serialise: {e}"))?;
     let mut keys = Vec::new();
     for key in &args.free {
-        let start = value_of(&table, key).ok_or_else(|| {
+        let start = acmlab::fit::problem::numeric_value(&table, key).ok_or_else(|| {
             input(format!(
                 "--free {key}: not a numeric preset key (see acmlab params)"
             ))

@@ -96,6 +96,33 @@ impl NumericsArgs {
     }
 
     /// Options for the preset, with β applied.
+    /// The base of many runs (a study's points, a fit's evaluations): the preset flags, the
+    /// excitation flags and these numerics, with β and γ range-checked.
+    pub fn study_base(
+        &self,
+        preset: &PresetArgs,
+        excitation: &ExcitationArgs,
+        duration_s: Option<f64>,
+    ) -> anyhow::Result<(acmlab::study::StudyBase, Preset)> {
+        if let Some(b) = self.beta {
+            check_range("--beta", b, 0.0, 1.0, "")?;
+        }
+        if let Some(g) = self.gamma {
+            check_range("--gamma", g, 0.0, 1.0, "")?;
+        }
+        let mut typed = excitation.overrides();
+        typed.extend(self.overrides());
+        acmlab::study::StudyBase::new(
+            preset.preset.clone(),
+            preset.set.clone(),
+            typed,
+            self.beta,
+            self.gamma,
+            duration_s,
+        )
+        .map_err(|e| super::InputError(anyhow::anyhow!("{}", e.lines().join("; "))).into())
+    }
+
     pub fn options(&self, preset: &Preset) -> anyhow::Result<SimOptions> {
         let mut o = SimOptions::from_preset(preset);
         if let Some(b) = self.beta {

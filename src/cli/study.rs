@@ -10,7 +10,7 @@ use std::time::Instant;
 use acmlab::study::design::{Design, Plan, plan};
 use acmlab::study::morris::{MorrisEffect, screen};
 use acmlab::study::table::{self, Manifest, TableWriter};
-use acmlab::study::{Factor, Level, OUTPUTS, Shard, StudyBase, run_points};
+use acmlab::study::{Factor, Level, OUTPUTS, Shard, run_points};
 use anyhow::{Context, anyhow};
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -284,23 +284,9 @@ fn run_study(args: RunArgs) -> anyhow::Result<()> {
     if let Some(d) = args.duration {
         check_range("--duration", d, 1e-3, 3600.0, "s")?;
     }
-    if let Some(b) = args.numerics.beta {
-        check_range("--beta", b, 0.0, 1.0, "")?;
-    }
-    if let Some(g) = args.numerics.gamma {
-        check_range("--gamma", g, 0.0, 1.0, "")?;
-    }
-    let mut typed = args.excitation.overrides();
-    typed.extend(args.numerics.overrides());
-    let (base, base_preset) = StudyBase::new(
-        args.preset.preset.clone(),
-        args.preset.set.clone(),
-        typed,
-        args.numerics.beta,
-        args.numerics.gamma,
-        args.duration,
-    )
-    .map_err(|e| input(e.lines().join("; ")))?;
+    let (base, base_preset) =
+        args.numerics
+            .study_base(&args.preset, &args.excitation, args.duration)?;
     let mut base = base;
     if let Some(dir) = &args.keep_series {
         std::fs::create_dir_all(dir).map_err(|e| {

@@ -120,6 +120,16 @@ impl Curve {
     }
 }
 
+/// The number at dotted `key` in a preset's TOML `table` (an integer read as a number).
+pub fn numeric_value(table: &toml::Table, key: &str) -> Option<f64> {
+    let mut parts = key.split('.');
+    let mut v = table.get(parts.next()?)?;
+    for p in parts {
+        v = v.get(p)?;
+    }
+    v.as_float().or_else(|| v.as_integer().map(|i| i as f64))
+}
+
 /// A start for the time shift (the recording time at which the burst starts), s: the shift
 /// that best lays the start model of `preset` over `measured` (0 if none overlaps). From a
 /// shift of 0 a recording that starts a second early can lead the solver into a wrong minimum.

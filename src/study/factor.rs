@@ -82,6 +82,17 @@ fn count(key: &str, text: &str) -> Result<usize, String> {
     Ok(n)
 }
 
+/// Logarithmic levels from `from` to `to` (both above 0).
+fn log_levels(key: &str, from: &str, to: &str, count: Option<usize>) -> Result<Levels, String> {
+    let (from, to) = (number(key, from)?, number(key, to)?);
+    if from <= 0.0 || to <= 0.0 {
+        return Err(format!(
+            "--vary {key}: a logarithmic range needs FROM and TO above 0 (got {from} … {to})"
+        ));
+    }
+    Ok(Levels::Log { from, to, count })
+}
+
 impl Factor {
     /// Parses `KEY=FROM:TO:N`, `KEY=FROM:TO:log:N`, `KEY=FROM:TO` or `KEY=a,b,c`.
     pub fn parse(arg: &str) -> Result<Self, String> {
@@ -106,36 +117,14 @@ impl Factor {
                 to: number(key, to)?,
                 count: None,
             },
-            [from, to, scale] if scale.trim() == "log" => {
-                let (from, to) = (number(key, from)?, number(key, to)?);
-                if from <= 0.0 || to <= 0.0 {
-                    return Err(format!(
-                        "--vary {key}: a logarithmic range needs FROM and TO above 0 (got {from} … {to})"
-                    ));
-                }
-                Levels::Log {
-                    from,
-                    to,
-                    count: None,
-                }
-            }
+            [from, to, scale] if scale.trim() == "log" => log_levels(key, from, to, None)?,
             [from, to, n] => Levels::Linear {
                 from: number(key, from)?,
                 to: number(key, to)?,
                 count: Some(count(key, n)?),
             },
             [from, to, scale, n] if scale.trim() == "log" => {
-                let (from, to) = (number(key, from)?, number(key, to)?);
-                if from <= 0.0 || to <= 0.0 {
-                    return Err(format!(
-                        "--vary {key}: a logarithmic range needs FROM and TO above 0 (got {from} … {to})"
-                    ));
-                }
-                Levels::Log {
-                    from,
-                    to,
-                    count: Some(count(key, n)?),
-                }
+                log_levels(key, from, to, Some(count(key, n)?))?
             }
             [_] => {
                 let items: Vec<Level> = spec

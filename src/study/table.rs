@@ -42,7 +42,8 @@ pub fn row(index: usize, levels: &[super::Level], o: &PointOutcome) -> Vec<Strin
     r.extend(levels.iter().map(ToString::to_string));
     r.extend(o.values.iter().map(|v| n(*v)));
     r.push(o.regime.clone());
-    r.push(format!("{:.4}", o.wall_time_s));
+    // Shortest digits of the value rounded to 0.1 ms (as a typed Parquet column reads back).
+    r.push(n((o.wall_time_s * 1e4).round() / 1e4));
     r.push(o.status.clone());
     r
 }

@@ -77,3 +77,19 @@ pub fn type_into<S>(h: &mut egui_kittest::Harness<'_, S>, field: &str, text: &st
     h.key_press(egui::Key::Enter);
     h.run();
 }
+
+/// The acmlab binary of this build, as a command.
+pub fn acmlab_command() -> std::process::Command {
+    std::process::Command::new(env!("CARGO_BIN_EXE_acmlab"))
+}
+
+/// The standard output of a run that must succeed (else its exit status and standard error).
+pub fn succeeded(out: std::process::Output) -> String {
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).to_string()
+}
