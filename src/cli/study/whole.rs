@@ -1,0 +1,237 @@
+//! What a complete study writes after its runs (whole, or merged from shards): the Morris
+//! screening table and the chart.
+
+use std::path::{Path, PathBuf};
+
+use acmlab::study::design::{Design, Plan};
+use acmlab::study::morris::{MorrisEffect, screen};
+use acmlab::study::table;
+use acmlab::study::{Factor, Level, OUTPUTS};
+use anyhow::anyhow;
+
+use super::input;
+
+fn column_values(
+    header: &[String],
+    rows: &table::Rows,
+    column: &str,
+) -> Option<Vec<f64>> {
+    let c = header.iter().position(|h| h == column)?;
+    Some(
+        rows.values()
+            .map(|r| r.get(c).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN))
+            .collect(),
+    )
+}
+
+/// A study with every point in: its table, factors, plan and design.
+pub struct WholeStudy<'a> {
+    /// The table's file (the Morris table goes beside it).
+    pub out: &'a Path,
+    /// The table's columns.
+    pub header: &'a [String],
+    /// Its rows by point index.
+    pub rows: &'a table::Rows,
+    /// The varied keys.
+    pub factors: &'a [Factor],
+    /// The design's points.
+    pub plan: &'a Plan,
+    /// The design.
+    pub design: Design,
+}
+
+impl WholeStudy<'_> {
+    /// Writes the Morris table (for a Morris design) and the chart (`plot`, of `chart_output`).
+    pub fn finish(&self, plot: Option<&Path>, chart_output: &str) -> anyhow::Result<()> {
+        let Self {
+            out,
+            header,
+            rows,
+            factors,
+            plan,
+            design,
+        } = *self;
+        let is_morris = matches!(design, Design::Morris { .. });
+        if plot.is_some() && !header.iter().any(|h| h == chart_output) {
+            return Err(input(format!(
+                "--chart-output {chart_output}: allowed {}",
+                OUTPUTS.join(", ")
+            )));
+        }
+        let outputs: Vec<Vec<f64>> = OUTPUTS
+            .iter()
+            .map(|o| column_values(header, rows, o).unwrap_or_default())
+            .collect();
+        let y: Vec<Vec<f64>> = (0..rows.len())
+            .map(|i| {
+                outputs
+                    .iter()
+                    .map(|c| c.get(i).copied().unwrap_or(f64::NAN))
+                    .collect()
+            })
+            .collect();
+        if is_morris {
+            let effects = screen(plan, factors.len(), &y);
+            let path = with_suffix(out, ".morris.csv");
+            write_morris(&path, factors, &effects)?;
+            println!(
+                "Morris screening (μ*: mean |elementary effect| per unit range of the key) → {}",
+                path.display()
+            );
+            for (o, name) in OUTPUTS.iter().enumerate().filter(|(_, n)| {
+                [
+                    "mean_opening_deg",
+                    "amplitude_deg",
+                    "flap_mode_operating_hz",
+                ]
+                .contains(n)
+            }) {
+                let mut ranked: Vec<&MorrisEffect> =
+                    effects.iter().filter(|e| e.output == o).collect();
+                ranked.sort_by(|a, b| b.mu_star.total_cmp(&a.mu_star));
+                let list: Vec<String> = ranked
+                    .iter()
+                    .map(|e| format!("{} {:.3}", factors[e.factor].key, e.mu_star))
+                    .collect();
+                println!("  {name}: {}", list.join(", "));
+            }
+            if let Some(p) = plot {
+                let o = OUTPUTS.iter().position(|n| *n == chart_output).unwrap_or(0);
+                let points: Vec<(String, f64, f64)> = effects
+                    .iter()
+                    .filter(|e| e.output == o)
+                    .map(|e| (factors[e.factor].key.clone(), e.mu_star, e.sigma))
+                    .collect();
+                let img = acmlab::view::study_chart::mu_sigma(
+                    &format!("Morris screening of {chart_output}"),
+                    &points,
+                    900,
+                    600,
+                );
+                save_png(p, &img)?;
+            }
+            return Ok(());
+        }
+        let Some(p) = plot else { return Ok(()) };
+        let key_values = |j: usize| -> Vec<f64> {
+            plan.levels
+                .iter()
+                .map(|l| match &l[j] {
+                    Level::Number(v) => *v,
+                    Level::Text(_) => f64::NAN,
+                })
+                .collect()
+        };
+        let img = match factors.len() {
+            1 => {
+                let x = key_values(0);
+                let log = matches!(factors[0].levels, acmlab::study::Levels::Log { .. });
+                let panels: Vec<acmlab::view::study_chart::Panel> = [
+                    "mean_opening_deg",
+                    "amplitude_deg",
+                    "flap_mode_operating_hz",
+                ]
+                .iter()
+                .map(|name| {
+                    let o = OUTPUTS.iter().position(|n| n == name).unwrap_or(0);
+                    acmlab::view::study_chart::Panel {
+                        y_label: name.to_string(),
+                        points: x.iter().zip(&outputs[o]).map(|(a, b)| (*a, *b)).collect(),
+                    }
+                })
+                .collect();
+                acmlab::view::study_chart::panels(
+                    &format!("study over {}", factors[0].key),
+                    &factors[0].key,
+                    log,
+                    &panels,
+                    900,
+                    900,
+                )
+            }
+            2 if plan.unit.is_none() => {
+                let grid_x: Vec<f64> = factors[0]
+                    .grid()
+                    .map_err(input)?
+                    .iter()
+                    .map(level_number)
+                    .collect();
+                let grid_y: Vec<f64> = factors[1]
+                    .grid()
+                    .map_err(input)?
+                    .iter()
+                    .map(level_number)
+                    .collect();
+                let o = OUTPUTS.iter().position(|n| *n == chart_output).unwrap_or(0);
+                // Grid order: the first key slowest, so point i is (x = i / ny, y = i mod ny).
+                let ny = grid_y.len();
+                let mut z = vec![vec![f64::NAN; grid_x.len()]; ny];
+                for (i, v) in outputs[o].iter().enumerate() {
+                    z[i % ny][i / ny] = *v;
+                }
+                acmlab::view::study_chart::HeatMap {
+                    title: &format!(
+                        "{chart_output} over {} × {}",
+                        factors[0].key, factors[1].key
+                    ),
+                    x_label: &factors[0].key,
+                    xs: &grid_x,
+                    y_label: &factors[1].key,
+                    ys: &grid_y,
+                    z: &z,
+                    z_label: chart_output,
+                }
+                .draw(1000, 700)
+            }
+            _ => {
+                eprintln!(
+                    "note: --plot draws one key (panels), a two-key grid (heat map) or a Morris study; this study is none of them"
+                );
+                return Ok(());
+            }
+        };
+        save_png(p, &img)
+    }
+}
+
+fn level_number(l: &Level) -> f64 {
+    match l {
+        Level::Number(v) => *v,
+        Level::Text(_) => f64::NAN,
+    }
+}
+
+fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
+    let stem = path.with_extension("");
+    let mut p = stem.into_os_string();
+    p.push(suffix);
+    PathBuf::from(p)
+}
+
+fn save_png(path: &Path, img: &image::RgbaImage) -> anyhow::Result<()> {
+    acmlab::view::frame_sinks::write_png(path, img)?;
+    println!("chart → {}", path.display());
+    Ok(())
+}
+
+fn write_morris(path: &Path, factors: &[Factor], effects: &[MorrisEffect]) -> anyhow::Result<()> {
+    let file = acmlab::io::AtomicFile::create(path)?;
+    let mut w = csv::Writer::from_writer(file);
+    w.write_record(["key", "output", "mu_star", "mu", "sigma", "effects"])?;
+    let n = acmlab::io::format_number;
+    for e in effects {
+        w.write_record([
+            factors[e.factor].key.clone(),
+            OUTPUTS[e.output].to_string(),
+            n(e.mu_star),
+            n(e.mu),
+            n(e.sigma),
+            e.effects.to_string(),
+        ])?;
+    }
+    let file = w
+        .into_inner()
+        .map_err(|e| anyhow!("{}: {}", path.display(), e.error()))?;
+    file.commit()?;
+    Ok(())
+}
