@@ -6,17 +6,9 @@
 use image::RgbaImage;
 use plotters::prelude::*;
 
-use super::sweep_chart::register_font;
+use super::sweep_chart::{register_font, to_rgba};
 
 type DrawResult<'a> = Result<(), Box<dyn std::error::Error + 'a>>;
-
-fn to_rgba(rgb: &[u8], width: u32, height: u32) -> RgbaImage {
-    let mut img = RgbaImage::new(width, height);
-    for (px, c) in img.pixels_mut().zip(rgb.chunks_exact(3)) {
-        *px = image::Rgba([c[0], c[1], c[2], 255]);
-    }
-    img
-}
 
 /// The range of the finite values of `v`, widened a little (and made non-empty).
 fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {

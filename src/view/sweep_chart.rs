@@ -44,17 +44,22 @@ pub(crate) fn register_font() -> bool {
     })
 }
 
+/// An opaque RGBA image of plotters' RGB bitmap (shared by the study charts).
+pub(crate) fn to_rgba(rgb: &[u8], width: u32, height: u32) -> RgbaImage {
+    let mut img = RgbaImage::new(width, height);
+    for (px, c) in img.pixels_mut().zip(rgb.chunks_exact(3)) {
+        *px = image::Rgba([c[0], c[1], c[2], 255]);
+    }
+    img
+}
+
 impl SweepChart<'_> {
     /// Draws the chart at `width`×`height` px (white if plotters fails, which it does not on a
     /// bitmap of this size).
     pub fn draw(&self, width: u32, height: u32) -> RgbaImage {
         let mut rgb = vec![255u8; (width * height * 3) as usize];
         let _ = self.draw_into(&mut rgb, width, height);
-        let mut img = RgbaImage::new(width, height);
-        for (px, c) in img.pixels_mut().zip(rgb.chunks_exact(3)) {
-            *px = image::Rgba([c[0], c[1], c[2], 255]);
-        }
-        img
+        to_rgba(&rgb, width, height)
     }
 
     fn draw_into(

@@ -11,11 +11,7 @@ use anyhow::anyhow;
 
 use super::input;
 
-fn column_values(
-    header: &[String],
-    rows: &table::Rows,
-    column: &str,
-) -> Option<Vec<f64>> {
+fn column_values(header: &[String], rows: &table::Rows, column: &str) -> Option<Vec<f64>> {
     let c = header.iter().position(|h| h == column)?;
     Some(
         rows.values()
