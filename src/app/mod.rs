@@ -22,6 +22,7 @@ pub mod screenshot;
 pub mod state;
 mod status;
 pub mod sweep_panel;
+mod view_blit;
 pub mod viewport;
 pub mod worker;
 

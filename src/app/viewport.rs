@@ -1,5 +1,6 @@
-//! The 3D viewport: the renderer draws into an offscreen texture that egui shows as an image
-//! (the same code path as the PNG frames); mouse input orbits, pans and zooms the camera.
+//! The 3D viewport: the renderer draws into an offscreen texture (the same code path as the
+//! PNG frames) that a paint callback copies into the window; mouse input orbits, pans and
+//! zooms the camera.
 
 use egui::{Sense, Ui};
 
@@ -36,8 +37,9 @@ impl Framing {
 pub struct Viewport {
     gpu: Gpu,
     renderer: Renderer,
-    target: Option<(OffscreenTarget, egui::TextureId)>,
-    egui_renderer: std::sync::Arc<egui::mutex::RwLock<eframe::egui_wgpu::Renderer>>,
+    /// The view's texture and its binding for the copy into the window.
+    target: Option<(OffscreenTarget, wgpu::BindGroup)>,
+    blit_layout: wgpu::BindGroupLayout,
     /// What the texture shows now: the scene and camera it was last rendered with.
     shown: Option<(crate::render::Scene, Camera)>,
 }
@@ -66,7 +68,7 @@ impl Viewport {
             gpu,
             renderer,
             target: None,
-            egui_renderer: rs.renderer.clone(),
+            blit_layout: super::view_blit::install(rs),
             shown: None,
         }
     }
@@ -111,28 +113,13 @@ impl Viewport {
         {
             let target =
                 OffscreenTarget::with_format(&self.gpu, w, h, self.renderer.sample_count, FORMAT);
-            let mut egui_renderer = self.egui_renderer.write();
-            let id = match self.target.take() {
-                Some((_, id)) => {
-                    egui_renderer.update_egui_texture_from_wgpu_texture(
-                        &self.gpu.device,
-                        &target.view,
-                        wgpu::FilterMode::Linear,
-                        id,
-                    );
-                    id
-                }
-                None => egui_renderer.register_native_texture(
-                    &self.gpu.device,
-                    &target.view,
-                    wgpu::FilterMode::Linear,
-                ),
-            };
-            self.target = Some((target, id));
+            let binding =
+                super::view_blit::bind_texture(&self.gpu.device, &self.blit_layout, &target.view);
+            self.target = Some((target, binding));
             self.shown = None;
             framing.pending |= framing.auto;
         }
-        let Some((target, id)) = &self.target else {
+        let Some((target, binding)) = &self.target else {
             return;
         };
         if framing.pending {
@@ -156,7 +143,12 @@ impl Viewport {
             );
             self.shown = Some((scene.clone(), *camera));
         }
-        let response = ui.add(egui::Image::new((*id, size)).sense(Sense::click_and_drag()));
+        let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        ui.painter()
+            .add(eframe::egui_wgpu::Callback::new_paint_callback(
+                rect,
+                super::view_blit::ViewBlit(binding.clone()),
+            ));
         let delta = response.drag_delta();
         if response.dragged() && delta != egui::Vec2::ZERO {
             framing.auto = false;
