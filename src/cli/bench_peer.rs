@@ -21,6 +21,15 @@ const ARGS: [&str; 8] = [
     "28",
 ];
 const DURATION_S: f64 = 28.0;
+/// Excitation frequency of the experiment, Hz (in `ARGS`).
+const FREQUENCY_HZ: f64 = 0.5;
+
+/// The condensed model's default step for the experiment, s (what `simulate` steps with).
+fn default_dt_s() -> f64 {
+    let mut preset = acmlab::model::Preset::demonstrator();
+    preset.excitation.frequency_hz = FREQUENCY_HZ;
+    acmlab::sim::SimOptions::from_preset(&preset).time_step_s
+}
 
 /// Where the peer script is looked for when `--peer-script` is not given.
 pub fn default_peer_script() -> PathBuf {
@@ -78,10 +87,7 @@ pub fn run(script: &Path) -> anyhow::Result<()> {
     );
     println!(
         "{:<50} {:>10.3} {:>15.1}×",
-        &format!(
-            "acmlab stepping alone (dt = {} ms)",
-            1e3 * acmlab::sim::options::DEFAULT_DT_CONDENSED_S
-        ),
+        &format!("acmlab stepping alone (dt = {} ms)", 1e3 * default_dt_s()),
         DURATION_S / best_stepping.max(1e-9),
         best_stepping
     );

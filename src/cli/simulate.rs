@@ -45,8 +45,8 @@ pub struct NumericsArgs {
     /// Cell model: condensed (fast) or full (the paper's two-layer cell).
     #[arg(long, value_name = "MODEL")]
     pub cells: Option<CellFidelity>,
-    /// Time step, s (default: 4 ms condensed, 2 ms with hysteresis or the full cell; at least 20
-    /// steps per excitation period).
+    /// Time step, s (default condensed: 4 ms from 1 Hz up, coarser below, to 7 ms at 0.57 Hz and
+    /// less; 2 ms with hysteresis or the full cell; at least 20 steps per excitation period).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub dt: Option<f64>,
     /// Active cells per actuator (refinement of the MFC region; default 3).

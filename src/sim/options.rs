@@ -3,9 +3,18 @@
 
 use crate::model::{CellFidelity, Preset};
 
-/// Shipped time step of the condensed model, s (see the accuracy table in the README): the cap
-/// of the default, which also keeps at least 20 steps per excitation period.
+/// Shipped time step of the condensed model at 1 Hz and above, s (see the accuracy table in
+/// the README); never coarser than 20 steps per excitation period.
 pub const DEFAULT_DT_CONDENSED_S: f64 = 4.0e-3;
+/// Coarsest default step of the condensed model, s, taken for slow excitations (≤ 0.57 Hz).
+/// At 7 ms the 0.5-Hz burst and its free decay stay within 0.03° RMS of a 0.4-ms run and
+/// within 0.05° of the MuJoCo peer; the internal modes stay stable (the centring γ limits
+/// itself), and the numerical damping of the flap mode stays below 0.1 % of ζ.
+pub const COARSEST_DT_CONDENSED_S: f64 = 7.0e-3;
+/// Steps per excitation period the condensed model's default keeps between its 4-ms and 7-ms
+/// bounds: the forced response's error grows with f·dt (0.5 Hz at 7 ms is about as accurate
+/// as 1 Hz at 4 ms).
+pub const ACCURATE_STEPS_PER_PERIOD: f64 = 250.0;
 /// Cap of the condensed model's default step with the MFC's hysteresis on, s: the play
 /// operators put kinks into the stroke, and the energy ledger's midpoint rule needs the finer
 /// step to balance to 0.1 % (0.2 % at 4 ms).
@@ -61,20 +70,21 @@ impl SimOptions {
     /// The options a preset's `[simulation]` table asks for, with the shipped defaults.
     pub fn from_preset(preset: &Preset) -> Self {
         let fidelity = preset.simulation.cells;
-        let default_dt = match fidelity {
-            CellFidelity::Condensed if preset.hysteresis.is_active() => {
-                DEFAULT_DT_CONDENSED_HYSTERESIS_S
-            }
-            CellFidelity::Condensed => DEFAULT_DT_CONDENSED_S,
-            CellFidelity::Full => DEFAULT_DT_FULL_S,
-        };
-        // Never coarser than 20 steps per period of the highest excitation frequency (a chirp's
-        // end may be above its start).
+        // The highest excitation frequency (a chirp's end may be above its start).
         let e = &preset.excitation;
         let f_max = match (e.waveform, e.chirp_end_frequency_hz) {
             (crate::model::Waveform::Chirp, Some(f1)) => e.frequency_hz.max(f1),
             _ => e.frequency_hz,
         };
+        let default_dt = match fidelity {
+            CellFidelity::Condensed if preset.hysteresis.is_active() => {
+                DEFAULT_DT_CONDENSED_HYSTERESIS_S
+            }
+            CellFidelity::Condensed => (1.0 / (ACCURATE_STEPS_PER_PERIOD * f_max))
+                .clamp(DEFAULT_DT_CONDENSED_S, COARSEST_DT_CONDENSED_S),
+            CellFidelity::Full => DEFAULT_DT_FULL_S,
+        };
+        // Never coarser than 20 steps per period of the highest excitation frequency.
         let dt = preset
             .simulation
             .time_step_s

@@ -74,14 +74,15 @@ impl Simulation {
     pub(super) fn sample_row(&self) -> Vec<f64> {
         let layers = self.active_layers();
         let (x3, x4) = layers.first().copied().unwrap_or((0.0, 0.0));
-        let mut row = vec![
+        let mut row = Vec::with_capacity(self.recorder.columns().len());
+        row.extend([
             self.time_s,
             self.drive.reference_v(self.time_s),
             x3,
             x4,
             self.flap_angle_rad().to_degrees(),
             self.flap_rate_rad_s().to_degrees(),
-        ];
+        ]);
         for (x3, x4) in &layers {
             row.push(*x3);
             row.push(*x4);
