@@ -63,15 +63,17 @@ impl AtomicFile {
     }
 
     /// Flushes and renames the file into place.
+    ///
+    /// No fsync before the rename: it protects only against a power loss, and cost more than
+    /// half the run's own time for a 28-s CSV on ext4 (0.15 s of 0.39 s); the rename alone
+    /// keeps a failed or killed run from leaving a half-written file, and ext4 (`auto_da_alloc`)
+    /// and most file systems flush a file replaced by rename before the rename lands.
     pub fn commit(self) -> Result<(), OutputError> {
         let target = self.target;
         let temp = self
             .writer
             .into_inner()
             .map_err(|e| OutputError::new(&target, e.error()))?;
-        temp.as_file()
-            .sync_all()
-            .map_err(|e| OutputError::new(&target, e))?;
         temp.persist(&target)
             .map_err(|e| OutputError::new(&target, e.error))?;
         make_readable(&target);

@@ -46,6 +46,46 @@ fn number_after(text: &str, marker: &str) -> Option<f64> {
     num.parse().ok()
 }
 
+/// What one run of the peer printed: its real-time factor and the RMS difference to our CSV.
+struct PeerRun {
+    real_time_factor: f64,
+    rms_deg: Option<f64>,
+}
+
+/// Runs the peer once on `csv`; `Err` carries why it could not run (printed, not fatal).
+fn run_peer(script: &Path, csv: &Path) -> Result<PeerRun, String> {
+    let out = Command::new("python3")
+        .arg(script)
+        .args(["--duration", "28", "--compare"])
+        .arg(csv)
+        .output()
+        .map_err(|e| format!("python3: {e}"))?;
+    if !out.status.success() {
+        return Err(String::from_utf8_lossy(&out.stderr)
+            .lines()
+            .last()
+            .unwrap_or("failed")
+            .to_string());
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    let real_time_factor = number_after(&text, "real-time factor")
+        .ok_or_else(|| format!("the peer printed no real-time factor: {text}"))?;
+    let rms_deg = text
+        .split("RMS flap-angle difference")
+        .nth(1)
+        .and_then(|r| r.split(':').nth(1))
+        .and_then(|v| v.split_whitespace().next())
+        .and_then(|v| v.parse().ok());
+    Ok(PeerRun {
+        real_time_factor,
+        rms_deg,
+    })
+}
+
+/// Rounds of the comparison; acmlab and the peer alternate, so that a machine that slows down
+/// or speeds up in between affects both (the best of each is kept).
+const ROUNDS: usize = 3;
+
 /// Runs the comparison and prints the table.
 pub fn run(script: &Path) -> anyhow::Result<()> {
     let exe = std::env::current_exe().context("cannot find the acmlab executable")?;
@@ -53,7 +93,8 @@ pub fn run(script: &Path) -> anyhow::Result<()> {
     let csv = dir.path().join("acmlab.csv");
     let mut best_whole = f64::INFINITY;
     let mut best_stepping = 0.0f64;
-    for _ in 0..3 {
+    let mut peer: Result<PeerRun, String> = Err("not run".into());
+    for _ in 0..ROUNDS {
         let started = Instant::now();
         let out = Command::new(&exe)
             .arg("simulate")
@@ -74,9 +115,18 @@ pub fn run(script: &Path) -> anyhow::Result<()> {
         if let Some(rtf) = number_after(&text, "real-time factor") {
             best_stepping = best_stepping.max(rtf);
         }
+        match (run_peer(script, &csv), &peer) {
+            (Ok(new), Ok(old)) if new.real_time_factor <= old.real_time_factor => {}
+            (Ok(new), _) => peer = Ok(new),
+            (Err(e), Err(_)) => {
+                peer = Err(e);
+                break;
+            }
+            (Err(_), Ok(_)) => {}
+        }
     }
     println!(
-        "experiment: 750 V pulsating, 10 cycles at 0.5 Hz, then decay; {DURATION_S} s simulated"
+        "experiment: 750 V pulsating, 10 cycles at 0.5 Hz, then decay; {DURATION_S} s simulated; {ROUNDS} rounds, acmlab and the peer alternating, best of each"
     );
     println!("{:<50} {:>10} {:>16}", "", "wall (s)", "real-time factor");
     println!(
@@ -91,27 +141,12 @@ pub fn run(script: &Path) -> anyhow::Result<()> {
         DURATION_S / best_stepping.max(1e-9),
         best_stepping
     );
-    let peer = Command::new("python3")
-        .arg(script)
-        .args(["--duration", "28", "--compare"])
-        .arg(&csv)
-        .output();
     match peer {
-        Ok(out) if out.status.success() => {
-            let text = String::from_utf8_lossy(&out.stdout);
-            let rtf = number_after(&text, "real-time factor")
-                .ok_or_else(|| anyhow!("the peer printed no real-time factor: {text}"))?;
-            let rms = number_after(&text, "RMS flap-angle difference to");
-            let rms = rms.or_else(|| {
-                text.split("RMS flap-angle difference")
-                    .nth(1)
-                    .and_then(|r| r.split(':').nth(1))
-                    .and_then(|v| v.split_whitespace().next())
-                    .and_then(|v| v.parse().ok())
-            });
+        Ok(p) => {
+            let rtf = p.real_time_factor;
             println!(
                 "{:<50} {:>10.3} {:>15.1}×",
-                "MuJoCo peer stepping alone (dt = 1 ms, best of 3)",
+                "MuJoCo peer stepping alone (dt = 1 ms)",
                 DURATION_S / rtf,
                 rtf
             );
@@ -120,20 +155,13 @@ pub fn run(script: &Path) -> anyhow::Result<()> {
                 (DURATION_S / best_whole) / rtf,
                 best_stepping / rtf
             );
-            if let Some(rms) = rms {
+            if let Some(rms) = p.rms_deg {
                 println!("RMS flap-angle difference acmlab vs peer: {rms:.4}°");
             }
         }
-        Ok(out) => println!(
-            "MuJoCo peer: not run ({}); install it with `pip install mujoco numpy`",
-            String::from_utf8_lossy(&out.stderr)
-                .lines()
-                .last()
-                .unwrap_or("failed")
-        ),
-        Err(e) => println!(
-            "MuJoCo peer: not run (python3: {e}); install it with `pip install mujoco numpy`"
-        ),
+        Err(e) => {
+            println!("MuJoCo peer: not run ({e}); install it with `pip install mujoco numpy`")
+        }
     }
     Ok(())
 }
