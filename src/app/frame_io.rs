@@ -59,28 +59,35 @@ impl LabApp {
     /// With `--exit-after`: once the time is up, takes the screenshot (if asked), prints the
     /// frame rates and budget (if asked) and closes the window.
     pub(super) fn exit_when_due(&mut self, ctx: &egui::Context) {
-        if let Some(limit) = self.options.quit_after_s
-            && self.started.elapsed().as_secs_f64() > limit
+        let Some(limit) = self.options.quit_after_s else {
+            return;
+        };
+        let elapsed = self.started.elapsed().as_secs_f64();
+        if elapsed <= limit {
+            // A paused window stays idle until then (a repaint every frame kept a core busy).
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(limit - elapsed + 1e-3));
+            return;
+        }
+        // The exit screenshot and the close take a few more frames.
+        ctx.request_repaint();
+        if self.options.screenshot.is_some() && self.exit_screenshot == ExitScreenshot::NotYet {
+            self.exit_screenshot = ExitScreenshot::Requested;
+            self.request_screenshot(ctx);
+        } else if self.options.screenshot.is_none()
+            || self.exit_screenshot == ExitScreenshot::Saved
+            || self.started.elapsed().as_secs_f64() > limit + 5.0
         {
-            if self.options.screenshot.is_some() && self.exit_screenshot == ExitScreenshot::NotYet {
-                self.exit_screenshot = ExitScreenshot::Requested;
-                self.request_screenshot(ctx);
-            } else if self.options.screenshot.is_none()
-                || self.exit_screenshot == ExitScreenshot::Saved
-                || self.started.elapsed().as_secs_f64() > limit + 5.0
-            {
-                if !self.closing {
-                    self.closing = true;
-                    self.report_recording();
-                    if self.options.report_fps {
-                        for line in self.frame_rate.report() {
-                            println!("{line}");
-                        }
-                        println!("budget: {}", self.budget.line());
+            if !self.closing {
+                self.closing = true;
+                self.report_recording();
+                if self.options.report_fps {
+                    for line in self.frame_rate.report() {
+                        println!("{line}");
                     }
+                    println!("budget: {}", self.budget.line());
                 }
-                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
         }
     }
 }

@@ -338,11 +338,7 @@ impl eframe::App for LabApp {
         self.budget.view_ms =
             FrameBudget::blend(self.budget.view_ms, t_view.elapsed().as_secs_f64() * 1e3);
         self.exit_when_due(&ctx);
-        if self.state.playback.playing
-            || !done
-            || self.options.quit_after_s.is_some()
-            || mode_animation.is_some()
-        {
+        if self.state.playback.playing || !done || mode_animation.is_some() {
             ctx.request_repaint();
         }
     }
