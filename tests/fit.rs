@@ -28,17 +28,24 @@ fn gaussians(n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The measurement: the true run resampled at 100 Hz over 13 s of recording.
-fn make_measurement(dir: &Path) -> std::path::PathBuf {
-    let truth = dir.join("truth.csv");
+/// A recording as a tracker gives it: the true run (`excitation` flags) resampled at 100 Hz
+/// over `seconds`, started `shift` s before the burst, with a zero error `offset` and noise
+/// (`seed` picks it); samples 300–302 and 700 lost.
+struct Take<'a> {
+    name: &'a str,
+    excitation: [&'a str; 3],
+    seconds: f64,
+    shift: f64,
+    offset: f64,
+    seed: usize,
+}
+
+fn record(dir: &Path, take: &Take<'_>) -> std::path::PathBuf {
+    let truth = dir.join(format!("truth-{}", take.name));
     ok(acmlab()
-        .args([
-            "simulate",
-            "--frequency=1",
-            "--cycles=5",
-            "--voltage=750",
-            "--duration=12.3",
-        ])
+        .arg("simulate")
+        .args(take.excitation)
+        .arg(format!("--duration={}", take.seconds - take.shift + 0.1))
         .args(["--output-interval=0.01"])
         .arg(format!(
             "--set=actuator.passive_damping_grade={TRUE_DAMPING}"
@@ -60,20 +67,36 @@ fn make_measurement(dir: &Path) -> std::path::PathBuf {
         t.push(rec[it].parse::<f64>().expect("t"));
         y.push(rec[iy].parse::<f64>().expect("y"));
     }
-    let noise = gaussians(1300);
+    let n = (take.seconds * 100.0).round() as usize;
+    let noise = gaussians(n + take.seed);
     let mut text = String::from("time_s,angle_deg\n");
-    for (i, e) in noise.iter().enumerate() {
+    for (i, e) in noise[take.seed..].iter().enumerate() {
         let tr = i as f64 * 0.01;
         if [300, 301, 302, 700].contains(&i) {
             text.push_str(&format!("{tr:.2},NaN\n"));
             continue;
         }
-        let v = acmlab::analysis::measured::interpolate(&t, &y, (tr - SHIFT_S).max(0.0));
-        text.push_str(&format!("{tr:.2},{:.5}\n", v + OFFSET_DEG + NOISE_DEG * e));
+        let v = acmlab::analysis::measured::interpolate(&t, &y, (tr - take.shift).max(0.0));
+        text.push_str(&format!("{tr:.2},{:.5}\n", v + take.offset + NOISE_DEG * e));
     }
-    let path = dir.join("measured.csv");
+    let path = dir.join(take.name);
     std::fs::write(&path, text).expect("write");
     path
+}
+
+/// The measurement: the true run at 1 Hz resampled at 100 Hz over 13 s of recording.
+fn make_measurement(dir: &Path) -> std::path::PathBuf {
+    record(
+        dir,
+        &Take {
+            name: "measured.csv",
+            excitation: ["--frequency=1", "--cycles=5", "--voltage=750"],
+            seconds: 13.0,
+            shift: SHIFT_S,
+            offset: OFFSET_DEG,
+            seed: 0,
+        },
+    )
 }
 
 #[test]
@@ -272,4 +295,112 @@ fn the_fit_does_not_depend_on_its_step_and_multistart_finds_the_same_optimum() {
             "{key}: {va} with a step of 1e-3, {vb} with 1e-2 and three starts (std {std})"
         );
     }
+}
+
+#[test]
+fn two_recordings_fitted_jointly_give_back_the_keys_each_its_nuisances_and_a_held_out_one_is_predicted()
+ {
+    let dir = tempfile::tempdir().expect("tmp");
+    let first = make_measurement(dir.path());
+    let second = record(
+        dir.path(),
+        &Take {
+            name: "second.csv",
+            excitation: ["--frequency=2", "--cycles=5", "--voltage=600"],
+            seconds: 9.0,
+            shift: 0.3,
+            offset: -0.4,
+            seed: 1500,
+        },
+    );
+    let held_out = record(
+        dir.path(),
+        &Take {
+            name: "held-out.csv",
+            excitation: ["--frequency=0.5", "--cycles=3", "--voltage=750"],
+            seconds: 11.0,
+            shift: 0.5,
+            offset: 0.2,
+            seed: 3000,
+        },
+    );
+    let json = dir.path().join("fit.json");
+    let plot = dir.path().join("fit.png");
+    let out = ok(acmlab()
+        .args(["fit", "--measured"])
+        .arg(&first)
+        .arg("--measured")
+        .arg(format!(
+            "{}@frequency=2,cycles=5,voltage=600",
+            second.display()
+        ))
+        .arg("--validate")
+        .arg(format!("{}@frequency=0.5,cycles=3", held_out.display()))
+        .args(["--frequency=1", "--cycles=5", "--voltage=750"])
+        .args([
+            "--free",
+            "actuator.passive_damping_grade,actuator.d33_m_per_v",
+        ])
+        .arg("--json")
+        .arg(&json)
+        .arg("--plot")
+        .arg(&plot)
+        .output()
+        .expect("fit"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    for (key, truth) in [
+        ("actuator.passive_damping_grade", TRUE_DAMPING),
+        ("actuator.d33_m_per_v", TRUE_D33),
+    ] {
+        let value = v["parameters"][key]["value"].as_f64().expect("value");
+        assert!(
+            (value / truth - 1.0).abs() < 0.01,
+            "{key}: fitted {value}, true {truth}\n{out}"
+        );
+    }
+    let recordings = v["recordings"].as_array().expect("recordings");
+    assert_eq!(recordings.len(), 2, "{out}");
+    for (r, (shift, offset)) in recordings.iter().zip([(SHIFT_S, OFFSET_DEG), (0.3, -0.4)]) {
+        let (s, o) = (
+            r["time_shift_s"].as_f64().expect("shift"),
+            r["angle_offset_deg"].as_f64().expect("offset"),
+        );
+        assert!(
+            (s - shift).abs() < 0.01 && (o - offset).abs() < 0.03,
+            "{}: shift {s} (true {shift}), offset {o} (true {offset})",
+            r["label"]
+        );
+        let rms = r["rms_deg"].as_f64().expect("rms");
+        assert!(
+            (rms / NOISE_DEG - 1.0).abs() < 0.15,
+            "{}: RMS {rms}",
+            r["label"]
+        );
+    }
+    assert_eq!(
+        v["n"].as_u64(),
+        Some(1296 + 896),
+        "both recordings' samples"
+    );
+    let val = &v["validation"][0];
+    let (rms, start) = (
+        val["rms_deg"].as_f64().expect("rms"),
+        val["start_rms_deg"].as_f64().expect("start"),
+    );
+    assert!(
+        (rms / NOISE_DEG - 1.0).abs() < 0.15 && start > 3.0 * rms,
+        "held out: RMS {rms}° with the fitted keys, {start}° with the start keys\n{out}"
+    );
+    assert!(
+        (val["time_shift_s"].as_f64().expect("shift") - 0.5).abs() < 0.01,
+        "{val}"
+    );
+    assert!(out.contains("held out held-out.csv"), "{out}");
+    let img = image::open(&plot).expect("the plot decodes");
+    assert_eq!(
+        img.height(),
+        3 * 600,
+        "one panel per recording and per held-out one"
+    );
 }

@@ -9,7 +9,7 @@ use std::thread::JoinHandle;
 use egui::{RichText, Ui};
 
 use super::state::LabState;
-use crate::fit::{FitReport, FitSpec, FreeKey, Loss, Nuisance, fit};
+use crate::fit::{FitReport, FitSpec, FreeKey, Loss, Recording, fit};
 use crate::model::Override;
 use crate::study::StudyBase;
 
@@ -87,11 +87,13 @@ impl FitPanel {
             crate::fit::problem::initial_time_shift(&s.preset, &base, measured)
         };
         let spec = FitSpec {
-            base,
+            recordings: vec![Recording::new(
+                "the imported measurement",
+                base,
+                measured.clone(),
+                shift,
+            )],
             keys,
-            time_shift_s: Nuisance::Free(shift),
-            angle_offset_deg: Nuisance::Free(0.0),
-            measured: measured.clone(),
             loss: Loss::Squares,
             jobs: std::thread::available_parallelism().map_or(1, |n| n.get()),
             cancel: Some(cancel.clone()),

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use acmlab::analysis::measured::load_measured;
-use acmlab::fit::{FitReport, FitSpec, FreeKey, Loss, Nuisance, fit};
+use acmlab::fit::{FitReport, FitSpec, FittedValue, FreeKey, Loss, Nuisance, fit};
 use anyhow::anyhow;
 
 use super::InputError;
@@ -14,9 +14,17 @@ use super::simulate::NumericsArgs;
 #[derive(clap::Args, Debug)]
 pub struct FitArgs {
     /// The measured flap angle: CSV of time (s) and angle (°), as `compare` reads it; NaN or
-    /// empty angles (the tracker lost the marker) are left out.
-    #[arg(long, value_name = "FILE")]
-    measured: PathBuf,
+    /// empty angles (the tracker lost the marker) are left out. Repeat it to fit several
+    /// recordings jointly (the keys shared, each recording with its own time shift and angle
+    /// offset); one taken with another excitation than the flags' says so after an @:
+    /// `run2.csv@frequency=2,cycles=5,voltage=600` (also `waveform=sine`, `shift=S` and
+    /// `offset=DEG` to hold its nuisances).
+    #[arg(long, value_name = "FILE[@K=V,…]", required = true)]
+    measured: Vec<String>,
+    /// A recording held out of the fit (same form as --measured): predicted with the start
+    /// and with the fitted keys, only its own time shift and angle offset estimated.
+    #[arg(long, value_name = "FILE[@K=V,…]")]
+    validate: Vec<String>,
     /// The preset keys to fit, e.g. actuator.passive_damping_grade,actuator.d33_m_per_v.
     #[arg(long, value_name = "KEY,…", value_delimiter = ',', required = true)]
     free: Vec<String>,
@@ -65,8 +73,100 @@ fn input(e: impl std::fmt::Display) -> anyhow::Error {
     InputError(anyhow!("{e}")).into()
 }
 
+/// A `--measured` or `--validate` argument: the file and its `K=V` pairs.
+fn split_recording_arg(text: &str) -> (PathBuf, Vec<(String, String)>) {
+    // A file whose own name has an @ is taken whole.
+    if std::path::Path::new(text).exists() {
+        return (PathBuf::from(text), Vec::new());
+    }
+    match text.rsplit_once('@') {
+        Some((file, pairs)) => (
+            PathBuf::from(file),
+            pairs
+                .split(',')
+                .filter(|p| !p.trim().is_empty())
+                .map(|p| match p.split_once('=') {
+                    Some((k, v)) => (k.trim().to_string(), v.trim().to_string()),
+                    None => (p.trim().to_string(), String::new()),
+                })
+                .collect(),
+        ),
+        None => (PathBuf::from(text), Vec::new()),
+    }
+}
+
+/// The recording of a `--measured`/`--validate` argument `text`, on `base` with its own
+/// excitation pairs; its nuisances held where its pairs or `held` (the global --time-shift,
+/// --angle-offset) say, else estimated (the time shift from the best overlay of the start
+/// model).
+fn recording(
+    flag: &str,
+    text: &str,
+    base: &acmlab::study::StudyBase,
+    held: (Option<f64>, Option<f64>),
+) -> anyhow::Result<(acmlab::fit::Recording, PathBuf)> {
+    use acmlab::model::Override;
+    let (path, pairs) = split_recording_arg(text);
+    let measured = load_measured(&path).map_err(input)?;
+    let mut base = base.clone();
+    let (mut shift, mut offset) = held;
+    for (k, v) in &pairs {
+        let number = || {
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| input(format!("{flag} {text}: {k}={v} is not a number")))
+        };
+        match k.as_str() {
+            "frequency" => base
+                .typed
+                .push(Override::float("excitation.frequency_hz", number()?)),
+            "voltage" => base
+                .typed
+                .push(Override::float("excitation.voltage_amplitude_v", number()?)),
+            "cycles" => {
+                let n = v.parse::<i64>().map_err(|_| {
+                    input(format!("{flag} {text}: cycles={v} is not a whole number"))
+                })?;
+                base.typed.push(Override::integer("excitation.cycles", n));
+            }
+            "waveform" => base.typed.push(Override::text("excitation.waveform", v)),
+            "shift" => shift = Some(number()?),
+            "offset" => offset = Some(number()?),
+            _ => {
+                return Err(input(format!(
+                    "{flag} {text}: unknown {k:?}; allowed after @: frequency, voltage, cycles, waveform, shift, offset"
+                )));
+            }
+        }
+    }
+    let preset = base
+        .preset_at(&[], &[])
+        .map_err(|e| input(format!("{flag} {text}: {e}")))?;
+    let label = path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    );
+    let time_shift_s = match shift {
+        Some(s) => Nuisance::Fixed(s),
+        None => Nuisance::Free(acmlab::fit::problem::initial_time_shift(
+            &preset, &base, &measured,
+        )),
+    };
+    let angle_offset_deg = offset.map_or(Nuisance::Free(0.0), Nuisance::Fixed);
+    Ok((
+        acmlab::fit::Recording {
+            label,
+            base,
+            measured,
+            time_shift_s,
+            angle_offset_deg,
+        },
+        path,
+    ))
+}
+
 pub fn run(args: FitArgs) -> anyhow::Result<()> {
-    let measured = load_measured(&args.measured).map_err(input)?;
     let json = args
         .json
         .as_deref()
@@ -135,26 +235,25 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         }
         (k.lower, k.upper) = (lo, hi);
     }
-    // A start for the time shift: the shift that best lays the start model over the data.
-    let time_shift_s = match args.time_shift {
-        Some(s) => Nuisance::Fixed(s),
-        None => Nuisance::Free(acmlab::fit::problem::initial_time_shift(
-            &preset, &base, &measured,
-        )),
-    };
-    let angle_offset_deg = args
-        .angle_offset
-        .map_or(Nuisance::Free(0.0), Nuisance::Fixed);
+    let held = (args.time_shift, args.angle_offset);
+    let mut recordings = Vec::new();
+    let mut paths = Vec::new();
+    for text in &args.measured {
+        let (r, p) = recording("--measured", text, &base, held)?;
+        recordings.push(r);
+        paths.push(p);
+    }
+    let mut holdouts = Vec::new();
+    for text in &args.validate {
+        holdouts.push(recording("--validate", text, &base, held)?);
+    }
     let jobs = args
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .clamp(1, 256);
     let spec = FitSpec {
-        base,
+        recordings,
         keys,
-        time_shift_s,
-        angle_offset_deg,
-        measured,
         loss: args.huber.map_or(Loss::Squares, Loss::Huber),
         jobs,
         cancel: None,
@@ -164,20 +263,47 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         fd_step: args.fd_step,
     };
     eprintln!(
-        "fitting {} to {} ({} samples) …",
+        "fitting {} to {} …",
         spec.keys
             .iter()
             .map(|k| k.key.as_str())
             .collect::<Vec<_>>()
             .join(", "),
-        args.measured.display(),
-        spec.measured.t_s.len()
+        spec.recordings
+            .iter()
+            .map(|r| format!("{} ({} samples)", r.label, r.measured.t_s.len()))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     let report = fit(&spec).map_err(|e| match e {
         acmlab::fit::FitError::Input(m) => input(m),
         acmlab::fit::FitError::Failed(m) => anyhow!("{m}"),
     })?;
     print_report(&report);
+    let mut validations = Vec::new();
+    for (holdout, _) in &holdouts {
+        let v = acmlab::fit::validate(&spec, &report, holdout).map_err(|e| match e {
+            acmlab::fit::FitError::Input(m) => input(m),
+            acmlab::fit::FitError::Failed(m) => anyhow!("validation on {}: {m}", holdout.label),
+        })?;
+        println!(
+            "held out {}: RMS {:.4}° with the fitted keys (start keys {:.4}°), max {:.4}°, n = {}; its time shift {:.4} s, angle offset {:.4}°",
+            v.label,
+            v.rms_deg,
+            v.start_rms_deg,
+            v.max_abs_deg,
+            v.n,
+            v.time_shift_s,
+            v.angle_offset_deg
+        );
+        if v.rms_deg >= v.start_rms_deg {
+            eprintln!(
+                "warning: the fitted keys predict {} no better than the start (RMS {:.4}° against {:.4}°): the fit may not carry over to that excitation",
+                v.label, v.rms_deg, v.start_rms_deg
+            );
+        }
+        validations.push(v);
+    }
     if let Some(file) = json {
         let doc = serde_json::json!({
             "parameters": report.parameters.iter().map(|p| (p.key.clone(), serde_json::json!({"start": p.start, "value": p.value, "std": finite_or_null(p.std)}))).collect::<serde_json::Map<_, _>>(),
@@ -200,11 +326,31 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
             "starts_at_best": report.starts.1,
             "wall_time_s": report.wall_time_s,
             "warnings": report.warnings,
+            "recordings": report.recordings.iter().map(|r| serde_json::json!({
+                "label": r.label,
+                "n": r.n,
+                "time_shift_s": r.time_shift_s.value,
+                "time_shift_std_s": finite_or_null(r.time_shift_s.std),
+                "angle_offset_deg": r.angle_offset_deg.value,
+                "angle_offset_std_deg": finite_or_null(r.angle_offset_deg.std),
+                "rms_deg": r.rms_deg,
+                "max_abs_deg": r.max_abs_deg,
+                "start_rms_deg": r.start_rms_deg,
+            })).collect::<Vec<_>>(),
+            "validation": validations.iter().map(|v| serde_json::json!({
+                "label": v.label,
+                "n": v.n,
+                "rms_deg": v.rms_deg,
+                "start_rms_deg": v.start_rms_deg,
+                "max_abs_deg": v.max_abs_deg,
+                "time_shift_s": v.time_shift_s,
+                "angle_offset_deg": v.angle_offset_deg,
+            })).collect::<Vec<_>>(),
         });
         file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
     }
     if let Some(file) = out_preset {
-        file.write_all_and_commit(calibrated_preset(&preset, &report, &args.measured)?.as_bytes())?;
+        file.write_all_and_commit(calibrated_preset(&preset, &report, &paths)?.as_bytes())?;
         println!(
             "calibrated preset → {}",
             args.out_preset
@@ -213,7 +359,36 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         );
     }
     if let Some(p) = &args.plot {
-        let img = acmlab::view::study_chart::fit_chart(&report.curves, 1000, 800);
+        use acmlab::view::study_chart::{fit_chart_titled, stack_vertically};
+        let several = report.recordings.len() + validations.len() > 1;
+        let height = if several { 600 } else { 800 };
+        let mut panels: Vec<_> = report
+            .recordings
+            .iter()
+            .map(|r| {
+                let title = if several {
+                    format!(
+                        "{}: measured, start and fitted (RMS {:.3}°)",
+                        r.label, r.rms_deg
+                    )
+                } else {
+                    "measured, start and fitted flap angle".to_string()
+                };
+                fit_chart_titled(&r.curves, &title, 1000, height)
+            })
+            .collect();
+        panels.extend(validations.iter().map(|v| {
+            fit_chart_titled(
+                &v.curves,
+                &format!(
+                    "{} (held out): predicted with the fitted keys (RMS {:.3}°)",
+                    v.label, v.rms_deg
+                ),
+                1000,
+                height,
+            )
+        }));
+        let img = stack_vertically(&panels);
         acmlab::view::frame_sinks::write_png(p, &img)?;
         println!("plot → {}", p.display());
     }
@@ -231,11 +406,22 @@ fn finite_or_null(v: f64) -> serde_json::Value {
 fn print_report(r: &FitReport) {
     println!("| parameter | start | fitted | std |");
     println!("|---|---|---|---|");
-    for p in r
-        .parameters
+    let several = r.recordings.len() > 1;
+    let nuisances: Vec<FittedValue> = r
+        .recordings
         .iter()
-        .chain([&r.time_shift_s, &r.angle_offset_deg])
-    {
+        .flat_map(|rec| {
+            [&rec.time_shift_s, &rec.angle_offset_deg].map(|v| FittedValue {
+                key: if several {
+                    format!("{} [{}]", v.key, rec.label)
+                } else {
+                    v.key.clone()
+                },
+                ..v.clone()
+            })
+        })
+        .collect();
+    for p in r.parameters.iter().chain(&nuisances) {
         let std = if !p.free {
             "held".to_string()
         } else if p.std.is_finite() {
@@ -258,6 +444,14 @@ fn print_report(r: &FitReport) {
         r.wall_time_s,
         r.termination
     );
+    if several {
+        for rec in &r.recordings {
+            println!(
+                "  {}: RMS {:.4}° (start {:.4}°), max {:.4}°, n = {}",
+                rec.label, rec.rms_deg, rec.start_rms_deg, rec.max_abs_deg, rec.n
+            );
+        }
+    }
     if r.estimated.len() > 1 {
         println!("correlation ({}):", r.estimated.join(", "));
         for row in &r.correlation {
@@ -280,14 +474,27 @@ fn print_report(r: &FitReport) {
 fn calibrated_preset(
     preset: &acmlab::model::Preset,
     r: &FitReport,
-    measured: &std::path::Path,
+    measured: &[PathBuf],
 ) -> anyhow::Result<String> {
-    let bytes = std::fs::read(measured).unwrap_or_default();
-    let hash = acmlab::study::table::fnv1a(&bytes);
-    let (t0, t1) = (
-        r.curves.first().map_or(0.0, |c| c.0),
-        r.curves.last().map_or(0.0, |c| c.0),
-    );
+    let sources: Vec<String> = measured
+        .iter()
+        .zip(&r.recordings)
+        .map(|(path, rec)| {
+            let bytes = std::fs::read(path).unwrap_or_default();
+            let hash = acmlab::study::table::fnv1a(&bytes);
+            let (t0, t1) = (
+                rec.curves.first().map_or(0.0, |c| c.0),
+                rec.curves.last().map_or(0.0, |c| c.0),
+            );
+            format!(
+                "{} (FNV-1a {hash:016x}, samples at {t0} … {t1} s, time shift {:.4} s, angle offset {:.4}°)",
+                path.display(),
+                rec.time_shift_s.value,
+                rec.angle_offset_deg.value
+            )
+        })
+        .collect();
+    let names: Vec<String> = measured.iter().map(|p| p.display().to_string()).collect();
     let mut p = preset.clone();
     let mut table: toml::Table = p.to_toml_string().parse()?;
     for f in &r.parameters {
@@ -305,11 +512,9 @@ fn calibrated_preset(
     p = acmlab::model::load::from_toml_str(&toml::to_string(&table)?, "<calibrated>", &[])
         .map_err(|e| anyhow!("the calibrated preset is invalid: {}", e.lines().join("; ")))?;
     let mut text = format!(
-        "# Calibrated by acmlab fit from {} (FNV-1a {hash:016x}, samples at {t0} … {t1} s): RMS {:.4}°, time shift {:.4} s, angle offset {:.4}°.\n",
-        measured.display(),
+        "# Calibrated by acmlab fit from {}: RMS {:.4}°.\n",
+        sources.join("; "),
         r.rms_deg,
-        r.time_shift_s.value,
-        r.angle_offset_deg.value
     );
     let body = p.to_toml_string();
     let mut section = String::new();
@@ -329,7 +534,7 @@ fn calibrated_preset(
         if let Some(f) = tag {
             text.push_str(&format!(
                 "  # [fitted: {}, ±{}]",
-                measured.display(),
+                names.join(" + "),
                 if f.std.is_finite() {
                     format!("{:.3e}", f.std)
                 } else {

@@ -9,5 +9,7 @@
 pub mod problem;
 pub mod report;
 
-pub use problem::{FitError, FitSpec, FreeKey, Loss, Nuisance, fit};
-pub use report::{FitReport, FittedValue};
+pub use problem::{
+    FitError, FitSpec, FreeKey, Loss, Nuisance, Recording, Validation, fit, validate,
+};
+pub use report::{FitReport, FittedValue, RecordingFit};

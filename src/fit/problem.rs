@@ -64,18 +64,52 @@ pub enum Loss {
     Huber(f64),
 }
 
-/// What to fit.
-pub struct FitSpec {
-    /// The preset, excitation and numerics every run shares.
+/// One measured recording and the excitation it was taken with.
+#[derive(Clone, Debug)]
+pub struct Recording {
+    /// Its name in the report (the file name).
+    pub label: String,
+    /// The preset, excitation and numerics of its runs (the free keys are set on top).
     pub base: StudyBase,
-    /// The free keys.
-    pub keys: Vec<FreeKey>,
+    /// The measurement (NaN angles are samples where the tracker lost the marker: masked).
+    pub measured: Measured,
     /// Recording time at which the burst starts, s (model time = recording time − shift).
     pub time_shift_s: Nuisance,
     /// The tracker's zero error, ° (measured − model).
     pub angle_offset_deg: Nuisance,
-    /// The measurement (NaN angles are samples where the tracker lost the marker: masked).
-    pub measured: Measured,
+}
+
+impl Recording {
+    /// A recording of `measured` taken with `base`'s excitation, both nuisances estimated from
+    /// a shift of `time_shift_s` and an offset of 0.
+    pub fn new(label: &str, base: StudyBase, measured: Measured, time_shift_s: f64) -> Self {
+        Self {
+            label: label.to_string(),
+            base,
+            measured,
+            time_shift_s: Nuisance::Free(time_shift_s),
+            angle_offset_deg: Nuisance::Free(0.0),
+        }
+    }
+
+    fn usable_samples(&self) -> Vec<(f64, f64)> {
+        self.measured
+            .t_s
+            .iter()
+            .zip(&self.measured.angle_deg)
+            .filter(|(t, y)| t.is_finite() && y.is_finite())
+            .map(|(t, y)| (*t, *y))
+            .collect()
+    }
+}
+
+/// What to fit.
+pub struct FitSpec {
+    /// The recordings fitted jointly (at least one): the free keys are shared, each recording
+    /// has its own time shift and angle offset.
+    pub recordings: Vec<Recording>,
+    /// The free keys.
+    pub keys: Vec<FreeKey>,
     /// Loss on the residuals.
     pub loss: Loss,
     /// Runs of a Jacobian in parallel.
@@ -90,6 +124,46 @@ pub struct FitSpec {
     pub seed: u64,
     /// Relative finite-difference step in the unbounded space (default [`FD_STEP`]).
     pub fd_step: f64,
+}
+
+impl FitSpec {
+    /// A fit of `keys` to one recording, with the defaults of the command line (least squares,
+    /// one start, all cores, the default step).
+    pub fn single(recording: Recording, keys: Vec<FreeKey>) -> Self {
+        Self {
+            recordings: vec![recording],
+            keys,
+            loss: Loss::Squares,
+            jobs: std::thread::available_parallelism().map_or(1, |n| n.get()),
+            cancel: None,
+            progress: None,
+            starts: 1,
+            seed: 1,
+            fd_step: FD_STEP,
+        }
+    }
+
+    /// Names of the estimated parameters in the solver's order: the keys, then per recording
+    /// its free nuisances (suffixed with the recording's label when there are several).
+    pub fn parameter_names(&self) -> Vec<String> {
+        let mut names: Vec<String> = self.keys.iter().map(|k| k.key.clone()).collect();
+        let several = self.recordings.len() > 1;
+        for r in &self.recordings {
+            for (n, name) in [
+                (r.time_shift_s, "time_shift_s"),
+                (r.angle_offset_deg, "angle_offset_deg"),
+            ] {
+                if n.is_free() {
+                    names.push(if several {
+                        format!("{name} [{}]", r.label)
+                    } else {
+                        name.to_string()
+                    });
+                }
+            }
+        }
+        names
+    }
 }
 
 /// The model curve of one run: times, s, and flap angles, °.
@@ -172,13 +246,17 @@ pub fn to_unbounded(p: f64, lower: f64, upper: f64) -> f64 {
 /// Relative finite-difference step in the unbounded space.
 pub const FD_STEP: f64 = 1e-3;
 
-/// The problem the LM solver sees: parameters u (keys unbounded, then the free nuisances).
+/// Model curves already run, keyed by (recording, the free keys' bits).
+type CurveCache = HashMap<(usize, Vec<u64>), Option<Curve>>;
+
+/// The problem the LM solver sees: parameters u (keys unbounded, then each recording's free
+/// nuisances); residuals of all recordings one after the other.
 struct Problem<'a> {
     spec: &'a FitSpec,
-    /// Measured samples used (finite angle).
-    samples: Vec<(f64, f64)>,
+    /// Measured samples used (finite angle), per recording.
+    samples: Vec<Vec<(f64, f64)>>,
     u: DVector<f64>,
-    cache: RefCell<HashMap<Vec<u64>, Option<Curve>>>,
+    cache: RefCell<CurveCache>,
     runs: RefCell<usize>,
 }
 
@@ -192,7 +270,8 @@ impl Problem<'_> {
             .collect()
     }
 
-    fn nuisances_at(&self, u: &[f64]) -> (f64, f64) {
+    /// (time shift, angle offset) of every recording at `u`.
+    fn nuisances_at(&self, u: &[f64]) -> Vec<(f64, f64)> {
         let mut i = self.spec.keys.len();
         let mut take = |n: Nuisance| {
             if n.is_free() {
@@ -202,35 +281,60 @@ impl Problem<'_> {
                 n.value()
             }
         };
-        let shift = take(self.spec.time_shift_s);
-        let offset = take(self.spec.angle_offset_deg);
-        (shift, offset)
+        self.spec
+            .recordings
+            .iter()
+            .map(|r| {
+                let shift = take(r.time_shift_s);
+                let offset = take(r.angle_offset_deg);
+                (shift, offset)
+            })
+            .collect()
     }
 
-    /// The model curves for several key vectors (runs not cached yet in parallel).
-    fn curves(&self, key_sets: &[Vec<f64>], duration_s: f64) -> Vec<Option<Curve>> {
-        let todo: Vec<&Vec<f64>> = key_sets
+    /// Column of each recording's free (shift, offset) in the Jacobian.
+    fn nuisance_columns(&self) -> Vec<(Option<usize>, Option<usize>)> {
+        let mut col = self.spec.keys.len();
+        let mut next = |free: bool| {
+            free.then(|| {
+                col += 1;
+                col - 1
+            })
+        };
+        self.spec
+            .recordings
             .iter()
-            .filter(|k| !self.cache.borrow().contains_key(&bits(k)))
-            .collect();
+            .map(|r| {
+                let s = next(r.time_shift_s.is_free());
+                let o = next(r.angle_offset_deg.is_free());
+                (s, o)
+            })
+            .collect()
+    }
+
+    /// The model curves for several key vectors, one per recording each (runs not cached yet
+    /// in parallel); `durations` per recording, s.
+    fn curves(&self, key_sets: &[Vec<f64>], durations: &[f64]) -> Vec<Vec<Option<Curve>>> {
+        let mut todo: Vec<(usize, &Vec<f64>)> = Vec::new();
+        for k in key_sets {
+            for r in 0..self.spec.recordings.len() {
+                let key = (r, bits(k));
+                if !self.cache.borrow().contains_key(&key) && !todo.contains(&(r, k)) {
+                    todo.push((r, k));
+                }
+            }
+        }
         let spec = self.spec;
-        let results: Vec<(Vec<u64>, Option<Curve>)> = std::thread::scope(|s| {
-            let chunks: Vec<Vec<&Vec<f64>>> = (0..spec.jobs.max(1))
+        let jobs = spec.jobs.max(1);
+        let results: Vec<_> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..jobs)
                 .map(|j| {
-                    todo.iter()
-                        .skip(j)
-                        .step_by(spec.jobs.max(1))
-                        .copied()
-                        .collect()
-                })
-                .collect();
-            let handles: Vec<_> = chunks
-                .into_iter()
-                .map(|chunk| {
+                    let chunk: Vec<(usize, &Vec<f64>)> =
+                        todo.iter().skip(j).step_by(jobs).copied().collect();
                     s.spawn(move || {
                         chunk
                             .into_iter()
-                            .map(|k| (bits(k), run(spec, k, duration_s)))
+                            .map(|(r, k)| ((r, bits(k)), run(spec, r, k, durations[r])))
                             .collect::<Vec<_>>()
                     })
                 })
@@ -247,13 +351,24 @@ impl Problem<'_> {
         }
         key_sets
             .iter()
-            .map(|k| cache.get(&bits(k)).cloned().flatten())
+            .map(|k| {
+                (0..spec.recordings.len())
+                    .map(|r| cache.get(&(r, bits(k))).cloned().flatten())
+                    .collect()
+            })
             .collect()
     }
 
-    fn duration_s(&self, shift: f64) -> f64 {
-        let last = self.samples.last().map_or(1.0, |s| s.0);
-        (last - shift + 0.05).max(0.1)
+    /// Simulated time each recording needs at these nuisances, s.
+    fn durations_s(&self, nuisances: &[(f64, f64)]) -> Vec<f64> {
+        self.samples
+            .iter()
+            .zip(nuisances)
+            .map(|(samples, &(shift, _))| {
+                let last = samples.last().map_or(1.0, |s| s.0);
+                (last - shift + 0.05).max(0.1)
+            })
+            .collect()
     }
 
     /// Residuals (model + offset − measured) at `u`, with the loss applied, and the weights
@@ -275,11 +390,22 @@ impl Problem<'_> {
         }
     }
 
-    fn raw_residuals(&self, curve: &Curve, shift: f64, offset: f64) -> Vec<f64> {
-        self.samples
-            .iter()
-            .map(|&(t, y)| curve.at(t - shift) + offset - y)
-            .collect()
+    /// Raw residuals of all recordings, one after the other (None if a run failed).
+    fn raw_residuals(
+        &self,
+        curves: &[Option<Curve>],
+        nuisances: &[(f64, f64)],
+    ) -> Option<Vec<f64>> {
+        let mut out = Vec::new();
+        for ((samples, curve), &(shift, offset)) in self.samples.iter().zip(curves).zip(nuisances) {
+            let curve = curve.as_ref()?;
+            out.extend(
+                samples
+                    .iter()
+                    .map(|&(t, y)| curve.at(t - shift) + offset - y),
+            );
+        }
+        Some(out)
     }
 }
 
@@ -287,8 +413,9 @@ fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }
 
-/// One run of the model with the free keys at `values` (None once cancelled).
-fn run(spec: &FitSpec, values: &[f64], duration_s: f64) -> Option<Curve> {
+/// One run of the model of recording `recording` with the free keys at `values` (None once
+/// cancelled).
+fn run(spec: &FitSpec, recording: usize, values: &[f64], duration_s: f64) -> Option<Curve> {
     use std::sync::atomic::Ordering;
     if spec
         .cancel
@@ -309,8 +436,9 @@ fn run(spec: &FitSpec, values: &[f64], duration_s: f64) -> Option<Curve> {
         })
         .collect();
     let levels: Vec<Level> = values.iter().map(|&v| Level::Number(v)).collect();
-    let preset = spec.base.preset_at(&factors, &levels).ok()?;
-    let options = spec.base.options(&preset);
+    let base = &spec.recordings.get(recording)?.base;
+    let preset = base.preset_at(&factors, &levels).ok()?;
+    let options = base.options(&preset);
     let mut sim = crate::sim::Simulation::with_options(&preset, options).ok()?;
     sim.run_until(duration_s).ok()?;
     let rec = sim.recorder();
@@ -335,19 +463,19 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 
     fn residuals(&self) -> Option<DVector<f64>> {
         let u = self.u.as_slice();
-        let (shift, offset) = self.nuisances_at(u);
-        let curve = self
-            .curves(&[self.keys_at(u)], self.duration_s(shift))
-            .pop()??;
-        let raw = self.raw_residuals(&curve, shift, offset);
+        let nuisances = self.nuisances_at(u);
+        let curves = self
+            .curves(&[self.keys_at(u)], &self.durations_s(&nuisances))
+            .pop()?;
+        let raw = self.raw_residuals(&curves, &nuisances)?;
         Some(DVector::from_vec(self.weighted(&raw).0))
     }
 
     fn jacobian(&self) -> Option<DMatrix<f64>> {
         let u = self.u.as_slice().to_vec();
-        let (shift, offset) = self.nuisances_at(&u);
+        let nuisances = self.nuisances_at(&u);
         let nk = self.spec.keys.len();
-        let duration = self.duration_s(shift);
+        let durations = self.durations_s(&nuisances);
         let mut sets = vec![self.keys_at(&u)];
         let steps: Vec<f64> = (0..nk)
             .map(|j| self.spec.fd_step * u[j].abs().max(1.0))
@@ -357,31 +485,36 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
             v[j] += steps[j];
             sets.push(self.keys_at(&v));
         }
-        let curves = self.curves(&sets, duration);
-        let base = curves[0].as_ref()?;
-        let raw = self.raw_residuals(base, shift, offset);
+        let curves = self.curves(&sets, &durations);
+        let raw = self.raw_residuals(&curves[0], &nuisances)?;
         let (_, w) = self.weighted(&raw);
-        let n = self.samples.len();
+        let n = raw.len();
         let np = self.u.len();
         let mut jac = DMatrix::zeros(n, np);
         for j in 0..nk {
-            let c = curves[j + 1].as_ref()?;
-            let r = self.raw_residuals(c, shift, offset);
+            let r = self.raw_residuals(&curves[j + 1], &nuisances)?;
             for i in 0..n {
                 jac[(i, j)] = w[i] * (r[i] - raw[i]) / steps[j];
             }
         }
-        let mut col = nk;
-        if self.spec.time_shift_s.is_free() {
-            for (i, &(t, _)) in self.samples.iter().enumerate() {
-                jac[(i, col)] = -w[i] * base.slope(t - shift);
+        let mut row = 0;
+        for (((samples, curve), &(shift, _)), (shift_col, offset_col)) in self
+            .samples
+            .iter()
+            .zip(&curves[0])
+            .zip(&nuisances)
+            .zip(self.nuisance_columns())
+        {
+            let curve = curve.as_ref()?;
+            for (i, &(t, _)) in samples.iter().enumerate() {
+                if let Some(c) = shift_col {
+                    jac[(row + i, c)] = -w[row + i] * curve.slope(t - shift);
+                }
+                if let Some(c) = offset_col {
+                    jac[(row + i, c)] = w[row + i];
+                }
             }
-            col += 1;
-        }
-        if self.spec.angle_offset_deg.is_free() {
-            for i in 0..n {
-                jac[(i, col)] = w[i];
-            }
+            row += samples.len();
         }
         Some(jac)
     }
@@ -390,22 +523,31 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 /// Fits `spec`.
 pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     let started = Instant::now();
-    let samples: Vec<(f64, f64)> = spec
-        .measured
-        .t_s
+    if spec.recordings.is_empty() {
+        return Err(FitError::Input("a fit needs at least one recording".into()));
+    }
+    let samples: Vec<Vec<(f64, f64)>> = spec
+        .recordings
         .iter()
-        .zip(&spec.measured.angle_deg)
-        .filter(|(t, y)| t.is_finite() && y.is_finite())
-        .map(|(t, y)| (*t, *y))
+        .map(Recording::usable_samples)
         .collect();
-    let np = spec.keys.len()
-        + usize::from(spec.time_shift_s.is_free())
-        + usize::from(spec.angle_offset_deg.is_free());
-    if samples.len() < (4 * np).max(20) {
+    let np = spec.parameter_names().len();
+    let n: usize = samples.iter().map(Vec::len).sum();
+    if n < (4 * np).max(20) {
         return Err(FitError::Input(format!(
-            "the measurement has {} usable samples: a fit of {np} parameters needs at least {}",
-            samples.len(),
+            "the measurement has {n} usable samples: a fit of {np} parameters needs at least {}",
             (4 * np).max(20)
+        )));
+    }
+    if let Some((r, _)) = spec
+        .recordings
+        .iter()
+        .zip(&samples)
+        .find(|(_, s)| s.len() < 10)
+    {
+        return Err(FitError::Input(format!(
+            "{}: fewer than 10 usable samples",
+            r.label
         )));
     }
     for k in &spec.keys {
@@ -423,11 +565,12 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
         .iter()
         .map(|k| to_unbounded(k.start, k.lower, k.upper))
         .collect();
-    if spec.time_shift_s.is_free() {
-        u0.push(spec.time_shift_s.value());
-    }
-    if spec.angle_offset_deg.is_free() {
-        u0.push(spec.angle_offset_deg.value());
+    for r in &spec.recordings {
+        for n in [r.time_shift_s, r.angle_offset_deg] {
+            if n.is_free() {
+                u0.push(n.value());
+            }
+        }
     }
     let problem = Problem {
         spec,
@@ -441,7 +584,7 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
         .ok_or_else(|| FitError::Failed("the model cannot run at the start values".into()))?;
     let start_u = u0.clone();
     let mut starts = vec![u0];
-    if spec.starts > 1 {
+    if spec.starts > 1 && !spec.keys.is_empty() {
         let factors: Vec<Factor> = spec
             .keys
             .iter()
@@ -510,32 +653,116 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     if cancelled {
         return Err(FitError::Failed("the fit was cancelled".into()));
     }
-    let (Some(jac), Some(residuals)) = (jac, residuals) else {
+    let (Some(jac), Some(_)) = (jac, residuals) else {
         return Err(FitError::Failed(format!(
             "the fit did not converge ({lm_termination:?}): the model failed to run near the optimum"
         )));
     };
     let keys = problem.keys_at(&u);
-    let (shift, offset) = problem.nuisances_at(&u);
+    let nuisances = problem.nuisances_at(&u);
     let start_keys = problem.keys_at(&start_u);
-    let (start_shift, _) = problem.nuisances_at(&start_u);
-    let duration = problem.duration_s(shift.min(start_shift));
-    let curves = problem.curves(&[keys.clone(), start_keys], duration);
+    let start_nuisances = problem.nuisances_at(&start_u);
+    let durations: Vec<f64> = problem
+        .durations_s(&nuisances)
+        .into_iter()
+        .zip(problem.durations_s(&start_nuisances))
+        .map(|(a, b)| a.max(b))
+        .collect();
+    let mut curves = problem.curves(&[keys.clone(), start_keys], &durations);
+    let start_curves = curves.pop().unwrap_or_default();
+    let fitted_curves = curves.pop().unwrap_or_default();
     let runs = *problem.runs.borrow();
     Ok(summarise(
         spec,
         &problem.samples,
-        &u,
-        &keys,
-        (shift, offset),
-        &jac,
-        &residuals,
-        &start_residuals,
-        &curves,
+        super::report::Optimum {
+            u: &u,
+            keys: &keys,
+            nuisances: &nuisances,
+            start_nuisances: &start_nuisances,
+            jacobian: &jac,
+            start_residuals: &start_residuals,
+            fitted_curves: &fitted_curves,
+            start_curves: &start_curves,
+        },
         format!("{lm_termination:?}"),
         lm_termination.was_successful(),
         runs,
         started.elapsed().as_secs_f64(),
     )
     .with_starts(starts.len(), at_best))
+}
+
+/// How the fitted keys predict a recording the fit did not see: the RMS with the start keys
+/// and with the fitted ones, each with that recording's own best time shift and angle offset
+/// (estimated, the keys held).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Validation {
+    /// The recording's name.
+    pub label: String,
+    /// Usable samples.
+    pub n: usize,
+    /// RMS residual with the start keys, °.
+    pub start_rms_deg: f64,
+    /// RMS residual with the fitted keys, °.
+    pub rms_deg: f64,
+    /// Largest residual with the fitted keys, °.
+    pub max_abs_deg: f64,
+    /// Its time shift with the fitted keys, s.
+    pub time_shift_s: f64,
+    /// Its angle offset with the fitted keys, °.
+    pub angle_offset_deg: f64,
+    /// Measured samples (t, °), the fitted and the start model at them.
+    #[serde(skip)]
+    pub curves: Vec<(f64, f64, f64, f64)>,
+}
+
+/// Predicts `holdout` with the keys of `spec` at their start values and at the values `report`
+/// fitted: only the recording's time shift and angle offset are estimated.
+pub fn validate(
+    spec: &FitSpec,
+    report: &FitReport,
+    holdout: &Recording,
+) -> Result<Validation, FitError> {
+    let held = |values: &[f64]| -> Result<FitReport, FitError> {
+        let mut r = holdout.clone();
+        for (k, &v) in spec.keys.iter().zip(values) {
+            let o = r
+                .base
+                .override_for(&k.key, &Level::Number(v))
+                .map_err(FitError::Input)?;
+            r.base.typed.push(o);
+        }
+        fit(&FitSpec {
+            recordings: vec![r],
+            keys: Vec::new(),
+            loss: spec.loss,
+            jobs: spec.jobs,
+            cancel: spec.cancel.clone(),
+            progress: spec.progress.clone(),
+            starts: 1,
+            seed: spec.seed,
+            fd_step: spec.fd_step,
+        })
+    };
+    let starts: Vec<f64> = spec.keys.iter().map(|k| k.start).collect();
+    let fitted: Vec<f64> = report.parameters.iter().map(|p| p.value).collect();
+    let at_start = held(&starts)?;
+    let at_fit = held(&fitted)?;
+    let curves = at_fit
+        .curves
+        .iter()
+        .zip(&at_start.curves)
+        .map(|(f, s)| (f.0, f.1, f.2, s.2))
+        .collect();
+    Ok(Validation {
+        label: holdout.label.clone(),
+        n: at_fit.n,
+        start_rms_deg: at_start.rms_deg,
+        rms_deg: at_fit.rms_deg,
+        max_abs_deg: at_fit.max_abs_deg,
+        time_shift_s: at_fit.time_shift_s.value,
+        angle_offset_deg: at_fit.angle_offset_deg.value,
+        curves,
+    })
 }

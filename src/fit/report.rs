@@ -8,6 +8,28 @@ use nalgebra034::{DMatrix, DVector};
 
 use super::problem::{Curve, FitSpec, Nuisance};
 
+/// One recording's share of a fit.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct RecordingFit {
+    /// Its name (the file name).
+    pub label: String,
+    /// Recording time at which its burst starts, s.
+    pub time_shift_s: FittedValue,
+    /// Its tracker's zero error (measured − model), °.
+    pub angle_offset_deg: FittedValue,
+    /// Usable samples.
+    pub n: usize,
+    /// RMS of its residuals at the optimum, °.
+    pub rms_deg: f64,
+    /// Its largest residual, °.
+    pub max_abs_deg: f64,
+    /// RMS at the start values, °.
+    pub start_rms_deg: f64,
+    /// Its measured samples (t, °), the fitted and the start model at them.
+    #[serde(skip)]
+    pub curves: Vec<(f64, f64, f64, f64)>,
+}
+
 /// A fitted value with its start and standard deviation (in the key's unit).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct FittedValue {
@@ -28,10 +50,12 @@ pub struct FittedValue {
 pub struct FitReport {
     /// The free keys.
     pub parameters: Vec<FittedValue>,
-    /// Recording time at which the burst starts, s.
+    /// Recording time at which the burst starts, s (the first recording's).
     pub time_shift_s: FittedValue,
-    /// The tracker's zero error (measured − model), °.
+    /// The tracker's zero error (measured − model), ° (the first recording's).
     pub angle_offset_deg: FittedValue,
+    /// Every recording fitted, with its own nuisances and residuals.
+    pub recordings: Vec<RecordingFit>,
     /// RMS of the residuals at the optimum, °.
     pub rms_deg: f64,
     /// Largest residual, °.
@@ -62,28 +86,43 @@ pub struct FitReport {
     pub warnings: Vec<String>,
     /// Solver starts, and how many of them ended at the best optimum found.
     pub starts: (usize, usize),
-    /// The measured samples used (t, °), the fitted and the start model at them.
+    /// The first recording's measured samples (t, °), the fitted and the start model at them.
     #[serde(skip)]
     pub curves: Vec<(f64, f64, f64, f64)>,
 }
 
+/// The solver's end point and what was computed there.
+pub(super) struct Optimum<'a> {
+    /// Parameters in the solver's (unbounded) space.
+    pub u: &'a [f64],
+    /// The keys' fitted values.
+    pub keys: &'a [f64],
+    /// (time shift, angle offset) of each recording, fitted and at the start.
+    pub nuisances: &'a [(f64, f64)],
+    pub start_nuisances: &'a [(f64, f64)],
+    /// Jacobian of the (loss-weighted) residuals in the solver's space.
+    pub jacobian: &'a DMatrix<f64>,
+    pub start_residuals: &'a DVector<f64>,
+    /// Model curves of each recording with the fitted and with the start keys.
+    pub fitted_curves: &'a [Option<Curve>],
+    pub start_curves: &'a [Option<Curve>],
+}
+
+fn rms(r: &[f64]) -> f64 {
+    (r.iter().map(|x| x * x).sum::<f64>() / r.len().max(1) as f64).sqrt()
+}
+
 /// Builds the report at the optimum.
-#[allow(clippy::too_many_arguments)]
 pub(super) fn summarise(
     spec: &FitSpec,
-    samples: &[(f64, f64)],
-    u: &[f64],
-    keys: &[f64],
-    (shift, offset): (f64, f64),
-    jac_u: &DMatrix<f64>,
-    _residuals: &DVector<f64>,
-    start_residuals: &DVector<f64>,
-    curves: &[Option<Curve>],
+    samples: &[Vec<(f64, f64)>],
+    opt: Optimum<'_>,
     termination: String,
     converged: bool,
     runs: usize,
     wall_time_s: f64,
 ) -> FitReport {
+    let (u, keys, jac_u) = (opt.u, opt.keys, opt.jacobian);
     let nk = spec.keys.len();
     let (n, p) = (jac_u.nrows(), jac_u.ncols());
     // The Jacobian in the keys' own units, then scaled by their magnitudes.
@@ -103,16 +142,36 @@ pub(super) fn summarise(
             scaled[(i, j)] *= scale[j];
         }
     }
-    let fitted = curves.first().cloned().flatten();
-    let start = curves.get(1).cloned().flatten();
-    let raw: Vec<f64> = fitted.as_ref().map_or(Vec::new(), |c| {
-        samples
-            .iter()
-            .map(|&(t, y)| c.at(t - shift) + offset - y)
-            .collect()
-    });
+    // Per recording: (t, measured, fitted, start) and the raw residuals at the optimum.
+    let per_recording: Vec<Vec<(f64, f64, f64, f64)>> = samples
+        .iter()
+        .enumerate()
+        .map(|(r, samples)| {
+            let (shift, offset) = opt.nuisances[r];
+            let (s_shift, s_offset) = opt.start_nuisances[r];
+            let fitted = opt.fitted_curves.get(r).cloned().flatten();
+            let start = opt.start_curves.get(r).cloned().flatten();
+            samples
+                .iter()
+                .map(|&(t, y)| {
+                    let f = fitted
+                        .as_ref()
+                        .map_or(f64::NAN, |c| c.at(t - shift) + offset);
+                    let s0 = start
+                        .as_ref()
+                        .map_or(f64::NAN, |c| c.at(t - s_shift) + s_offset);
+                    (t, y, f, s0)
+                })
+                .collect()
+        })
+        .collect();
+    let raw: Vec<f64> = per_recording
+        .iter()
+        .flatten()
+        .map(|&(_, y, f, _)| f - y)
+        .collect();
     let ssr: f64 = raw.iter().map(|r| r * r).sum();
-    let rms = (ssr / raw.len().max(1) as f64).sqrt();
+    let rms_all = (ssr / raw.len().max(1) as f64).sqrt();
     let max_abs = raw.iter().fold(0.0f64, |m, r| m.max(r.abs()));
     let s2 = ssr / (n.saturating_sub(p)).max(1) as f64;
 
@@ -163,13 +222,7 @@ pub(super) fn summarise(
             }
         }
     }
-    let mut names: Vec<String> = spec.keys.iter().map(|k| k.key.clone()).collect();
-    if spec.time_shift_s.is_free_value() {
-        names.push("time_shift_s".into());
-    }
-    if spec.angle_offset_deg.is_free_value() {
-        names.push("angle_offset_deg".into());
-    }
+    let names = spec.parameter_names();
     let mut warnings = Vec::new();
     for a in 0..p {
         for b in (a + 1)..p {
@@ -197,14 +250,20 @@ pub(super) fn summarise(
             ));
         }
     }
-    let rho1 = if raw.len() > 2 {
-        let m = raw.iter().sum::<f64>() / raw.len() as f64;
-        let var: f64 = raw.iter().map(|r| (r - m).powi(2)).sum();
-        let cov1: f64 = raw.windows(2).map(|w| (w[0] - m) * (w[1] - m)).sum();
-        if var > 0.0 { cov1 / var } else { 0.0 }
-    } else {
-        0.0
-    };
+    // Lag-1 autocorrelation within each recording (not across their joins), the largest.
+    let rho1 = per_recording
+        .iter()
+        .map(|rec| {
+            let r: Vec<f64> = rec.iter().map(|&(_, y, f, _)| f - y).collect();
+            if r.len() <= 2 {
+                return 0.0;
+            }
+            let m = r.iter().sum::<f64>() / r.len() as f64;
+            let var: f64 = r.iter().map(|x| (x - m).powi(2)).sum();
+            let cov1: f64 = r.windows(2).map(|w| (w[0] - m) * (w[1] - m)).sum();
+            if var > 0.0 { cov1 / var } else { 0.0 }
+        })
+        .fold(0.0f64, f64::max);
     if rho1 > 0.5 {
         warnings.push(format!(
             "the residuals are strongly autocorrelated (lag-1 {rho1:.2}): the model misses a systematic part and the standard deviations are optimistic"
@@ -235,28 +294,55 @@ pub(super) fn summarise(
             value(name, v, v, 0.0, false)
         }
     };
-    let time_shift_s = nuisance(spec.time_shift_s, "time_shift_s", shift);
-    let angle_offset_deg = nuisance(spec.angle_offset_deg, "angle_offset_deg", offset);
-    let start_rms = (start_residuals.iter().map(|r| r * r).sum::<f64>()
-        / start_residuals.len().max(1) as f64)
-        .sqrt();
-    let curves = samples
+    let mut start_row = 0;
+    let recordings: Vec<RecordingFit> = spec
+        .recordings
         .iter()
-        .map(|&(t, y)| {
-            let f = fitted
-                .as_ref()
-                .map_or(f64::NAN, |c| c.at(t - shift) + offset);
-            let s0 = start.as_ref().map_or(f64::NAN, |c| {
-                c.at(t - spec.time_shift_s.start_value()) + spec.angle_offset_deg.start_value()
-            });
-            (t, y, f, s0)
+        .zip(per_recording)
+        .enumerate()
+        .map(|(r, (rec, curves))| {
+            let (shift, offset) = opt.nuisances[r];
+            let time_shift_s = nuisance(rec.time_shift_s, "time_shift_s", shift);
+            let angle_offset_deg = nuisance(rec.angle_offset_deg, "angle_offset_deg", offset);
+            let res: Vec<f64> = curves.iter().map(|&(_, y, f, _)| f - y).collect();
+            let n = curves.len();
+            let start: Vec<f64> = opt
+                .start_residuals
+                .iter()
+                .skip(start_row)
+                .take(n)
+                .copied()
+                .collect();
+            start_row += n;
+            RecordingFit {
+                label: rec.label.clone(),
+                time_shift_s,
+                angle_offset_deg,
+                n,
+                rms_deg: rms(&res),
+                max_abs_deg: res.iter().fold(0.0f64, |m, r| m.max(r.abs())),
+                start_rms_deg: rms(&start),
+                curves,
+            }
         })
         .collect();
+    let start_rms = rms(opt.start_residuals.as_slice());
+    let first = recordings.first();
+    let time_shift_s = first.map_or_else(
+        || value("time_shift_s", 0.0, 0.0, 0.0, false),
+        |r| r.time_shift_s.clone(),
+    );
+    let angle_offset_deg = first.map_or_else(
+        || value("angle_offset_deg", 0.0, 0.0, 0.0, false),
+        |r| r.angle_offset_deg.clone(),
+    );
+    let curves = first.map(|r| r.curves.clone()).unwrap_or_default();
     FitReport {
         parameters,
         time_shift_s,
         angle_offset_deg,
-        rms_deg: rms,
+        recordings,
+        rms_deg: rms_all,
         max_abs_deg: max_abs,
         start_rms_deg: start_rms,
         estimated: names,

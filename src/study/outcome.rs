@@ -161,7 +161,7 @@ impl StudyBase {
     }
 
     /// The typed override that sets `key` to `level`, or why it cannot be.
-    fn override_for(&self, key: &str, level: &Level) -> Result<Override, String> {
+    pub fn override_for(&self, key: &str, level: &Level) -> Result<Override, String> {
         let t = self.key_types.get(key).copied();
         match (level, t) {
             (Level::Number(v), Some(KeyType::Integer)) => {

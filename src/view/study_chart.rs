@@ -305,12 +305,45 @@ fn draw_mu_sigma<'a>(
 /// A fit: the measured samples, the start and the fitted model over time, and the residuals
 /// (fitted − measured) below. `curves`: (t s, measured °, fitted °, start °) per sample.
 pub fn fit_chart(curves: &[(f64, f64, f64, f64)], width: u32, height: u32) -> RgbaImage {
+    fit_chart_titled(
+        curves,
+        "measured, start and fitted flap angle",
+        width,
+        height,
+    )
+}
+
+/// [`fit_chart`] with its own caption (one panel per recording of a joint fit).
+pub fn fit_chart_titled(
+    curves: &[(f64, f64, f64, f64)],
+    title: &str,
+    width: u32,
+    height: u32,
+) -> RgbaImage {
     let mut rgb = vec![255u8; (width * height * 3) as usize];
-    let _ = draw_fit(&mut rgb, (width, height), curves);
+    let _ = draw_fit(&mut rgb, (width, height), curves, title);
     to_rgba(&rgb, width, height)
 }
 
-fn draw_fit<'a>(rgb: &'a mut [u8], size: (u32, u32), c: &[(f64, f64, f64, f64)]) -> DrawResult<'a> {
+/// Panels one above the other, in one image as wide as the widest.
+pub fn stack_vertically(panels: &[RgbaImage]) -> RgbaImage {
+    let width = panels.iter().map(RgbaImage::width).max().unwrap_or(1);
+    let height = panels.iter().map(RgbaImage::height).sum::<u32>().max(1);
+    let mut out = RgbaImage::from_pixel(width, height, image::Rgba([255, 255, 255, 255]));
+    let mut y = 0;
+    for p in panels {
+        image::imageops::replace(&mut out, p, 0, i64::from(y));
+        y += p.height();
+    }
+    out
+}
+
+fn draw_fit<'a>(
+    rgb: &'a mut [u8],
+    size: (u32, u32),
+    c: &[(f64, f64, f64, f64)],
+    title: &str,
+) -> DrawResult<'a> {
     let text = register_font();
     let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
     root.fill(&WHITE)?;
@@ -323,7 +356,7 @@ fn draw_fit<'a>(rgb: &'a mut [u8], size: (u32, u32), c: &[(f64, f64, f64, f64)])
         .x_label_area_size(30)
         .y_label_area_size(60);
     if text {
-        builder.caption("measured, start and fitted flap angle", ("sans-serif", 18));
+        builder.caption(title, ("sans-serif", 18));
     }
     let mut chart = builder.build_cartesian_2d(t0..t1, y0..y1)?;
     let mut mesh = chart.configure_mesh();
