@@ -251,13 +251,14 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .clamp(1, 256);
+    let runs = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
     let spec = FitSpec {
         recordings,
         keys,
         loss: args.huber.map_or(Loss::Squares, Loss::Huber),
         jobs,
         cancel: None,
-        progress: None,
+        progress: Some(runs.clone()),
         starts: args.starts,
         seed: args.seed,
         fd_step: args.fd_step,
@@ -275,7 +276,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let report = fit(&spec).map_err(|e| match e {
+    let report = with_progress(&runs, || fit(&spec)).map_err(|e| match e {
         acmlab::fit::FitError::Input(m) => input(m),
         acmlab::fit::FitError::Failed(m) => anyhow!("{m}"),
     })?;
@@ -393,6 +394,37 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         println!("plot → {}", p.display());
     }
     Ok(())
+}
+
+/// Runs `work` with a line on stderr that counts the model runs (shown once it has taken a
+/// second, removed at the end).
+fn with_progress<T>(runs: &std::sync::atomic::AtomicUsize, work: impl FnOnce() -> T) -> T {
+    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
+    if let Ok(style) = ProgressStyle::with_template("fitting {spinner} {pos} model runs, {elapsed}")
+    {
+        bar.set_style(style);
+    }
+    let done = AtomicBool::new(false);
+    let started = std::time::Instant::now();
+    std::thread::scope(|s| {
+        s.spawn(|| {
+            let mut shown = false;
+            while !done.load(Ordering::Relaxed) {
+                if !shown && started.elapsed().as_secs_f64() > 1.0 {
+                    bar.set_draw_target(ProgressDrawTarget::stderr());
+                    shown = true;
+                }
+                bar.set_position(runs.load(Ordering::Relaxed) as u64);
+                std::thread::sleep(std::time::Duration::from_millis(100));
+            }
+            bar.finish_and_clear();
+        });
+        let out = work();
+        done.store(true, Ordering::Relaxed);
+        out
+    })
 }
 
 fn finite_or_null(v: f64) -> serde_json::Value {
