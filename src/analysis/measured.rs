@@ -55,7 +55,7 @@ fn parse_number(field: &str, decimal_comma: bool) -> Option<f64> {
 }
 
 /// The field separator of a file: `;` or tab when the first data line has one (then commas
-/// are decimal commas), else `,`.
+/// are decimal commas), else `,`; `text` is the file's start up to its first data line.
 fn sniff_delimiter(text: &str) -> (u8, bool) {
     let first = text
         .lines()
@@ -71,22 +71,63 @@ fn sniff_delimiter(text: &str) -> (u8, bool) {
     }
 }
 
+/// Most data rows a measurement may have (about 5.5 h at 100 Hz, 33 min at 1 kHz).
+pub const MAX_MEASURED_ROWS: usize = 2_000_000;
+
 /// Parses measurement text (read with the `csv` crate); `origin` names it in messages.
 pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredError> {
+    parse_measured_from(text.as_bytes(), origin)
+}
+
+/// The lines of `reader` up to and with its first data line (not empty, not a `#` comment),
+/// read to choose the delimiter; the rest is left in `reader`.
+fn read_to_first_data_line(reader: &mut impl std::io::BufRead) -> std::io::Result<Vec<u8>> {
+    let mut prefix = Vec::new();
+    loop {
+        let start = prefix.len();
+        if reader.read_until(b'\n', &mut prefix)? == 0 {
+            return Ok(prefix);
+        }
+        let line = String::from_utf8_lossy(&prefix[start..]);
+        let line = line.trim();
+        if !line.is_empty() && !line.starts_with('#') {
+            return Ok(prefix);
+        }
+    }
+}
+
+/// Parses a measurement streamed from `reader`, at most [`MAX_MEASURED_ROWS`] rows; `origin`
+/// names it in messages.
+pub fn parse_measured_from(
+    reader: impl std::io::BufRead,
+    origin: &str,
+) -> Result<Measured, MeasuredError> {
+    parse_rows(reader, origin, MAX_MEASURED_ROWS)
+}
+
+fn parse_rows(
+    mut reader: impl std::io::BufRead,
+    origin: &str,
+    max_rows: usize,
+) -> Result<Measured, MeasuredError> {
     let mut out = Measured::default();
     let line_err = |line: usize, message: String| MeasuredError::Line {
         path: origin.to_string(),
         line,
         message,
     };
-    let (delimiter, decimal_comma) = sniff_delimiter(text);
+    let prefix = read_to_first_data_line(&mut reader).map_err(|e| MeasuredError::Read {
+        path: origin.to_string(),
+        message: e.to_string(),
+    })?;
+    let (delimiter, decimal_comma) = sniff_delimiter(&String::from_utf8_lossy(&prefix));
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .delimiter(delimiter)
         .comment(Some(b'#'))
         .flexible(true)
         .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
+        .from_reader(std::io::Read::chain(prefix.as_slice(), reader));
     let mut header_seen = false;
     for record in reader.records() {
         let record = record.map_err(|e| {
@@ -117,6 +158,14 @@ pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredErro
             None => None,
         };
         match (parse_number(&record[0], decimal_comma), angle) {
+            (Some(_), Some(_)) if out.t_s.len() >= max_rows => {
+                return Err(MeasuredError::Data {
+                    path: origin.to_string(),
+                    message: format!(
+                        "more than {max_rows} data rows, the limit of a measurement: resample it or cut it to the burst"
+                    ),
+                });
+            }
             (Some(t), Some(a)) => {
                 if let Some(&last) = out.t_s.last()
                     && t <= last
@@ -152,16 +201,54 @@ pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredErro
 
 /// Reads a measurement file.
 pub fn load_measured(path: &Path) -> Result<Measured, MeasuredError> {
-    let text = crate::model::load::read_text_file(path, MAX_MEASURED_BYTES).map_err(|e| {
-        MeasuredError::Read {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        }
-    })?;
-    parse_measured(&text, &path.display().to_string())
+    let origin = path.display().to_string();
+    let read_err = |e: std::io::Error| MeasuredError::Read {
+        path: origin.clone(),
+        message: e.to_string(),
+    };
+    let file = crate::model::load::open_regular_file(path, MAX_MEASURED_BYTES).map_err(read_err)?;
+    // Streamed: a file that grows while it is read stops at the limit (one byte past it is
+    // an error, not a silently cut measurement).
+    let limited = std::io::Read::take(file, MAX_MEASURED_BYTES + 1);
+    let mut counted = CountingReader {
+        inner: std::io::BufReader::new(limited),
+        bytes: 0,
+    };
+    let measured = parse_measured_from(&mut counted, &origin)?;
+    if counted.bytes > MAX_MEASURED_BYTES {
+        return Err(read_err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!("grew over the limit of {MAX_MEASURED_BYTES} bytes while read"),
+        )));
+    }
+    Ok(measured)
 }
 
-/// Largest measurement file read, bytes: about two million rows of time and angle.
+/// A buffered reader that counts the bytes handed out.
+struct CountingReader<R> {
+    inner: R,
+    bytes: u64,
+}
+
+impl<R: std::io::BufRead> std::io::Read for CountingReader<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.bytes += n as u64;
+        Ok(n)
+    }
+}
+
+impl<R: std::io::BufRead> std::io::BufRead for CountingReader<R> {
+    fn fill_buf(&mut self) -> std::io::Result<&[u8]> {
+        self.inner.fill_buf()
+    }
+    fn consume(&mut self, amount: usize) {
+        self.bytes += amount as u64;
+        self.inner.consume(amount);
+    }
+}
+
+/// Largest measurement file read, bytes (the rows are limited too, [`MAX_MEASURED_ROWS`]).
 pub const MAX_MEASURED_BYTES: u64 = 64 << 20;
 
 /// Linear interpolation of (t, y) at `at` (clamped to the ends).
@@ -264,6 +351,46 @@ pub fn best_offset(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// An endless stream of rows `i·0.01,1`, made as it is read (nothing is held in memory).
+    struct EndlessRows {
+        next: u64,
+        line: Vec<u8>,
+        at: usize,
+    }
+
+    impl std::io::Read for EndlessRows {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            if self.at == self.line.len() {
+                self.line = format!("{},1\n", self.next as f64 * 0.01).into_bytes();
+                self.next += 1;
+                self.at = 0;
+            }
+            let n = buf.len().min(self.line.len() - self.at);
+            buf[..n].copy_from_slice(&self.line[self.at..self.at + n]);
+            self.at += n;
+            Ok(n)
+        }
+    }
+
+    #[test]
+    fn a_stream_longer_than_the_row_limit_stops_there_with_the_limit_named() {
+        let rows = EndlessRows {
+            next: 0,
+            line: b"time_s,angle_deg\n".to_vec(),
+            at: 0,
+        };
+        let e = parse_rows(std::io::BufReader::new(rows), "tracker", 1000)
+            .expect_err("an endless stream is refused");
+        assert!(e.to_string().contains("more than 1000 data rows"), "{e}");
+        let ok = parse_rows(
+            "time_s,angle_deg\n0,1\n0.01,2\n0.02,3\n0.03,4\n".as_bytes(),
+            "tracker",
+            4,
+        )
+        .expect("four rows are within a limit of four");
+        assert_eq!(ok.t_s.len(), 4);
+    }
 
     #[test]
     fn reads_comma_files_with_a_header() {

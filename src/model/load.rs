@@ -180,6 +180,23 @@ pub const MAX_PRESET_BYTES: u64 = 1 << 20;
 /// device (`/dev/zero`), a FIFO or a file over the limit is refused at once, before reading.
 pub fn read_text_file(path: &Path, limit: u64) -> std::io::Result<String> {
     use std::io::{Error, ErrorKind, Read};
+    let file = open_regular_file(path, limit)?;
+    // The file may grow while it is read: read at most one byte past the limit.
+    let mut text = String::new();
+    file.take(limit + 1).read_to_string(&mut text)?;
+    if text.len() as u64 > limit {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            format!("grew over the limit of {limit} bytes while read"),
+        ));
+    }
+    Ok(text)
+}
+
+/// Opens `path` for reading if it is a regular file of at most `limit` bytes: a folder, a
+/// device, a FIFO or a socket (which could be read forever) is refused at once.
+pub fn open_regular_file(path: &Path, limit: u64) -> std::io::Result<std::fs::File> {
+    use std::io::{Error, ErrorKind};
     let meta = std::fs::metadata(path)?;
     if meta.is_dir() {
         return Err(Error::new(
@@ -199,18 +216,7 @@ pub fn read_text_file(path: &Path, limit: u64) -> std::io::Result<String> {
             format!("is {} bytes, over the limit of {limit}", meta.len()),
         ));
     }
-    // The file may grow while it is read: read at most one byte past the limit.
-    let mut text = String::new();
-    std::fs::File::open(path)?
-        .take(limit + 1)
-        .read_to_string(&mut text)?;
-    if text.len() as u64 > limit {
-        return Err(Error::new(
-            ErrorKind::InvalidInput,
-            format!("grew over the limit of {limit} bytes while read"),
-        ));
-    }
-    Ok(text)
+    std::fs::File::open(path)
 }
 
 /// Loads a preset file, applies `overrides` (`table.key=value`) and validates it.
