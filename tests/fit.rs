@@ -261,6 +261,40 @@ fn bad_fit_input_is_one_line_exit_2_and_no_files() {
 }
 
 #[test]
+fn a_fit_that_runs_out_of_its_budget_says_it_did_not_converge() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let measured = make_measurement(dir.path());
+    let json = dir.path().join("f.json");
+    let out = acmlab()
+        .args(["fit", "--measured"])
+        .arg(&measured)
+        .args(["--frequency=1", "--cycles=5", "--voltage=750"])
+        .args(["--free", "actuator.passive_damping_grade", "--patience=1"])
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .expect("fit");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        err.lines()
+            .any(|l| l.starts_with("warning: the solver did not converge")),
+        "{err}"
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    assert_eq!(doc["converged"], serde_json::Value::Bool(false), "{doc}");
+    let out = acmlab()
+        .args(["fit", "--measured"])
+        .arg(&measured)
+        .args(["--free", "actuator.passive_damping_grade", "--patience=0"])
+        .output()
+        .expect("fit");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--patience 0: allowed 1"));
+}
+
+#[test]
 fn the_fit_does_not_depend_on_its_step_and_multistart_finds_the_same_optimum() {
     let dir = tempfile::tempdir().expect("tmp");
     let measured = make_measurement(dir.path());

@@ -101,7 +101,20 @@ fn for_each_phasor(t: &[f64], t0: f64, s: Complex64, mut f: impl FnMut(usize, Co
 /// The dominant frequency of `y − mean` in Hz (periodogram peak on a log grid, refined),
 /// searched between `f_lo` and `f_hi`.
 pub fn dominant_frequency_hz(t: &[f64], y: &[f64], f_lo: f64, f_hi: f64) -> Option<f64> {
-    if t.len() < 8 || t.len() != y.len() || f_lo <= 0.0 || f_hi <= f_lo {
+    periodogram_peak(t, y, f_lo, f_hi, 400).map(|(f, _)| f)
+}
+
+/// The periodogram peak of `y − mean` on a log grid of `points` between `f_lo` and `f_hi`, Hz,
+/// refined by golden section between its neighbours; with whether it lies inside the band
+/// (not on its first or last grid point).
+fn periodogram_peak(
+    t: &[f64],
+    y: &[f64],
+    f_lo: f64,
+    f_hi: f64,
+    points: usize,
+) -> Option<(f64, bool)> {
+    if t.len() < 8 || t.len() != y.len() || f_lo <= 0.0 || f_hi <= f_lo || points < 3 {
         return None;
     }
     let mean = y.iter().sum::<f64>() / y.len() as f64;
@@ -112,7 +125,7 @@ pub fn dominant_frequency_hz(t: &[f64], y: &[f64], f_lo: f64, f_hi: f64) -> Opti
         });
         sum.norm_sqr()
     };
-    let n = 400;
+    let n = points;
     let grid: Vec<f64> = (0..n)
         .map(|i| f_lo * (f_hi / f_lo).powf(i as f64 / (n - 1) as f64))
         .collect();
@@ -121,29 +134,72 @@ pub fn dominant_frequency_hz(t: &[f64], y: &[f64], f_lo: f64, f_hi: f64) -> Opti
     if powers[best] <= 0.0 {
         return None;
     }
-    // Golden-section refinement between the neighbouring grid points.
+    // Golden-section refinement between the neighbouring grid points, one new power a step.
     let (mut a, mut b) = (grid[best.saturating_sub(1)], grid[(best + 1).min(n - 1)]);
     let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
+    let (mut pc, mut pd) = (power(c), power(d));
     for _ in 0..40 {
-        let c = b - g * (b - a);
-        let d = a + g * (b - a);
-        if power(c) > power(d) { b = d } else { a = c }
+        if pc > pd {
+            b = d;
+            (d, pd) = (c, pc);
+            c = b - g * (b - a);
+            pc = power(c);
+        } else {
+            a = c;
+            (c, pc) = (d, pd);
+            d = a + g * (b - a);
+            pd = power(d);
+        }
     }
-    Some(0.5 * (a + b))
+    Some((0.5 * (a + b), best > 0 && best < n - 1))
+}
+
+/// How [`decay_lsq`] gets the residual sum of squares.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Rss {
+    /// From the normal equations, Σ(y − ȳ)² − xᵀb (one pass; what the search compares).
+    FromNormalEquations,
+    /// Summed over the residuals in a second pass (the value reported).
+    Summed,
 }
 
 /// Residual sum of squares and linear coefficients (c, p, q) of a decay with given σ, ω_d: the
-/// 3 × 3 normal equations accumulated in one pass (phasor recurrence), the residual summed in a
-/// second; the SVD of the whole system where the normal equations are ill-conditioned.
-fn decay_lsq(t: &[f64], y: &[f64], t0: f64, sigma: f64, wd: f64) -> Option<(Vec<f64>, f64)> {
+/// 3 × 3 normal equations accumulated in one pass (phasor recurrence, about the mean of y so
+/// that the sum of squares does not cancel), the residual from them or summed in a second
+/// pass; the SVD of the whole system where the normal equations are ill-conditioned.
+fn decay_lsq(
+    t: &[f64],
+    y: &[f64],
+    t0: f64,
+    sigma: f64,
+    wd: f64,
+    rss_from: Rss,
+) -> Option<(Vec<f64>, f64)> {
     let s = Complex64::new(-sigma, wd);
-    let mut gram = nalgebra::Matrix3::<f64>::zeros();
-    let mut rhs = nalgebra::Vector3::<f64>::zeros();
+    let n = y.len();
+    if n == 0 {
+        return None;
+    }
+    let mean = y.iter().sum::<f64>() / n as f64;
+    // The six distinct entries of the symmetric Gram matrix of (1, Re z, Im z), its right-hand
+    // side and Σ(y − ȳ)², as scalars: this loop is the identification's inner loop.
+    let (mut sr, mut si, mut srr, mut sri, mut sii) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let (mut by, mut br, mut bi, mut syy) = (0.0, 0.0, 0.0, 0.0);
     for_each_phasor(t, t0, s, |k, z| {
-        let a = nalgebra::Vector3::new(1.0, z.re, z.im);
-        gram += a * a.transpose();
-        rhs += a * y[k];
+        let (r, i, yc) = (z.re, z.im, y[k] - mean);
+        sr += r;
+        si += i;
+        srr += r * r;
+        sri += r * i;
+        sii += i * i;
+        by += yc;
+        br += yc * r;
+        bi += yc * i;
+        syy += yc * yc;
     });
+    let gram = nalgebra::Matrix3::new(n as f64, sr, si, sr, srr, sri, si, sri, sii);
+    let rhs = nalgebra::Vector3::new(by, br, bi);
     let eig = gram.symmetric_eigen();
     let (lo, hi) = (eig.eigenvalues.min(), eig.eigenvalues.max());
     if hi.is_finite() && hi > 0.0 && lo > 1e-12 * hi {
@@ -151,12 +207,19 @@ fn decay_lsq(t: &[f64], y: &[f64], t0: f64, sigma: f64, wd: f64) -> Option<(Vec<
             * nalgebra::Matrix3::from_diagonal(&eig.eigenvalues.map(|l| 1.0 / l))
             * eig.eigenvectors.transpose()
             * rhs;
-        let mut rss = 0.0;
-        for_each_phasor(t, t0, s, |k, z| {
-            let r = y[k] - (x[0] + x[1] * z.re + x[2] * z.im);
-            rss += r * r;
-        });
-        return Some((x.iter().copied().collect(), rss));
+        let coef = vec![x[0] + mean, x[1], x[2]];
+        let rss = match rss_from {
+            Rss::FromNormalEquations => (syy - x.dot(&rhs)).max(0.0),
+            Rss::Summed => {
+                let mut rss = 0.0;
+                for_each_phasor(t, t0, s, |k, z| {
+                    let r = y[k] - (coef[0] + coef[1] * z.re + coef[2] * z.im);
+                    rss += r * r;
+                });
+                rss
+            }
+        };
+        return Some((coef, rss));
     }
     decay_lsq_svd(t, y, t0, sigma, wd)
 }
@@ -172,9 +235,33 @@ fn decay_lsq_svd(t: &[f64], y: &[f64], t0: f64, sigma: f64, wd: f64) -> Option<(
     ls.solve()
 }
 
+/// The decay search stops when its simplex's residuals agree to this fraction: the residual is
+/// quadratic about its minimum, so σ and f_d are then settled to about the square root of it
+/// times the residual's share of the signal (well below 1e-6 of their values).
+const SEARCH_SPREAD: f64 = 1e-10;
+
+/// The search compares residuals plus this share of Σ(y − ȳ)² (which moves no minimum): the
+/// residual from the normal equations carries a rounding noise of ~1e-15 of that sum, below
+/// which the spread of a near-perfect fit could never fall.
+const SEARCH_FLOOR: f64 = 1e-4;
+
+/// How far from a hinted frequency the free decay's first search looks (a factor either side).
+const HINT_BAND: f64 = 2.5;
+
 /// Fits a damped free oscillation to the whole window (variable projection: σ and ω_d by
 /// Nelder–Mead, equilibrium and amplitude by linear least squares).
 pub fn fit_free_decay(t: &[f64], y: &[f64]) -> Result<FreeDecay, IdentifyError> {
+    fit_free_decay_near(t, y, None)
+}
+
+/// [`fit_free_decay`], its frequency first searched within a factor [`HINT_BAND`] of
+/// `hint_hz` (a damped frequency expected from a model, Hz) — a quarter of the search over the
+/// whole band — and over the whole band if the peak lies on that window's edge.
+fn fit_free_decay_near(
+    t: &[f64],
+    y: &[f64],
+    hint_hz: Option<f64>,
+) -> Result<FreeDecay, IdentifyError> {
     if t.len() < 16 || t.len() != y.len() {
         return Err(IdentifyError::TooShort {
             needed: 16,
@@ -186,7 +273,16 @@ pub fn fit_free_decay(t: &[f64], y: &[f64]) -> Result<FreeDecay, IdentifyError> 
     let dt = span / (t.len() - 1) as f64;
     let f_lo = 0.7 / span;
     let f_hi = 0.25 / dt;
-    let f_guess = dominant_frequency_hz(t, y, f_lo, f_hi).ok_or(IdentifyError::NoOscillation)?;
+    let near = hint_hz
+        .filter(|h| h.is_finite() && *h > 0.0)
+        .map(|h| ((h / HINT_BAND).max(f_lo), (h * HINT_BAND).min(f_hi)))
+        .filter(|(lo, hi)| hi > lo)
+        .and_then(|(lo, hi)| periodogram_peak(t, y, lo, hi, 100))
+        .and_then(|(f, inside)| inside.then_some(f));
+    let f_guess = match near {
+        Some(f) => f,
+        None => dominant_frequency_hz(t, y, f_lo, f_hi).ok_or(IdentifyError::NoOscillation)?,
+    };
     // Envelope decay guess from the RMS of the first and second halves about the final value.
     let mid = t.len() / 2;
     let tail_mean = y[mid..].iter().sum::<f64>() / (y.len() - mid) as f64;
@@ -199,17 +295,29 @@ pub fn fit_free_decay(t: &[f64], y: &[f64]) -> Result<FreeDecay, IdentifyError> 
     } else {
         0.1 * TAU * f_guess
     };
+    let mean = y.iter().sum::<f64>() / y.len() as f64;
+    let floor = SEARCH_FLOOR * y.iter().map(|v| (v - mean).powi(2)).sum::<f64>();
     let cost = |p: &[f64]| {
-        decay_lsq(t, y, t0, p[0].abs(), TAU * p[1].abs()).map_or(f64::INFINITY, |(_, rss)| rss)
+        decay_lsq(
+            t,
+            y,
+            t0,
+            p[0].abs(),
+            TAU * p[1].abs(),
+            Rss::FromNormalEquations,
+        )
+        .map_or(f64::INFINITY, |(_, rss)| rss + floor)
     };
     let best = nelder_mead(
         cost,
         &[sigma_guess, f_guess],
         &[0.3 * sigma_guess.max(0.05), 0.05 * f_guess],
         400,
+        SEARCH_SPREAD,
     );
     let (sigma, fd) = (best[0].abs(), best[1].abs());
-    let (coef, rss) = decay_lsq(t, y, t0, sigma, TAU * fd).ok_or(IdentifyError::NoOscillation)?;
+    let (coef, rss) =
+        decay_lsq(t, y, t0, sigma, TAU * fd, Rss::Summed).ok_or(IdentifyError::NoOscillation)?;
     let amplitude = coef[1].hypot(coef[2]);
     let rms_residual = (rss / t.len() as f64).sqrt();
     if amplitude <= 0.0 || !amplitude.is_finite() || amplitude < 3.0 * rms_residual.max(1e-300) {
@@ -329,7 +437,17 @@ fn log_decrement_about(t: &[f64], y: &[f64], fit: &FreeDecay) -> Result<(f64, f6
 /// equilibrium, amplitude and residual from the least-squares fit. The decrement is robust
 /// where a single damped sinusoid fits poorly.
 pub fn identify_free_decay(t: &[f64], y: &[f64]) -> Result<FreeDecay, IdentifyError> {
-    let fit = fit_free_decay(t, y)?;
+    identify_free_decay_near(t, y, None)
+}
+
+/// [`identify_free_decay`] of a decay whose damped frequency a model expects near `hint_hz`
+/// (Hz; None: no expectation): the same result, found with less search.
+pub fn identify_free_decay_near(
+    t: &[f64],
+    y: &[f64],
+    hint_hz: Option<f64>,
+) -> Result<FreeDecay, IdentifyError> {
+    let fit = fit_free_decay_near(t, y, hint_hz)?;
     match log_decrement_about(t, y, &fit) {
         Ok((fd, zeta)) if fd.is_finite() && zeta.is_finite() && fd > 0.0 => Ok(FreeDecay {
             damped_frequency_hz: fd,
@@ -445,6 +563,30 @@ mod tests {
                 "zeta {zeta}: {fit:?}"
             );
             assert!((fit.equilibrium - 1.0).abs() < 0.05, "{fit:?}");
+        }
+    }
+
+    #[test]
+    fn a_hinted_search_finds_the_same_decay_and_a_wrong_hint_falls_back_to_the_whole_band() {
+        for noise_rel in [0.0, 0.01] {
+            let (t, y) = decay(0.75, 0.15, 5.0, 1.0, noise_rel);
+            let plain = identify_free_decay(&t, &y).expect("identifiable");
+            for hint in [0.74, 0.4, 1.5, 0.05, 20.0] {
+                let near = identify_free_decay_near(&t, &y, Some(hint)).expect("identifiable");
+                assert!(
+                    (near.damped_frequency_hz / plain.damped_frequency_hz - 1.0).abs() < 1e-5
+                        && (near.damping_ratio / plain.damping_ratio - 1.0).abs() < 1e-4,
+                    "noise {noise_rel}, hint {hint} Hz: {near:?} against {plain:?}"
+                );
+            }
+            // A window that misses the peak says so (its maximum is on its edge).
+            let (f, inside) = periodogram_peak(&t, &y, 0.3, 2.0, 100).expect("a peak");
+            assert!(
+                inside && (f / plain.damped_frequency_hz - 1.0).abs() < 0.02,
+                "{f}"
+            );
+            assert!(!periodogram_peak(&t, &y, 8.0, 50.0, 100).expect("a peak").1);
+            assert!(!periodogram_peak(&t, &y, 0.02, 0.3, 100).expect("a peak").1);
         }
     }
 

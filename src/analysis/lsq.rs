@@ -86,12 +86,14 @@ pub fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> bool {
     true
 }
 
-/// Minimises `f` over R^n from `start` with initial steps `step` (Nelder–Mead).
+/// Minimises `f` over R^n from `start` with initial steps `step` (Nelder–Mead), for at most
+/// `iterations`, or until the simplex's values agree to `relative_spread` of the best.
 pub fn nelder_mead(
     f: impl Fn(&[f64]) -> f64,
     start: &[f64],
     step: &[f64],
     iterations: usize,
+    relative_spread: f64,
 ) -> Vec<f64> {
     let n = start.len();
     let mut simplex: Vec<Vec<f64>> = vec![start.to_vec()];
@@ -110,7 +112,7 @@ pub fn nelder_mead(
         order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
         simplex = order.iter().map(|&i| simplex[i].clone()).collect();
         values = order.iter().map(|&i| values[i]).collect();
-        if (values[n] - values[0]).abs() <= 1e-15 * values[0].abs().max(1e-300) {
+        if (values[n] - values[0]).abs() <= relative_spread * values[0].abs().max(1e-300) {
             break;
         }
         let centroid: Vec<f64> = (0..n)
@@ -188,7 +190,7 @@ mod tests {
     #[test]
     fn nelder_mead_finds_the_rosenbrock_minimum() {
         let f = |p: &[f64]| (1.0 - p[0]).powi(2) + 100.0 * (p[1] - p[0] * p[0]).powi(2);
-        let p = nelder_mead(f, &[-1.2, 1.0], &[0.5, 0.5], 2000);
+        let p = nelder_mead(f, &[-1.2, 1.0], &[0.5, 0.5], 2000, 1e-15);
         assert!(
             (p[0] - 1.0).abs() < 1e-4 && (p[1] - 1.0).abs() < 1e-4,
             "{p:?}"

@@ -3,7 +3,7 @@
 
 use num_complex::Complex64;
 
-use super::identify::{FreeDecay, fit_harmonic, identify_free_decay};
+use super::identify::{FreeDecay, fit_harmonic, identify_free_decay_near};
 use crate::analytic::{Oscillator, Regime};
 use crate::excitation::Excitation;
 use crate::model::Waveform;
@@ -59,7 +59,7 @@ pub fn summarize(
     let turn = first_extremum(&y[split..]).map_or(split, |i| split + i);
     let free_oscillation =
         if hint_fd > 0.0 && t_last - t.get(turn).copied().unwrap_or(t_last) >= 1.5 / hint_fd {
-            identify_free_decay(&t[turn..], &y[turn..]).ok()
+            identify_free_decay_near(&t[turn..], &y[turn..], Some(hint_fd)).ok()
         } else {
             None
         };

@@ -101,6 +101,7 @@ impl FitPanel {
             starts: 1,
             seed: 1,
             fd_step: crate::fit::problem::FD_STEP,
+            patience: crate::fit::problem::PATIENCE,
         };
         let handle = std::thread::Builder::new()
             .name("acmlab-fit".into())

@@ -46,6 +46,10 @@ pub struct FitArgs {
     /// Relative finite-difference step of the Jacobian (in the keys' unbounded space).
     #[arg(long, value_name = "H", default_value_t = acmlab::fit::problem::FD_STEP)]
     fd_step: f64,
+    /// The solver's budget per start: at most N × (estimated parameters + 1) evaluations of
+    /// the residuals; a fit that runs out of it is reported as not converged (a warning).
+    #[arg(long, value_name = "N", default_value_t = acmlab::fit::problem::PATIENCE)]
+    patience: usize,
     /// Huber loss with this threshold, ° (outliers count linearly beyond it).
     #[arg(long, value_name = "DEG")]
     huber: Option<f64>,
@@ -184,6 +188,12 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         return Err(input(format!("--starts {}: allowed 1 … 1000", args.starts)));
     }
     check_range("--fd-step", args.fd_step, 1e-8, 0.1, "")?;
+    if !(1..=10_000).contains(&args.patience) {
+        return Err(input(format!(
+            "--patience {}: allowed 1 … 10000",
+            args.patience
+        )));
+    }
     if let Some(k) = args.huber {
         check_range("--huber", k, 1e-6, 90.0, "°")?;
     }
@@ -262,6 +272,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         starts: args.starts,
         seed: args.seed,
         fd_step: args.fd_step,
+        patience: args.patience,
     };
     eprintln!(
         "fitting {} to {} …",
@@ -320,6 +331,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
             "condition_number": finite_or_null(report.condition_number),
             "residual_autocorrelation": report.residual_autocorrelation,
             "termination": report.termination,
+            "converged": report.converged,
             "n": report.n,
             "p": report.p,
             "runs": report.runs,

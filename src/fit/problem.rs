@@ -124,6 +124,10 @@ pub struct FitSpec {
     pub seed: u64,
     /// Relative finite-difference step in the unbounded space (default [`FD_STEP`]).
     pub fd_step: f64,
+    /// The solver's budget per start: at most `patience × (parameters + 1)` evaluations of the
+    /// residuals (MINPACK's `maxfev` factor, default [`PATIENCE`]); a fit that runs out of it
+    /// is reported with a warning that it did not converge.
+    pub patience: usize,
 }
 
 impl FitSpec {
@@ -140,6 +144,7 @@ impl FitSpec {
             starts: 1,
             seed: 1,
             fd_step: FD_STEP,
+            patience: PATIENCE,
         }
     }
 
@@ -245,6 +250,9 @@ pub fn to_unbounded(p: f64, lower: f64, upper: f64) -> f64 {
 
 /// Relative finite-difference step in the unbounded space.
 pub const FD_STEP: f64 = 1e-3;
+
+/// Default solver budget per start, in evaluations per estimated parameter plus one.
+pub const PATIENCE: usize = 30;
 
 /// Model curves already run, keyed by (recording, the free keys' bits).
 type CurveCache = HashMap<(usize, Vec<u64>), Option<Curve>>;
@@ -616,7 +624,7 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     let solver = LevenbergMarquardt::new()
         .with_xtol(1e-8)
         .with_ftol(1e-10)
-        .with_patience(30);
+        .with_patience(spec.patience.max(1));
     let mut problem = problem;
     let mut ends: Vec<(f64, Vec<f64>, levenberg_marquardt::TerminationReason)> = Vec::new();
     for u in &starts {
@@ -743,6 +751,7 @@ pub fn validate(
             starts: 1,
             seed: spec.seed,
             fd_step: spec.fd_step,
+            patience: spec.patience,
         })
     };
     let starts: Vec<f64> = spec.keys.iter().map(|k| k.start).collect();
