@@ -15,12 +15,16 @@ pub const COARSEST_DT_CONDENSED_S: f64 = 7.0e-3;
 /// bounds: the forced response's error grows with f·dt (0.5 Hz at 7 ms is about as accurate
 /// as 1 Hz at 4 ms).
 pub const ACCURATE_STEPS_PER_PERIOD: f64 = 250.0;
-/// Cap of the condensed model's default step with the MFC's hysteresis on, s: the play
+/// Cap of the default step (either cell model) with the MFC's hysteresis on, s: the play
 /// operators put kinks into the stroke, and the energy ledger's midpoint rule needs the finer
 /// step to balance to 0.1 % (0.2 % at 4 ms).
-pub const DEFAULT_DT_CONDENSED_HYSTERESIS_S: f64 = 2.0e-3;
-/// Shipped time step of the full-cell model, s.
-pub const DEFAULT_DT_FULL_S: f64 = 2.0e-3;
+pub const DEFAULT_DT_HYSTERESIS_S: f64 = 2.0e-3;
+/// Shipped time step of the full-cell model, s (never coarser than 20 steps per period). At
+/// 4 ms its flap stays within 0.042° RMS of a 0.2-ms run on the 28-s experiment (0.039° at
+/// 1 Hz, 0.013° at 2 and at 0.3 Hz against 0.4 ms), its internal modes stable (the centring γ
+/// limits itself per joint); the energy ledger's residual is 0.38 % of the exciter's work
+/// (0.18 % at 2 ms), the price of running 2× faster.
+pub const DEFAULT_DT_FULL_S: f64 = 4.0e-3;
 /// Shipped damping compensation β: the dampers are set to C − β·K·dt, so that with β = 1 the
 /// stiffness acts explicitly (no numerical damping) while the damping stays implicit.
 pub const DEFAULT_DAMPING_COMPENSATION: f64 = 1.0;
@@ -77,9 +81,7 @@ impl SimOptions {
             _ => e.frequency_hz,
         };
         let default_dt = match fidelity {
-            CellFidelity::Condensed if preset.hysteresis.is_active() => {
-                DEFAULT_DT_CONDENSED_HYSTERESIS_S
-            }
+            _ if preset.hysteresis.is_active() => DEFAULT_DT_HYSTERESIS_S,
             CellFidelity::Condensed => (1.0 / (ACCURATE_STEPS_PER_PERIOD * f_max))
                 .clamp(DEFAULT_DT_CONDENSED_S, COARSEST_DT_CONDENSED_S),
             CellFidelity::Full => DEFAULT_DT_FULL_S,
