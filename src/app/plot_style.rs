@@ -24,12 +24,36 @@ pub fn series_color(i: usize) -> egui::Color32 {
 /// Closest grid spacing, px.
 pub const MIN_GRID_SPACING_PX: f32 = 32.0;
 
+/// Grid steps in a 1-2-5 sequence, in data units: the finest is the first of 1, 2 or 5 × 10^k
+/// at least `base_step_size` (the 32-px minimum), the other two coarser multiples of it. With
+/// egui_plot's powers of ten alone, a 32-px minimum leaves a ±60° axis with a line and label
+/// at 0 only (10° is 17 px there, the next power 170 px).
+pub fn one_two_five_steps(base_step_size: f64) -> [f64; 3] {
+    let base = base_step_size.abs().max(f64::MIN_POSITIVE);
+    let decade = 10f64.powf(base.log10().floor());
+    let m = base / decade;
+    let steps = if m <= 1.0 {
+        [1.0, 5.0, 10.0]
+    } else if m <= 2.0 {
+        [2.0, 10.0, 20.0]
+    } else if m <= 5.0 {
+        [5.0, 10.0, 50.0]
+    } else {
+        [10.0, 50.0, 100.0]
+    };
+    steps.map(|k| k * decade)
+}
+
 /// A plot with the window's look, `height` points tall.
 pub fn lab_plot(id: &str, height: f32) -> Plot<'static> {
+    let spacer =
+        || egui_plot::uniform_grid_spacer(|input| one_two_five_steps(input.base_step_size));
     Plot::new(id.to_string())
         .height(height)
         .show_background(false)
         .grid_spacing(egui::Rangef::new(MIN_GRID_SPACING_PX, 300.0))
+        .x_grid_spacer(spacer())
+        .y_grid_spacer(spacer())
 }
 
 /// The points of `points` (x ascending) worth drawing in the plot as it was last shown: the
@@ -59,4 +83,30 @@ pub fn screen_line(plot: &PlotUi<'_>, name: &str, points: &[[f64; 2]]) -> Line<'
         name.to_string(),
         PlotPoints::from(screen_points(plot, points)),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::one_two_five_steps;
+
+    #[test]
+    fn grid_steps_are_the_next_one_two_five_step_and_its_multiples() {
+        let close =
+            |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x / y - 1.0).abs() < 1e-12);
+        // A ±60° axis 200 px tall: 32 px are 19.2°.
+        assert!(close(one_two_five_steps(19.2), [20.0, 100.0, 200.0]));
+        assert!(close(one_two_five_steps(0.6), [1.0, 5.0, 10.0]));
+        assert!(close(one_two_five_steps(3.0), [5.0, 10.0, 50.0]));
+        assert!(close(one_two_five_steps(1e-4), [1e-4, 5e-4, 1e-3]));
+        for base in [1e-6, 0.0123, 0.7, 1.5, 42.0, 7.7e5] {
+            let s = one_two_five_steps(base);
+            assert!(
+                s[0] >= base * (1.0 - 1e-12) && s[0] <= 2.5 * base,
+                "{base}: {s:?}"
+            );
+            for k in [s[1] / s[0], s[2] / s[0]] {
+                assert!((k - k.round()).abs() < 1e-9, "{base}: {s:?} not multiples");
+            }
+        }
+    }
 }

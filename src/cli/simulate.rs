@@ -34,7 +34,7 @@ pub struct SimulateArgs {
     json: Option<PathBuf>,
     /// Measure the numerical damping from two free decays of the rapier model (dt and a finer
     /// step) instead of the scheme's one-step map; the only meter of the full cell. Costs about
-    /// 0.7 × the 28 s run's steps (condensed) or ≈ 5 s (full cell), on the other core.
+    /// 0.7 × the 28 s run's steps (condensed) or about the run's own time (full cell), on the other core.
     #[arg(long)]
     free_decay_meter: bool,
 }
@@ -323,7 +323,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         ),
         Some(Err(e)) => println!("numerical damping of the flap mode: not measured ({e})"),
         None => println!(
-            "numerical damping of the flap mode: not measured for the full cell (--free-decay-meter: two free decays, ≈ 5 s on the other core)"
+            "numerical damping of the flap mode: not measured for the full cell (--free-decay-meter: two free decays, about as long as the run, on the other core)"
         ),
     }
     println!("wall time {wall_s:.3} s (+ {build_s:.3} s to build), real-time factor {rtf:.1}×");
