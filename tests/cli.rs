@@ -239,13 +239,38 @@ fn missing_preset_file_exits_2() {
 
 #[test]
 fn unwritable_output_folder_exits_2_before_running() {
-    acmlab()
-        .args(["analytic", "--csv", "/nonexistent-dir/out.csv"])
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains(
-            "cannot write /nonexistent-dir/out.csv",
-        ));
+    for args in [
+        vec!["analytic", "--csv", "/nonexistent-dir/out.csv"],
+        vec![
+            "simulate",
+            "--duration=1",
+            "--csv",
+            "/nonexistent-dir/out.csv",
+        ],
+        vec![
+            "sweep",
+            "--from=1",
+            "--to=2",
+            "--points=2",
+            "--csv",
+            "/nonexistent-dir/out.csv",
+        ],
+        vec![
+            "study",
+            "--vary=excitation.frequency_hz=1,2",
+            "--duration=1",
+            "--out",
+            "/nonexistent-dir/out.csv",
+        ],
+    ] {
+        acmlab()
+            .args(&args)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(
+                "cannot write /nonexistent-dir/out.csv",
+            ));
+    }
 }
 
 #[test]

@@ -196,8 +196,10 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
             )));
         }
     }
-    let (mut writer, done) = TableWriter::open(&out, &columns, args.resume)?;
-    manifest.write_beside(&out)?;
+    // Nothing has run yet: a folder that does not exist or cannot be written, or a partial
+    // file that does not read back, is the user's input (exit 2), as for every other command.
+    let (mut writer, done) = TableWriter::open(&out, &columns, args.resume).map_err(input)?;
+    manifest.write_beside(&out).map_err(input)?;
     let indices: Vec<usize> = (0..plan.len())
         .filter(|&i| shard.contains(i) && !done.contains_key(&i))
         .collect();
