@@ -262,6 +262,14 @@ fn unwritable_output_folder_exits_2_before_running() {
             "--out",
             "/nonexistent-dir/out.csv",
         ],
+        vec![
+            "study",
+            "merge",
+            "part-1.csv",
+            "part-2.csv",
+            "--out",
+            "/nonexistent-dir/out.csv",
+        ],
     ] {
         acmlab()
             .args(&args)
@@ -405,4 +413,29 @@ fn devices_folders_fifos_and_huge_files_are_refused_at_once_not_read() {
             .code(2)
             .stderr(predicate::str::contains(says));
     }
+}
+
+#[test]
+fn a_study_whose_chart_cannot_be_written_stops_before_its_first_run() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("s.csv");
+    acmlab()
+        .args([
+            "study",
+            "--vary=excitation.frequency_hz=1,2",
+            "--duration=1",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .args(["--plot", "/nonexistent-dir/p.png"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "cannot write /nonexistent-dir/p.png",
+        ));
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .expect("dir")
+        .filter_map(|e| e.ok().map(|e| e.file_name()))
+        .collect();
+    assert!(left.is_empty(), "left {left:?}");
 }

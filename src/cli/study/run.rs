@@ -172,6 +172,10 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
         (None, None) => Shard::default(),
     };
     let jobs = jobs(args.jobs)?;
+    // The chart is drawn after the last run: find out now that it cannot be written.
+    if let Some(p) = args.plot.as_deref().filter(|_| shard.count == 1) {
+        drop(acmlab::io::AtomicFile::create(p)?);
+    }
     let spec = serde_json::json!({
         "base_preset": base_preset.to_toml_string(),
         "factors": factors.iter().map(|f| serde_json::json!({"key": f.key, "levels": f.levels.spec_text()})).collect::<Vec<_>>(),
