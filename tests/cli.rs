@@ -439,3 +439,26 @@ fn a_study_whose_chart_cannot_be_written_stops_before_its_first_run() {
         .collect();
     assert!(left.is_empty(), "left {left:?}");
 }
+
+#[test]
+fn bench_compares_a_step_that_does_not_divide_its_sample_interval_at_the_same_instants() {
+    // 7 ms against the 10-ms samples: taking the first step after each sample time reported
+    // 0.14° RMS of mere timing on these 3 s; interpolated at the sample times it is 0.027°.
+    let out = acmlab()
+        .args(["bench", "--condensed-only", "--duration=3", "--dts=0.007"])
+        .output()
+        .expect("bench runs");
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    let row = text
+        .lines()
+        .find(|l| l.starts_with("| condensed | 7 | (1, 1)"))
+        .unwrap_or_else(|| panic!("no 7-ms (1, 1) row in\n{text}"));
+    let rms: f64 = row
+        .trim_end_matches('|')
+        .rsplit('|')
+        .next()
+        .and_then(|c| c.trim().parse().ok())
+        .unwrap_or_else(|| panic!("no RMS in {row}"));
+    assert!(rms < 0.05, "{row}");
+}

@@ -53,13 +53,30 @@ fn run_once(
     let mut sim = Simulation::with_options(preset, options)?;
     let started = Instant::now();
     let mut flap_deg = Vec::new();
-    let mut next = 0.0;
+    // Sampled at k·sample_s exactly, interpolated linearly between the steps around it: the
+    // first step at or after a sample time lies up to dt after it, which for a dt that does
+    // not divide the sample interval (4 or 7 ms against 10 ms) put up to 0.4° of mere timing
+    // into the "error" against the dt/10 reference.
+    let mut prev = (sim.time_s(), sim.flap_angle_rad().to_degrees());
+    let mut k = 0u64;
+    let mut push_until = |t: f64, phi: f64, prev: (f64, f64), out: &mut Vec<f64>| {
+        while (k as f64) * sample_s <= t + 1e-12 {
+            let at = k as f64 * sample_s;
+            let w = if t > prev.0 {
+                (at - prev.0) / (t - prev.0)
+            } else {
+                1.0
+            };
+            out.push(prev.1 + w.clamp(0.0, 1.0) * (phi - prev.1));
+            k += 1;
+        }
+    };
+    push_until(prev.0, prev.1, prev, &mut flap_deg);
     while sim.time_s() < duration - 1e-9 {
         sim.step()?;
-        if sim.time_s() >= next - 1e-9 {
-            flap_deg.push(sim.flap_angle_rad().to_degrees());
-            next += sample_s;
-        }
+        let now = (sim.time_s(), sim.flap_angle_rad().to_degrees());
+        push_until(now.0, now.1, prev, &mut flap_deg);
+        prev = now;
     }
     Ok(Run {
         flap_deg,
