@@ -30,6 +30,12 @@ pub struct AtomicFile {
 }
 
 impl AtomicFile {
+    /// Checks that `path` can be written, as [`AtomicFile::create`] does, leaving nothing
+    /// behind: for an output a command writes only at its end (a chart after a study).
+    pub fn check_writable(path: &Path) -> Result<(), OutputError> {
+        Self::create(path).map(drop)
+    }
+
     /// Opens a temporary file in the target's folder. Fails at once (before any long
     /// computation) if the folder does not exist or is not writable, or the target is a folder.
     pub fn create(path: &Path) -> Result<Self, OutputError> {

@@ -330,8 +330,7 @@ fn simulate_writes_the_over_critical_run_with_the_documented_header() {
         1 + 1001,
         "header + one row per 4 ms over 4 s"
     );
-    let doc: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    let doc = common::read_json(&json);
     let mean = doc["summary_deg"]["mean"].as_f64().expect("mean");
     assert!((9.0..=14.0).contains(&mean), "{mean}");
 }

@@ -122,8 +122,7 @@ fn a_noisy_early_started_measurement_gives_back_its_parameters_and_nuisances() {
         .arg(&plot)
         .output()
         .expect("fit"));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    let v = common::read_json(&json);
     for (key, truth) in [
         ("actuator.passive_damping_grade", TRUE_DAMPING),
         ("actuator.d33_m_per_v", TRUE_D33),
@@ -202,8 +201,7 @@ fn two_keys_the_data_cannot_tell_apart_are_reported_not_silently_fitted() {
         .expect("fit");
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("not separately identifiable"), "{err}");
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    let v = common::read_json(&json);
     let rho = v["correlation"][0][1].as_f64().expect("ρ");
     assert!(rho > 0.95, "ρ(d33, spacing) = {rho}");
 }
@@ -281,8 +279,7 @@ fn a_fit_that_runs_out_of_its_budget_says_it_did_not_converge() {
             .any(|l| l.starts_with("warning: the solver did not converge")),
         "{err}"
     );
-    let doc: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    let doc = common::read_json(&json);
     assert_eq!(doc["converged"], serde_json::Value::Bool(false), "{doc}");
     let out = acmlab()
         .args(["fit", "--measured"])
@@ -313,7 +310,7 @@ fn the_fit_does_not_depend_on_its_step_and_multistart_finds_the_same_optimum() {
             .arg(&json)
             .output()
             .expect("fit"));
-        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses")
+        common::read_json(&json)
     };
     let a = run(&["--fd-step=1e-3"]);
     let b = run(&["--fd-step=1e-2", "--starts=3"]);
@@ -381,8 +378,7 @@ fn two_recordings_fitted_jointly_give_back_the_keys_each_its_nuisances_and_a_hel
         .arg(&plot)
         .output()
         .expect("fit"));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    let v = common::read_json(&json);
     for (key, truth) in [
         ("actuator.passive_damping_grade", TRUE_DAMPING),
         ("actuator.d33_m_per_v", TRUE_D33),

@@ -1,7 +1,7 @@
 //! Dynamics of the multibody model against MODEL.md §3–4 (the behaviour the paper saw), the
 //! energy balance, determinism and the agreement of the two cell models.
 
-use acmlab::analysis::identify::dominant_frequency_hz;
+use acmlab::analysis::spectrum::dominant_frequency_hz;
 use acmlab::analysis::{
     ResponseSummary, fit_free_decay, fit_harmonic, identify_free_decay, summarize,
 };

@@ -278,8 +278,7 @@ fn a_grid_point_is_exactly_simulates_run_and_an_invalid_point_is_a_row_with_its_
             .arg(&json)
             .output()
             .expect("simulate"));
-        let v: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+        let v = common::read_json(&json);
         let s = &v["summary_deg"];
         for (col, want) in [
             ("mean_opening_deg", s["mean"].as_f64()),

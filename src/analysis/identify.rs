@@ -1,11 +1,12 @@
-//! Identification from sampled signals: the free-decay mode (ω0, ζ) by logarithmic decrement
-//! and by a least-squares fit, and the steady harmonic (mean, amplitude, phase) of a burst.
+//! Identification of a free decay from a sampled signal: its mode (ω0, ζ) by a least-squares
+//! fit (variable projection) and by the logarithmic decrement of its extrema.
 
 use std::f64::consts::{PI, TAU};
 
 use num_complex::Complex64;
 
 use super::lsq::{LeastSquares, nelder_mead};
+use super::spectrum::{dominant_frequency_hz, for_each_phasor, periodogram_peak};
 
 /// A damped free oscillation y = c + e^{−σ(t−t0)}·(p·cos ω_d(t−t0) + q·sin ω_d(t−t0)).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -50,111 +51,6 @@ pub enum IdentifyError {
     NoOscillation,
 }
 
-/// Samples between re-anchoring a phasor recurrence on a directly evaluated value (bounds the
-/// rounding drift of the recurrence to ≈ 64 ulp).
-const REANCHOR: usize = 64;
-
-/// The step of a uniform time grid (every sample within 1e-6 steps of t0 + k·h), if `t` is one.
-fn uniform_step(t: &[f64]) -> Option<f64> {
-    let n = t.len();
-    if n < 2 {
-        return None;
-    }
-    let h = (t[n - 1] - t[0]) / (n - 1) as f64;
-    if !(h.is_finite() && h > 0.0) {
-        return None;
-    }
-    let tol = 1e-6 * h;
-    t.iter()
-        .enumerate()
-        .all(|(k, &tk)| (tk - t[0] - k as f64 * h).abs() <= tol)
-        .then_some(h)
-}
-
-/// Calls `f(k, e^{s·(t_k − t0)})` for every sample: by the recurrence z_{k+1} = z_k·e^{s·h} on a
-/// uniform grid (one complex product a sample, re-anchored every [`REANCHOR`] samples), by
-/// direct evaluation otherwise.
-fn for_each_phasor(t: &[f64], t0: f64, s: Complex64, mut f: impl FnMut(usize, Complex64)) {
-    let direct = |tk: f64| (s * (tk - t0)).exp();
-    match uniform_step(t) {
-        Some(h) => {
-            let step = (s * h).exp();
-            let base = t[0];
-            let mut z = Complex64::new(0.0, 0.0);
-            for k in 0..t.len() {
-                z = if k % REANCHOR == 0 {
-                    direct(base + k as f64 * h)
-                } else {
-                    z * step
-                };
-                f(k, z);
-            }
-        }
-        None => {
-            for (k, &tk) in t.iter().enumerate() {
-                f(k, direct(tk));
-            }
-        }
-    }
-}
-
-/// The dominant frequency of `y − mean` in Hz (periodogram peak on a log grid, refined),
-/// searched between `f_lo` and `f_hi`.
-pub fn dominant_frequency_hz(t: &[f64], y: &[f64], f_lo: f64, f_hi: f64) -> Option<f64> {
-    periodogram_peak(t, y, f_lo, f_hi, 400).map(|(f, _)| f)
-}
-
-/// The periodogram peak of `y − mean` on a log grid of `points` between `f_lo` and `f_hi`, Hz,
-/// refined by golden section between its neighbours; with whether it lies inside the band
-/// (not on its first or last grid point).
-fn periodogram_peak(
-    t: &[f64],
-    y: &[f64],
-    f_lo: f64,
-    f_hi: f64,
-    points: usize,
-) -> Option<(f64, bool)> {
-    if t.len() < 8 || t.len() != y.len() || f_lo <= 0.0 || f_hi <= f_lo || points < 3 {
-        return None;
-    }
-    let mean = y.iter().sum::<f64>() / y.len() as f64;
-    let power = |f: f64| {
-        let mut sum = Complex64::new(0.0, 0.0);
-        for_each_phasor(t, 0.0, Complex64::new(0.0, -TAU * f), |k, z| {
-            sum += (y[k] - mean) * z;
-        });
-        sum.norm_sqr()
-    };
-    let n = points;
-    let grid: Vec<f64> = (0..n)
-        .map(|i| f_lo * (f_hi / f_lo).powf(i as f64 / (n - 1) as f64))
-        .collect();
-    let powers: Vec<f64> = grid.iter().map(|&f| power(f)).collect();
-    let best = (0..n).max_by(|&a, &b| powers[a].total_cmp(&powers[b]))?;
-    if powers[best] <= 0.0 {
-        return None;
-    }
-    // Golden-section refinement between the neighbouring grid points, one new power a step.
-    let (mut a, mut b) = (grid[best.saturating_sub(1)], grid[(best + 1).min(n - 1)]);
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
-    let (mut pc, mut pd) = (power(c), power(d));
-    for _ in 0..40 {
-        if pc > pd {
-            b = d;
-            (d, pd) = (c, pc);
-            c = b - g * (b - a);
-            pc = power(c);
-        } else {
-            a = c;
-            (c, pc) = (d, pd);
-            d = a + g * (b - a);
-            pd = power(d);
-        }
-    }
-    Some((0.5 * (a + b), best > 0 && best < n - 1))
-}
-
 /// How [`decay_lsq`] gets the residual sum of squares.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Rss {
@@ -164,14 +60,13 @@ enum Rss {
     Summed,
 }
 
-/// Residual sum of squares and linear coefficients (c, p, q) of a decay with given σ, ω_d: the
+/// Residual sum of squares and linear coefficients (c, p, q) of a decay with given σ, ω_d over
+/// the window (t, y, t0, the mean of y — computed once by the caller, not at every trial): the
 /// 3 × 3 normal equations accumulated in one pass (phasor recurrence, about the mean of y so
 /// that the sum of squares does not cancel), the residual from them or summed in a second
 /// pass; the SVD of the whole system where the normal equations are ill-conditioned.
 fn decay_lsq(
-    t: &[f64],
-    y: &[f64],
-    t0: f64,
+    (t, y, t0, mean): (&[f64], &[f64], f64, f64),
     sigma: f64,
     wd: f64,
     rss_from: Rss,
@@ -181,7 +76,6 @@ fn decay_lsq(
     if n == 0 {
         return None;
     }
-    let mean = y.iter().sum::<f64>() / n as f64;
     // The six distinct entries of the symmetric Gram matrix of (1, Re z, Im z), its right-hand
     // side and Σ(y − ȳ)², as scalars: this loop is the identification's inner loop.
     let (mut sr, mut si, mut srr, mut sri, mut sii) = (0.0, 0.0, 0.0, 0.0, 0.0);
@@ -297,11 +191,10 @@ fn fit_free_decay_near(
     };
     let mean = y.iter().sum::<f64>() / y.len() as f64;
     let floor = SEARCH_FLOOR * y.iter().map(|v| (v - mean).powi(2)).sum::<f64>();
+    let window = (t, y, t0, mean);
     let cost = |p: &[f64]| {
         decay_lsq(
-            t,
-            y,
-            t0,
+            window,
             p[0].abs(),
             TAU * p[1].abs(),
             Rss::FromNormalEquations,
@@ -317,7 +210,7 @@ fn fit_free_decay_near(
     );
     let (sigma, fd) = (best[0].abs(), best[1].abs());
     let (coef, rss) =
-        decay_lsq(t, y, t0, sigma, TAU * fd, Rss::Summed).ok_or(IdentifyError::NoOscillation)?;
+        decay_lsq(window, sigma, TAU * fd, Rss::Summed).ok_or(IdentifyError::NoOscillation)?;
     let amplitude = coef[1].hypot(coef[2]);
     let rms_residual = (rss / t.len() as f64).sqrt();
     if amplitude <= 0.0 || !amplitude.is_finite() || amplitude < 3.0 * rms_residual.max(1e-300) {
@@ -458,81 +351,10 @@ pub fn identify_free_decay_near(
     }
 }
 
-/// Steady harmonic of a burst at a known excitation frequency.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct HarmonicFit {
-    /// Mean value c (the "mean opening").
-    pub mean: f64,
-    /// Amplitude of the harmonic at the excitation frequency.
-    pub amplitude: f64,
-    /// Complex amplitude Y with harmonic = Re{Y·e^{iωt}} (real, imaginary part).
-    pub phasor: (f64, f64),
-    /// RMS of the fit residual.
-    pub rms_residual: f64,
-}
-
-impl HarmonicFit {
-    /// Phase lag behind an input whose harmonic is Re{X·e^{iωt}}, rad in (−π, π].
-    pub fn phase_lag_rad(&self, input_phasor: Complex64) -> f64 {
-        let y = Complex64::new(self.phasor.0, self.phasor.1);
-        let lag = input_phasor.arg() - y.arg();
-        (lag + PI).rem_euclid(TAU) - PI
-    }
-}
-
-/// Least-squares fit of y = c + a·cos ωt + b·sin ωt (+ a free mode e^{−σt}(p cos ω_d t + q sin ω_d t)
-/// when `free_mode` = (σ 1/s, f_d Hz) is given) at excitation frequency `frequency_hz`.
-pub fn fit_harmonic(
-    t: &[f64],
-    y: &[f64],
-    frequency_hz: f64,
-    free_mode: Option<(f64, f64)>,
-) -> Option<HarmonicFit> {
-    let n = if free_mode.is_some() { 5 } else { 3 };
-    if t.len() < 2 * n || t.len() != y.len() {
-        return None;
-    }
-    let w = TAU * frequency_hz;
-    let mut ls = LeastSquares::new(n);
-    let mut forced = vec![Complex64::new(0.0, 0.0); t.len()];
-    for_each_phasor(t, 0.0, Complex64::new(0.0, w), |k, z| forced[k] = z);
-    let mut free = Vec::new();
-    if let Some((sigma, fd)) = free_mode {
-        free.resize(t.len(), Complex64::new(0.0, 0.0));
-        for_each_phasor(t, 0.0, Complex64::new(-sigma, TAU * fd), |k, z| free[k] = z);
-    }
-    let mut row = vec![0.0; n];
-    for (k, &yi) in y.iter().enumerate() {
-        row[0] = 1.0;
-        row[1] = forced[k].re;
-        row[2] = forced[k].im;
-        if let Some(z) = free.get(k) {
-            row[3] = z.re;
-            row[4] = z.im;
-        }
-        ls.add_row(&row, yi);
-    }
-    let (p, rss) = ls.solve()?;
-    Some(HarmonicFit {
-        mean: p[0],
-        amplitude: p[1].hypot(p[2]),
-        // a·cos + b·sin = Re{(a − i·b)·e^{iωt}}
-        phasor: (p[1], -p[2]),
-        rms_residual: (rss / t.len() as f64).sqrt(),
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Deterministic pseudo-random noise in [−1, 1].
-    fn noise(i: usize) -> f64 {
-        let x = (i as u64)
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((x >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+    use crate::analysis::testing::noise;
 
     fn decay(f0: f64, zeta: f64, amp: f64, eq: f64, noise_rel: f64) -> (Vec<f64>, Vec<f64>) {
         let w0 = TAU * f0;
@@ -599,48 +421,6 @@ mod tests {
             "fd {fd}"
         );
         assert!((zeta / 0.15 - 1.0).abs() < 0.03, "zeta {zeta}");
-    }
-
-    #[test]
-    fn harmonic_fit_recovers_mean_amplitude_and_phase_beside_a_free_mode() {
-        let (fe, mean, amp, lag) = (2.0, 10.0, 1.3, 2.5);
-        let (sigma, fd) = (0.7, 0.74);
-        let t: Vec<f64> = (0..2500).map(|i| i as f64 * 0.002).collect();
-        let y: Vec<f64> = t
-            .iter()
-            .enumerate()
-            .map(|(i, &t)| {
-                mean - amp * (TAU * fe * t - lag).cos()
-                    + 4.0 * (-sigma * t).exp() * (TAU * fd * t).sin()
-                    + 0.01 * amp * noise(i)
-            })
-            .collect();
-        let fit = fit_harmonic(&t, &y, fe, Some((sigma, fd))).expect("fit");
-        assert!((fit.mean - mean).abs() < 0.01 * mean, "{fit:?}");
-        assert!((fit.amplitude / amp - 1.0).abs() < 0.01, "{fit:?}");
-        let got = fit.phase_lag_rad(Complex64::new(-1.0, 0.0));
-        assert!((got - lag).abs() < 0.01, "lag {got}");
-    }
-
-    #[test]
-    fn the_phasor_recurrence_matches_direct_evaluation_on_a_long_grid() {
-        // Accumulated like a run's clock (t += dt), so the grid is uniform only to rounding.
-        let mut t = vec![0.0f64; 20_000];
-        for k in 1..t.len() {
-            t[k] = t[k - 1] + 0.002;
-        }
-        assert!(uniform_step(&t).is_some());
-        let s = Complex64::new(-0.7, TAU * 3.3);
-        let mut worst = 0.0f64;
-        for_each_phasor(&t, 1.0, s, |k, z| {
-            let direct = (s * (t[k] - 1.0)).exp();
-            worst = worst.max((z - direct).norm() / direct.norm());
-        });
-        // (Mostly the clock's own rounding: the recurrence follows t0 + k·h.)
-        assert!(worst < 1e-9, "relative drift {worst:e}");
-        // A non-uniform grid is evaluated directly.
-        t[10] += 1e-4;
-        assert!(uniform_step(&t).is_none());
     }
 
     #[test]

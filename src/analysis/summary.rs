@@ -3,7 +3,8 @@
 
 use num_complex::Complex64;
 
-use super::identify::{FreeDecay, fit_harmonic, identify_free_decay_near};
+use super::harmonic::fit_harmonic;
+use super::identify::{FreeDecay, identify_free_decay_near};
 use crate::analytic::{Oscillator, Regime};
 use crate::excitation::Excitation;
 use crate::model::Waveform;

@@ -59,7 +59,7 @@ impl FitPanel {
             .zip(self.free)
             .filter(|(_, on)| *on)
             .map(|((key, _), _)| {
-                let start = crate::fit::problem::numeric_value(&table, key).unwrap_or(f64::NAN);
+                let start = crate::fit::numeric_value(&table, key).unwrap_or(f64::NAN);
                 let (lower, upper) = if start > 0.0 {
                     (start / 3.0, start * 3.0)
                 } else {
@@ -84,7 +84,7 @@ impl FitPanel {
         let shift = if s.measured_offset_s != 0.0 {
             -s.measured_offset_s
         } else {
-            crate::fit::problem::initial_time_shift(&s.preset, &base, measured)
+            crate::fit::initial_time_shift(&s.preset, &base, measured)
         };
         let spec = FitSpec {
             recordings: vec![Recording::new(
@@ -100,8 +100,8 @@ impl FitPanel {
             progress: Some(runs.clone()),
             starts: 1,
             seed: 1,
-            fd_step: crate::fit::problem::FD_STEP,
-            patience: crate::fit::problem::PATIENCE,
+            fd_step: crate::fit::FD_STEP,
+            patience: crate::fit::PATIENCE,
         };
         let handle = std::thread::Builder::new()
             .name("acmlab-fit".into())

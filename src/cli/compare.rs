@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use acmlab::analysis::identify::fit_harmonic;
+use acmlab::analysis::fit_harmonic;
 use acmlab::analysis::measured::{load_measured, rms_difference};
 use acmlab::analysis::summary::input_phasor;
 use acmlab::sim::Simulation;

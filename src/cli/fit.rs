@@ -44,11 +44,11 @@ pub struct FitArgs {
     #[arg(long, value_name = "N", default_value_t = 1)]
     seed: u64,
     /// Relative finite-difference step of the Jacobian (in the keys' unbounded space).
-    #[arg(long, value_name = "H", default_value_t = acmlab::fit::problem::FD_STEP)]
+    #[arg(long, value_name = "H", default_value_t = acmlab::fit::FD_STEP)]
     fd_step: f64,
     /// The solver's budget per start: at most N × (estimated parameters + 1) evaluations of
     /// the residuals; a fit that runs out of it is reported as not converged (a warning).
-    #[arg(long, value_name = "N", default_value_t = acmlab::fit::problem::PATIENCE)]
+    #[arg(long, value_name = "N", default_value_t = acmlab::fit::PATIENCE)]
     patience: usize,
     /// Huber loss with this threshold, ° (outliers count linearly beyond it).
     #[arg(long, value_name = "DEG")]
@@ -153,9 +153,7 @@ fn recording(
     );
     let time_shift_s = match shift {
         Some(s) => Nuisance::Fixed(s),
-        None => Nuisance::Free(acmlab::fit::problem::initial_time_shift(
-            &preset, &base, &measured,
-        )),
+        None => Nuisance::Free(acmlab::fit::initial_time_shift(&preset, &base, &measured)),
     };
     let angle_offset_deg = offset.map_or(Nuisance::Free(0.0), Nuisance::Fixed);
     Ok((
@@ -182,7 +180,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         .map(acmlab::io::AtomicFile::create)
         .transpose()?;
     if let Some(p) = &args.plot {
-        drop(acmlab::io::AtomicFile::create(p)?);
+        acmlab::io::AtomicFile::check_writable(p)?;
     }
     if !(1..=1000).contains(&args.starts) {
         return Err(input(format!("--starts {}: allowed 1 … 1000", args.starts)));
@@ -206,7 +204,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         .map_err(|e| anyhow!("the preset does not serialise: {e}"))?;
     let mut keys = Vec::new();
     for key in &args.free {
-        let start = acmlab::fit::problem::numeric_value(&table, key).ok_or_else(|| {
+        let start = acmlab::fit::numeric_value(&table, key).ok_or_else(|| {
             input(format!(
                 "--free {key}: not a numeric preset key (see acmlab params)"
             ))

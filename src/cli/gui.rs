@@ -66,12 +66,12 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     }
     // Fail before opening the window when the screenshot cannot be written.
     if let Some(path) = &args.screenshot {
-        drop(acmlab::io::AtomicFile::create(path)?);
+        acmlab::io::AtomicFile::check_writable(path)?;
     }
     if let Some(path) = &args.record {
         acmlab::app::recorder::ClipFormat::of(path)
             .map_err(|e| InputError(anyhow!("--record {e}")))?;
-        drop(acmlab::io::AtomicFile::create(path)?);
+        acmlab::io::AtomicFile::check_writable(path)?;
     }
     const PANELS: [&str; 9] = [
         "lessons",

@@ -8,8 +8,12 @@
 
 pub mod problem;
 pub mod report;
+pub mod solve;
+pub mod spec;
 
-pub use problem::{
-    FitError, FitSpec, FreeKey, Loss, Nuisance, Recording, Validation, fit, validate,
-};
 pub use report::{FitReport, FittedValue, RecordingFit};
+pub use solve::{Validation, fit, validate};
+pub use spec::{
+    FD_STEP, FitError, FitSpec, FreeKey, Loss, Nuisance, PATIENCE, Recording, initial_time_shift,
+    numeric_value,
+};

@@ -6,7 +6,8 @@
 
 use nalgebra034::{DMatrix, DVector};
 
-use super::problem::{Curve, FitSpec, Nuisance};
+use super::problem::Curve;
+use super::spec::{FitSpec, Nuisance};
 
 /// One recording's share of a fit.
 #[derive(Clone, Debug, serde::Serialize)]

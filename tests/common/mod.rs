@@ -93,3 +93,9 @@ pub fn succeeded(out: std::process::Output) -> String {
     );
     String::from_utf8_lossy(&out.stdout).to_string()
 }
+
+/// The JSON document a command wrote to `path`.
+pub fn read_json(path: &std::path::Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}

@@ -29,7 +29,7 @@ pub struct MergeArgs {
 pub fn merge(args: MergeArgs) -> anyhow::Result<()> {
     // The outputs' folders first, before reading every part.
     for path in std::iter::once(&args.out).chain(&args.plot) {
-        drop(acmlab::io::AtomicFile::create(path)?);
+        acmlab::io::AtomicFile::check_writable(path)?;
     }
     let (header, rows, manifest) = table::merge(&args.parts).map_err(input)?;
     table::write_table(&args.out, &header, &rows)?;

@@ -174,7 +174,7 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
     let jobs = jobs(args.jobs)?;
     // The chart is drawn after the last run: find out now that it cannot be written.
     if let Some(p) = args.plot.as_deref().filter(|_| shard.count == 1) {
-        drop(acmlab::io::AtomicFile::create(p)?);
+        acmlab::io::AtomicFile::check_writable(p)?;
     }
     let spec = serde_json::json!({
         "base_preset": base_preset.to_toml_string(),
