@@ -1,7 +1,8 @@
 //! `acmlab bench --study`: the study's speed targets, measured in one run on this machine —
 //! the 6 × 3 grid as one `acmlab study` against the obvious way (one `acmlab simulate` per
-//! point, two at a time), the parallel efficiency of `--jobs 2` over `--jobs 1` on 60 runs,
-//! and the study's per-run overhead over the stepping alone.
+//! point, two at a time) and against the floor of any study that reproduces `simulate` (the
+//! same points' stepping alone on two threads), the parallel efficiency of `--jobs 2` over
+//! `--jobs 1` on 60 runs, and the study's per-run overhead over the stepping alone.
 
 use std::process::{Command, Stdio};
 use std::time::Instant;
@@ -74,33 +75,60 @@ fn study_args(nf: usize, jobs: usize, out: &std::path::Path) -> Vec<String> {
     ]
 }
 
-/// The stepping alone of every point (build and steps, no analysis), in this process, s.
-fn stepping_alone(points: &[(f64, f64)]) -> anyhow::Result<f64> {
-    let mut total = 0.0;
-    for (f, m) in points {
-        let p = model::load_with(
-            None,
-            &[],
-            &[
-                Override::float("excitation.voltage_amplitude_v", 750.0),
-                Override::integer("excitation.cycles", 5),
-                Override::float("excitation.frequency_hz", *f),
-                Override::float("flap.counterweight_mass_kg", *m),
-            ],
-        )?;
-        let o = SimOptions::from_preset(&p);
-        let duration = acmlab::excitation::Excitation::from_params(&p.excitation)
-            .end_time_s()
-            .unwrap_or(4.0)
-            + 6.0;
-        let t = Instant::now();
-        let mut sim = Simulation::with_options(&p, o)?;
-        for _ in 0..(duration / o.time_step_s).round() as u64 {
-            sim.step()?;
-        }
-        total += t.elapsed().as_secs_f64();
+/// The stepping alone of one point (build and steps, no analysis), s.
+fn stepping_of(f: f64, m: f64) -> anyhow::Result<f64> {
+    let p = model::load_with(
+        None,
+        &[],
+        &[
+            Override::float("excitation.voltage_amplitude_v", 750.0),
+            Override::integer("excitation.cycles", 5),
+            Override::float("excitation.frequency_hz", f),
+            Override::float("flap.counterweight_mass_kg", m),
+        ],
+    )?;
+    let o = SimOptions::from_preset(&p);
+    let duration = acmlab::excitation::Excitation::from_params(&p.excitation)
+        .end_time_s()
+        .unwrap_or(4.0)
+        + 6.0;
+    let t = Instant::now();
+    let mut sim = Simulation::with_options(&p, o)?;
+    for _ in 0..(duration / o.time_step_s).round() as u64 {
+        sim.step()?;
     }
-    Ok(total)
+    Ok(t.elapsed().as_secs_f64())
+}
+
+/// The stepping alone of every point, in this process, on one thread: the sum, s.
+fn stepping_alone(points: &[(f64, f64)]) -> anyhow::Result<f64> {
+    points.iter().map(|&(f, m)| stepping_of(f, m)).sum()
+}
+
+/// The stepping alone of every point on `threads` threads taking the points in order, as the
+/// study's pool does: wall time, s.
+fn stepping_alone_parallel(points: &[(f64, f64)], threads: usize) -> anyhow::Result<f64> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let t = Instant::now();
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                scope.spawn(|| -> anyhow::Result<()> {
+                    while let Some(&(f, m)) =
+                        points.get(next.fetch_add(1, std::sync::atomic::Ordering::SeqCst))
+                    {
+                        stepping_of(f, m)?;
+                    }
+                    Ok(())
+                })
+            })
+            .collect();
+        workers.into_iter().try_for_each(|w| {
+            w.join()
+                .map_err(|_| anyhow!("a stepping thread panicked"))?
+        })
+    })?;
+    Ok(t.elapsed().as_secs_f64())
 }
 
 pub fn run() -> anyhow::Result<()> {
@@ -119,7 +147,8 @@ pub fn run() -> anyhow::Result<()> {
         .collect();
     // Each measure three times, interleaved, the fastest kept: this machine's timings jitter
     // by ±20 % from one run to the next.
-    let (mut obvious, mut study, mut sixty_1, mut sixty_2, mut stepping) = (
+    let (mut obvious, mut study, mut sixty_1, mut sixty_2, mut stepping, mut grid_stepping) = (
+        f64::INFINITY,
         f64::INFINITY,
         f64::INFINITY,
         f64::INFINITY,
@@ -132,6 +161,7 @@ pub fn run() -> anyhow::Result<()> {
         sixty_1 = sixty_1.min(timed(&study_args(20, 1, &dir.path().join("s1.csv")))?);
         sixty_2 = sixty_2.min(timed(&study_args(20, 2, &dir.path().join("s2.csv")))?);
         stepping = stepping.min(stepping_alone(&sixty)?);
+        grid_stepping = grid_stepping.min(stepping_alone_parallel(&grid, 2)?);
     }
     println!("| measure | value | target |");
     println!("|---|---|---|");
@@ -142,6 +172,15 @@ pub fn run() -> anyhow::Result<()> {
     println!(
         "| ratio study / obvious way | {:.2} | ≤ 0.6 |",
         study / obvious
+    );
+    // A study whose rows are `simulate`'s takes `simulate`'s steps: this is the study with no
+    // overhead at all, and its ratio the floor of the one above.
+    println!(
+        "| the 18 points' stepping alone (build + steps, two threads, no analysis, no output) | {grid_stepping:.2} s | |"
+    );
+    println!(
+        "| its ratio to the obvious way: the floor of any study whose rows are `simulate`'s | {:.2} | |",
+        grid_stepping / obvious
     );
     println!("| 60 runs, `--jobs 1` | {sixty_1:.2} s | |");
     println!("| 60 runs, `--jobs 2` | {sixty_2:.2} s | |");
