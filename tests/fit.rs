@@ -99,6 +99,18 @@ fn make_measurement(dir: &Path) -> std::path::PathBuf {
     )
 }
 
+/// `acmlab fit --measured FILE` at the excitation `make_measurement` recorded (1 Hz, 5 cycles,
+/// 750 V).
+fn fit_of(measured: &Path) -> std::process::Command {
+    let mut c = acmlab();
+    c.args(["fit", "--measured"]).arg(measured).args([
+        "--frequency=1",
+        "--cycles=5",
+        "--voltage=750",
+    ]);
+    c
+}
+
 #[test]
 fn a_noisy_early_started_measurement_gives_back_its_parameters_and_nuisances() {
     let dir = tempfile::tempdir().expect("tmp");
@@ -106,10 +118,7 @@ fn a_noisy_early_started_measurement_gives_back_its_parameters_and_nuisances() {
     let json = dir.path().join("fit.json");
     let preset = dir.path().join("calibrated.toml");
     let plot = dir.path().join("fit.png");
-    let out = ok(acmlab()
-        .args(["fit", "--measured"])
-        .arg(&measured)
-        .args(["--frequency=1", "--cycles=5", "--voltage=750"])
+    let out = ok(fit_of(&measured)
         .args([
             "--free",
             "actuator.passive_damping_grade,actuator.d33_m_per_v",
@@ -178,15 +187,8 @@ fn two_keys_the_data_cannot_tell_apart_are_reported_not_silently_fitted() {
     let dir = tempfile::tempdir().expect("tmp");
     let measured = make_measurement(dir.path());
     let json = dir.path().join("fit.json");
-    let out = acmlab()
-        .args(["fit", "--measured"])
-        .arg(&measured)
-        .args([
-            "--frequency=1",
-            "--cycles=5",
-            "--voltage=750",
-            "--time-shift=0.8",
-        ])
+    let out = fit_of(&measured)
+        .arg("--time-shift=0.8")
         .arg(format!(
             "--set=actuator.passive_damping_grade={TRUE_DAMPING}"
         ))
@@ -263,10 +265,7 @@ fn a_fit_that_runs_out_of_its_budget_says_it_did_not_converge() {
     let dir = tempfile::tempdir().expect("tmp");
     let measured = make_measurement(dir.path());
     let json = dir.path().join("f.json");
-    let out = acmlab()
-        .args(["fit", "--measured"])
-        .arg(&measured)
-        .args(["--frequency=1", "--cycles=5", "--voltage=750"])
+    let out = fit_of(&measured)
         .args(["--free", "actuator.passive_damping_grade", "--patience=1"])
         .arg("--json")
         .arg(&json)
@@ -297,10 +296,7 @@ fn the_fit_does_not_depend_on_its_step_and_multistart_finds_the_same_optimum() {
     let measured = make_measurement(dir.path());
     let run = |extra: &[&str]| -> serde_json::Value {
         let json = dir.path().join("f.json");
-        ok(acmlab()
-            .args(["fit", "--measured"])
-            .arg(&measured)
-            .args(["--frequency=1", "--cycles=5", "--voltage=750"])
+        ok(fit_of(&measured)
             .args([
                 "--free",
                 "actuator.passive_damping_grade,actuator.d33_m_per_v",

@@ -75,8 +75,8 @@ fn study_args(nf: usize, jobs: usize, out: &std::path::Path) -> Vec<String> {
     ]
 }
 
-/// The stepping alone of one point (build and steps, no analysis), s.
-fn stepping_of(f: f64, m: f64) -> anyhow::Result<f64> {
+/// Builds and steps one point (no analysis).
+fn step_point(f: f64, m: f64) -> anyhow::Result<()> {
     let p = model::load_with(
         None,
         &[],
@@ -92,22 +92,16 @@ fn stepping_of(f: f64, m: f64) -> anyhow::Result<f64> {
         .end_time_s()
         .unwrap_or(4.0)
         + 6.0;
-    let t = Instant::now();
     let mut sim = Simulation::with_options(&p, o)?;
     for _ in 0..(duration / o.time_step_s).round() as u64 {
         sim.step()?;
     }
-    Ok(t.elapsed().as_secs_f64())
+    Ok(())
 }
 
-/// The stepping alone of every point, in this process, on one thread: the sum, s.
-fn stepping_alone(points: &[(f64, f64)]) -> anyhow::Result<f64> {
-    points.iter().map(|&(f, m)| stepping_of(f, m)).sum()
-}
-
-/// The stepping alone of every point on `threads` threads taking the points in order, as the
-/// study's pool does: wall time, s.
-fn stepping_alone_parallel(points: &[(f64, f64)], threads: usize) -> anyhow::Result<f64> {
+/// The stepping alone of every point (each point's preset load, ≈ 0.04 ms, included) on
+/// `threads` threads taking the points in order, as the study's pool does: wall time, s.
+fn stepping_alone(points: &[(f64, f64)], threads: usize) -> anyhow::Result<f64> {
     let next = std::sync::atomic::AtomicUsize::new(0);
     let t = Instant::now();
     std::thread::scope(|scope| {
@@ -117,7 +111,7 @@ fn stepping_alone_parallel(points: &[(f64, f64)], threads: usize) -> anyhow::Res
                     while let Some(&(f, m)) =
                         points.get(next.fetch_add(1, std::sync::atomic::Ordering::SeqCst))
                     {
-                        stepping_of(f, m)?;
+                        step_point(f, m)?;
                     }
                     Ok(())
                 })
@@ -160,8 +154,8 @@ pub fn run() -> anyhow::Result<()> {
         study = study.min(timed(&study_args(6, 2, &dir.path().join("g.csv")))?);
         sixty_1 = sixty_1.min(timed(&study_args(20, 1, &dir.path().join("s1.csv")))?);
         sixty_2 = sixty_2.min(timed(&study_args(20, 2, &dir.path().join("s2.csv")))?);
-        stepping = stepping.min(stepping_alone(&sixty)?);
-        grid_stepping = grid_stepping.min(stepping_alone_parallel(&grid, 2)?);
+        stepping = stepping.min(stepping_alone(&sixty, 1)?);
+        grid_stepping = grid_stepping.min(stepping_alone(&grid, 2)?);
     }
     println!("| measure | value | target |");
     println!("|---|---|---|");
