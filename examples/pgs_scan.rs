@@ -4,6 +4,7 @@
 //! `cargo run --release --example pgs_scan -- [dt_s …]`
 
 use acmlab::model::Preset;
+use acmlab::run::RunRequest;
 use acmlab::sim::{SimOptions, Simulation};
 
 fn run(p: &Preset, dt: f64, pgs: usize) -> (f64, f64, Vec<f64>) {
@@ -12,19 +13,14 @@ fn run(p: &Preset, dt: f64, pgs: usize) -> (f64, f64, Vec<f64>) {
         pgs_iterations: pgs,
         ..SimOptions::from_preset(p)
     };
-    let mut sim = Simulation::with_options(p, o).expect("builds");
-    let started = std::time::Instant::now();
+    // The largest pin-A gap, watched after every step.
     let mut gap = 0.0f64;
-    while sim.time_s() < 28.0 - 0.5 * dt {
-        sim.step().expect("steps");
-        gap = gap.max(sim.max_closure_error_m());
-    }
-    let wall = started.elapsed().as_secs_f64();
-    (
-        wall,
-        gap,
-        sim.recorder().series("flap_deg").unwrap_or_default(),
-    )
+    let mut watch = |_: u64, sim: &Simulation| gap = gap.max(sim.max_closure_error_m());
+    let run = RunRequest::new(p, o, 28.0)
+        .observe(&mut watch)
+        .run()
+        .expect("runs");
+    (run.wall_s, gap, run.series("flap_deg").unwrap_or_default())
 }
 
 fn main() {

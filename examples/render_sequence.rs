@@ -3,22 +3,26 @@
 
 use acmlab::model::Preset;
 use acmlab::render::{Camera, CameraPreset};
-use acmlab::sim::Simulation;
+use acmlab::run::RunRequest;
+use acmlab::sim::SimOptions;
 use acmlab::view::{FrameRenderer, Overlays};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let preset = Preset::demonstrator(); // 750 V, 2 Hz, 5 cycles
-    let mut sim = Simulation::new(&preset)?;
+    // A frame every third of a second.
+    let times: Vec<f64> = (0..30).map(|i| i as f64 / 3.0).collect();
+    let run = RunRequest::new(&preset, SimOptions::from_preset(&preset), 29.0 / 3.0)
+        .snapshots_at(times)
+        .run()?;
     let mut frames = FrameRenderer::new(640, 360, 4)?;
     let camera = Camera::preset(CameraPreset::Perspective);
     let dir = std::path::Path::new("target/render_sequence");
     std::fs::create_dir_all(dir)?;
-    for i in 0..30 {
-        sim.run_until(i as f64 / 3.0)?; // a frame every third of a second
+    for (i, snapshot) in run.snapshots.iter().enumerate() {
         let img = frames.frame(
             &preset,
-            sim.layout(),
-            &sim.snapshot(),
+            &run.layout,
+            snapshot,
             &[],
             &camera,
             &Overlays::default(),

@@ -13,6 +13,9 @@
 //! - [`sim`]: the rapier3d multibody model (condensed or full cells), statics, recorder.
 //! - [`view`]: turns a simulation state into a scene (instances, HUD, legend), frames, charts.
 //! - [`render`]: wgpu meshes, instances, cameras, targets and the HUD band (no domain types).
+//! - [`run`]: one run and the analyses asked of it (series, snapshots, summary, analogue,
+//!   energies, the numerical-damping meter, the modes report) — the only caller of the
+//!   simulation's stepping above [`sim`]; [`bench`]: the speed and accuracy tables.
 //! - [`sweep`], [`study`]: many runs — a frequency sweep; design studies over any preset keys
 //!   (grid, Latin hypercube, Sobol, Morris screening), sharded and merged; [`fit`]: preset keys
 //!   calibrated to a measured flap curve, with uncertainties.
@@ -21,6 +24,7 @@
 pub mod analysis;
 pub mod analytic;
 pub mod app;
+pub mod bench;
 pub mod excitation;
 pub mod fit;
 pub mod hysteresis;
@@ -28,6 +32,7 @@ pub mod io;
 pub mod lessons;
 pub mod model;
 pub mod render;
+pub mod run;
 pub mod sim;
 pub mod study;
 pub mod sweep;

@@ -10,8 +10,9 @@ use crate::analytic::Oscillator;
 use crate::excitation::Excitation;
 use crate::io::Table;
 use crate::model::{Derived, Preset};
+use crate::run::{RunError, RunRequest};
 use crate::sim::{FlapAnalogue, LinearModel};
-use crate::sim::{SimError, SimOptions, Simulation};
+use crate::sim::{SimError, SimOptions};
 use num_complex::Complex64;
 
 /// One frequency of a sweep.
@@ -110,15 +111,12 @@ fn run_one(
     let mut p = preset.clone();
     p.excitation.frequency_hz = f;
     p.simulation.time_step_s = None; // the default, refined for high frequencies
-    let mut sim = Simulation::with_options(&p, SimOptions::from_preset(&p))?;
     let exc = Excitation::from_params(&p.excitation);
     let end = exc.end_time_s().unwrap_or(5.0);
-    sim.run_until(end + decay_s)?;
-    let r = sim.recorder();
-    let (t, y) = (
-        r.series("t_s").unwrap_or_default(),
-        r.series("flap_deg").unwrap_or_default(),
-    );
+    let run = RunRequest::new(&p, SimOptions::from_preset(&p), end + decay_s)
+        .run()
+        .map_err(RunError::into_sim)?;
+    let (t, y) = run.flap_curve();
     let s = summarize(&t, &y, &exc, osc);
     let (ratio, lag) = osc.transmissibility(f);
     let (linear_amplitude_deg, linear_phase_lag_deg) =
@@ -182,4 +180,160 @@ pub fn to_table(points: &[SweepPoint]) -> Table {
         ]);
     }
     t
+}
+
+/// The sweep's figure (1000 × 960 px): the forced amplitude and the mean opening beside the
+/// analytic 1-DOF curve, the linear model's Bode curves at the operating point and at the
+/// start, and the paper's Sec. 7 values; below, the phase lags.
+pub fn response_figure(
+    preset: &Preset,
+    points: &[SweepPoint],
+    analogue: &FlapAnalogue,
+    (from_hz, to_hz): (f64, f64),
+    voltage_v: f64,
+    cycles: i64,
+) -> Result<image::RgbaImage, SimError> {
+    use crate::view::sweep_chart::{Series, SweepChart};
+    let top = points
+        .iter()
+        .flat_map(|p| [p.amplitude_deg, p.mean_deg, p.analytic_amplitude_deg])
+        .filter(|v| v.is_finite())
+        .fold(5.0f64, f64::max);
+    // Bode curves of the linear model on a fine grid: at the operating point (the mean
+    // voltage held) and at the start (0 V); their gap at high voltage is the softening.
+    let fine = log_frequencies(from_hz, to_hz, 300);
+    let half = 0.5 * voltage_v;
+    let bode = |held: f64| -> Result<Vec<(f64, f64, f64)>, SimError> {
+        let lin = LinearModel::condensed(preset, held)?;
+        Ok(fine
+            .iter()
+            .map(|&f| {
+                let (a, lag) = linear_response(&lin, f, half);
+                (f, a, lag)
+            })
+            .collect())
+    };
+    let op = bode(analogue.operating.held_voltage_v)?;
+    let start = bode(0.0)?;
+    let op_name = format!(
+        "linear model, {:.0} V held (f0 {:.3} Hz)",
+        analogue.operating.held_voltage_v, analogue.operating.natural_frequency_hz
+    );
+    let start_name = format!(
+        "linear model, 0 V (f0 {:.3} Hz)",
+        analogue.start.natural_frequency_hz
+    );
+    let top = op
+        .iter()
+        .chain(&start)
+        .map(|p| p.1)
+        .filter(|v| v.is_finite())
+        .fold(top, f64::max)
+        .min(3.0 * top);
+    let chart = SweepChart {
+        title: format!(
+            "frequency response, {} V pulsating, {} cycles (rapier3d multibody)",
+            voltage_v, cycles
+        ),
+        series: vec![
+            Series {
+                name: "forced amplitude ±°",
+                points: points
+                    .iter()
+                    .map(|p| (p.frequency_hz, p.amplitude_deg))
+                    .collect(),
+                color: [200, 60, 40],
+                markers: false,
+            },
+            Series {
+                name: "analytic 1-DOF amplitude",
+                points: points
+                    .iter()
+                    .map(|p| (p.frequency_hz, p.analytic_amplitude_deg))
+                    .collect(),
+                color: [40, 90, 200],
+                markers: false,
+            },
+            Series {
+                name: &op_name,
+                points: op.iter().map(|p| (p.0, p.1)).collect(),
+                color: [230, 140, 20],
+                markers: false,
+            },
+            Series {
+                name: &start_name,
+                points: start.iter().map(|p| (p.0, p.1)).collect(),
+                color: [150, 110, 200],
+                markers: false,
+            },
+            Series {
+                name: "mean opening °",
+                points: points
+                    .iter()
+                    .map(|p| (p.frequency_hz, p.mean_deg))
+                    .collect(),
+                color: [40, 150, 70],
+                markers: false,
+            },
+            Series {
+                name: "paper Sec. 7: sim ±4° at 1 Hz, ±1.5° at 2 Hz",
+                points: vec![(1.0, 4.0), (2.0, 1.5)],
+                color: [0, 0, 0],
+                markers: true,
+            },
+            Series {
+                name: "paper Sec. 7: exp ±2° at 1 Hz, ±0.5° at 2 Hz",
+                points: vec![(1.0, 2.0), (2.0, 0.5)],
+                color: [150, 150, 150],
+                markers: true,
+            },
+        ],
+        f0_hz: analogue.oscillator().natural_frequency_hz(),
+        x_range: (from_hz, to_hz),
+        y_range: (0.0, (top * 1.1).ceil()),
+    };
+    let phase = SweepChart {
+        title: "phase lag behind the input's harmonic, °".into(),
+        series: vec![
+            Series {
+                name: "simulated lag °",
+                points: points
+                    .iter()
+                    .map(|p| (p.frequency_hz, p.phase_lag_deg))
+                    .collect(),
+                color: [200, 60, 40],
+                markers: true,
+            },
+            Series {
+                name: "analytic 1-DOF lag °",
+                points: points
+                    .iter()
+                    .map(|p| (p.frequency_hz, p.analytic_phase_lag_deg))
+                    .collect(),
+                color: [40, 90, 200],
+                markers: false,
+            },
+            Series {
+                name: &op_name,
+                points: op.iter().map(|p| (p.0, p.2)).collect(),
+                color: [230, 140, 20],
+                markers: false,
+            },
+            Series {
+                name: &start_name,
+                points: start.iter().map(|p| (p.0, p.2)).collect(),
+                color: [150, 110, 200],
+                markers: false,
+            },
+        ],
+        f0_hz: analogue.oscillator().natural_frequency_hz(),
+        x_range: (from_hz, to_hz),
+        y_range: (0.0, 200.0),
+    };
+    let upper = chart.draw(1000, 600);
+    let lower = phase.draw(1000, 360);
+    let mut img = image::RgbaImage::new(1000, 960);
+    image::imageops::replace(&mut img, &upper, 0, 0);
+    image::imageops::replace(&mut img, &lower, 0, 600);
+    Ok(img)
 }

@@ -59,18 +59,10 @@ impl FitPanel {
             .zip(self.free)
             .filter(|(_, on)| *on)
             .map(|((key, _), _)| {
-                let start = crate::fit::numeric_value(&table, key).unwrap_or(f64::NAN);
-                let (lower, upper) = if start > 0.0 {
-                    (start / 3.0, start * 3.0)
-                } else {
-                    (-1.0, 1.0)
-                };
-                FreeKey {
-                    key: key.to_string(),
-                    lower,
-                    upper,
-                    start,
-                }
+                FreeKey::around(
+                    key,
+                    crate::fit::numeric_value(&table, key).unwrap_or(f64::NAN),
+                )
             })
             .collect();
         if keys.is_empty() {

@@ -1,11 +1,14 @@
-//! The simulation worker thread: runs the multibody model ahead of playback and streams
-//! snapshots and plot rows into a shared record; a new preset restarts it at once.
+//! The simulation worker thread: runs the multibody model (through the run layer) ahead of
+//! playback and streams snapshots and plot rows into a shared record; a new preset cancels the
+//! run and restarts it at once.
 
-use std::sync::mpsc::{Receiver, Sender, TryRecvError, channel};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use crate::model::Preset;
+use crate::run::{RunError, RunRequest, steps_for};
 use crate::sim::{Simulation, Snapshot};
 
 /// Interval between recorded snapshots, s of simulated time.
@@ -64,13 +67,16 @@ pub struct Record {
 }
 
 enum Command {
-    Restart(Box<Preset>, f64),
+    /// A new run: the preset, its duration, s, and the flag that cancels it.
+    Restart(Box<Preset>, f64, Arc<AtomicBool>),
     Stop,
 }
 
 /// Handle of the worker thread.
 pub struct Worker {
     commands: Sender<Command>,
+    /// Raised to stop the current run (each run has its own).
+    cancel: Mutex<Arc<AtomicBool>>,
     /// The shared record.
     pub record: Arc<Mutex<Record>>,
     thread: Option<std::thread::JoinHandle<()>>,
@@ -88,21 +94,32 @@ impl Worker {
             .ok();
         Self {
             commands: tx,
+            cancel: Mutex::new(Arc::new(AtomicBool::new(false))),
             record,
             thread,
         }
     }
 
-    /// Restarts the run with a (validated) preset, for `duration_s` of simulated time.
+    /// Cancels the current run and starts a new one with a (validated) preset, for
+    /// `duration_s` of simulated time.
     pub fn restart(&self, preset: &Preset, duration_s: f64) {
+        let flag = Arc::new(AtomicBool::new(false));
+        let mut current = self.cancel.lock().unwrap_or_else(|p| p.into_inner());
+        current.store(true, Ordering::Relaxed);
+        *current = flag.clone();
+        drop(current);
         let _ = self
             .commands
-            .send(Command::Restart(Box::new(preset.clone()), duration_s));
+            .send(Command::Restart(Box::new(preset.clone()), duration_s, flag));
     }
 }
 
 impl Drop for Worker {
     fn drop(&mut self) {
+        self.cancel
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .store(true, Ordering::Relaxed);
         let _ = self.commands.send(Command::Stop);
         if let Some(t) = self.thread.take() {
             let _ = t.join();
@@ -144,90 +161,107 @@ fn row(sim: &Simulation) -> PlotRow {
     }
 }
 
+/// Snapshots published to the record at a time.
+const PUBLISH_EVERY: usize = 10;
+
 fn run(commands: Receiver<Command>, record: Arc<Mutex<Record>>) {
-    let mut current: Option<(Simulation, f64, Instant, Instant)> = None;
     loop {
-        let command = if current.is_some() {
-            match commands.try_recv() {
-                Ok(c) => Some(c),
-                Err(TryRecvError::Empty) => None,
-                Err(TryRecvError::Disconnected) => return,
-            }
-        } else {
-            match commands.recv() {
-                Ok(c) => Some(c),
-                Err(_) => return,
-            }
+        // The newest command wins: older restarts were cancelled by it.
+        let Ok(mut command) = commands.recv() else {
+            return;
         };
+        while !matches!(command, Command::Stop)
+            && let Ok(newer) = commands.try_recv()
+        {
+            command = newer;
+        }
         match command {
-            Some(Command::Stop) => return,
-            Some(Command::Restart(preset, duration)) => {
-                let requested = Instant::now();
-                let generation = lock(&record).generation + 1;
-                match Simulation::new(&preset) {
-                    Ok(sim) => {
-                        let mut r = lock(&record);
-                        *r = Record {
-                            generation,
-                            preset: Some(preset.clone()),
-                            duration_s: duration,
-                            equilibrium_flap_rad: sim.equilibrium_flap_angle_rad(),
-                            time_step_s: sim.time_step_s(),
-                            ..Record::default()
-                        };
-                        r.snapshots.push(sim.snapshot());
-                        r.rows.push(row(&sim));
-                        r.restart_latency_s = requested.elapsed().as_secs_f64();
-                        drop(r);
-                        current = Some((sim, duration, Instant::now(), requested));
-                    }
-                    Err(e) => {
-                        *lock(&record) = Record {
-                            generation,
-                            preset: Some(preset.clone()),
-                            error: Some(e.to_string()),
-                            done: true,
-                            ..Record::default()
-                        };
-                        current = None;
-                    }
-                }
+            Command::Stop => return,
+            Command::Restart(preset, duration, cancel) => {
+                play(&preset, duration, &cancel, &record);
             }
-            None => {}
         }
-        let Some((sim, duration, started, _)) = current.as_mut() else {
-            continue;
-        };
-        // Simulate a chunk of snapshots, then publish them.
-        let mut chunk = Vec::new();
-        let mut failure = None;
-        for _ in 0..10 {
-            let next = sim.time_s() + SNAPSHOT_INTERVAL_S;
-            if next > *duration + 1e-9 {
-                break;
-            }
-            if let Err(e) = sim.run_until(next) {
-                failure = Some(e.to_string());
-                break;
-            }
-            chunk.push((sim.snapshot(), row(sim)));
-        }
-        let finished = failure.is_some() || sim.time_s() + SNAPSHOT_INTERVAL_S > *duration + 1e-9;
-        let mut r = lock(&record);
-        for (s, p) in chunk {
+    }
+}
+
+/// One run of the window: through the run layer, its snapshots every [`SNAPSHOT_INTERVAL_S`]
+/// published as it goes, until it ends, fails or `cancel` is raised.
+fn play(preset: &Preset, duration: f64, cancel: &AtomicBool, record: &Arc<Mutex<Record>>) {
+    let requested = Instant::now();
+    let generation = lock(record).generation + 1;
+    let options = crate::sim::SimOptions::from_preset(preset);
+    let dt = options.time_step_s;
+    let mut chunk: Vec<(Snapshot, PlotRow)> = Vec::new();
+    let mut next = 0u64; // index of the next snapshot
+    let mut started = Instant::now();
+    let publish = |chunk: &mut Vec<(Snapshot, PlotRow)>, sim: &Simulation, started: Instant| {
+        let mut r = lock(record);
+        for (s, p) in chunk.drain(..) {
             r.snapshots.push(s);
             r.rows.push(p);
         }
         r.simulated_s = sim.time_s();
         r.real_time_factor = sim.time_s() / started.elapsed().as_secs_f64().max(1e-9);
-        if finished {
-            r.done = true;
-            r.error = failure;
-            r.table = Some(sim.recorder().table().clone());
+    };
+    let mut observe = |steps: u64, sim: &Simulation| {
+        if steps == 0 {
+            *lock(record) = Record {
+                generation,
+                preset: Some(Box::new(preset.clone())),
+                duration_s: duration,
+                equilibrium_flap_rad: sim.equilibrium_flap_angle_rad(),
+                time_step_s: sim.time_step_s(),
+                snapshots: vec![sim.snapshot()],
+                rows: vec![row(sim)],
+                restart_latency_s: requested.elapsed().as_secs_f64(),
+                ..Record::default()
+            };
+            started = Instant::now();
+            next = 1;
+            return;
         }
-        drop(r);
-        if finished {
-            current = None;
+        if steps == steps_for(next as f64 * SNAPSHOT_INTERVAL_S, dt) {
+            chunk.push((sim.snapshot(), row(sim)));
+            next += 1;
+            if chunk.len() == PUBLISH_EVERY {
+                publish(&mut chunk, sim, started);
+            }
+        }
+    };
+    let last = (duration / SNAPSHOT_INTERVAL_S + 1e-9).floor() * SNAPSHOT_INTERVAL_S;
+    let result = RunRequest::new(preset, options, last)
+        .observe(&mut observe)
+        .cancel(cancel)
+        .run();
+    let mut r = lock(record);
+    match result {
+        Err(RunError::Cancelled { .. }) => {}
+        Err(RunError::Start(e)) => {
+            *r = Record {
+                generation,
+                preset: Some(Box::new(preset.clone())),
+                error: Some(e.to_string()),
+                done: true,
+                ..Record::default()
+            };
+        }
+        Err(e) => {
+            for (s, p) in chunk.drain(..) {
+                r.snapshots.push(s);
+                r.rows.push(p);
+            }
+            r.done = true;
+            r.error = Some(e.to_string());
+        }
+        Ok(out) => {
+            for (s, p) in chunk.drain(..) {
+                r.simulated_s = s.time_s;
+                r.snapshots.push(s);
+                r.rows.push(p);
+            }
+            r.real_time_factor = out.real_time_factor();
+            r.done = true;
+            r.table = Some(out.table);
         }
     }
 }

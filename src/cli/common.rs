@@ -163,3 +163,14 @@ pub fn check_range(flag: &str, v: f64, lo: f64, hi: f64, unit: &str) -> anyhow::
         .into())
     }
 }
+
+/// A run's error for the command line: one that could not start gets the context "cannot
+/// start the simulation", a failed step its own message.
+pub fn run_error(e: acmlab::run::RunError) -> anyhow::Error {
+    match e {
+        acmlab::run::RunError::Start(e) => {
+            anyhow::Error::new(e).context("cannot start the simulation")
+        }
+        other => anyhow::Error::new(other),
+    }
+}

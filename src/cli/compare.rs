@@ -6,8 +6,7 @@ use std::path::PathBuf;
 use acmlab::analysis::fit_harmonic;
 use acmlab::analysis::measured::{load_measured, rms_difference};
 use acmlab::analysis::summary::input_phasor;
-use acmlab::sim::Simulation;
-use anyhow::Context;
+use acmlab::run::RunRequest;
 
 use super::InputError;
 use super::common::{ExcitationArgs, PresetArgs};
@@ -34,14 +33,10 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
     let measured = load_measured(&args.measured).map_err(|e| InputError(anyhow::Error::new(e)))?;
     let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let end = measured.t_s.last().copied().unwrap_or(0.0) + args.offset;
-    let mut sim =
-        Simulation::with_options(&preset, options).context("cannot start the simulation")?;
-    sim.run_until(end.max(0.1))?;
-    let r = sim.recorder();
-    let (t, y) = (
-        r.series("t_s").unwrap_or_default(),
-        r.series("flap_deg").unwrap_or_default(),
-    );
+    let run = RunRequest::new(&preset, options, end.max(0.1))
+        .run()
+        .map_err(super::common::run_error)?;
+    let (t, y) = run.flap_curve();
     let Some(rms) = rms_difference(&measured, args.offset, &t, &y) else {
         return Err(InputError(anyhow::anyhow!("the measurement (shifted by --offset {} s) does not overlap the simulated 0 … {end:.2} s", args.offset)).into());
     };
@@ -49,7 +44,7 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
         "{} measured samples, RMS difference to the simulation {rms:.3}°",
         measured.t_s.len()
     );
-    let exc = sim.excitation().clone();
+    let exc = run.excitation.clone();
     if let (Some(x), Some(burst_end)) = (input_phasor(exc.waveform), exc.end_time_s()) {
         let window = |ts: &[f64], ys: &[f64], shift: f64| -> (Vec<f64>, Vec<f64>) {
             ts.iter()

@@ -209,19 +209,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
                 "--free {key}: not a numeric preset key (see acmlab params)"
             ))
         })?;
-        let (lower, upper) = if start > 0.0 {
-            (start / 3.0, start * 3.0)
-        } else if start < 0.0 {
-            (start * 3.0, start / 3.0)
-        } else {
-            (-1.0, 1.0)
-        };
-        keys.push(FreeKey {
-            key: key.clone(),
-            lower,
-            upper,
-            start,
-        });
+        keys.push(FreeKey::around(key, start));
     }
     for b in &args.bounds {
         let (key, range) = b
@@ -315,53 +303,13 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         validations.push(v);
     }
     if let Some(file) = json {
-        let doc = serde_json::json!({
-            "parameters": report.parameters.iter().map(|p| (p.key.clone(), serde_json::json!({"start": p.start, "value": p.value, "std": finite_or_null(p.std)}))).collect::<serde_json::Map<_, _>>(),
-            "time_shift_s": report.time_shift_s.value,
-            "time_shift_std_s": finite_or_null(report.time_shift_s.std),
-            "angle_offset_deg": report.angle_offset_deg.value,
-            "angle_offset_std_deg": finite_or_null(report.angle_offset_deg.std),
-            "rms_deg": report.rms_deg,
-            "max_abs_deg": report.max_abs_deg,
-            "start_rms_deg": report.start_rms_deg,
-            "estimated": report.estimated,
-            "correlation": report.correlation,
-            "condition_number": finite_or_null(report.condition_number),
-            "residual_autocorrelation": report.residual_autocorrelation,
-            "termination": report.termination,
-            "converged": report.converged,
-            "n": report.n,
-            "p": report.p,
-            "runs": report.runs,
-            "starts": report.starts.0,
-            "starts_at_best": report.starts.1,
-            "wall_time_s": report.wall_time_s,
-            "warnings": report.warnings,
-            "recordings": report.recordings.iter().map(|r| serde_json::json!({
-                "label": r.label,
-                "n": r.n,
-                "time_shift_s": r.time_shift_s.value,
-                "time_shift_std_s": finite_or_null(r.time_shift_s.std),
-                "angle_offset_deg": r.angle_offset_deg.value,
-                "angle_offset_std_deg": finite_or_null(r.angle_offset_deg.std),
-                "rms_deg": r.rms_deg,
-                "max_abs_deg": r.max_abs_deg,
-                "start_rms_deg": r.start_rms_deg,
-            })).collect::<Vec<_>>(),
-            "validation": validations.iter().map(|v| serde_json::json!({
-                "label": v.label,
-                "n": v.n,
-                "rms_deg": v.rms_deg,
-                "start_rms_deg": v.start_rms_deg,
-                "max_abs_deg": v.max_abs_deg,
-                "time_shift_s": v.time_shift_s,
-                "angle_offset_deg": v.angle_offset_deg,
-            })).collect::<Vec<_>>(),
-        });
+        let doc = acmlab::fit::report::report_json(&report, &validations);
         file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
     }
     if let Some(file) = out_preset {
-        file.write_all_and_commit(calibrated_preset(&preset, &report, &paths)?.as_bytes())?;
+        file.write_all_and_commit(
+            acmlab::fit::calibrated_preset(&preset, &report, &paths)?.as_bytes(),
+        )?;
         println!(
             "calibrated preset → {}",
             args.out_preset
@@ -437,14 +385,6 @@ fn with_progress<T>(runs: &std::sync::atomic::AtomicUsize, work: impl FnOnce() -
     })
 }
 
-fn finite_or_null(v: f64) -> serde_json::Value {
-    if v.is_finite() {
-        serde_json::json!(v)
-    } else {
-        serde_json::Value::Null
-    }
-}
-
 fn print_report(r: &FitReport) {
     println!("| parameter | start | fitted | std |");
     println!("|---|---|---|---|");
@@ -509,82 +449,4 @@ fn print_report(r: &FitReport) {
     for w in &r.warnings {
         eprintln!("warning: {w}");
     }
-}
-
-/// The start preset's TOML with the fitted keys set, each tagged with its deviation and the
-/// data it came from.
-fn calibrated_preset(
-    preset: &acmlab::model::Preset,
-    r: &FitReport,
-    measured: &[PathBuf],
-) -> anyhow::Result<String> {
-    let sources: Vec<String> = measured
-        .iter()
-        .zip(&r.recordings)
-        .map(|(path, rec)| {
-            let bytes = std::fs::read(path).unwrap_or_default();
-            let hash = acmlab::study::table::fnv1a(&bytes);
-            let (t0, t1) = (
-                rec.curves.first().map_or(0.0, |c| c.0),
-                rec.curves.last().map_or(0.0, |c| c.0),
-            );
-            format!(
-                "{} (FNV-1a {hash:016x}, samples at {t0} … {t1} s, time shift {:.4} s, angle offset {:.4}°)",
-                path.display(),
-                rec.time_shift_s.value,
-                rec.angle_offset_deg.value
-            )
-        })
-        .collect();
-    let names: Vec<String> = measured.iter().map(|p| p.display().to_string()).collect();
-    let mut p = preset.clone();
-    let mut table: toml::Table = p.to_toml_string().parse()?;
-    for f in &r.parameters {
-        let mut parts: Vec<&str> = f.key.split('.').collect();
-        let leaf = parts.pop().unwrap_or_default();
-        let mut t = &mut table;
-        for part in parts {
-            t = t
-                .get_mut(part)
-                .and_then(|v| v.as_table_mut())
-                .ok_or_else(|| anyhow!("{}: no such table", f.key))?;
-        }
-        t.insert(leaf.to_string(), toml::Value::Float(f.value));
-    }
-    p = acmlab::model::load::from_toml_str(&toml::to_string(&table)?, "<calibrated>", &[])
-        .map_err(|e| anyhow!("the calibrated preset is invalid: {}", e.lines().join("; ")))?;
-    let mut text = format!(
-        "# Calibrated by acmlab fit from {}: RMS {:.4}°.\n",
-        sources.join("; "),
-        r.rms_deg,
-    );
-    let body = p.to_toml_string();
-    let mut section = String::new();
-    for line in body.lines() {
-        let trimmed = line.trim();
-        if trimmed.starts_with('[') {
-            section = trimmed.trim_matches(|c| c == '[' || c == ']').to_string();
-        }
-        let tag = r.parameters.iter().find(|f| {
-            let key = format!(
-                "{section}.{}",
-                trimmed.split('=').next().unwrap_or("").trim()
-            );
-            f.key == key && trimmed.contains('=')
-        });
-        text.push_str(line);
-        if let Some(f) = tag {
-            text.push_str(&format!(
-                "  # [fitted: {}, ±{}]",
-                names.join(" + "),
-                if f.std.is_finite() {
-                    format!("{:.3e}", f.std)
-                } else {
-                    "∞".into()
-                }
-            ));
-        }
-        text.push('\n');
-    }
-    Ok(text)
 }

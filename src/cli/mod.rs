@@ -3,8 +3,6 @@
 
 mod analytic;
 mod bench;
-mod bench_peer;
-mod bench_study;
 mod common;
 mod compare;
 mod fit;

@@ -4,13 +4,11 @@
 
 use std::path::PathBuf;
 
-use acmlab::analysis::identify_free_decay;
-use acmlab::excitation::Excitation;
 use acmlab::io::AtomicFile;
-use acmlab::model::Override;
-use acmlab::model::{CellFidelity, Preset, Waveform};
-use acmlab::sim::{ModalAnalysis, Simulation};
-use anyhow::anyhow;
+use acmlab::model::{CellFidelity, Override};
+use acmlab::run::modes::ModesError;
+use acmlab::run::{ModesReport, modes_report};
+use acmlab::sim::ModalAnalysis;
 
 use super::InputError;
 use super::common::{PresetArgs, check_range, load_preset};
@@ -49,20 +47,46 @@ pub fn run(args: ModesArgs) -> anyhow::Result<()> {
     );
     check_range("--held-voltage", args.held_voltage, lo, hi, "V")?;
     let json_file = args.json.as_deref().map(AtomicFile::create).transpose()?;
-    let doc = match preset.simulation.cells {
-        CellFidelity::Condensed => condensed(&preset, args.held_voltage)?,
-        CellFidelity::Full => full(&preset, args.held_voltage)?,
+    let report = match modes_report(&preset, args.held_voltage) {
+        Ok(r) => r,
+        Err(e @ ModesError::NoRoomForStep { .. }) => return Err(InputError(e.into()).into()),
+        Err(e) => return Err(e.into()),
     };
+    print_report(&report);
     if let Some(file) = json_file {
         let path = file.path().display().to_string();
-        file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
+        file.write_all_and_commit(serde_json::to_string_pretty(&report.to_json())?.as_bytes())?;
         println!("wrote {path}");
     }
     Ok(())
 }
 
-fn condensed(preset: &Preset, held_voltage_v: f64) -> anyhow::Result<serde_json::Value> {
-    let modal = ModalAnalysis::at_voltage(preset, held_voltage_v)?;
+fn print_report(report: &ModesReport) {
+    match report {
+        ModesReport::Condensed {
+            held_voltage_v,
+            modal,
+        } => print_condensed(*held_voltage_v, modal),
+        ModesReport::Full {
+            held_voltage_v,
+            equilibrium_flap_deg,
+            step_v,
+            fit,
+        } => {
+            println!(
+                "full-cell model at {held_voltage_v} V held: flap at {equilibrium_flap_deg:.3}°; flap mode identified from the free decay after a {step_v} V step (internal modes need the condensed model's linearisation)"
+            );
+            println!(
+                "flap mode: f_n = {:.4} Hz, f_d = {:.4} Hz, ζ = {:.4}",
+                fit.natural_frequency_hz(),
+                fit.damped_frequency_hz,
+                fit.damping_ratio
+            );
+        }
+    }
+}
+
+fn print_condensed(held_voltage_v: f64, modal: &ModalAnalysis) {
     let lin = &modal.linear;
     let phi_deg = modal.equilibrium_flap_angle_rad().to_degrees();
     println!(
@@ -112,80 +136,4 @@ fn condensed(preset: &Preset, held_voltage_v: f64) -> anyhow::Result<serde_json:
         gain,
         gain / (lin.stroke_per_volt_m_per_v * 1e3).max(1e-300)
     );
-    let mode_json = |m: &acmlab::sim::Mode| {
-        serde_json::json!({
-            "natural_frequency_hz": m.natural_frequency_hz,
-            "damped_frequency_hz": m.damped_frequency_hz,
-            "damping_ratio": m.damping_ratio,
-            "undamped_frequency_hz": m.undamped_frequency_hz,
-            "flap_participation": m.flap_participation,
-            "damping_estimated": m.damping_estimated,
-            "shape_rad": m.shape,
-        })
-    };
-    Ok(serde_json::json!({
-        "cells": "condensed",
-        "held_voltage_v": held_voltage_v,
-        "equilibrium_flap_deg": phi_deg,
-        "degrees_of_freedom": lin.degrees_of_freedom(),
-        "coordinates": lin.coordinate_names,
-        "static_gain_deg_per_v": gain,
-        "flap_mode_index": modal.flap_mode_index,
-        "flap_mode": mode_json(f),
-        "modes": modal.modes.iter().map(mode_json).collect::<Vec<_>>(),
-    }))
-}
-
-/// The full cell has no statics Lagrangian here: its flap mode is identified from the free
-/// decay after a small voltage step about the held voltage, simulated with rapier.
-fn full(preset: &Preset, held_voltage_v: f64) -> anyhow::Result<serde_json::Value> {
-    let mut sim = Simulation::new(preset)?;
-    let phi0 = sim.settle_at(held_voltage_v)?.to_degrees();
-    let step_v = 20.0_f64.min(preset.excitation.voltage_max_v - held_voltage_v);
-    if step_v <= 0.0 {
-        return Err(InputError(anyhow!(
-            "--held-voltage {held_voltage_v} V leaves no room for the identification step below the MFC's maximum"
-        ))
-        .into());
-    }
-    sim.set_excitation(Excitation {
-        waveform: Waveform::Step,
-        voltage_amplitude_v: held_voltage_v + step_v,
-        ..sim.excitation().clone()
-    });
-    sim.run_until(8.0)?;
-    let r = sim.recorder();
-    let (t, y) = (
-        r.series("t_s").unwrap_or_default(),
-        r.series("flap_deg").unwrap_or_default(),
-    );
-    let fit = identify_free_decay(&t, &y)
-        .map_err(|e| anyhow!("no free oscillation identified after the step: {e}"))?;
-    println!(
-        "full-cell model at {held_voltage_v} V held: flap at {phi0:.3}°; flap mode identified from the free decay after a {step_v} V step (internal modes need the condensed model's linearisation)"
-    );
-    println!(
-        "flap mode: f_n = {:.4} Hz, f_d = {:.4} Hz, ζ = {:.4}",
-        fit.natural_frequency_hz(),
-        fit.damped_frequency_hz,
-        fit.damping_ratio
-    );
-    let _ = check_range;
-    Ok(serde_json::json!({
-        "cells": "full",
-        "held_voltage_v": held_voltage_v,
-        "equilibrium_flap_deg": phi0,
-        "identified_from": "free decay after a step",
-        "flap_mode": {
-            "natural_frequency_hz": fit.natural_frequency_hz(),
-            "damped_frequency_hz": fit.damped_frequency_hz,
-            "damping_ratio": fit.damping_ratio,
-        },
-        "modes": [{
-            "natural_frequency_hz": fit.natural_frequency_hz(),
-            "damped_frequency_hz": fit.damped_frequency_hz,
-            "damping_ratio": fit.damping_ratio,
-            "flap_participation": 1.0,
-        }],
-    }))
 }

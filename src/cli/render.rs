@@ -7,11 +7,12 @@ use std::time::Instant;
 
 use acmlab::io::AtomicFile;
 use acmlab::render::{Camera, CameraPreset, offscreen::MAX_SIDE};
-use acmlab::sim::{Simulation, Snapshot};
+use acmlab::run::{RunRequest, steps_for};
+use acmlab::sim::Simulation;
 use acmlab::view::{FrameRenderer, LayerColoring, Overlays};
 
 use acmlab::view::frame_sinks::{FrameSinks, which_ffmpeg, write_png};
-use anyhow::{Context, anyhow};
+use anyhow::anyhow;
 
 use super::InputError;
 use super::common::{ExcitationArgs, PresetArgs, check_range};
@@ -197,13 +198,22 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         check_range("--still", t, 0.0, 3600.0, "s")?;
         let file = AtomicFile::create(&out)?; // fail early on an unwritable path
         drop(file);
-        let mut sim =
-            Simulation::with_options(&preset, options).context("cannot start the simulation")?;
+        // The flap's trace: its angle after every step up to the still.
         let mut trace = Vec::new();
-        while sim.time_s() + 0.5 * sim.time_step_s() < t {
-            sim.step()?;
-            trace.push(sim.flap_angle_rad());
-        }
+        let mut observe = |steps: u64, sim: &Simulation| {
+            if steps > 0 {
+                trace.push(sim.flap_angle_rad());
+            }
+        };
+        let mut run = RunRequest::new(&preset, options, t)
+            .snapshots_at(vec![t])
+            .observe(&mut observe)
+            .run()
+            .map_err(super::common::run_error)?;
+        let snap = run
+            .snapshots
+            .pop()
+            .ok_or_else(|| anyhow!("no snapshot at t = {t} s"))?;
         let keep = trace.len().saturating_sub(2000);
         let trace: Vec<f64> = trace[keep..].iter().step_by(20).copied().collect();
         let mut frames = FrameRenderer::new(args.view.width, args.view.height, args.view.msaa)?;
@@ -214,8 +224,8 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         );
         let img = frames.frame(
             &preset,
-            sim.layout(),
-            &sim.snapshot(),
+            &run.layout,
+            &snap,
             &trace,
             &camera,
             &overlays,
@@ -227,7 +237,7 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
             out.display(),
             img.width(),
             img.height(),
-            sim.flap_angle_rad().to_degrees()
+            snap.flap_angle_rad.to_degrees()
         );
         return Ok(());
     }
@@ -248,16 +258,17 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
 
     // 1. Simulate once, recording a snapshot per video frame.
     let started = Instant::now();
-    let mut sim =
-        Simulation::with_options(&preset, options).context("cannot start the simulation")?;
-    let mut snaps: Vec<Snapshot> = Vec::with_capacity(frame_count);
-    let mut progress = LateProgress::new(frame_count as u64, "simulating");
-    for i in 0..frame_count {
-        sim.run_until(i as f64 / args.fps)?;
-        snaps.push(sim.snapshot());
-        progress.set(i as u64 + 1);
-    }
-    progress.finish();
+    let times: Vec<f64> = (0..frame_count).map(|i| i as f64 / args.fps).collect();
+    let last = times.last().copied().unwrap_or(0.0);
+    let mut bar = LateProgress::new(steps_for(last, options.time_step_s), "simulating");
+    let mut progress = |done: u64, _total: u64| bar.set(done);
+    let run = RunRequest::new(&preset, options, last)
+        .snapshots_at(times)
+        .progress(&mut progress)
+        .run()
+        .map_err(super::common::run_error)?;
+    bar.finish();
+    let snaps = run.snapshots;
     let sim_s = started.elapsed().as_secs_f64();
 
     // 2. Render on this thread; PNG, GIF and MP4 encoders stream behind bounded queues.
@@ -282,7 +293,7 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         let trace: Vec<f64> = snaps[from..=i].iter().map(|s| s.flap_angle_rad).collect();
         let image = frames.frame(
             &preset,
-            sim.layout(),
+            &run.layout,
             snap,
             &trace,
             &camera,

@@ -3,14 +3,13 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use acmlab::analysis::summarize;
 use acmlab::model::Override;
 
 use acmlab::io::AtomicFile;
 use acmlab::model::{CellFidelity, Preset};
+use acmlab::run::{Meter, RunRequest, default_duration_s, steps_for};
+use acmlab::sim::SimOptions;
 use acmlab::sim::numerical_damping::MeterMethod;
-use acmlab::sim::{FlapAnalogue, SimOptions, Simulation};
-use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::common::{ExcitationArgs, PresetArgs, check_range, load_preset, print_summary};
@@ -178,45 +177,31 @@ impl LateProgress {
 pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let excitation = acmlab::excitation::Excitation::from_params(&preset.excitation);
-    let duration = args
-        .duration
-        .unwrap_or(excitation.end_time_s().unwrap_or(4.0) + 6.0);
+    let duration = args.duration.unwrap_or_else(|| default_duration_s(&preset));
     check_range("--duration", duration, 1e-3, 3600.0, "s")?;
     let csv_file = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     let json_file = args.json.as_deref().map(AtomicFile::create).transpose()?;
 
-    // The free-decay meter (asked for) runs on the other core while the run steps; the
-    // condensed model's default meter is the scheme's one-step map (microseconds).
-    let meter = args.free_decay_meter.then(|| {
-        let (p, o) = (preset.clone(), options);
-        std::thread::spawn(move || acmlab::sim::numerical_damping::measure_free_decay(&p, o))
-    });
-    let built = Instant::now();
-    let mut sim =
-        Simulation::with_options(&preset, options).context("cannot start the simulation")?;
-    let build_s = built.elapsed().as_secs_f64();
-    let wall = Instant::now();
-    let steps = (duration / options.time_step_s).round() as u64;
-    let mut progress = LateProgress::new(steps, "simulating");
-    let chunk = (steps / 200).max(1);
-    let mut done = 0;
-    while done < steps {
-        let n = chunk.min(steps - done);
-        for _ in 0..n {
-            sim.step()?;
-        }
-        done += n;
-        progress.set(done);
-    }
-    progress.finish();
-    let wall_s = wall.elapsed().as_secs_f64();
-    let rtf = duration / wall_s.max(1e-9);
-
-    let rec = sim.recorder();
-    let t = rec.series("t_s").unwrap_or_default();
-    let flap = rec.series("flap_deg").unwrap_or_default();
-    let analogue = FlapAnalogue::for_excitation(&preset, sim.excitation())?;
-    let (beta_range, gamma_range) = sim.effective_scheme();
+    let mut bar = LateProgress::new(steps_for(duration, options.time_step_s), "simulating");
+    let mut progress = |done: u64, _total: u64| bar.set(done);
+    let run = RunRequest::new(&preset, options, duration)
+        .summary()
+        .meter(if args.free_decay_meter {
+            Meter::FreeDecay
+        } else {
+            Meter::Default
+        })
+        .progress(&mut progress)
+        .run()
+        .map_err(super::common::run_error)?;
+    bar.finish();
+    let summary = run
+        .summary
+        .as_ref()
+        .ok_or_else(|| anyhow::anyhow!("the run has no summary"))?;
+    let analogue = run
+        .analogue
+        .ok_or_else(|| anyhow::anyhow!("the run has no flap analogue"))?;
     let range = |(lo, hi): (f64, f64)| {
         if (hi - lo).abs() < 5e-4 {
             format!("{lo:.3}")
@@ -224,18 +209,17 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             format!("{lo:.3} … {hi:.3}")
         }
     };
-    let summary = summarize(&t, &flap, sim.excitation(), &analogue.oscillator());
-    let energies = sim.energies();
-    let residual = energies.residual_j(sim.initial_mechanical_energy_j());
+    let energies = run.energies;
+    let residual = run.energy_residual_j();
     println!(
         "rapier3d multibody, {} cells ({} DoF), dt = {} s, β = {} (per joint {}), γ = {} (per joint {}, limited for stability)",
         options.fidelity,
-        sim.degrees_of_freedom(),
+        run.degrees_of_freedom,
         options.time_step_s,
         options.damping_compensation,
-        range(beta_range),
+        range(run.beta_per_joint),
         options.damping_centering,
-        range(gamma_range),
+        range(run.gamma_per_joint),
     );
     println!(
         "input: {} {} V at {} Hz, {} cycles; {duration} s simulated; start (0-V equilibrium) φ = {:.3}°",
@@ -243,7 +227,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         excitation.voltage_amplitude_v,
         excitation.frequency_hz,
         excitation.cycles,
-        sim.equilibrium_flap_angle_rad().to_degrees()
+        run.equilibrium_flap_rad.to_degrees()
     );
     println!(
         "flap mode: {:.4} Hz, ζ = {:.4} at the start (0 V, φ = {:.2}°); {:.4} Hz, ζ = {:.4} at the operating point ({:.0} V held, φ = {:.2}°)",
@@ -259,7 +243,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         "regime: {}",
         analogue.regime_sentence(excitation.frequency_hz)
     );
-    if sim.drive().is_hysteretic() {
+    if run.hysteretic {
         let h = &preset.hysteresis;
         println!(
             "MFC hysteresis: {} (loop width {:.0} % of the stroke at {} V, low-field gain ×{}, creep {} per decade){}",
@@ -275,14 +259,14 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             }
         );
     }
-    let clip = sim.drive().largest_clip_v();
+    let clip = run.largest_clip_v;
     if clip > 0.0 {
         eprintln!(
             "warning: the compensated command left the MFC's range {} … {} V and was clipped by up to {clip:.1} V",
             preset.excitation.voltage_min_v, preset.excitation.voltage_max_v
         );
     }
-    print_summary(&summary, "°", 1.0, None);
+    print_summary(summary, "°", 1.0, None);
     println!(
         "energy: exciter work {:.4e} J, dissipated {:.4e} J, balance residual {:.2e} J ({:.3} % of the work)",
         energies.exciter_work_j,
@@ -290,20 +274,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         residual,
         100.0 * residual / energies.exciter_work_j.abs().max(1e-30)
     );
-    let meter = match meter {
-        Some(thread) => Some(
-            thread
-                .join()
-                .map_err(|_| anyhow::anyhow!("the damping meter thread panicked"))?,
-        ),
-        None => match options.fidelity {
-            CellFidelity::Condensed => Some(acmlab::sim::numerical_damping::discrete_map(
-                &preset, options,
-            )),
-            CellFidelity::Full => None,
-        },
-    };
-    match &meter {
+    match &run.meter {
         Some(Ok(m)) => println!(
             "numerical damping of the flap mode: ζ(dt = {} s) − ζ({}) = {:+.2e} ({:+.2} % of ζ = {:.4}){}",
             m.time_step_s,
@@ -326,34 +297,21 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             "numerical damping of the flap mode: not measured for the full cell (--free-decay-meter: two free decays, about as long as the run, on the other core)"
         ),
     }
-    println!("wall time {wall_s:.3} s (+ {build_s:.3} s to build), real-time factor {rtf:.1}×");
+    println!(
+        "wall time {:.3} s (+ {:.3} s to build), real-time factor {:.1}×",
+        run.wall_s,
+        run.build_s,
+        run.real_time_factor()
+    );
 
     if let Some(file) = csv_file {
         let path = file.path().display().to_string();
-        rec.table().save_csv(file)?;
-        println!("wrote {} rows to {path}", rec.len());
+        run.table.save_csv(file)?;
+        println!("wrote {} rows to {path}", run.table.rows.len());
     }
     if let Some(file) = json_file {
         let path = file.path().display().to_string();
-        let doc = serde_json::json!({
-            "summary_deg": summary,
-            "flap_analogue": analogue,
-            "cells": options.fidelity.name(),
-            "degrees_of_freedom": sim.degrees_of_freedom(),
-            "time_step_s": options.time_step_s,
-            "damping_compensation": options.damping_compensation,
-            "damping_compensation_per_joint": [beta_range.0, beta_range.1],
-            "damping_centering": options.damping_centering,
-            "damping_centering_per_joint": [gamma_range.0, gamma_range.1],
-            "duration_s": duration,
-            "equilibrium_flap_deg": sim.equilibrium_flap_angle_rad().to_degrees(),
-            "exciter_work_j": energies.exciter_work_j,
-            "dissipated_j": energies.dissipated_j,
-            "energy_residual_j": residual,
-            "wall_time_s": wall_s,
-            "real_time_factor": rtf,
-            "numerical_damping": meter.as_ref().and_then(|m| m.as_ref().ok()),
-        });
+        let doc = run.simulate_json();
         file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
         println!("wrote {path}");
     }

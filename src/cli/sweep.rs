@@ -4,9 +4,8 @@ use std::path::PathBuf;
 
 use acmlab::io::AtomicFile;
 use acmlab::model::Override;
-use acmlab::sim::{LinearModel, SimOptions};
-use acmlab::sweep::{linear_response, log_frequencies, sweep, to_table};
-use acmlab::view::sweep_chart::{Series, SweepChart};
+use acmlab::sim::SimOptions;
+use acmlab::sweep::{log_frequencies, response_figure, sweep, to_table};
 use anyhow::anyhow;
 
 use super::InputError;
@@ -125,147 +124,14 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     }
     if let Some(file) = plot_file {
         let path = file.path().display().to_string();
-        let top = points
-            .iter()
-            .flat_map(|p| [p.amplitude_deg, p.mean_deg, p.analytic_amplitude_deg])
-            .filter(|v| v.is_finite())
-            .fold(5.0f64, f64::max);
-        // Bode curves of the linear model on a fine grid: at the operating point (the mean
-        // voltage held) and at the start (0 V); their gap at high voltage is the softening.
-        let fine = log_frequencies(args.from, args.to, 300);
-        let half = 0.5 * args.voltage;
-        let bode = |held: f64| -> anyhow::Result<Vec<(f64, f64, f64)>> {
-            let lin = LinearModel::condensed(&preset, held)?;
-            Ok(fine
-                .iter()
-                .map(|&f| {
-                    let (a, lag) = linear_response(&lin, f, half);
-                    (f, a, lag)
-                })
-                .collect())
-        };
-        let op = bode(analogue.operating.held_voltage_v)?;
-        let start = bode(0.0)?;
-        let op_name = format!(
-            "linear model, {:.0} V held (f0 {:.3} Hz)",
-            analogue.operating.held_voltage_v, analogue.operating.natural_frequency_hz
-        );
-        let start_name = format!(
-            "linear model, 0 V (f0 {:.3} Hz)",
-            analogue.start.natural_frequency_hz
-        );
-        let top = op
-            .iter()
-            .chain(&start)
-            .map(|p| p.1)
-            .filter(|v| v.is_finite())
-            .fold(top, f64::max)
-            .min(3.0 * top);
-        let chart = SweepChart {
-            title: format!(
-                "frequency response, {} V pulsating, {} cycles (rapier3d multibody)",
-                args.voltage, args.cycles
-            ),
-            series: vec![
-                Series {
-                    name: "forced amplitude ±°",
-                    points: points
-                        .iter()
-                        .map(|p| (p.frequency_hz, p.amplitude_deg))
-                        .collect(),
-                    color: [200, 60, 40],
-                    markers: false,
-                },
-                Series {
-                    name: "analytic 1-DOF amplitude",
-                    points: points
-                        .iter()
-                        .map(|p| (p.frequency_hz, p.analytic_amplitude_deg))
-                        .collect(),
-                    color: [40, 90, 200],
-                    markers: false,
-                },
-                Series {
-                    name: &op_name,
-                    points: op.iter().map(|p| (p.0, p.1)).collect(),
-                    color: [230, 140, 20],
-                    markers: false,
-                },
-                Series {
-                    name: &start_name,
-                    points: start.iter().map(|p| (p.0, p.1)).collect(),
-                    color: [150, 110, 200],
-                    markers: false,
-                },
-                Series {
-                    name: "mean opening °",
-                    points: points
-                        .iter()
-                        .map(|p| (p.frequency_hz, p.mean_deg))
-                        .collect(),
-                    color: [40, 150, 70],
-                    markers: false,
-                },
-                Series {
-                    name: "paper Sec. 7: sim ±4° at 1 Hz, ±1.5° at 2 Hz",
-                    points: vec![(1.0, 4.0), (2.0, 1.5)],
-                    color: [0, 0, 0],
-                    markers: true,
-                },
-                Series {
-                    name: "paper Sec. 7: exp ±2° at 1 Hz, ±0.5° at 2 Hz",
-                    points: vec![(1.0, 2.0), (2.0, 0.5)],
-                    color: [150, 150, 150],
-                    markers: true,
-                },
-            ],
-            f0_hz: osc.natural_frequency_hz(),
-            x_range: (args.from, args.to),
-            y_range: (0.0, (top * 1.1).ceil()),
-        };
-        let phase = SweepChart {
-            title: "phase lag behind the input's harmonic, °".into(),
-            series: vec![
-                Series {
-                    name: "simulated lag °",
-                    points: points
-                        .iter()
-                        .map(|p| (p.frequency_hz, p.phase_lag_deg))
-                        .collect(),
-                    color: [200, 60, 40],
-                    markers: true,
-                },
-                Series {
-                    name: "analytic 1-DOF lag °",
-                    points: points
-                        .iter()
-                        .map(|p| (p.frequency_hz, p.analytic_phase_lag_deg))
-                        .collect(),
-                    color: [40, 90, 200],
-                    markers: false,
-                },
-                Series {
-                    name: &op_name,
-                    points: op.iter().map(|p| (p.0, p.2)).collect(),
-                    color: [230, 140, 20],
-                    markers: false,
-                },
-                Series {
-                    name: &start_name,
-                    points: start.iter().map(|p| (p.0, p.2)).collect(),
-                    color: [150, 110, 200],
-                    markers: false,
-                },
-            ],
-            f0_hz: osc.natural_frequency_hz(),
-            x_range: (args.from, args.to),
-            y_range: (0.0, 200.0),
-        };
-        let upper = chart.draw(1000, 600);
-        let lower = phase.draw(1000, 360);
-        let mut img = image::RgbaImage::new(1000, 960);
-        image::imageops::replace(&mut img, &upper, 0, 0);
-        image::imageops::replace(&mut img, &lower, 0, 600);
+        let img = response_figure(
+            &preset,
+            &points,
+            &analogue,
+            (args.from, args.to),
+            args.voltage,
+            args.cycles,
+        )?;
         let mut bytes = Vec::new();
         img.write_to(
             &mut std::io::Cursor::new(&mut bytes),

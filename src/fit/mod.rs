@@ -6,11 +6,13 @@
 //! one-sided finite differences (the runs of one column set in parallel), of the nuisances
 //! from the model curve itself.
 
+pub mod calibrated;
 pub mod problem;
 pub mod report;
 pub mod solve;
 pub mod spec;
 
+pub use calibrated::calibrated_preset;
 pub use report::{FitReport, FittedValue, RecordingFit};
 pub use solve::{Validation, fit, validate};
 pub use spec::{

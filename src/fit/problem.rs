@@ -259,12 +259,12 @@ fn run(spec: &FitSpec, recording: usize, values: &[f64], duration_s: f64) -> Opt
     let base = &spec.recordings.get(recording)?.base;
     let preset = base.preset_at(&factors, &levels).ok()?;
     let options = base.options(&preset);
-    let mut sim = crate::sim::Simulation::with_options(&preset, options).ok()?;
-    sim.run_until(duration_s).ok()?;
-    let rec = sim.recorder();
+    let run = crate::run::RunRequest::new(&preset, options, duration_s)
+        .run()
+        .ok()?;
     Some(Curve {
-        t_s: rec.series("t_s")?,
-        flap_deg: rec.series("flap_deg")?,
+        t_s: run.series("t_s")?,
+        flap_deg: run.series("flap_deg")?,
     })
 }
 

@@ -386,3 +386,60 @@ impl Nuisance {
         }
     }
 }
+
+fn finite_or_null(v: f64) -> serde_json::Value {
+    if v.is_finite() {
+        serde_json::json!(v)
+    } else {
+        serde_json::Value::Null
+    }
+}
+
+/// What `acmlab fit --json` writes: the fitted keys with their starts and deviations, the
+/// nuisances, the fit's quality, each recording's part and the held-out validations (a
+/// deviation that is not finite is null).
+pub fn report_json(report: &FitReport, validations: &[super::Validation]) -> serde_json::Value {
+    serde_json::json!({
+        "parameters": report.parameters.iter().map(|p| (p.key.clone(), serde_json::json!({"start": p.start, "value": p.value, "std": finite_or_null(p.std)}))).collect::<serde_json::Map<_, _>>(),
+        "time_shift_s": report.time_shift_s.value,
+        "time_shift_std_s": finite_or_null(report.time_shift_s.std),
+        "angle_offset_deg": report.angle_offset_deg.value,
+        "angle_offset_std_deg": finite_or_null(report.angle_offset_deg.std),
+        "rms_deg": report.rms_deg,
+        "max_abs_deg": report.max_abs_deg,
+        "start_rms_deg": report.start_rms_deg,
+        "estimated": report.estimated,
+        "correlation": report.correlation,
+        "condition_number": finite_or_null(report.condition_number),
+        "residual_autocorrelation": report.residual_autocorrelation,
+        "termination": report.termination,
+        "converged": report.converged,
+        "n": report.n,
+        "p": report.p,
+        "runs": report.runs,
+        "starts": report.starts.0,
+        "starts_at_best": report.starts.1,
+        "wall_time_s": report.wall_time_s,
+        "warnings": report.warnings,
+        "recordings": report.recordings.iter().map(|r| serde_json::json!({
+            "label": r.label,
+            "n": r.n,
+            "time_shift_s": r.time_shift_s.value,
+            "time_shift_std_s": finite_or_null(r.time_shift_s.std),
+            "angle_offset_deg": r.angle_offset_deg.value,
+            "angle_offset_std_deg": finite_or_null(r.angle_offset_deg.std),
+            "rms_deg": r.rms_deg,
+            "max_abs_deg": r.max_abs_deg,
+            "start_rms_deg": r.start_rms_deg,
+        })).collect::<Vec<_>>(),
+        "validation": validations.iter().map(|v| serde_json::json!({
+            "label": v.label,
+            "n": v.n,
+            "rms_deg": v.rms_deg,
+            "start_rms_deg": v.start_rms_deg,
+            "max_abs_deg": v.max_abs_deg,
+            "time_shift_s": v.time_shift_s,
+            "angle_offset_deg": v.angle_offset_deg,
+        })).collect::<Vec<_>>(),
+    })
+}

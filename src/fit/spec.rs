@@ -28,6 +28,26 @@ pub struct FreeKey {
     pub start: f64,
 }
 
+impl FreeKey {
+    /// `key` freed from `start` within the default bounds: a factor 3 either side of a
+    /// non-zero start, −1 … 1 about zero.
+    pub fn around(key: &str, start: f64) -> Self {
+        let (lower, upper) = if start > 0.0 {
+            (start / 3.0, start * 3.0)
+        } else if start < 0.0 {
+            (start * 3.0, start / 3.0)
+        } else {
+            (-1.0, 1.0)
+        };
+        Self {
+            key: key.to_string(),
+            lower,
+            upper,
+            start,
+        }
+    }
+}
+
 /// A nuisance parameter: estimated from `start`, or held.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Nuisance {
@@ -186,17 +206,10 @@ pub fn initial_time_shift(
         return 0.0;
     };
     let span = (last - first).max(1.0);
-    let Ok(mut sim) = crate::sim::Simulation::with_options(preset, base.options(preset)) else {
+    let Ok(run) = crate::run::RunRequest::new(preset, base.options(preset), span).run() else {
         return 0.0;
     };
-    if sim.run_until(span).is_err() {
-        return 0.0;
-    }
-    let rec = sim.recorder();
-    let (t, y) = (
-        rec.series("t_s").unwrap_or_default(),
-        rec.series("flap_deg").unwrap_or_default(),
-    );
+    let (t, y) = run.flap_curve();
     // measured t + offset = model t: the shift is −offset.
     crate::analysis::measured::best_offset(measured, &t, &y, (-span - first, span - first))
         .map_or(0.0, |(o, _)| -o)

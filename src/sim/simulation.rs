@@ -480,6 +480,11 @@ impl Simulation {
         &self.recorder
     }
 
+    /// Ends the run, giving up its recorded time series.
+    pub fn into_recorder(self) -> Recorder {
+        self.recorder
+    }
+
     /// Number of degrees of freedom of the multibody model.
     pub fn degrees_of_freedom(&self) -> usize {
         self.mech.springs.len() + self.mech.free_joints.len() + 1

@@ -11,9 +11,11 @@ pub mod factor;
 pub mod morris;
 pub mod outcome;
 pub mod parquet_table;
+pub mod rows;
 pub mod runner;
 pub mod shard;
 pub mod table;
+pub mod whole;
 
 pub use design::{Design, DesignError};
 pub use factor::{Factor, Level, Levels};

@@ -1,16 +1,16 @@
 //! One point of a study: the preset it runs (the base with the point's values applied through
-//! the same typed path as `--set`, validated), the run — stepped exactly as `acmlab simulate`
-//! steps it — and its results as named numbers.
+//! the same typed path as `--set`, validated), the run — through the run layer, as
+//! `acmlab simulate`'s — and its results as named numbers.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use super::factor::{Factor, Level};
-use crate::analysis::summarize;
 use crate::analytic::Regime;
 use crate::model::{self, ModelError, Override, Preset};
-use crate::sim::{FlapAnalogue, SimOptions, Simulation};
+use crate::run::{AnalogueCache, AnalogueSource, RunRequest, default_duration_s};
+use crate::sim::SimOptions;
 
 /// The numeric results of a run, in their column order; each name carries its unit.
 pub const OUTPUTS: [&str; 13] = [
@@ -87,57 +87,6 @@ pub struct StudyBase {
     base_text: Option<String>,
     key_types: BTreeMap<String, KeyType>,
     analogues: AnalogueCache,
-}
-
-/// Most mechanisms an [`AnalogueCache`] remembers (a few kB each); beyond, it computes.
-const MAX_CACHED_ANALOGUES: usize = 1024;
-
-/// The flap analogues (statics and the modal analyses at the start and at the operating point)
-/// of the mechanisms a study has met, keyed by the preset without its excitation's frequency,
-/// cycles and chirp end, and by the mean voltage: points that differ only in those — a
-/// frequency axis — share one instead of each computing it (≈ 1 ms of a ≈ 30 ms run). Neither
-/// the statics nor the linearisation reads those keys, so a shared analogue is the one the
-/// point would have computed, bit for bit.
-#[derive(Clone, Debug, Default)]
-pub struct AnalogueCache(std::sync::Arc<std::sync::Mutex<BTreeMap<String, FlapAnalogue>>>);
-
-impl AnalogueCache {
-    /// The analogue of `preset` under `excitation`, computed once per mechanism.
-    pub fn get(
-        &self,
-        preset: &Preset,
-        excitation: &crate::excitation::Excitation,
-    ) -> Result<FlapAnalogue, crate::sim::SimError> {
-        let mut mechanism = preset.clone();
-        mechanism.excitation.frequency_hz = 1.0;
-        mechanism.excitation.cycles = 1;
-        mechanism.excitation.chirp_end_frequency_hz = None;
-        let key = format!(
-            "{}\nmean voltage bits {:x}",
-            mechanism.to_toml_string(),
-            excitation.mean_voltage_v().to_bits()
-        );
-        if let Some(a) = self.0.lock().ok().and_then(|m| m.get(&key).copied()) {
-            return Ok(a);
-        }
-        let analogue = FlapAnalogue::for_excitation(preset, excitation)?;
-        if let Ok(mut m) = self.0.lock()
-            && m.len() < MAX_CACHED_ANALOGUES
-        {
-            m.insert(key, analogue);
-        }
-        Ok(analogue)
-    }
-
-    /// Mechanisms remembered so far.
-    pub fn len(&self) -> usize {
-        self.0.lock().map_or(0, |m| m.len())
-    }
-
-    /// Whether none is remembered yet.
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
 }
 
 fn key_types(table: &toml::Table, prefix: &str, out: &mut BTreeMap<String, KeyType>) {
@@ -267,12 +216,8 @@ impl StudyBase {
 
     /// Simulated time of a run of `preset`, s: the burst plus 6 s unless set.
     pub fn duration_of(&self, preset: &Preset) -> f64 {
-        self.duration_s.unwrap_or_else(|| {
-            crate::excitation::Excitation::from_params(&preset.excitation)
-                .end_time_s()
-                .unwrap_or(4.0)
-                + 6.0
-        })
+        self.duration_s
+            .unwrap_or_else(|| default_duration_s(preset))
     }
 
     /// Runs point `index`; never fails: an invalid point or a failed run is an outcome with
@@ -315,7 +260,7 @@ pub fn regime_name(r: Regime) -> &'static str {
     }
 }
 
-/// Runs `preset` for `duration_s` (steps of the preset's dt, as `simulate` takes them) and
+/// Runs `preset` for `duration_s` through the one run layer (the steps `simulate` takes) and
 /// reduces it to its outcome; with `series`, writes the recorded time series there (CSV); its
 /// flap analogue comes from `analogues`.
 pub fn run_preset(
@@ -325,25 +270,20 @@ pub fn run_preset(
     series: Option<&std::path::Path>,
     analogues: &AnalogueCache,
 ) -> Result<PointOutcome, String> {
-    let mut sim = Simulation::with_options(preset, options).map_err(|e| e.to_string())?;
-    let steps = (duration_s / options.time_step_s).round() as u64;
-    for _ in 0..steps {
-        sim.step().map_err(|e| e.to_string())?;
-    }
-    let rec = sim.recorder();
+    let run = RunRequest::new(preset, options, duration_s)
+        .summary()
+        .analogue(AnalogueSource::Cached(analogues))
+        .run()
+        .map_err(|e| e.to_string())?;
     if let Some(path) = series {
         crate::io::AtomicFile::create(path)
-            .and_then(|f| rec.table().save_csv(f))
+            .and_then(|f| run.table.save_csv(f))
             .map_err(|e| e.to_string())?;
     }
-    let t = rec.series("t_s").unwrap_or_default();
-    let flap = rec.series("flap_deg").unwrap_or_default();
-    let analogue = analogues
-        .get(preset, sim.excitation())
-        .map_err(|e| e.to_string())?;
-    let s = summarize(&t, &flap, sim.excitation(), &analogue.oscillator());
-    let energies = sim.energies();
-    let residual = energies.residual_j(sim.initial_mechanical_energy_j());
+    let (Some(s), Some(analogue)) = (&run.summary, run.analogue) else {
+        return Err("the run has no summary".into());
+    };
+    let residual = run.energy_residual_j();
     let f = preset.excitation.frequency_hz;
     let r_start = f / analogue.start.natural_frequency_hz;
     let r_operating = f / analogue.natural_frequency_hz;
@@ -360,48 +300,11 @@ pub fn run_preset(
             analogue.damping_ratio,
             r_start,
             r_operating,
-            energies.exciter_work_j * 1e3,
+            run.energies.exciter_work_j * 1e3,
             residual * 1e3,
         ],
         regime: regime_name(Regime::of_ratio(r_operating)).to_string(),
         status: "ok".into(),
         wall_time_s: 0.0,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::AnalogueCache;
-    use crate::excitation::Excitation;
-    use crate::model::Preset;
-    use crate::sim::FlapAnalogue;
-
-    #[test]
-    fn points_that_differ_in_frequency_share_the_analogue_they_would_have_computed() {
-        let cache = AnalogueCache::default();
-        let mut p = Preset::demonstrator();
-        for (f, cycles) in [(0.5, 10), (2.0, 3)] {
-            p.excitation.frequency_hz = f;
-            p.excitation.cycles = cycles;
-            let e = Excitation::from_params(&p.excitation);
-            let shared = cache.get(&p, &e).expect("analogue");
-            assert_eq!(
-                shared,
-                FlapAnalogue::for_excitation(&p, &e).expect("analogue")
-            );
-        }
-        assert_eq!(cache.len(), 1, "one mechanism");
-        // Another counterweight or voltage is another mechanism or operating point.
-        p.flap.counterweight_mass_kg *= 1.1;
-        let e = Excitation::from_params(&p.excitation);
-        let other = cache.get(&p, &e).expect("analogue");
-        assert_eq!(
-            other,
-            FlapAnalogue::for_excitation(&p, &e).expect("analogue")
-        );
-        p.excitation.voltage_amplitude_v = 500.0;
-        let e = Excitation::from_params(&p.excitation);
-        cache.get(&p, &e).expect("analogue");
-        assert_eq!(cache.len(), 3);
-    }
 }

@@ -13,7 +13,7 @@ use parquet::file::writer::SerializedFileWriter;
 use parquet::record::Field;
 use parquet::schema::types::Type;
 
-use super::table::{Rows, TableError};
+use super::rows::{Rows, TableError};
 
 /// Whether a file name asks for Parquet.
 pub fn is_parquet(path: &Path) -> bool {

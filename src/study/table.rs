@@ -14,17 +14,11 @@ use super::factor::Factor;
 use super::outcome::{OUTPUTS, PointOutcome};
 use super::shard::Shard;
 
-/// A study table could not be read or written.
-#[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct TableError(pub String);
+pub use super::rows::{Rows, TableError};
 
 fn err(path: &Path, e: impl std::fmt::Display) -> TableError {
     TableError(format!("{}: {e}", path.display()))
 }
-
-/// A table's rows by point index, each row its cells.
-pub type Rows = BTreeMap<usize, Vec<String>>;
 
 /// The columns of a study's table.
 pub fn columns(factors: &[Factor]) -> Vec<String> {

@@ -8,7 +8,7 @@ use acmlab::study::table;
 use anyhow::{Context, anyhow};
 
 use super::input;
-use super::whole::WholeStudy;
+use acmlab::study::whole::WholeStudy;
 
 #[derive(clap::Args, Debug)]
 pub struct MergeArgs {
@@ -76,5 +76,7 @@ pub fn merge(args: MergeArgs) -> anyhow::Result<()> {
         design,
     }
     .finish(args.plot.as_deref(), &args.chart_output)
+    .map(|f| super::print_finished(&f))
+    .map_err(super::whole_error)
     .context("after the merge")
 }

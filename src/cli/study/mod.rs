@@ -8,7 +8,6 @@ mod merge;
 mod progress;
 mod run;
 mod spec_file;
-mod whole;
 
 use anyhow::anyhow;
 
@@ -39,4 +38,32 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
 /// A message about the user's input (exit code 2).
 fn input(e: impl std::fmt::Display) -> anyhow::Error {
     InputError(anyhow!("{e}")).into()
+}
+
+/// Prints what finishing a complete study wrote (the Morris ranking, the chart).
+fn print_finished(f: &acmlab::study::whole::Finished) {
+    if let Some((path, ranking)) = &f.morris {
+        println!(
+            "Morris screening (μ*: mean |elementary effect| per unit range of the key) → {}",
+            path.display()
+        );
+        for (name, list) in ranking {
+            let list: Vec<String> = list.iter().map(|(k, m)| format!("{k} {m:.3}")).collect();
+            println!("  {name}: {}", list.join(", "));
+        }
+    }
+    if let Some(p) = &f.chart {
+        println!("chart → {}", p.display());
+    }
+    if let Some(note) = &f.note {
+        eprintln!("note: {note}");
+    }
+}
+
+/// A complete study's error for the command line (a bad --chart-output is the user's).
+fn whole_error(e: acmlab::study::whole::WholeError) -> anyhow::Error {
+    match e {
+        acmlab::study::whole::WholeError::Input(m) => input(m),
+        other => anyhow::Error::new(other),
+    }
 }

@@ -11,9 +11,9 @@ use acmlab::study::{Factor, Shard, run_points};
 use super::input;
 use super::progress::Progress;
 use super::spec_file::read_spec;
-use super::whole::WholeStudy;
 use crate::cli::common::{ExcitationArgs, PresetArgs, check_range};
 use crate::cli::simulate::NumericsArgs;
+use acmlab::study::whole::WholeStudy;
 
 #[derive(clap::Args, Debug)]
 pub struct RunArgs {
@@ -263,7 +263,9 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
             plan: &plan,
             design,
         }
-        .finish(args.plot.as_deref(), &args.chart_output)?;
+        .finish(args.plot.as_deref(), &args.chart_output)
+        .map(|f| super::print_finished(&f))
+        .map_err(super::whole_error)?;
     } else if args.plot.is_some() {
         eprintln!("note: --plot is drawn for the whole study: give it to `acmlab study merge`");
     }

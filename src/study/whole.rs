@@ -3,13 +3,43 @@
 
 use std::path::{Path, PathBuf};
 
-use acmlab::study::design::{Design, Plan};
-use acmlab::study::morris::{MorrisEffect, screen};
-use acmlab::study::table;
-use acmlab::study::{Factor, Level, OUTPUTS};
-use anyhow::anyhow;
+use super::design::{Design, Plan};
+use super::morris::{MorrisEffect, screen};
+use super::table;
+use super::{Factor, Level, OUTPUTS};
 
-use super::input;
+/// Why a complete study's Morris table or chart could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum WholeError {
+    /// The user asked for something that does not exist (a chart of an unknown output).
+    #[error("{0}")]
+    Input(String),
+    /// A file could not be written.
+    #[error("{0}")]
+    Output(String),
+}
+
+fn input(e: impl std::fmt::Display) -> WholeError {
+    WholeError::Input(e.to_string())
+}
+
+fn output(e: impl std::fmt::Display) -> WholeError {
+    WholeError::Output(e.to_string())
+}
+
+/// The ranking by μ* of one output: (output, [(key, μ*)] from the most influential down).
+pub type Ranking = (String, Vec<(String, f64)>);
+
+/// What [`WholeStudy::finish`] wrote.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Finished {
+    /// The Morris table's file, with the ranking by μ* of the headline outputs.
+    pub morris: Option<(PathBuf, Vec<Ranking>)>,
+    /// The chart's file.
+    pub chart: Option<PathBuf>,
+    /// Why no chart was drawn although one was asked for.
+    pub note: Option<String>,
+}
 
 fn column_values(header: &[String], rows: &table::Rows, column: &str) -> Option<Vec<f64>> {
     let c = header.iter().position(|h| h == column)?;
@@ -38,7 +68,7 @@ pub struct WholeStudy<'a> {
 
 impl WholeStudy<'_> {
     /// Writes the Morris table (for a Morris design) and the chart (`plot`, of `chart_output`).
-    pub fn finish(&self, plot: Option<&Path>, chart_output: &str) -> anyhow::Result<()> {
+    pub fn finish(&self, plot: Option<&Path>, chart_output: &str) -> Result<Finished, WholeError> {
         let Self {
             out,
             header,
@@ -47,6 +77,7 @@ impl WholeStudy<'_> {
             plan,
             design,
         } = *self;
+        let mut finished = Finished::default();
         let is_morris = matches!(design, Design::Morris { .. });
         if plot.is_some() && !header.iter().any(|h| h == chart_output) {
             return Err(input(format!(
@@ -70,10 +101,7 @@ impl WholeStudy<'_> {
             let effects = screen(plan, factors.len(), &y);
             let path = with_suffix(out, ".morris.csv");
             write_morris(&path, factors, &effects)?;
-            println!(
-                "Morris screening (μ*: mean |elementary effect| per unit range of the key) → {}",
-                path.display()
-            );
+            let mut ranking = Vec::new();
             for (o, name) in OUTPUTS.iter().enumerate().filter(|(_, n)| {
                 [
                     "mean_opening_deg",
@@ -85,12 +113,13 @@ impl WholeStudy<'_> {
                 let mut ranked: Vec<&MorrisEffect> =
                     effects.iter().filter(|e| e.output == o).collect();
                 ranked.sort_by(|a, b| b.mu_star.total_cmp(&a.mu_star));
-                let list: Vec<String> = ranked
+                let list: Vec<(String, f64)> = ranked
                     .iter()
-                    .map(|e| format!("{} {:.3}", factors[e.factor].key, e.mu_star))
+                    .map(|e| (factors[e.factor].key.clone(), e.mu_star))
                     .collect();
-                println!("  {name}: {}", list.join(", "));
+                ranking.push((name.to_string(), list));
             }
+            finished.morris = Some((path, ranking));
             if let Some(p) = plot {
                 let o = OUTPUTS.iter().position(|n| *n == chart_output).unwrap_or(0);
                 let points: Vec<(String, f64, f64)> = effects
@@ -98,17 +127,20 @@ impl WholeStudy<'_> {
                     .filter(|e| e.output == o)
                     .map(|e| (factors[e.factor].key.clone(), e.mu_star, e.sigma))
                     .collect();
-                let img = acmlab::view::study_chart::mu_sigma(
+                let img = crate::view::study_chart::mu_sigma(
                     &format!("Morris screening of {chart_output}"),
                     &points,
                     900,
                     600,
                 );
                 save_png(p, &img)?;
+                finished.chart = Some(p.to_path_buf());
             }
-            return Ok(());
+            return Ok(finished);
         }
-        let Some(p) = plot else { return Ok(()) };
+        let Some(p) = plot else {
+            return Ok(finished);
+        };
         let key_values = |j: usize| -> Vec<f64> {
             plan.levels
                 .iter()
@@ -121,8 +153,8 @@ impl WholeStudy<'_> {
         let img = match factors.len() {
             1 => {
                 let x = key_values(0);
-                let log = matches!(factors[0].levels, acmlab::study::Levels::Log { .. });
-                let panels: Vec<acmlab::view::study_chart::Panel> = [
+                let log = matches!(factors[0].levels, super::Levels::Log { .. });
+                let panels: Vec<crate::view::study_chart::Panel> = [
                     "mean_opening_deg",
                     "amplitude_deg",
                     "flap_mode_operating_hz",
@@ -130,13 +162,13 @@ impl WholeStudy<'_> {
                 .iter()
                 .map(|name| {
                     let o = OUTPUTS.iter().position(|n| n == name).unwrap_or(0);
-                    acmlab::view::study_chart::Panel {
+                    crate::view::study_chart::Panel {
                         y_label: name.to_string(),
                         points: x.iter().zip(&outputs[o]).map(|(a, b)| (*a, *b)).collect(),
                     }
                 })
                 .collect();
-                acmlab::view::study_chart::panels(
+                crate::view::study_chart::panels(
                     &format!("study over {}", factors[0].key),
                     &factors[0].key,
                     log,
@@ -165,7 +197,7 @@ impl WholeStudy<'_> {
                 for (i, v) in outputs[o].iter().enumerate() {
                     z[i % ny][i / ny] = *v;
                 }
-                acmlab::view::study_chart::HeatMap {
+                crate::view::study_chart::HeatMap {
                     title: &format!(
                         "{chart_output} over {} × {}",
                         factors[0].key, factors[1].key
@@ -180,13 +212,13 @@ impl WholeStudy<'_> {
                 .draw(1000, 700)
             }
             _ => {
-                eprintln!(
-                    "note: --plot draws one key (panels), a two-key grid (heat map) or a Morris study; this study is none of them"
-                );
-                return Ok(());
+                finished.note = Some("--plot draws one key (panels), a two-key grid (heat map) or a Morris study; this study is none of them".into());
+                return Ok(finished);
             }
         };
-        save_png(p, &img)
+        save_png(p, &img)?;
+        finished.chart = Some(p.to_path_buf());
+        Ok(finished)
     }
 }
 
@@ -204,17 +236,20 @@ fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
     PathBuf::from(p)
 }
 
-fn save_png(path: &Path, img: &image::RgbaImage) -> anyhow::Result<()> {
-    acmlab::view::frame_sinks::write_png(path, img)?;
-    println!("chart → {}", path.display());
-    Ok(())
+fn save_png(path: &Path, img: &image::RgbaImage) -> Result<(), WholeError> {
+    crate::view::frame_sinks::write_png(path, img).map_err(output)
 }
 
-fn write_morris(path: &Path, factors: &[Factor], effects: &[MorrisEffect]) -> anyhow::Result<()> {
-    let file = acmlab::io::AtomicFile::create(path)?;
+fn write_morris(
+    path: &Path,
+    factors: &[Factor],
+    effects: &[MorrisEffect],
+) -> Result<(), WholeError> {
+    let file = crate::io::AtomicFile::create(path).map_err(output)?;
     let mut w = csv::Writer::from_writer(file);
-    w.write_record(["key", "output", "mu_star", "mu", "sigma", "effects"])?;
-    let n = acmlab::io::format_number;
+    w.write_record(["key", "output", "mu_star", "mu", "sigma", "effects"])
+        .map_err(output)?;
+    let n = crate::io::format_number;
     for e in effects {
         w.write_record([
             factors[e.factor].key.clone(),
@@ -223,11 +258,12 @@ fn write_morris(path: &Path, factors: &[Factor], effects: &[MorrisEffect]) -> an
             n(e.mu),
             n(e.sigma),
             e.effects.to_string(),
-        ])?;
+        ])
+        .map_err(output)?;
     }
     let file = w
         .into_inner()
-        .map_err(|e| anyhow!("{}: {}", path.display(), e.error()))?;
-    file.commit()?;
+        .map_err(|e| output(format!("{}: {}", path.display(), e.error())))?;
+    file.commit().map_err(output)?;
     Ok(())
 }

@@ -1,4 +1,4 @@
-//! `acmlab bench --peer`: acmlab against the MuJoCo peer of the same condensed mechanism, side by
+//! acmlab against the MuJoCo peer of the same condensed mechanism, side by
 //! side in one run on this machine: acmlab's whole `simulate … --csv` process (what a user waits
 //! for), acmlab's stepping alone (as the process reports it), and the peer's stepping (its
 //! `run_peer.py`, best of 3), with the RMS flap-angle difference between the two curves.
@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use anyhow::{Context, anyhow};
+use super::BenchError;
 
 /// The experiment: 750 V pulsating, 10 cycles at 0.5 Hz, then decay, 28 s.
 const ARGS: [&str; 8] = [
@@ -26,12 +26,13 @@ const FREQUENCY_HZ: f64 = 0.5;
 
 /// The condensed model's default step for the experiment, s (what `simulate` steps with).
 fn default_dt_s() -> f64 {
-    let mut preset = acmlab::model::Preset::demonstrator();
+    let mut preset = crate::model::Preset::demonstrator();
     preset.excitation.frequency_hz = FREQUENCY_HZ;
-    acmlab::sim::SimOptions::from_preset(&preset).time_step_s
+    crate::sim::SimOptions::from_preset(&preset).time_step_s
 }
 
-/// Where the peer script is looked for when `--peer-script` is not given.
+/// Where the peer script is looked for when none is given: `../shared/peers/mujoco/` beside
+/// the crate.
 pub fn default_peer_script() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/peers/mujoco/run_peer.py")
 }
@@ -46,10 +47,13 @@ fn number_after(text: &str, marker: &str) -> Option<f64> {
     num.parse().ok()
 }
 
+#[derive(Clone, Debug, PartialEq)]
 /// What one run of the peer printed: its real-time factor and the RMS difference to our CSV.
-struct PeerRun {
-    real_time_factor: f64,
-    rms_deg: Option<f64>,
+pub struct PeerRun {
+    /// The peer's real-time factor (its stepping alone).
+    pub real_time_factor: f64,
+    /// RMS flap-angle difference to acmlab's curve, ° (if it printed one).
+    pub rms_deg: Option<f64>,
 }
 
 /// Runs the peer once on `csv`; `Err` carries why it could not run (printed, not fatal).
@@ -84,11 +88,70 @@ fn run_peer(script: &Path, csv: &Path) -> Result<PeerRun, String> {
 
 /// Rounds of the comparison; acmlab and the peer alternate, so that a machine that slows down
 /// or speeds up in between affects both (the best of each is kept).
-const ROUNDS: usize = 3;
+pub const ROUNDS: usize = 3;
 
-/// Runs the comparison and prints the table.
-pub fn run(script: &Path) -> anyhow::Result<()> {
-    let exe = std::env::current_exe().context("cannot find the acmlab executable")?;
+/// What the comparison measured.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PeerBench {
+    /// Best wall time of acmlab's whole `simulate … --csv` process, s.
+    pub acmlab_whole_s: f64,
+    /// Best real-time factor of acmlab's stepping (as the process reports it).
+    pub acmlab_stepping_rtf: f64,
+    /// The peer's best run, or why it could not run.
+    pub peer: Result<PeerRun, String>,
+}
+
+impl PeerBench {
+    /// The table as printed (fixed-width lines).
+    pub fn report(&self) -> String {
+        let mut out = vec![
+            format!(
+                "experiment: 750 V pulsating, 10 cycles at 0.5 Hz, then decay; {DURATION_S} s simulated; {ROUNDS} rounds, acmlab and the peer alternating, best of each"
+            ),
+            format!("{:<50} {:>10} {:>16}", "", "wall (s)", "real-time factor"),
+            format!(
+                "{:<50} {:>10.3} {:>15.1}×",
+                "acmlab simulate … --csv, whole process",
+                self.acmlab_whole_s,
+                DURATION_S / self.acmlab_whole_s
+            ),
+            format!(
+                "{:<50} {:>10.3} {:>15.1}×",
+                &format!("acmlab stepping alone (dt = {} ms)", 1e3 * default_dt_s()),
+                DURATION_S / self.acmlab_stepping_rtf.max(1e-9),
+                self.acmlab_stepping_rtf
+            ),
+        ];
+        match &self.peer {
+            Ok(p) => {
+                let rtf = p.real_time_factor;
+                out.push(format!(
+                    "{:<50} {:>10.3} {:>15.1}×",
+                    "MuJoCo peer stepping alone (dt = 1 ms)",
+                    DURATION_S / rtf,
+                    rtf
+                ));
+                out.push(format!(
+                    "ratio acmlab whole process / peer stepping: {:.2}; acmlab stepping / peer stepping: {:.2}",
+                    (DURATION_S / self.acmlab_whole_s) / rtf,
+                    self.acmlab_stepping_rtf / rtf
+                ));
+                if let Some(rms) = p.rms_deg {
+                    out.push(format!(
+                        "RMS flap-angle difference acmlab vs peer: {rms:.4}°"
+                    ));
+                }
+            }
+            Err(e) => out.push(format!(
+                "MuJoCo peer: not run ({e}); install it with `pip install mujoco numpy`"
+            )),
+        }
+        out.join("\n")
+    }
+}
+
+/// Runs the comparison: acmlab's executable `exe` against the peer's `script`.
+pub fn bench_peer(exe: &Path, script: &Path) -> Result<PeerBench, BenchError> {
     let dir = tempfile::tempdir()?;
     let csv = dir.path().join("acmlab.csv");
     let mut best_whole = f64::INFINITY;
@@ -96,19 +159,18 @@ pub fn run(script: &Path) -> anyhow::Result<()> {
     let mut peer: Result<PeerRun, String> = Err("not run".into());
     for _ in 0..ROUNDS {
         let started = Instant::now();
-        let out = Command::new(&exe)
+        let out = Command::new(exe)
             .arg("simulate")
             .args(ARGS)
             .arg("--csv")
             .arg(&csv)
-            .output()
-            .context("cannot run acmlab simulate")?;
+            .output()?;
         let wall = started.elapsed().as_secs_f64();
         if !out.status.success() {
-            return Err(anyhow!(
+            return Err(BenchError::Command(format!(
                 "acmlab simulate failed: {}",
                 String::from_utf8_lossy(&out.stderr)
-            ));
+            )));
         }
         best_whole = best_whole.min(wall);
         let text = String::from_utf8_lossy(&out.stdout);
@@ -125,43 +187,9 @@ pub fn run(script: &Path) -> anyhow::Result<()> {
             (Err(_), Ok(_)) => {}
         }
     }
-    println!(
-        "experiment: 750 V pulsating, 10 cycles at 0.5 Hz, then decay; {DURATION_S} s simulated; {ROUNDS} rounds, acmlab and the peer alternating, best of each"
-    );
-    println!("{:<50} {:>10} {:>16}", "", "wall (s)", "real-time factor");
-    println!(
-        "{:<50} {:>10.3} {:>15.1}×",
-        "acmlab simulate … --csv, whole process",
-        best_whole,
-        DURATION_S / best_whole
-    );
-    println!(
-        "{:<50} {:>10.3} {:>15.1}×",
-        &format!("acmlab stepping alone (dt = {} ms)", 1e3 * default_dt_s()),
-        DURATION_S / best_stepping.max(1e-9),
-        best_stepping
-    );
-    match peer {
-        Ok(p) => {
-            let rtf = p.real_time_factor;
-            println!(
-                "{:<50} {:>10.3} {:>15.1}×",
-                "MuJoCo peer stepping alone (dt = 1 ms)",
-                DURATION_S / rtf,
-                rtf
-            );
-            println!(
-                "ratio acmlab whole process / peer stepping: {:.2}; acmlab stepping / peer stepping: {:.2}",
-                (DURATION_S / best_whole) / rtf,
-                best_stepping / rtf
-            );
-            if let Some(rms) = p.rms_deg {
-                println!("RMS flap-angle difference acmlab vs peer: {rms:.4}°");
-            }
-        }
-        Err(e) => {
-            println!("MuJoCo peer: not run ({e}); install it with `pip install mujoco numpy`")
-        }
-    }
-    Ok(())
+    Ok(PeerBench {
+        acmlab_whole_s: best_whole,
+        acmlab_stepping_rtf: best_stepping,
+        peer,
+    })
 }

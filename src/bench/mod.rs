@@ -1,0 +1,32 @@
+//! Benchmarks of the multibody model, measured on this machine in one run: the accuracy of
+//! each time step and scheme against a finer run ([`accuracy`]), the frame-sequence path's
+//! frames/s ([`render`]), a study against one `acmlab simulate` per point ([`study`]) and
+//! acmlab beside the MuJoCo peer ([`peer`]). `acmlab bench` prints their tables; the numbers
+//! are for the README, never for a test.
+
+pub mod accuracy;
+pub mod peer;
+pub mod render;
+pub mod study;
+
+use crate::run::RunError;
+
+/// Why a benchmark could not finish.
+#[derive(Debug, thiserror::Error)]
+pub enum BenchError {
+    /// A run failed.
+    #[error(transparent)]
+    Run(#[from] RunError),
+    /// The renderer could not start or draw.
+    #[error(transparent)]
+    Render(#[from] crate::render::RenderError),
+    /// A preset could not be loaded.
+    #[error("{0}")]
+    Preset(String),
+    /// A file or process could not be used.
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+    /// A command the benchmark runs failed.
+    #[error("{0}")]
+    Command(String),
+}

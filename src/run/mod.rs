@@ -1,0 +1,25 @@
+//! One run of the multibody model and the analyses asked of it — the only place above
+//! [`crate::sim`] that builds and steps a [`crate::sim::Simulation`].
+//!
+//! A [`RunRequest`] names the preset, the numerical options and the simulated time, and what
+//! the caller wants: the recorded series (always), snapshots at given instants (frames), a
+//! per-step observer (bench sampling, the window's playback), a settle phase at a held voltage
+//! with an excitation switch (the full cell's modes), the response summary, the flap analogue
+//! (optionally from a shared [`AnalogueCache`]) and the numerical-damping meter, with a
+//! progress callback and a cancel flag. [`RunRequest::run`] returns one [`RunOutput`] holding
+//! what was asked; nothing else is computed. Every front end — `simulate`, `compare`, `render`,
+//! `modes`, sweeps, studies, fits, benchmarks, the window and the Python package — steps
+//! through here, so one rule fixes the number of steps: [`steps_for`].
+
+pub mod analogue_cache;
+pub mod error;
+mod execute;
+pub mod modes;
+pub mod output;
+pub mod request;
+
+pub use analogue_cache::AnalogueCache;
+pub use error::RunError;
+pub use modes::{ModesReport, modes_report};
+pub use output::RunOutput;
+pub use request::{AnalogueSource, Meter, RunRequest, Settle, default_duration_s, steps_for};

@@ -1,0 +1,169 @@
+//! What a run is asked to do: the preset, options and simulated time, and which of its
+//! analyses to compute.
+
+use std::sync::atomic::AtomicBool;
+
+use super::AnalogueCache;
+use crate::excitation::Excitation;
+use crate::model::Preset;
+use crate::sim::{SimOptions, Simulation};
+
+/// Number of steps of `dt_s` that cover `duration_s`: the nearest whole number (at least 0).
+/// The one rule of every run, so that a study's point, `simulate` and a fit's evaluation of
+/// the same preset take the same steps.
+pub fn steps_for(duration_s: f64, dt_s: f64) -> u64 {
+    if !(duration_s > 0.0 && dt_s > 0.0) {
+        return 0;
+    }
+    (duration_s / dt_s).round() as u64
+}
+
+/// The simulated time of a run of `preset` when none is given, s: its burst plus 6 s of free
+/// decay (a burst without end: 4 s plus 6 s).
+pub fn default_duration_s(preset: &Preset) -> f64 {
+    Excitation::from_params(&preset.excitation)
+        .end_time_s()
+        .unwrap_or(4.0)
+        + 6.0
+}
+
+/// A settle phase before the run: the mechanism comes to rest with `held_voltage_v` on both
+/// MFCs, time restarts at zero there, and the run continues with `then` (None: the held step).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settle {
+    /// Voltage held while settling, V.
+    pub held_voltage_v: f64,
+    /// The excitation of the run after the settle phase.
+    pub then: Option<Excitation>,
+}
+
+/// Where a run's flap analogue comes from, if one is asked for.
+#[derive(Clone, Copy, Debug, Default)]
+pub enum AnalogueSource<'a> {
+    /// Not computed.
+    #[default]
+    None,
+    /// Computed for this run (statics and two modal analyses, ≈ 1 ms).
+    Compute,
+    /// Taken from (or added to) a cache shared by many runs.
+    Cached(&'a AnalogueCache),
+}
+
+/// The numerical-damping meter a run reports, if any.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Meter {
+    /// None.
+    #[default]
+    None,
+    /// The shipped meter: the scheme's one-step map for the condensed model (microseconds);
+    /// the full cell has none (reported as not measured).
+    Default,
+    /// Two free decays of the rapier model (this step and a finer one), on another thread
+    /// while the run steps.
+    FreeDecay,
+}
+
+/// A per-step observer: called with the number of steps taken and the simulation, once
+/// before the first step (0) and after every step.
+pub type Observer<'a> = &'a mut dyn FnMut(u64, &Simulation);
+/// A progress callback: steps done, steps in all.
+pub type Progress<'a> = &'a mut dyn FnMut(u64, u64);
+
+/// One run and what is asked of it; [`RunRequest::run`] (in `execute.rs`) carries it out.
+pub struct RunRequest<'a> {
+    pub(super) preset: &'a Preset,
+    pub(super) options: SimOptions,
+    pub(super) duration_s: f64,
+    pub(super) settle: Option<Settle>,
+    pub(super) summary: bool,
+    pub(super) analogue: AnalogueSource<'a>,
+    pub(super) meter: Meter,
+    pub(super) snapshot_times_s: Vec<f64>,
+    pub(super) observer: Option<Observer<'a>>,
+    pub(super) progress: Option<Progress<'a>>,
+    pub(super) cancel: Option<&'a AtomicBool>,
+}
+
+impl<'a> RunRequest<'a> {
+    /// A run of a validated `preset` with `options` for `duration_s` of simulated time; it
+    /// records the preset's series and nothing else until asked.
+    pub fn new(preset: &'a Preset, options: SimOptions, duration_s: f64) -> Self {
+        Self {
+            preset,
+            options,
+            duration_s,
+            settle: None,
+            summary: false,
+            analogue: AnalogueSource::None,
+            meter: Meter::None,
+            snapshot_times_s: Vec::new(),
+            observer: None,
+            progress: None,
+            cancel: None,
+        }
+    }
+
+    /// A run with the preset's own options and the default duration (burst + 6 s).
+    pub fn of_preset(preset: &'a Preset) -> Self {
+        Self::new(
+            preset,
+            SimOptions::from_preset(preset),
+            default_duration_s(preset),
+        )
+    }
+
+    /// Settles at a held voltage first (time restarts at zero there), then runs `settle.then`.
+    pub fn settle(mut self, settle: Settle) -> Self {
+        self.settle = Some(settle);
+        self
+    }
+
+    /// Computes the response summary of the flap angle (implies the analogue, its mode hint;
+    /// computed here if no source is set).
+    pub fn summary(mut self) -> Self {
+        self.summary = true;
+        self
+    }
+
+    /// Where the flap analogue comes from (computed only if asked for, or for the summary).
+    pub fn analogue(mut self, source: AnalogueSource<'a>) -> Self {
+        self.analogue = source;
+        self
+    }
+
+    /// Which numerical-damping meter to report.
+    pub fn meter(mut self, meter: Meter) -> Self {
+        self.meter = meter;
+        self
+    }
+
+    /// A snapshot at each of these simulated times, s (each at the step nearest to it, by
+    /// [`steps_for`]); times past the run's end are not reached.
+    pub fn snapshots_at(mut self, times_s: Vec<f64>) -> Self {
+        self.snapshot_times_s = times_s;
+        self
+    }
+
+    /// Calls `observer` before the first step and after every step.
+    pub fn observe(mut self, observer: Observer<'a>) -> Self {
+        self.observer = Some(observer);
+        self
+    }
+
+    /// Calls `progress(done, total)` about 200 times over the run.
+    pub fn progress(mut self, progress: Progress<'a>) -> Self {
+        self.progress = Some(progress);
+        self
+    }
+
+    /// Stops the run (with [`RunError::Cancelled`]) at the first step after `flag` is raised.
+    pub fn cancel(mut self, flag: &'a AtomicBool) -> Self {
+        self.cancel = Some(flag);
+        self
+    }
+
+    /// The options the run steps with.
+    pub fn options(&self) -> &SimOptions {
+        &self.options
+    }
+}
