@@ -1,10 +1,12 @@
 //! Benchmarks of the multibody model, measured on this machine in one run: the accuracy of
 //! each time step and scheme against a finer run ([`accuracy`]), the frame-sequence path's
-//! frames/s ([`render`]), a study against one `acmlab simulate` per point ([`study`]) and
+//! frames/s ([`render`]), the family of mechanisms each default run is judged on
+//! ([`family`]), a study against one `acmlab simulate` per point ([`study`]) and
 //! acmlab beside the MuJoCo peer ([`peer`]). `acmlab bench` prints their tables; the numbers
 //! are for the README, never for a test.
 
 pub mod accuracy;
+pub mod family;
 pub mod peer;
 pub mod render;
 pub mod study;

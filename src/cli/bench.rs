@@ -24,6 +24,16 @@ pub struct BenchArgs {
     /// Instead: the study's targets (study vs one simulate per point, --jobs 2 vs 1, overhead).
     #[arg(long)]
     study: bool,
+    /// Instead: the family of mechanisms (the paper's five cases and --members seeded random
+    /// ones), each default run against its run at a sixteenth of the step.
+    #[arg(long)]
+    accuracy: bool,
+    /// Random members of the --accuracy family.
+    #[arg(long, value_name = "N", default_value_t = 30)]
+    members: usize,
+    /// Seed of the --accuracy family.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
     /// Instead: acmlab's whole process and stepping against the MuJoCo peer, side by side.
     #[arg(long)]
     peer: bool,
@@ -41,6 +51,16 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         check_range("--dts", dt, 1e-5, 1e-2, "s")?;
     }
     let exe = || std::env::current_exe().context("cannot find the acmlab executable");
+    if args.accuracy {
+        if args.members > 1000 {
+            return Err(super::InputError(anyhow::anyhow!(
+                "--members {}: allowed 0 … 1000",
+                args.members
+            ))
+            .into());
+        }
+        return bench_family(args.members, args.seed);
+    }
     if args.peer {
         let script = args
             .peer_script
@@ -88,5 +108,46 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         args.condensed_only,
         &mut |row| println!("{}", row.markdown()),
     )?;
+    Ok(())
+}
+
+fn bench_family(members: usize, seed: u64) -> anyhow::Result<()> {
+    use acmlab::bench::family::{TABLE_HEADER, family, measure};
+    let family = family(members, seed)?;
+    println!(
+        "family: the paper's five cases and {members} members drawn with seed {seed}; each default run against its run at dt/16, flap angle sampled every 10 ms"
+    );
+    println!("{TABLE_HEADER}");
+    let mut worst: Option<acmlab::bench::family::MemberError> = None;
+    let mut within = 0;
+    for (i, member) in family.iter().enumerate() {
+        match measure(member) {
+            Ok(m) => {
+                println!("{}", m.markdown(i + 1));
+                within += usize::from(m.within_target());
+                if worst.as_ref().is_none_or(|w| m.rms_deg > w.rms_deg) {
+                    worst = Some(m);
+                }
+            }
+            Err(e) => println!(
+                "| {} | {} | — | failed: {e} | | | no |",
+                i + 1,
+                member.label
+            ),
+        }
+    }
+    println!(
+        "within 0.01° RMS and 0.03° max: {within} of {}",
+        family.len()
+    );
+    if let Some(w) = worst {
+        println!(
+            "worst: {} at {} ms, {:.4}° RMS, {:.4}° max",
+            w.label,
+            w.dt_s * 1e3,
+            w.rms_deg,
+            w.max_deg
+        );
+    }
     Ok(())
 }

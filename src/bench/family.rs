@@ -1,0 +1,217 @@
+//! The accuracy benchmark's family (`acmlab bench --accuracy`): the mechanisms and inputs a
+//! designer would try next to the default demonstrator — seeded random members across CFC
+//! modulus 50–150 GPa, passive damping grade 10000–40000, counterweight 40–56 g, 200–1000 V,
+//! 0.2–10 Hz, 1–10 cycles, pulsating, sine and step, condensed and full cells, with and without
+//! the hysteresis preset — plus the paper's five cases; each run at its default step against
+//! the same model at a sixteenth of that step.
+
+use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::{RngCore, SeedableRng};
+
+use super::BenchError;
+use super::accuracy::{SAMPLE_INTERVAL_S, errors, sampled_run};
+use crate::model::{self, Override, Preset};
+use crate::run::{RunError, default_duration_s};
+use crate::sim::SimOptions;
+
+/// The hysteresis preset, as shipped in `assets/demonstrator-hysteresis.toml`.
+const HYSTERESIS_TOML: &str = include_str!("../../assets/demonstrator-hysteresis.toml");
+
+/// The reference's step as a fraction of the run's.
+pub const REFERENCE_REFINEMENT: f64 = 16.0;
+/// The error target every default run should meet: RMS, °.
+pub const TARGET_RMS_DEG: f64 = 0.01;
+/// The error target every default run should meet: largest difference, °.
+pub const TARGET_MAX_DEG: f64 = 0.03;
+
+/// One member of the family: a valid preset and what it varies, in a line.
+#[derive(Clone, Debug)]
+pub struct Member {
+    /// What the member is (its varied values, at the edges' units).
+    pub label: String,
+    /// The preset it runs.
+    pub preset: Preset,
+}
+
+fn uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
+    lo + (hi - lo) * ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+}
+
+fn load(hysteresis: bool, typed: &[Override]) -> Result<Preset, BenchError> {
+    let (text, origin) = if hysteresis {
+        (HYSTERESIS_TOML, "<demonstrator-hysteresis>")
+    } else {
+        (model::load::DEMONSTRATOR_TOML, "<demonstrator>")
+    };
+    model::load::from_text_with(text, origin, &[], typed)
+        .map_err(|e| BenchError::Preset(e.lines().join("; ")))
+}
+
+/// The paper's five cases (750 V pulsating, 0.5, 1, 2, 5 and 10 Hz, the demonstrator's cycles)
+/// and `random` seeded members (the same for the same seed on every machine).
+pub fn family(random: usize, seed: u64) -> Result<Vec<Member>, BenchError> {
+    let mut out = Vec::new();
+    for f in [0.5, 1.0, 2.0, 5.0, 10.0] {
+        let preset = load(
+            false,
+            &[
+                Override::float("excitation.frequency_hz", f),
+                Override::float("excitation.voltage_amplitude_v", 750.0),
+            ],
+        )?;
+        out.push(Member {
+            label: format!("paper: 750 V pulsating, {f} Hz"),
+            preset,
+        });
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    while out.len() < 5 + random {
+        let modulus = uniform(&mut rng, 50e9, 150e9);
+        let grade = uniform(&mut rng, 10_000.0, 40_000.0);
+        let mass = uniform(&mut rng, 0.040, 0.056);
+        let voltage = uniform(&mut rng, 200.0, 1000.0);
+        let frequency = (uniform(&mut rng, 0.2f64.ln(), 10f64.ln())).exp();
+        let cycles = 1 + (rng.next_u64() % 10) as i64;
+        let waveform = ["pulsating", "sine", "step"][(rng.next_u64() % 3) as usize];
+        let full = rng.next_u64() % 5 == 0;
+        let hysteresis = rng.next_u64() % 5 == 0;
+        let typed = [
+            Override::float("actuator.passive_youngs_modulus_pa", modulus),
+            Override::float("actuator.passive_damping_grade", grade),
+            Override::float("flap.counterweight_mass_kg", mass),
+            Override::float("excitation.voltage_amplitude_v", voltage),
+            Override::float("excitation.frequency_hz", frequency),
+            Override::integer("excitation.cycles", cycles),
+            Override::text("excitation.waveform", waveform),
+            Override::text("simulation.cells", if full { "full" } else { "condensed" }),
+        ];
+        // A draw the preset refuses (none is expected within these ranges) is drawn again.
+        let Ok(preset) = load(hysteresis, &typed) else {
+            continue;
+        };
+        let excitation = if waveform == "step" {
+            format!("{voltage:.0} V step")
+        } else {
+            format!("{voltage:.0} V {waveform}, {frequency:.2} Hz × {cycles}")
+        };
+        out.push(Member {
+            label: format!(
+                "{} cells{}, E {:.0} GPa, grade {grade:.0}, {:.1} g, {excitation}",
+                if full { "full" } else { "condensed" },
+                if hysteresis { ", hysteresis" } else { "" },
+                modulus / 1e9,
+                mass * 1e3
+            ),
+            preset,
+        });
+    }
+    Ok(out)
+}
+
+/// How far a member's default run lies from its run at a sixteenth of the step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MemberError {
+    /// The member's label.
+    pub label: String,
+    /// The default step, s.
+    pub dt_s: f64,
+    /// Simulated time, s (the burst plus 6 s).
+    pub duration_s: f64,
+    /// RMS flap-angle difference to the reference, °.
+    pub rms_deg: f64,
+    /// Largest flap-angle difference, °.
+    pub max_deg: f64,
+    /// Wall time of the default run's stepping, s.
+    pub wall_s: f64,
+}
+
+impl MemberError {
+    /// Whether the run meets the targets (0.01° RMS, 0.03° max).
+    pub fn within_target(&self) -> bool {
+        self.rms_deg <= TARGET_RMS_DEG && self.max_deg <= TARGET_MAX_DEG
+    }
+
+    /// The row of [`TABLE_HEADER`].
+    pub fn markdown(&self, index: usize) -> String {
+        format!(
+            "| {index} | {} | {} | {:.4} | {:.4} | {:.3} | {} |",
+            self.label,
+            self.dt_s * 1e3,
+            self.rms_deg,
+            self.max_deg,
+            self.wall_s,
+            if self.within_target() { "yes" } else { "no" }
+        )
+    }
+}
+
+/// The family table's header lines.
+pub const TABLE_HEADER: &str = "| # | member | default step (ms) | RMS vs dt/16 (°) | max (°) | wall (s) | within 0.01° / 0.03° |\n|---|---|---|---|---|---|---|";
+
+/// Measures one member: its default run against the same model at dt/16, sampled every 10 ms.
+pub fn measure(member: &Member) -> Result<MemberError, RunError> {
+    let options = SimOptions::from_preset(&member.preset);
+    let duration = default_duration_s(&member.preset);
+    let run = sampled_run(&member.preset, options, duration, SAMPLE_INTERVAL_S)?;
+    let fine = SimOptions {
+        time_step_s: options.time_step_s / REFERENCE_REFINEMENT,
+        ..options
+    };
+    let reference = sampled_run(&member.preset, fine, duration, SAMPLE_INTERVAL_S)?;
+    let (max_deg, rms_deg) = errors(&run.flap_deg, &reference.flap_deg);
+    Ok(MemberError {
+        label: member.label.clone(),
+        dt_s: options.time_step_s,
+        duration_s: duration,
+        rms_deg,
+        max_deg,
+        wall_s: run.wall_s,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_family_is_the_same_for_a_seed_and_spans_its_ranges() {
+        let a = family(40, 7).expect("family");
+        let b = family(40, 7).expect("family");
+        assert_eq!(a.len(), 45);
+        let labels = |f: &[Member]| f.iter().map(|m| m.label.clone()).collect::<Vec<_>>();
+        assert_eq!(labels(&a), labels(&b));
+        assert_ne!(labels(&a), labels(&family(40, 8).expect("family")));
+        let p: Vec<&Preset> = a[5..].iter().map(|m| &m.preset).collect();
+        let any = |f: &dyn Fn(&Preset) -> bool| p.iter().any(|p| f(p));
+        assert!(any(
+            &|p| p.simulation.cells == crate::model::CellFidelity::Full
+        ));
+        assert!(any(&|p| p.hysteresis.is_active()));
+        assert!(any(
+            &|p| p.excitation.waveform == crate::model::Waveform::Step
+        ));
+        assert!(any(
+            &|p| p.excitation.waveform == crate::model::Waveform::Sine
+        ));
+        for p in &p {
+            let e = p.actuator.passive_youngs_modulus_pa;
+            assert!((50e9..=150e9).contains(&e), "{e}");
+            let f = p.excitation.frequency_hz;
+            assert!((0.2..=10.0).contains(&f), "{f}");
+            assert!((1..=10).contains(&p.excitation.cycles));
+        }
+    }
+
+    #[test]
+    fn a_coarse_member_is_measured_against_its_refinement() {
+        // The paper's 2-Hz case cut to one cycle at a forced 8 ms: measurably off its 0.5-ms
+        // reference, and the measure says so.
+        let mut member = family(0, 1).expect("family").remove(2);
+        member.preset.excitation.cycles = 1;
+        member.preset.simulation.time_step_s = Some(8e-3);
+        let m = measure(&member).expect("measure");
+        assert_eq!(m.dt_s, 8e-3);
+        assert!(m.rms_deg > 1e-3 && m.max_deg >= m.rms_deg, "{m:?}");
+        assert!(!m.markdown(1).is_empty());
+    }
+}
