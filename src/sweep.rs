@@ -36,6 +36,12 @@ pub struct SweepPoint {
     pub linear_phase_lag_deg: f64,
     /// Free-oscillation frequency identified after the burst, Hz (NaN if none).
     pub free_frequency_hz: f64,
+    /// The run's estimated RMS error of the flap angle, °.
+    pub error_estimate_rms_deg: f64,
+    /// The run's estimated largest error of the flap angle, °.
+    pub error_estimate_max_deg: f64,
+    /// The step the run took (chosen for the preset's tolerance), s.
+    pub time_step_s: f64,
 }
 
 /// Static gain of the flap, ° per metre of exciter stroke, from the statics at the mean voltage.
@@ -114,6 +120,7 @@ fn run_one(
     let exc = Excitation::from_params(&p.excitation);
     let end = exc.end_time_s().unwrap_or(5.0);
     let run = RunRequest::new(&p, SimOptions::from_preset(&p), end + decay_s)
+        .preset_tolerance()
         .run()
         .map_err(RunError::into_sim)?;
     let (t, y) = run.flap_curve();
@@ -133,6 +140,9 @@ fn run_one(
         free_frequency_hz: s
             .free_oscillation
             .map_or(f64::NAN, |d| d.damped_frequency_hz),
+        error_estimate_rms_deg: run.error_estimate.map_or(f64::NAN, |e| e.rms_deg),
+        error_estimate_max_deg: run.error_estimate.map_or(f64::NAN, |e| e.max_deg),
+        time_step_s: run.options.time_step_s,
     })
 }
 
@@ -165,6 +175,9 @@ pub fn to_table(points: &[SweepPoint]) -> Table {
         "linear_amplitude_deg",
         "linear_phase_lag_deg",
         "free_frequency_hz",
+        "error_estimate_rms_deg",
+        "error_estimate_max_deg",
+        "time_step_s",
     ]);
     for p in points {
         t.rows.push(vec![
@@ -177,6 +190,9 @@ pub fn to_table(points: &[SweepPoint]) -> Table {
             p.linear_amplitude_deg,
             p.linear_phase_lag_deg,
             p.free_frequency_hz,
+            p.error_estimate_rms_deg,
+            p.error_estimate_max_deg,
+            p.time_step_s,
         ]);
     }
     t

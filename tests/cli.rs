@@ -323,13 +323,21 @@ fn simulate_writes_the_over_critical_run_with_the_documented_header() {
         "{}",
         &text[..80]
     );
-    // One row per output interval (2 ms), but never finer than the step (4 ms at 2 Hz since
-    // issue 19): one row per 4 ms over 4 s.
+    // The step is chosen for the 0.01° tolerance on the output grid (2 ms): one row per 2 ms
+    // over 4 s, each at a whole number of intervals whatever step was chosen.
     assert_eq!(
         text.lines().count(),
-        1 + 1001,
-        "header + one row per 4 ms over 4 s"
+        1 + 2001,
+        "header + one row per 2 ms over 4 s"
     );
+    for (k, line) in text.lines().skip(1).enumerate().step_by(97) {
+        let t: f64 = line
+            .split(',')
+            .next()
+            .and_then(|c| c.parse().ok())
+            .expect("t");
+        assert!((t - 0.002 * k as f64).abs() < 1e-9, "row {k} at t = {t}");
+    }
     let doc = common::read_json(&json);
     let mean = doc["summary_deg"]["mean"].as_f64().expect("mean");
     assert!((9.0..=14.0).contains(&mean), "{mean}");

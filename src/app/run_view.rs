@@ -28,6 +28,10 @@ pub struct RunView {
     pub time_step_s: f64,
     /// Restart latency, s.
     pub latency_s: f64,
+    /// The run's error estimate once it is complete.
+    pub error_estimate: Option<crate::run::ErrorEstimate>,
+    /// The error target the step was chosen for, ° (None: the preset fixes the step).
+    pub tolerance_deg: Option<f64>,
     /// The recorded table once the run is complete.
     pub table: Option<Table>,
     /// The preset this run is of (a panel may change the lab's preset later in the frame).
@@ -68,6 +72,8 @@ impl RunView {
             equilibrium_deg: r.equilibrium_flap_rad.to_degrees(),
             time_step_s: r.time_step_s,
             latency_s: r.restart_latency_s,
+            error_estimate: r.error_estimate,
+            tolerance_deg: r.tolerance_deg,
             table: r.table.clone(),
             preset: Some(state.preset.clone()),
         }

@@ -61,11 +61,7 @@ impl LabApp {
                     self.state.playback.time_s, run.available_s
                 ));
                 ui.separator();
-                ui.label(format!(
-                    "sim {:.0}× real time, dt = {} ms",
-                    run.real_time_factor,
-                    run.time_step_s * 1e3
-                ));
+                ui.label(format!("sim {:.0}× real time", run.real_time_factor));
                 ui.separator();
                 ui.label(format!("{:.0} frames/s", self.frame_rate.recent));
                 ui.separator();
@@ -77,36 +73,40 @@ impl LabApp {
                         .map_or("no GPU".to_string(), |v| v.adapter_name()),
                 );
                 ui.separator();
-                match self.damping_meter.reading(&self.state.preset, ctx) {
-                    None => {
-                        ui.label("ζ_num: measuring…");
-                    }
-                    Some(Err(e)) => {
-                        ui.label(format!("ζ_num: {e}"));
-                    }
-                    Some(Ok(m)) => {
-                        let meter = format!(
-                            "ζ_num {:+.1e} of ζ {:.3} ({:+.1} %)",
-                            m.numerical(),
-                            m.zeta_reference,
-                            100.0 * m.share()
-                        );
-                        let hover = match m.method {
+                // The step and the run's own error estimate; the numerical-damping meter of the
+                // flap mode is in its tooltip.
+                let meter = match self.damping_meter.reading(&self.state.preset, ctx) {
+                    None => "ζ_num: measuring…".to_string(),
+                    Some(Err(e)) => format!("ζ_num: {e}"),
+                    Some(Ok(m)) => format!(
+                        "numerical damping of the flap mode: ζ_num {:+.1e} of ζ {:.3} ({:+.1} %), {}",
+                        m.numerical(),
+                        m.zeta_reference,
+                        100.0 * m.share(),
+                        match m.method {
                             crate::sim::numerical_damping::MeterMethod::DiscreteMap => format!(
-                                "flap-mode damping of the scheme's one-step map at dt = {} s ({:.5}) against the continuous pole ({:.5}), linearised at 0 V",
+                                "from the scheme's one-step map at dt = {} s ({:.5}) against the continuous pole ({:.5}), linearised at 0 V",
                                 m.time_step_s, m.zeta_at_step, m.zeta_reference
                             ),
                             crate::sim::numerical_damping::MeterMethod::FreeDecay => format!(
-                                "flap-mode damping identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
+                                "identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
                                 m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
                             ),
-                        };
-                        if m.share().abs() > 0.1 {
-                            ui.label(RichText::new(meter).color(Color32::YELLOW)).on_hover_text(hover);
-                        } else {
-                            ui.label(meter).on_hover_text(hover);
                         }
+                    ),
+                };
+                let (text, over) = accuracy_text(run);
+                let hover = format!(
+                    "{}\n{meter}",
+                    match run.tolerance_deg {
+                        Some(t) => format!("the step is chosen for {t}° RMS of the flap angle (simulation.tolerance_deg); the estimate compares the run with a companion at twice the step"),
+                        None => "the preset fixes the step (simulation.time_step_s); the estimate compares the run with a companion at twice the step".to_string(),
                     }
+                );
+                if over {
+                    ui.label(RichText::new(text).color(Color32::YELLOW)).on_hover_text(hover);
+                } else {
+                    ui.label(text).on_hover_text(hover);
                 }
                 if let Some(e) = &run.error {
                     ui.separator();
@@ -122,5 +122,27 @@ impl LabApp {
                 }
             });
         });
+    }
+}
+
+/// The status bar's accuracy label: the step and the run's error estimate, and whether the
+/// estimate exceeds the tolerance (or, with a fixed step, the shipped 0.01°).
+fn accuracy_text(run: &super::run_view::RunView) -> (String, bool) {
+    let dt = format!("dt = {} ms", run.time_step_s * 1e3);
+    match run.error_estimate {
+        Some(e) => {
+            let target = run
+                .tolerance_deg
+                .unwrap_or(crate::model::DEFAULT_TOLERANCE_DEG);
+            (
+                format!(
+                    "{dt}, error ≈ {:.4}° RMS ({:.3}° max)",
+                    e.rms_deg, e.max_deg
+                ),
+                e.rms_deg > target,
+            )
+        }
+        None if run.done => (format!("{dt}, no error estimate"), false),
+        None => (format!("{dt}, error: estimating…"), false),
     }
 }

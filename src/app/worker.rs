@@ -64,6 +64,10 @@ pub struct Record {
     pub table: Option<crate::io::Table>,
     /// Time from the restart request to the first snapshot, s.
     pub restart_latency_s: f64,
+    /// The run's error estimate, once it is complete.
+    pub error_estimate: Option<crate::run::ErrorEstimate>,
+    /// The error target the step is chosen for, ° (None: the preset fixes the step).
+    pub tolerance_deg: Option<f64>,
 }
 
 enum Command {
@@ -161,6 +165,17 @@ fn row(sim: &Simulation) -> PlotRow {
     }
 }
 
+/// Puts snapshot `i` (and its plot row) into the record, over an earlier attempt's.
+fn store(r: &mut Record, i: usize, s: Snapshot, p: PlotRow) {
+    if i < r.snapshots.len() {
+        r.snapshots[i] = s;
+        r.rows[i] = p;
+    } else {
+        r.snapshots.push(s);
+        r.rows.push(p);
+    }
+}
+
 /// Snapshots published to the record at a time.
 const PUBLISH_EVERY: usize = 10;
 
@@ -190,38 +205,47 @@ fn play(preset: &Preset, duration: f64, cancel: &AtomicBool, record: &Arc<Mutex<
     let requested = Instant::now();
     let generation = lock(record).generation + 1;
     let options = crate::sim::SimOptions::from_preset(preset);
-    let dt = options.time_step_s;
-    let mut chunk: Vec<(Snapshot, PlotRow)> = Vec::new();
-    let mut next = 0u64; // index of the next snapshot
+    // (index, snapshot, row): a tolerance's later attempt overwrites the earlier one's
+    // snapshots in place, so playback never loses what it shows (the two differ by about the
+    // error the refinement removes).
+    let mut chunk: Vec<(usize, Snapshot, PlotRow)> = Vec::new();
+    let mut next = 0usize; // index of the next snapshot
+    let mut first_attempt = true;
     let mut started = Instant::now();
-    let publish = |chunk: &mut Vec<(Snapshot, PlotRow)>, sim: &Simulation, started: Instant| {
-        let mut r = lock(record);
-        for (s, p) in chunk.drain(..) {
-            r.snapshots.push(s);
-            r.rows.push(p);
-        }
-        r.simulated_s = sim.time_s();
-        r.real_time_factor = sim.time_s() / started.elapsed().as_secs_f64().max(1e-9);
-    };
+    let publish =
+        |chunk: &mut Vec<(usize, Snapshot, PlotRow)>, sim: &Simulation, started: Instant| {
+            let mut r = lock(record);
+            for (i, s, p) in chunk.drain(..) {
+                store(&mut r, i, s, p);
+            }
+            r.simulated_s = r.simulated_s.max(sim.time_s());
+            r.real_time_factor = sim.time_s() / started.elapsed().as_secs_f64().max(1e-9);
+        };
     let mut observe = |steps: u64, sim: &Simulation| {
         if steps == 0 {
-            *lock(record) = Record {
-                generation,
-                preset: Some(Box::new(preset.clone())),
-                duration_s: duration,
-                equilibrium_flap_rad: sim.equilibrium_flap_angle_rad(),
-                time_step_s: sim.time_step_s(),
-                snapshots: vec![sim.snapshot()],
-                rows: vec![row(sim)],
-                restart_latency_s: requested.elapsed().as_secs_f64(),
-                ..Record::default()
-            };
+            if first_attempt {
+                *lock(record) = Record {
+                    generation,
+                    preset: Some(Box::new(preset.clone())),
+                    duration_s: duration,
+                    equilibrium_flap_rad: sim.equilibrium_flap_angle_rad(),
+                    time_step_s: sim.time_step_s(),
+                    snapshots: vec![sim.snapshot()],
+                    rows: vec![row(sim)],
+                    restart_latency_s: requested.elapsed().as_secs_f64(),
+                    tolerance_deg: preset.simulation.step_tolerance_deg(),
+                    ..Record::default()
+                };
+                first_attempt = false;
+            } else {
+                lock(record).time_step_s = sim.time_step_s();
+            }
             started = Instant::now();
             next = 1;
             return;
         }
-        if steps == steps_for(next as f64 * SNAPSHOT_INTERVAL_S, dt) {
-            chunk.push((sim.snapshot(), row(sim)));
+        if steps == steps_for(next as f64 * SNAPSHOT_INTERVAL_S, sim.time_step_s()) {
+            chunk.push((next, sim.snapshot(), row(sim)));
             next += 1;
             if chunk.len() == PUBLISH_EVERY {
                 publish(&mut chunk, sim, started);
@@ -229,7 +253,9 @@ fn play(preset: &Preset, duration: f64, cancel: &AtomicBool, record: &Arc<Mutex<
         }
     };
     let last = (duration / SNAPSHOT_INTERVAL_S + 1e-9).floor() * SNAPSHOT_INTERVAL_S;
+    // The step is chosen for the preset's error target: a changed value re-picks it.
     let result = RunRequest::new(preset, options, last)
+        .preset_tolerance()
         .observe(&mut observe)
         .cancel(cancel)
         .run();
@@ -246,20 +272,22 @@ fn play(preset: &Preset, duration: f64, cancel: &AtomicBool, record: &Arc<Mutex<
             };
         }
         Err(e) => {
-            for (s, p) in chunk.drain(..) {
-                r.snapshots.push(s);
-                r.rows.push(p);
+            for (i, s, p) in chunk.drain(..) {
+                store(&mut r, i, s, p);
             }
             r.done = true;
             r.error = Some(e.to_string());
         }
         Ok(out) => {
-            for (s, p) in chunk.drain(..) {
-                r.simulated_s = s.time_s;
-                r.snapshots.push(s);
-                r.rows.push(p);
+            for (i, s, p) in chunk.drain(..) {
+                r.simulated_s = r.simulated_s.max(s.time_s);
+                store(&mut r, i, s, p);
             }
+            // A finer attempt may end with fewer snapshots than a coarser one took.
+            r.snapshots.truncate(next);
+            r.rows.truncate(next);
             r.real_time_factor = out.real_time_factor();
+            r.error_estimate = out.error_estimate;
             r.done = true;
             r.table = Some(out.table);
         }

@@ -17,6 +17,12 @@ pub struct SampledRun {
     pub flap_deg: Vec<f64>,
     /// Wall time of the stepping, s.
     pub wall_s: f64,
+    /// The run's own error estimate, if asked.
+    pub estimate: Option<crate::run::ErrorEstimate>,
+    /// The step of the sampled run, s.
+    pub step_s: f64,
+    /// Every step run (a tolerance's attempts), s.
+    pub steps_tried_s: Vec<f64>,
 }
 
 /// Runs `preset` with `options` for `duration_s`, sampling the flap angle at k·`sample_s`
@@ -29,10 +35,39 @@ pub fn sampled_run(
     duration_s: f64,
     sample_s: f64,
 ) -> Result<SampledRun, RunError> {
+    sampled_run_estimated(preset, options, duration_s, sample_s, Accuracy::Plain)
+}
+
+/// How a sampled run chooses its step and says how far off it is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Accuracy {
+    /// The options' step, no estimate.
+    Plain,
+    /// The options' step, with the run's error estimate.
+    Estimated,
+    /// The step chosen for this RMS error target, °.
+    Tolerance(f64),
+}
+
+/// [`sampled_run`], with the run's error estimate or a tolerance (the samples of its last
+/// attempt).
+pub fn sampled_run_estimated(
+    preset: &Preset,
+    options: SimOptions,
+    duration_s: f64,
+    sample_s: f64,
+    accuracy: Accuracy,
+) -> Result<SampledRun, RunError> {
     let mut flap_deg = Vec::new();
     let mut prev: Option<(f64, f64)> = None;
     let mut k = 0u64;
-    let mut observe = |_: u64, sim: &crate::sim::Simulation| {
+    let mut observe = |n: u64, sim: &crate::sim::Simulation| {
+        if n == 0 {
+            // A tolerance's next attempt starts again from t = 0.
+            flap_deg.clear();
+            prev = None;
+            k = 0;
+        }
         let now = (sim.time_s(), sim.flap_angle_rad().to_degrees());
         let before = prev.unwrap_or(now);
         while (k as f64) * sample_s <= now.0 + 1e-12 {
@@ -47,12 +82,20 @@ pub fn sampled_run(
         }
         prev = Some(now);
     };
-    let run = RunRequest::new(preset, options, duration_s)
-        .observe(&mut observe)
-        .run()?;
+    let request = RunRequest::new(preset, options, duration_s).observe(&mut observe);
+    let run = match accuracy {
+        Accuracy::Plain => request.run()?,
+        Accuracy::Estimated => request.estimate_error().run()?,
+        Accuracy::Tolerance(deg) => request.tolerance(deg).run()?,
+    };
     Ok(SampledRun {
         flap_deg,
         wall_s: run.wall_s,
+        estimate: run.error_estimate,
+        step_s: run.options.time_step_s,
+        steps_tried_s: run
+            .tolerance
+            .map_or_else(|| vec![run.options.time_step_s], |t| t.steps_tried_s),
     })
 }
 

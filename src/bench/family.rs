@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
 use super::BenchError;
-use super::accuracy::{SAMPLE_INTERVAL_S, errors, sampled_run};
+use super::accuracy::{Accuracy, SAMPLE_INTERVAL_S, errors, sampled_run, sampled_run_estimated};
 use crate::model::{self, Override, Preset};
 use crate::run::{RunError, default_duration_s};
 use crate::sim::SimOptions;
@@ -113,19 +113,41 @@ pub fn family(random: usize, seed: u64) -> Result<Vec<Member>, BenchError> {
 pub struct MemberError {
     /// The member's label.
     pub label: String,
-    /// The default step, s.
+    /// The step of the measured run, s.
     pub dt_s: f64,
+    /// Runs it took (a tolerance's attempts, 1 without).
+    pub attempts: usize,
     /// Simulated time, s (the burst plus 6 s).
     pub duration_s: f64,
     /// RMS flap-angle difference to the reference, °.
     pub rms_deg: f64,
     /// Largest flap-angle difference, °.
     pub max_deg: f64,
-    /// Wall time of the default run's stepping, s.
+    /// Wall time of the default run's stepping (with its estimate's companion beside it), s.
     pub wall_s: f64,
+    /// The run's own estimate of its error.
+    pub estimate: Option<crate::run::ErrorEstimate>,
 }
 
 impl MemberError {
+    /// Estimated over measured RMS error (NaN without an estimate); an error under 0.001°
+    /// estimated anywhere up to 0.002° counts as 1.
+    pub fn estimate_ratio(&self) -> f64 {
+        let Some(e) = self.estimate else {
+            return f64::NAN;
+        };
+        if self.rms_deg < 1e-3 && e.rms_deg <= 2e-3 {
+            return 1.0;
+        }
+        e.rms_deg / self.rms_deg
+    }
+
+    /// Whether the estimate lies within a factor 2 of the measured error.
+    pub fn estimate_is_honest(&self) -> bool {
+        let r = self.estimate_ratio();
+        (0.5..=2.0).contains(&r)
+    }
+
     /// Whether the run meets the targets (0.01° RMS, 0.03° max).
     pub fn within_target(&self) -> bool {
         self.rms_deg <= TARGET_RMS_DEG && self.max_deg <= TARGET_MAX_DEG
@@ -133,12 +155,17 @@ impl MemberError {
 
     /// The row of [`TABLE_HEADER`].
     pub fn markdown(&self, index: usize) -> String {
+        let (est_rms, est_max) = self
+            .estimate
+            .map_or((f64::NAN, f64::NAN), |e| (e.rms_deg, e.max_deg));
         format!(
-            "| {index} | {} | {} | {:.4} | {:.4} | {:.3} | {} |",
+            "| {index} | {} | {:.3} ({}) | {est_rms:.4} | {est_max:.4} | {:.4} | {:.4} | {:.2} | {:.3} | {} |",
             self.label,
             self.dt_s * 1e3,
+            self.attempts,
             self.rms_deg,
             self.max_deg,
+            self.estimate_ratio(),
             self.wall_s,
             if self.within_target() { "yes" } else { "no" }
         )
@@ -146,26 +173,44 @@ impl MemberError {
 }
 
 /// The family table's header lines.
-pub const TABLE_HEADER: &str = "| # | member | default step (ms) | RMS vs dt/16 (°) | max (°) | wall (s) | within 0.01° / 0.03° |\n|---|---|---|---|---|---|---|";
+pub const TABLE_HEADER: &str = "| # | member | step (ms) (runs) | estimate RMS (°) | estimate max (°) | RMS vs dt/16 (°) | max vs dt/16 (°) | estimate / measured | wall (s) | within 0.01° / 0.03° |\n|---|---|---|---|---|---|---|---|---|---|";
 
-/// Measures one member: its default run against the same model at dt/16, sampled every 10 ms.
-pub fn measure(member: &Member) -> Result<MemberError, RunError> {
+/// Measures one member: its run (at the default step with its estimate, or at the step a
+/// `tolerance` chooses) against the same model at a sixteenth of that step, sampled every 10 ms.
+pub fn measure(member: &Member, tolerance_deg: Option<f64>) -> Result<MemberError, RunError> {
+    measure_over(member, tolerance_deg, default_duration_s(&member.preset))
+}
+
+/// [`measure`] over `duration` s of simulated time.
+pub fn measure_over(
+    member: &Member,
+    tolerance_deg: Option<f64>,
+    duration: f64,
+) -> Result<MemberError, RunError> {
     let options = SimOptions::from_preset(&member.preset);
-    let duration = default_duration_s(&member.preset);
-    let run = sampled_run(&member.preset, options, duration, SAMPLE_INTERVAL_S)?;
+    let accuracy = tolerance_deg.map_or(Accuracy::Estimated, Accuracy::Tolerance);
+    let run = sampled_run_estimated(
+        &member.preset,
+        options,
+        duration,
+        SAMPLE_INTERVAL_S,
+        accuracy,
+    )?;
     let fine = SimOptions {
-        time_step_s: options.time_step_s / REFERENCE_REFINEMENT,
+        time_step_s: run.step_s / REFERENCE_REFINEMENT,
         ..options
     };
     let reference = sampled_run(&member.preset, fine, duration, SAMPLE_INTERVAL_S)?;
     let (max_deg, rms_deg) = errors(&run.flap_deg, &reference.flap_deg);
     Ok(MemberError {
         label: member.label.clone(),
-        dt_s: options.time_step_s,
+        dt_s: run.step_s,
+        attempts: run.steps_tried_s.len(),
         duration_s: duration,
         rms_deg,
         max_deg,
         wall_s: run.wall_s,
+        estimate: run.estimate,
     })
 }
 
@@ -209,7 +254,7 @@ mod tests {
         let mut member = family(0, 1).expect("family").remove(2);
         member.preset.excitation.cycles = 1;
         member.preset.simulation.time_step_s = Some(8e-3);
-        let m = measure(&member).expect("measure");
+        let m = measure(&member, None).expect("measure");
         assert_eq!(m.dt_s, 8e-3);
         assert!(m.rms_deg > 1e-3 && m.max_deg >= m.rms_deg, "{m:?}");
         assert!(!m.markdown(1).is_empty());

@@ -34,6 +34,10 @@ pub struct BenchArgs {
     /// Seed of the --accuracy family.
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
+    /// With --accuracy: each member's step chosen for this RMS error, ° (default: its
+    /// default step, with its estimate).
+    #[arg(long, value_name = "DEG")]
+    tolerance: Option<f64>,
     /// Instead: acmlab's whole process and stepping against the MuJoCo peer, side by side.
     #[arg(long)]
     peer: bool,
@@ -59,7 +63,10 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
             ))
             .into());
         }
-        return bench_family(args.members, args.seed);
+        if let Some(t) = args.tolerance {
+            check_range("--tolerance", t, 1e-4, 1.0, "°")?;
+        }
+        return bench_family(args.members, args.seed, args.tolerance);
     }
     if args.peer {
         let script = args
@@ -111,33 +118,36 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn bench_family(members: usize, seed: u64) -> anyhow::Result<()> {
+fn bench_family(members: usize, seed: u64, tolerance: Option<f64>) -> anyhow::Result<()> {
     use acmlab::bench::family::{TABLE_HEADER, family, measure};
     let family = family(members, seed)?;
     println!(
-        "family: the paper's five cases and {members} members drawn with seed {seed}; each default run against its run at dt/16, flap angle sampled every 10 ms"
+        "family: the paper's five cases and {members} members drawn with seed {seed}; each run ({}) against its run at dt/16, flap angle sampled every 10 ms",
+        tolerance.map_or("default step".to_string(), |t| format!("--tolerance {t}°"))
     );
     println!("{TABLE_HEADER}");
     let mut worst: Option<acmlab::bench::family::MemberError> = None;
-    let mut within = 0;
+    let (mut within, mut honest) = (0, 0);
     for (i, member) in family.iter().enumerate() {
-        match measure(member) {
+        match measure(member, tolerance) {
             Ok(m) => {
                 println!("{}", m.markdown(i + 1));
                 within += usize::from(m.within_target());
+                honest += usize::from(m.estimate_is_honest());
                 if worst.as_ref().is_none_or(|w| m.rms_deg > w.rms_deg) {
                     worst = Some(m);
                 }
             }
             Err(e) => println!(
-                "| {} | {} | — | failed: {e} | | | no |",
+                "| {} | {} | — | failed: {e} | | | | | | no |",
                 i + 1,
                 member.label
             ),
         }
     }
     println!(
-        "within 0.01° RMS and 0.03° max: {within} of {}",
+        "within 0.01° RMS and 0.03° max: {within} of {}; estimate within ×2 of the measured error: {honest} of {}",
+        family.len(),
         family.len()
     );
     if let Some(w) = worst {

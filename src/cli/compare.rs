@@ -34,6 +34,7 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
     let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let end = measured.t_s.last().copied().unwrap_or(0.0) + args.offset;
     let run = RunRequest::new(&preset, options, end.max(0.1))
+        .preset_tolerance()
         .run()
         .map_err(super::common::run_error)?;
     let (t, y) = run.flap_curve();
@@ -44,6 +45,12 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
         "{} measured samples, RMS difference to the simulation {rms:.3}°",
         measured.t_s.len()
     );
+    if let Some(e) = run.error_estimate {
+        println!(
+            "the simulation's own error estimate: {:.4}° RMS, {:.4}° max (dt = {} s)",
+            e.rms_deg, e.max_deg, run.options.time_step_s
+        );
+    }
     let exc = run.excitation.clone();
     if let (Some(x), Some(burst_end)) = (input_phasor(exc.waveform), exc.end_time_s()) {
         let window = |ts: &[f64], ys: &[f64], shift: f64| -> (Vec<f64>, Vec<f64>) {

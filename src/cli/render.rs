@@ -201,11 +201,14 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         // The flap's trace: its angle after every step up to the still.
         let mut trace = Vec::new();
         let mut observe = |steps: u64, sim: &Simulation| {
-            if steps > 0 {
+            if steps == 0 {
+                trace.clear(); // a tolerance's next attempt
+            } else {
                 trace.push(sim.flap_angle_rad());
             }
         };
         let mut run = RunRequest::new(&preset, options, t)
+            .preset_tolerance()
             .snapshots_at(vec![t])
             .observe(&mut observe)
             .run()
@@ -263,6 +266,7 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
     let mut bar = LateProgress::new(steps_for(last, options.time_step_s), "simulating");
     let mut progress = |done: u64, _total: u64| bar.set(done);
     let run = RunRequest::new(&preset, options, last)
+        .preset_tolerance()
         .snapshots_at(times)
         .progress(&mut progress)
         .run()

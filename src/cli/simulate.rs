@@ -36,6 +36,10 @@ pub struct SimulateArgs {
     /// 0.7 × the 28 s run's steps (condensed) or about the run's own time (full cell), on the other core.
     #[arg(long)]
     free_decay_meter: bool,
+    /// Leave out the error estimate and the tolerance (the default step, as before 0.2; no
+    /// companion run).
+    #[arg(long)]
+    no_estimate: bool,
 }
 
 /// Numerical settings shared by the simulating subcommands.
@@ -60,6 +64,16 @@ pub struct NumericsArgs {
     /// Damper centring γ: armature −γ·C·dt/2 (1 = trapezoidal damping, second order; 0 = implicit).
     #[arg(long, value_name = "GAMMA", allow_negative_numbers = true)]
     pub gamma: Option<f64>,
+    /// The step is chosen for this RMS error of the flap angle, ° (default 0.01; the largest
+    /// error then stays under 3 ×): a run at the default step, finer ones until its error
+    /// estimate meets it. `--dt` fixes the step instead.
+    #[arg(
+        long,
+        value_name = "DEG",
+        conflicts_with = "dt",
+        allow_negative_numbers = true
+    )]
+    pub tolerance: Option<f64>,
 }
 
 impl NumericsArgs {
@@ -77,6 +91,9 @@ impl NumericsArgs {
         }
         if let Some(s) = self.output_interval {
             out.push(Override::float("simulation.output_interval_s", s));
+        }
+        if let Some(t) = self.tolerance {
+            out.push(Override::float("simulation.tolerance_deg", t));
         }
         out
     }
@@ -159,6 +176,11 @@ impl LateProgress {
         }
     }
 
+    /// Sets the total (a tolerance's later attempts are longer).
+    pub fn set_length(&mut self, total: u64) {
+        self.bar.set_length(total);
+    }
+
     /// Sets the position; the bar appears after one second of wall time.
     pub fn set(&mut self, position: u64) {
         if !self.shown && self.started.elapsed().as_secs_f64() > 1.0 {
@@ -183,8 +205,15 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     let json_file = args.json.as_deref().map(AtomicFile::create).transpose()?;
 
     let mut bar = LateProgress::new(steps_for(duration, options.time_step_s), "simulating");
-    let mut progress = |done: u64, _total: u64| bar.set(done);
-    let run = RunRequest::new(&preset, options, duration)
+    let mut progress = |done: u64, total: u64| {
+        bar.set_length(total);
+        bar.set(done)
+    };
+    let mut request = RunRequest::new(&preset, options, duration);
+    if !args.no_estimate {
+        request = request.preset_tolerance();
+    }
+    let run = request
         .summary()
         .meter(if args.free_decay_meter {
             Meter::FreeDecay
@@ -209,6 +238,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             format!("{lo:.3} … {hi:.3}")
         }
     };
+    let options = run.options;
     let energies = run.energies;
     let residual = run.energy_residual_j();
     println!(
@@ -296,6 +326,28 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         None => println!(
             "numerical damping of the flap mode: not measured for the full cell (--free-decay-meter: two free decays, about as long as the run, on the other core)"
         ),
+    }
+    if let Some(t) = &run.tolerance {
+        let tried: Vec<String> = t.steps_tried_s.iter().map(|s| format!("{s}")).collect();
+        println!(
+            "step chosen for {}° RMS: {} s ({}; runs at {} s)",
+            t.tolerance_deg,
+            options.time_step_s,
+            if t.met {
+                "met"
+            } else {
+                "NOT met within four runs"
+            },
+            tried.join(", ")
+        );
+    }
+    match &run.error_estimate {
+        Some(e) => println!(
+            "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (against a companion run at dt = {} s)",
+            e.rms_deg, e.max_deg, e.companion_step_s
+        ),
+        None if args.no_estimate => {}
+        None => println!("error estimate of the flap angle: none (the run is too short)"),
     }
     println!(
         "wall time {:.3} s (+ {:.3} s to build), real-time factor {:.1}×",

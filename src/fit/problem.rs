@@ -247,18 +247,7 @@ fn run(spec: &FitSpec, recording: usize, values: &[f64], duration_s: f64) -> Opt
     if let Some(p) = &spec.progress {
         p.fetch_add(1, Ordering::Relaxed);
     }
-    let factors: Vec<Factor> = spec
-        .keys
-        .iter()
-        .map(|k| Factor {
-            key: k.key.clone(),
-            levels: crate::study::Levels::List(Vec::new()),
-        })
-        .collect();
-    let levels: Vec<Level> = values.iter().map(|&v| Level::Number(v)).collect();
-    let base = &spec.recordings.get(recording)?.base;
-    let preset = base.preset_at(&factors, &levels).ok()?;
-    let options = base.options(&preset);
+    let (preset, options) = model_of(spec, recording, values)?;
     let run = crate::run::RunRequest::new(&preset, options, duration_s)
         .run()
         .ok()?;
@@ -338,4 +327,42 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         }
         Some(jac)
     }
+}
+
+/// The estimated error of the model of recording `recording` at the keys' `values` (its run
+/// against a companion at twice the step): (RMS °, step s), or None if it cannot run.
+pub(super) fn model_error(
+    spec: &FitSpec,
+    recording: usize,
+    values: &[f64],
+    duration_s: f64,
+) -> Option<(f64, f64)> {
+    let (preset, options) = model_of(spec, recording, values)?;
+    let run = crate::run::RunRequest::new(&preset, options, duration_s)
+        .estimate_error()
+        .run()
+        .ok()?;
+    run.error_estimate
+        .map(|e| (e.rms_deg, run.options.time_step_s))
+}
+
+/// The preset and options of recording `recording`'s model with the free keys at `values`.
+fn model_of(
+    spec: &FitSpec,
+    recording: usize,
+    values: &[f64],
+) -> Option<(crate::model::Preset, crate::sim::SimOptions)> {
+    let factors: Vec<Factor> = spec
+        .keys
+        .iter()
+        .map(|k| Factor {
+            key: k.key.clone(),
+            levels: crate::study::Levels::List(Vec::new()),
+        })
+        .collect();
+    let levels: Vec<Level> = values.iter().map(|&v| Level::Number(v)).collect();
+    let base = &spec.recordings.get(recording)?.base;
+    let preset = base.preset_at(&factors, &levels).ok()?;
+    let options = base.options(&preset);
+    Some((preset, options))
 }

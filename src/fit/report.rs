@@ -85,6 +85,9 @@ pub struct FitReport {
     pub wall_time_s: f64,
     /// Warnings, one line each.
     pub warnings: Vec<String>,
+    /// The fitted model's own estimated error on the first recording, ° RMS (its run against a
+    /// companion at twice the step; None if it could not be estimated).
+    pub model_error_rms_deg: Option<f64>,
     /// Solver starts, and how many of them ended at the best optimum found.
     pub starts: (usize, usize),
     /// The first recording's measured samples (t, °), the fitted and the start model at them.
@@ -357,6 +360,7 @@ pub(super) fn summarise(
         runs,
         wall_time_s,
         warnings,
+        model_error_rms_deg: None,
         starts: (1, 1),
         curves,
     }
@@ -364,6 +368,21 @@ pub(super) fn summarise(
 
 impl FitReport {
     /// Records the multistart: `starts` solver starts, `at_best` of them ending at the best.
+    /// Records the fitted model's own error estimate, warning when it exceeds a tenth of the
+    /// fit's RMS residual (then the step, not the data, limits the fit).
+    pub(super) fn with_model_error(mut self, e: Option<(f64, f64)>) -> Self {
+        if let Some((rms, dt)) = e {
+            self.model_error_rms_deg = Some(rms);
+            if rms > 0.1 * self.rms_deg {
+                self.warnings.push(format!(
+                    "the model's own estimated error ({rms:.4}° RMS at dt = {dt} s) exceeds a tenth of the fit's RMS residual ({:.4}°): the step, not the data, may limit the fit; give a finer --dt",
+                    self.rms_deg
+                ));
+            }
+        }
+        self
+    }
+
     pub(super) fn with_starts(mut self, starts: usize, at_best: usize) -> Self {
         self.starts = (starts, at_best);
         if starts > 1 && at_best < starts {
@@ -421,6 +440,7 @@ pub fn report_json(report: &FitReport, validations: &[super::Validation]) -> ser
         "starts_at_best": report.starts.1,
         "wall_time_s": report.wall_time_s,
         "warnings": report.warnings,
+        "model_error_rms_deg": report.model_error_rms_deg,
         "recordings": report.recordings.iter().map(|r| serde_json::json!({
             "label": r.label,
             "n": r.n,

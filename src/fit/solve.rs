@@ -157,6 +157,7 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
     let start_curves = curves.pop().unwrap_or_default();
     let fitted_curves = curves.pop().unwrap_or_default();
     let runs = *problem.runs.borrow();
+    let model_error = super::problem::model_error(spec, 0, &keys, durations[0]);
     Ok(summarise(
         spec,
         &problem.samples,
@@ -175,7 +176,8 @@ pub fn fit(spec: &FitSpec) -> Result<FitReport, FitError> {
         runs,
         started.elapsed().as_secs_f64(),
     )
-    .with_starts(starts.len(), at_best))
+    .with_starts(starts.len(), at_best)
+    .with_model_error(model_error))
 }
 
 /// How the fitted keys predict a recording the fit did not see: the RMS with the start keys

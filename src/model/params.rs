@@ -303,6 +303,23 @@ pub struct SimulationParams {
     pub active_cells: Option<i64>,
     /// Interval between recorded output rows, s.
     pub output_interval_s: f64,
+    /// RMS error of the flap angle the step is chosen for, ° (`None`: the shipped
+    /// [`DEFAULT_TOLERANCE_DEG`]); ignored when `time_step_s` fixes the step.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tolerance_deg: Option<f64>,
+}
+
+/// The shipped error target of a run whose step is not fixed: 0.01° RMS of the flap angle.
+pub const DEFAULT_TOLERANCE_DEG: f64 = 0.01;
+
+impl SimulationParams {
+    /// The error target the step is chosen for, °, or None when the preset fixes the step.
+    pub fn step_tolerance_deg(&self) -> Option<f64> {
+        match self.time_step_s {
+            Some(_) => None,
+            None => Some(self.tolerance_deg.unwrap_or(DEFAULT_TOLERANCE_DEG)),
+        }
+    }
 }
 
 impl Default for SimulationParams {
@@ -312,6 +329,7 @@ impl Default for SimulationParams {
             cells: CellFidelity::Condensed,
             active_cells: None,
             output_interval_s: 0.002,
+            tolerance_deg: None,
         }
     }
 }

@@ -358,6 +358,9 @@ fn check_simulation(p: &Preset, c: &mut Checker) {
             c.push("simulation.time_step_s", dt, "must be ≤ 0.01 s");
         }
     }
+    if let Some(t) = s.tolerance_deg {
+        c.within("simulation.tolerance_deg", t, 1e-4, 1.0, "°");
+    }
     c.within(
         "simulation.output_interval_s",
         s.output_interval_s,

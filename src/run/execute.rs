@@ -3,12 +3,16 @@
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
+use super::error_estimate::{
+    ACCEPT_SHARE, EFFECTIVE_ORDER, ErrorEstimate, MAX_OVER_RMS, MIN_STEP_S, TOLERANCE_MARGIN,
+    ToleranceOutcome, companion_options, companion_ratio, estimate,
+};
 use super::request::{AnalogueSource, Meter, RunRequest, steps_for};
 use super::{RunError, RunOutput};
 use crate::analysis::summarize;
 use crate::model::CellFidelity;
 use crate::sim::numerical_damping::{discrete_map, measure_free_decay};
-use crate::sim::{FlapAnalogue, Simulation};
+use crate::sim::{FlapAnalogue, SimOptions, Simulation};
 
 /// Progress callbacks per run.
 const PROGRESS_UPDATES: u64 = 200;
@@ -30,11 +34,182 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         summary,
         analogue,
         meter,
+        error_estimate,
+        tolerance_deg,
         snapshot_times_s,
         mut observer,
         mut progress,
         cancel,
     } = req;
+    let plan = |options| StepPlan {
+        preset,
+        options,
+        duration_s,
+        settle: &settle,
+        summary,
+        analogue,
+        meter,
+        snapshot_times_s: snapshot_times_s.clone(),
+        cancel,
+    };
+    let Some(tolerance) = tolerance_deg else {
+        return estimated_run(plan(options), error_estimate, &mut observer, &mut progress);
+    };
+    // Each attempt is a whole run with its estimate; the next step follows from the estimate
+    // with the scheme's effective order, on the output grid.
+    let mut tried = Vec::new();
+    let mut step = options.time_step_s;
+    let mut wall_s = 0.0;
+    loop {
+        let mut out = estimated_run(
+            plan(SimOptions {
+                time_step_s: step,
+                ..options
+            }),
+            true,
+            &mut observer,
+            &mut progress,
+        )?;
+        tried.push(step);
+        wall_s += out.wall_s + out.build_s;
+        let next = out
+            .error_estimate
+            .and_then(|e| next_step(step, &e, tolerance, preset.simulation.output_interval_s));
+        match next {
+            Some(s) if tried.len() < MAX_ATTEMPTS => step = s,
+            _ => {
+                let met = out.error_estimate.is_some_and(|e| meets(&e, tolerance));
+                // What the choice cost counts in the run's wall time.
+                out.wall_s = wall_s - out.build_s;
+                out.tolerance = Some(ToleranceOutcome {
+                    tolerance_deg: tolerance,
+                    met,
+                    steps_tried_s: tried,
+                });
+                return Ok(out);
+            }
+        }
+    }
+}
+
+/// Most runs a tolerance may take (the first at the asked step).
+const MAX_ATTEMPTS: usize = 4;
+
+/// Whether an estimate is accepted for a tolerance (with the estimate's spread as margin).
+fn accepted(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
+    meets(e, ACCEPT_SHARE * tolerance_deg)
+}
+
+fn meets(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
+    e.rms_deg <= tolerance_deg && e.max_deg <= MAX_OVER_RMS * tolerance_deg
+}
+
+/// The step of the next attempt, or None if `estimate` meets the tolerance (or the step is
+/// at its floor): the error scales with dt^[`EFFECTIVE_ORDER`], aimed at [`TOLERANCE_MARGIN`]
+/// of the tolerance, never less than a sixteenth of the step, put on the output grid.
+fn next_step(step_s: f64, e: &ErrorEstimate, tolerance_deg: f64, interval_s: f64) -> Option<f64> {
+    if accepted(e, tolerance_deg) || step_s <= MIN_STEP_S {
+        return None;
+    }
+    let shortfall = (tolerance_deg / e.rms_deg.max(1e-300))
+        .min(MAX_OVER_RMS * tolerance_deg / e.max_deg.max(1e-300));
+    let factor = (TOLERANCE_MARGIN * shortfall)
+        .powf(1.0 / EFFECTIVE_ORDER)
+        .clamp(1.0 / 16.0, 0.9);
+    Some(on_output_grid(step_s * factor, interval_s).max(MIN_STEP_S))
+}
+
+/// The largest step not above `step_s` that keeps the output grid: a whole fraction of the
+/// output interval, or a whole multiple of it.
+pub fn on_output_grid(step_s: f64, interval_s: f64) -> f64 {
+    if interval_s.is_nan() || interval_s <= 0.0 {
+        return step_s;
+    }
+    if step_s < interval_s {
+        interval_s / (interval_s / step_s).ceil()
+    } else {
+        interval_s * (step_s / interval_s).floor()
+    }
+}
+
+/// The run, with its error estimate's companion on another thread while it steps.
+fn estimated_run(
+    plan: StepPlan<'_>,
+    error_estimate: bool,
+    observer: &mut Option<super::request::Observer<'_>>,
+    progress: &mut Option<super::request::Progress<'_>>,
+) -> Result<RunOutput, RunError> {
+    let (preset, options, duration_s, settle, cancel) = (
+        plan.preset,
+        plan.options,
+        plan.duration_s,
+        plan.settle,
+        plan.cancel,
+    );
+    std::thread::scope(|scope| {
+        let ratio = companion_ratio(preset, &options);
+        let companion = error_estimate.then(|| {
+            scope.spawn(move || companion_run(preset, &options, duration_s, settle, ratio, cancel))
+        });
+        let mut flap_deg = Vec::new();
+        let mut out = step_through(
+            plan,
+            &mut |n, sim| {
+                if error_estimate {
+                    flap_deg.push(sim.flap_angle_rad().to_degrees());
+                }
+                if let Some(f) = observer.as_mut() {
+                    f(n, sim);
+                }
+            },
+            progress,
+        )?;
+        if let Some(handle) = companion {
+            let (companion_deg, ratio) = handle.join().unwrap_or_else(|_| {
+                Err(RunError::Sim(crate::sim::SimError::Internal(
+                    "the companion run panicked".into(),
+                )))
+            })?;
+            out.error_estimate = estimate(
+                &flap_deg,
+                &companion_deg,
+                ratio,
+                companion_options(&options, ratio).time_step_s,
+            );
+        }
+        Ok(out)
+    })
+}
+
+/// What [`step_through`] runs: the request without its callbacks.
+struct StepPlan<'a> {
+    preset: &'a crate::model::Preset,
+    options: crate::sim::SimOptions,
+    duration_s: f64,
+    settle: &'a Option<super::Settle>,
+    summary: bool,
+    analogue: AnalogueSource<'a>,
+    meter: Meter,
+    snapshot_times_s: Vec<f64>,
+    cancel: Option<&'a std::sync::atomic::AtomicBool>,
+}
+
+fn step_through(
+    plan: StepPlan<'_>,
+    observe: &mut dyn FnMut(u64, &Simulation),
+    progress: &mut Option<super::request::Progress<'_>>,
+) -> Result<RunOutput, RunError> {
+    let StepPlan {
+        preset,
+        options,
+        duration_s,
+        settle,
+        summary,
+        analogue,
+        meter,
+        snapshot_times_s,
+        cancel,
+    } = plan;
     // The free-decay meter runs on the other core while the run steps.
     let free_decay = (meter == Meter::FreeDecay).then(|| {
         let p = preset.clone();
@@ -42,7 +217,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
     });
     let built = Instant::now();
     let mut sim = Simulation::with_options(preset, options).map_err(RunError::Start)?;
-    let settled_flap_rad = match &settle {
+    let settled_flap_rad = match settle {
         Some(s) => {
             let phi = sim.settle_at(s.held_voltage_v).map_err(RunError::Start)?;
             if let Some(e) = &s.then {
@@ -70,9 +245,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
             snapshots.push(sim.snapshot());
             next_snapshot += 1;
         }
-        if let Some(f) = observer.as_mut() {
-            f(done, &sim);
-        }
+        observe(done, &sim);
         if done == total {
             break;
         }
@@ -120,6 +293,8 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         _ => None,
     };
     Ok(RunOutput {
+        error_estimate: None,
+        tolerance: None,
         options,
         duration_s,
         steps: done,
@@ -142,4 +317,35 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         wall_s,
         table: sim.into_recorder().into_table(),
     })
+}
+
+/// The companion of an error estimate: the same run at the step of `ratio`, its flap angle at
+/// every step, °; if twice the step diverges, half the step instead (with its ratio).
+fn companion_run(
+    preset: &crate::model::Preset,
+    options: &crate::sim::SimOptions,
+    duration_s: f64,
+    settle: &Option<super::Settle>,
+    ratio: u32,
+    cancel: Option<&std::sync::atomic::AtomicBool>,
+) -> Result<(Vec<f64>, u32), RunError> {
+    let attempt = |ratio: u32| -> Result<Vec<f64>, RunError> {
+        let mut flap = Vec::new();
+        let mut record = |_: u64, sim: &Simulation| flap.push(sim.flap_angle_rad().to_degrees());
+        let mut req = RunRequest::new(preset, companion_options(options, ratio), duration_s)
+            .observe(&mut record);
+        if let Some(s) = settle {
+            req = req.settle(s.clone());
+        }
+        if let Some(c) = cancel {
+            req = req.cancel(c);
+        }
+        req.run()?;
+        Ok(flap)
+    };
+    match attempt(ratio) {
+        Ok(flap) => Ok((flap, ratio)),
+        Err(RunError::Sim(_)) if ratio == 2 => attempt(1).map(|f| (f, 1)),
+        Err(e) => Err(e),
+    }
 }

@@ -13,6 +13,7 @@
 
 pub mod analogue_cache;
 pub mod error;
+pub mod error_estimate;
 mod execute;
 pub mod modes;
 pub mod output;
@@ -20,6 +21,7 @@ pub mod request;
 
 pub use analogue_cache::AnalogueCache;
 pub use error::RunError;
+pub use error_estimate::ErrorEstimate;
 pub use modes::{ModesReport, modes_report};
 pub use output::RunOutput;
 pub use request::{AnalogueSource, Meter, RunRequest, Settle, default_duration_s, steps_for};

@@ -1,5 +1,6 @@
 //! What a run returns: its recorded series and the analyses that were asked for.
 
+use super::error_estimate::{ErrorEstimate, ToleranceOutcome};
 use crate::analysis::ResponseSummary;
 use crate::excitation::Excitation;
 use crate::io::Table;
@@ -26,6 +27,10 @@ pub struct RunOutput {
     pub analogue: Option<FlapAnalogue>,
     /// The numerical-damping meter, if asked (None inside: the full cell's default, not measured).
     pub meter: Option<Result<NumericalDamping, SimError>>,
+    /// The flap angle's estimated error, if asked (None if the companion run shares no instant).
+    pub error_estimate: Option<ErrorEstimate>,
+    /// What a tolerance chose, if one was asked.
+    pub tolerance: Option<ToleranceOutcome>,
     /// Energies at the end, J.
     pub energies: Energies,
     /// Mechanical energy at t = 0, J (the balance's reference).
@@ -50,7 +55,7 @@ pub struct RunOutput {
     pub layout: Layout,
     /// Wall time to build (and settle) the model, s.
     pub build_s: f64,
-    /// Wall time of the stepping, s.
+    /// Wall time of the stepping, s (with a tolerance: of every attempt, less the last build).
     pub wall_s: f64,
 }
 
@@ -100,6 +105,12 @@ impl RunOutput {
             "wall_time_s": self.wall_s,
             "real_time_factor": self.real_time_factor(),
             "numerical_damping": self.meter.as_ref().and_then(|m| m.as_ref().ok()),
+            "error_estimate_rms_deg": self.error_estimate.map(|e| e.rms_deg),
+            "error_estimate_max_deg": self.error_estimate.map(|e| e.max_deg),
+            "error_estimate_companion_step_s": self.error_estimate.map(|e| e.companion_step_s),
+            "tolerance_deg": self.tolerance.as_ref().map(|t| t.tolerance_deg),
+            "tolerance_met": self.tolerance.as_ref().map(|t| t.met),
+            "steps_tried_s": self.tolerance.as_ref().map(|t| t.steps_tried_s.clone()),
         })
     }
 }

@@ -78,6 +78,8 @@ pub struct RunRequest<'a> {
     pub(super) summary: bool,
     pub(super) analogue: AnalogueSource<'a>,
     pub(super) meter: Meter,
+    pub(super) error_estimate: bool,
+    pub(super) tolerance_deg: Option<f64>,
     pub(super) snapshot_times_s: Vec<f64>,
     pub(super) observer: Option<Observer<'a>>,
     pub(super) progress: Option<Progress<'a>>,
@@ -96,6 +98,8 @@ impl<'a> RunRequest<'a> {
             summary: false,
             analogue: AnalogueSource::None,
             meter: Meter::None,
+            error_estimate: false,
+            tolerance_deg: None,
             snapshot_times_s: Vec::new(),
             observer: None,
             progress: None,
@@ -135,6 +139,35 @@ impl<'a> RunRequest<'a> {
     pub fn meter(mut self, meter: Meter) -> Self {
         self.meter = meter;
         self
+    }
+
+    /// Estimates the flap angle's error from a companion run at twice the step (half, where
+    /// twice is not allowed) on another thread ([`super::error_estimate`]).
+    pub fn estimate_error(mut self) -> Self {
+        self.error_estimate = true;
+        self
+    }
+
+    /// Chooses the step for an error target: RMS of the flap angle's estimated error at most
+    /// `deg`, its largest at most 3 × `deg`. The first run takes the options' step; while its
+    /// estimate misses, the run is repeated at a finer step on the output grid (up to four
+    /// runs; [`super::RunOutput::tolerance`] says what was tried and whether it was met).
+    /// Callbacks see every attempt from its first step. Implies [`RunRequest::estimate_error`].
+    pub fn tolerance(mut self, deg: f64) -> Self {
+        self.tolerance_deg = Some(deg);
+        self.error_estimate = true;
+        self
+    }
+
+    /// The preset's error target ([`crate::model::SimulationParams::step_tolerance_deg`]:
+    /// `simulation.tolerance_deg`, 0.01° unless set) chooses the step, unless the preset fixes
+    /// `simulation.time_step_s`; then the run only estimates its error. What `simulate`, a
+    /// study's point, a sweep's and the window do.
+    pub fn preset_tolerance(self) -> Self {
+        match self.preset.simulation.step_tolerance_deg() {
+            Some(t) => self.tolerance(t),
+            None => self.estimate_error(),
+        }
     }
 
     /// A snapshot at each of these simulated times, s (each at the step nearest to it, by

@@ -13,7 +13,7 @@ use crate::run::{AnalogueCache, AnalogueSource, RunRequest, default_duration_s};
 use crate::sim::SimOptions;
 
 /// The numeric results of a run, in their column order; each name carries its unit.
-pub const OUTPUTS: [&str; 13] = [
+pub const OUTPUTS: [&str; 16] = [
     "mean_opening_deg",
     "amplitude_deg",
     "phase_lag_deg",
@@ -27,6 +27,9 @@ pub const OUTPUTS: [&str; 13] = [
     "r_operating",
     "exciter_work_mj",
     "energy_residual_mj",
+    "error_estimate_rms_deg",
+    "error_estimate_max_deg",
+    "time_step_s",
 ];
 
 /// What a study point did.
@@ -271,6 +274,7 @@ pub fn run_preset(
     analogues: &AnalogueCache,
 ) -> Result<PointOutcome, String> {
     let run = RunRequest::new(preset, options, duration_s)
+        .preset_tolerance()
         .summary()
         .analogue(AnalogueSource::Cached(analogues))
         .run()
@@ -302,6 +306,9 @@ pub fn run_preset(
             r_operating,
             run.energies.exciter_work_j * 1e3,
             residual * 1e3,
+            run.error_estimate.map_or(f64::NAN, |e| e.rms_deg),
+            run.error_estimate.map_or(f64::NAN, |e| e.max_deg),
+            run.options.time_step_s,
         ],
         regime: regime_name(Regime::of_ratio(r_operating)).to_string(),
         status: "ok".into(),

@@ -184,6 +184,8 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
         "beta": args.numerics.beta,
         "gamma": args.numerics.gamma,
         "duration_s": args.duration,
+        // The error target each point's step is chosen for (null: the base fixes the step).
+        "tolerance_deg": base_preset.simulation.step_tolerance_deg(),
     });
     let manifest = Manifest::new(spec, plan.len(), shard, &factors);
     let columns = table::columns(&factors);

@@ -1,0 +1,176 @@
+//! How far a run's flap angle is from the converged answer, estimated from a companion run
+//! of the same model at another step.
+//!
+//! With an error e(h) ≈ C·h^p of a scheme of order p, a companion at r·h differs from the run
+//! by Δ ≈ C·h^p·(r^p − 1), so e(h) = |Δ| / |r^p − 1|. The shipped scheme is neither first nor
+//! second order (γ limited per joint, explicit gravity, velocity-level closures), and the γ a
+//! joint may take depends on the step: p = 1 ([`EFFECTIVE_ORDER`]) is what the accuracy family
+//! measures. A run whose error were cleanly second order would be estimated 3 × too high. Where the step does not resolve the internal modes (80–97 Hz, excited by a
+//! step input; ω·dt > 1) neither run is in that asymptotic range: `acmlab bench --accuracy`
+//! measures how honest the estimate is there.
+
+use crate::sim::SimOptions;
+
+/// Largest step a companion may take, s (the options' own bound).
+const MAX_STEP_S: f64 = 1e-2;
+
+/// The order the estimate assumes: over the accuracy family (`acmlab bench --accuracy
+/// --tolerance 0.01`) the estimate with p = 1.2 came out 0.7 × the measured error (median of
+/// 12 members at their chosen steps), with p = 1 0.94 ×: the γ each joint may take grows as
+/// the step shrinks, so a coarser companion is worse than a clean order would make it.
+pub const EFFECTIVE_ORDER: f64 = 1.0;
+/// The largest error a tolerance allows, as a multiple of its RMS.
+pub const MAX_OVER_RMS: f64 = 3.0;
+/// Share of the tolerance an estimate must stay under to be accepted: the estimate spreads
+/// by about ×2 around the measured error over the family.
+pub const ACCEPT_SHARE: f64 = 0.6;
+/// Share of the tolerance a refined step aims at.
+pub const TOLERANCE_MARGIN: f64 = 0.5;
+/// Finest step a tolerance chooses, s.
+pub const MIN_STEP_S: f64 = 5e-5;
+
+/// What a tolerance chose.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ToleranceOutcome {
+    /// The asked RMS error of the flap angle, °.
+    pub tolerance_deg: f64,
+    /// Whether the last run's estimate meets it (RMS ≤ tolerance, max ≤ 3 × tolerance).
+    pub met: bool,
+    /// The steps run, s, the last the result's.
+    pub steps_tried_s: Vec<f64>,
+}
+
+/// The error estimate of one run's flap angle, °.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct ErrorEstimate {
+    /// RMS of the estimated error over the run, °.
+    pub rms_deg: f64,
+    /// Largest estimated error, °.
+    pub max_deg: f64,
+    /// The companion run's step, s.
+    pub companion_step_s: f64,
+}
+
+/// The step ratio r of the companion of a run of `preset` at `options`: twice the step where
+/// that is allowed, else half; half with the MFC's hysteresis, whose play operators put kinks
+/// into the stroke that a coarser companion meets differently (at twice the step the estimate
+/// came out 0.44 × the measured error at 2 ms, `tests/accuracy.rs`).
+pub fn companion_ratio(preset: &crate::model::Preset, options: &SimOptions) -> u32 {
+    if 2.0 * options.time_step_s <= MAX_STEP_S && !preset.hysteresis.is_active() {
+        2
+    } else {
+        1
+    }
+}
+
+/// The companion's options: the run's with the step `ratio`·dt (`ratio` 2) or dt/2 (1).
+pub fn companion_options(options: &SimOptions, ratio: u32) -> SimOptions {
+    let time_step_s = if ratio == 2 {
+        2.0 * options.time_step_s
+    } else {
+        0.5 * options.time_step_s
+    };
+    SimOptions {
+        time_step_s,
+        ..*options
+    }
+}
+
+/// The estimate from the run's flap angle at every step (`run_deg`, from t = 0) and the
+/// companion's (`companion_deg`) at its step r·dt, r = 2 (`ratio` 2) or ½ (1); None if they
+/// share no instant beyond t = 0.
+pub fn estimate(
+    run_deg: &[f64],
+    companion_deg: &[f64],
+    ratio: u32,
+    companion_step_s: f64,
+) -> Option<ErrorEstimate> {
+    // Pairs at the same instants: every 2nd run step against every companion step (r = 2), or
+    // every run step against every 2nd companion step (r = ½).
+    let pairs: Vec<(f64, f64)> = if ratio == 2 {
+        run_deg
+            .iter()
+            .step_by(2)
+            .zip(companion_deg)
+            .map(|(a, b)| (*a, *b))
+            .collect()
+    } else {
+        run_deg
+            .iter()
+            .zip(companion_deg.iter().step_by(2))
+            .map(|(a, b)| (*a, *b))
+            .collect()
+    };
+    if pairs.len() < 2 {
+        return None;
+    }
+    let r: f64 = if ratio == 2 { 2.0 } else { 0.5 };
+    let divisor = (r.powf(EFFECTIVE_ORDER) - 1.0).abs();
+    let (mut sq, mut max) = (0.0, 0.0f64);
+    for (a, b) in &pairs {
+        let d = (a - b).abs();
+        sq += d * d;
+        max = max.max(d);
+    }
+    Some(ErrorEstimate {
+        rms_deg: (sq / pairs.len() as f64).sqrt() / divisor,
+        max_deg: max / divisor,
+        companion_step_s,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A decaying oscillation computed with an error c·h^p.
+    fn curve(h: f64, p: f64, n: usize) -> Vec<f64> {
+        (0..n)
+            .map(|k| {
+                let t = k as f64 * h;
+                (-0.3 * t).exp() * (5.0 * t).sin() * (1.0 + 0.5 * h.powf(p))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_estimate_is_within_a_factor_two_for_orders_one_to_one_and_a_half() {
+        let h = 0.004;
+        for p in [1.0, 1.2, 1.5] {
+            let exact: Vec<f64> = curve(h, 30.0, 2000); // h^30: no error
+            let run = curve(h, p, 2000);
+            let companion = curve(2.0 * h, p, 1000);
+            let e = estimate(&run, &companion, 2, 2.0 * h).expect("estimate");
+            let truth = (run
+                .iter()
+                .zip(&exact)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                / run.len() as f64)
+                .sqrt();
+            let ratio = e.rms_deg / truth;
+            assert!(
+                (0.5..=2.0).contains(&ratio),
+                "p = {p}: estimate {} against {truth}",
+                e.rms_deg
+            );
+        }
+    }
+
+    #[test]
+    fn a_finer_companion_pairs_every_second_of_its_steps() {
+        let h = 0.008;
+        let run = curve(h, 1.0, 500);
+        let companion = curve(0.5 * h, 1.0, 1000);
+        let e = estimate(&run, &companion, 1, 0.5 * h).expect("estimate");
+        let exact = curve(h, 30.0, 500);
+        let truth = run
+            .iter()
+            .zip(&exact)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let ratio = e.max_deg / truth;
+        assert!((0.5..=2.0).contains(&ratio), "{ratio}");
+        assert!(estimate(&run[..1], &companion, 1, 0.004).is_none());
+    }
+}

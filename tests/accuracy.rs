@@ -1,0 +1,97 @@
+//! Every run states how far off it is and chooses its step for an error target: the estimate
+//! against the error measured at a sixteenth of the chosen step, a tighter tolerance, a coarse
+//! forced step.
+
+use acmlab::bench::family::{Member, measure_over};
+use acmlab::model::{self, Override};
+
+fn member(label: &str, hysteresis: bool, typed: &[Override]) -> Member {
+    let text = if hysteresis {
+        include_str!("../assets/demonstrator-hysteresis.toml")
+    } else {
+        model::load::DEMONSTRATOR_TOML
+    };
+    Member {
+        label: label.into(),
+        preset: model::load::from_text_with(text, label, &[], typed).expect("valid member"),
+    }
+}
+
+fn burst(frequency_hz: f64, cycles: i64) -> Vec<Override> {
+    vec![
+        Override::float("excitation.frequency_hz", frequency_hz),
+        Override::integer("excitation.cycles", cycles),
+        Override::float("excitation.voltage_amplitude_v", 750.0),
+    ]
+}
+
+/// The estimate within ×2 of the error measured against dt/16 (an error under 0.001° may be
+/// estimated up to 0.002°), and that error within the tolerance.
+fn assert_honest_and_within(m: &acmlab::bench::family::MemberError, tolerance: f64) {
+    assert!(
+        m.estimate_is_honest(),
+        "{m:?}: estimate / measured {}",
+        m.estimate_ratio()
+    );
+    assert!(
+        m.rms_deg <= tolerance && m.max_deg <= 3.0 * tolerance,
+        "{m:?}: measured error beyond {tolerance}°"
+    );
+}
+
+#[test]
+fn a_condensed_run_estimates_its_error_and_meets_its_tolerance() {
+    let m = member("condensed, 2 Hz × 2", false, &burst(2.0, 2));
+    let e = measure_over(&m, Some(0.01), 2.5).expect("runs");
+    assert_honest_and_within(&e, 0.01);
+}
+
+#[test]
+fn a_full_cell_run_estimates_its_error_and_meets_its_tolerance() {
+    let mut typed = burst(1.0, 1);
+    typed.push(Override::text("simulation.cells", "full"));
+    let m = member("full cell, 1 Hz × 1", false, &typed);
+    let e = measure_over(&m, Some(0.03), 1.5).expect("runs");
+    assert_honest_and_within(&e, 0.03);
+}
+
+#[test]
+fn a_run_with_hysteresis_estimates_its_error_and_meets_its_tolerance() {
+    let m = member("hysteresis, 1 Hz × 2", true, &burst(1.0, 2));
+    let e = measure_over(&m, Some(0.02), 2.5).expect("runs");
+    assert_honest_and_within(&e, 0.02);
+}
+
+#[test]
+fn a_tighter_tolerance_gives_a_smaller_error() {
+    let m = member("condensed, 1 Hz × 2", false, &burst(1.0, 2));
+    let loose = measure_over(&m, Some(0.05), 2.5).expect("runs");
+    let tight = measure_over(&m, Some(0.005), 2.5).expect("runs");
+    assert!(tight.dt_s < loose.dt_s, "{tight:?} {loose:?}");
+    assert!(tight.rms_deg < loose.rms_deg, "{tight:?} {loose:?}");
+}
+
+#[test]
+fn a_coarse_forced_step_reports_a_larger_estimate() {
+    let estimate = |dt: &str| -> f64 {
+        let dir = tempfile::tempdir().expect("tmp");
+        let json = dir.path().join("s.json");
+        let out = assert_cmd::Command::cargo_bin("acmlab")
+            .expect("binary")
+            .args(["simulate", "--frequency=2", "--cycles=2", "--duration=2.5"])
+            .arg(format!("--dt={dt}"))
+            .arg("--json")
+            .arg(&json)
+            .output()
+            .expect("runs");
+        assert!(out.status.success(), "{out:?}");
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains("error estimate of the flap angle"), "{text}");
+        let doc: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+        assert!(doc["tolerance_deg"].is_null(), "--dt fixes the step");
+        doc["error_estimate_rms_deg"].as_f64().expect("an estimate")
+    };
+    let (coarse, fine) = (estimate("0.008"), estimate("0.001"));
+    assert!(coarse > 3.0 * fine, "8 ms: {coarse}°, 1 ms: {fine}°");
+}
