@@ -353,6 +353,18 @@ fn bad_study_input_is_one_line_and_exit_2() {
         ),
         (vec!["--vary", "excitation.cycles=1.5,2"], "whole number"),
         (
+            vec!["--vary", "no.such_key=1,2"],
+            "--vary no.such_key: unknown table 'no'",
+        ),
+        (
+            vec!["--vary", "flap.counterweight_masss_kg=0.04,0.05"],
+            "--vary flap.counterweight_masss_kg: unknown key",
+        ),
+        (
+            vec!["--vary", "flap.counterweight_mass_kg=0.04,heavy"],
+            "invalid type",
+        ),
+        (
             vec!["--vary", "flap.width_m=0.05:0.1:2", "--shard", "0/3"],
             "count from 1",
         ),
@@ -374,4 +386,53 @@ fn bad_study_input_is_one_line_and_exit_2() {
         assert!(err.contains(says), "{args:?}: {err}");
         assert!(!dir.path().join("x.csv").exists(), "{args:?} left a file");
     }
+}
+
+#[test]
+fn a_study_of_only_invalid_points_writes_its_rows_and_exits_1_naming_the_vary_flag() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = dir.path().join("bad.csv");
+    let out = acmlab()
+        .args([
+            "study",
+            "--vary",
+            "flap.counterweight_mass_kg=-1,-2",
+            "--duration=0.1",
+        ])
+        .arg("--out")
+        .arg(&csv)
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("none of the 2 points has results (2 invalid, 0 failed)"),
+        "{err}"
+    );
+    let text = std::fs::read_to_string(&csv).expect("the rows are written");
+    assert_eq!(text.lines().count(), 3, "{text}");
+    assert!(
+        text.contains("invalid: flap.counterweight_mass_kg (--vary) = -1: must be ≥ 0 kg"),
+        "{text}"
+    );
+    let manifest: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("bad.csv.manifest.json")).expect("manifest"),
+    )
+    .expect("json");
+    assert_eq!(manifest["outcomes"]["invalid"], 2, "{manifest}");
+    assert_eq!(manifest["outcomes"]["ok"], 0, "{manifest}");
+    // One valid point among them: exit 0, the count in the manifest and the last line.
+    let mixed = dir.path().join("mixed.csv");
+    let out = ok(acmlab()
+        .args([
+            "study",
+            "--vary",
+            "flap.counterweight_mass_kg=0.048,-2",
+            "--duration=0.1",
+        ])
+        .arg("--out")
+        .arg(&mixed)
+        .output()
+        .expect("runs"));
+    assert!(out.contains("1 ok, 1 invalid, 0 failed"), "{out}");
 }

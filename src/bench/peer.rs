@@ -24,13 +24,6 @@ const DURATION_S: f64 = 28.0;
 /// Excitation frequency of the experiment, Hz (in `ARGS`).
 const FREQUENCY_HZ: f64 = 0.5;
 
-/// The condensed model's default step for the experiment, s (what `simulate` steps with).
-fn default_dt_s() -> f64 {
-    let mut preset = crate::model::Preset::demonstrator();
-    preset.excitation.frequency_hz = FREQUENCY_HZ;
-    crate::sim::SimOptions::from_preset(&preset).time_step_s
-}
-
 /// Where the peer script is looked for when none is given: `../shared/peers/mujoco/` beside
 /// the crate.
 pub fn default_peer_script() -> PathBuf {
@@ -57,10 +50,12 @@ pub struct PeerRun {
 }
 
 /// Runs the peer once on `csv`; `Err` carries why it could not run (printed, not fatal).
-fn run_peer(script: &Path, csv: &Path) -> Result<PeerRun, String> {
+fn run_peer(script: &Path, csv: &Path, dt_s: f64) -> Result<PeerRun, String> {
     let out = Command::new("python3")
         .arg(script)
-        .args(["--duration", "28", "--compare"])
+        .args(["--duration", "28", "--dt"])
+        .arg(format!("{dt_s}"))
+        .arg("--compare")
         .arg(csv)
         .output()
         .map_err(|e| format!("python3: {e}"))?;
@@ -93,10 +88,15 @@ pub const ROUNDS: usize = 3;
 /// What the comparison measured.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PeerBench {
+    /// The step acmlab's `simulate` took (chosen for its tolerance), s.
+    pub acmlab_step_s: f64,
     /// Best wall time of acmlab's whole `simulate … --csv` process, s.
     pub acmlab_whole_s: f64,
     /// Best real-time factor of acmlab's stepping (as the process reports it).
     pub acmlab_stepping_rtf: f64,
+    /// acmlab and the peer at equal accuracy, both against acmlab at 0.25 ms (None if the
+    /// peer could not run).
+    pub equal: Option<EqualAccuracy>,
     /// The peer's best run, or why it could not run.
     pub peer: Result<PeerRun, String>,
 }
@@ -117,11 +117,39 @@ impl PeerBench {
             ),
             format!(
                 "{:<50} {:>10.3} {:>15.1}×",
-                &format!("acmlab stepping alone (dt = {} ms)", 1e3 * default_dt_s()),
+                &format!(
+                    "acmlab stepping alone (dt = {} ms, every attempt)",
+                    1e3 * self.acmlab_step_s
+                ),
                 DURATION_S / self.acmlab_stepping_rtf.max(1e-9),
                 self.acmlab_stepping_rtf
             ),
         ];
+        if let Some(q) = &self.equal {
+            out.push(format!(
+                "at equal accuracy, both against acmlab at {} ms: acmlab's tolerance chose {} ms, error {:.4}° RMS (its estimate {:.4}°)",
+                REFERENCE_STEP_S * 1e3,
+                q.acmlab_step_s * 1e3,
+                q.acmlab_error_deg,
+                q.acmlab_estimate_deg
+            ));
+            for (dt, rtf, e) in &q.peer {
+                out.push(format!(
+                    "  MuJoCo peer, Euler {} ms: error {e:.4}° RMS at {rtf:.1}× real time",
+                    dt * 1e3
+                ));
+            }
+            match q.peer_rtf_at_equal_error {
+                Some(r) => out.push(format!(
+                    "  the peer at acmlab's error: {r:.1}× real time; acmlab's whole process {:.1}×: ratio {:.2} (target ≥ 2)",
+                    DURATION_S / self.acmlab_whole_s,
+                    (DURATION_S / self.acmlab_whole_s) / r
+                )),
+                None => out.push(
+                    "  no two peer steps bracket acmlab's error: no equal-accuracy ratio".into(),
+                ),
+            }
+        }
         match &self.peer {
             Ok(p) => {
                 let rtf = p.real_time_factor;
@@ -156,6 +184,7 @@ pub fn bench_peer(exe: &Path, script: &Path) -> Result<PeerBench, BenchError> {
     let csv = dir.path().join("acmlab.csv");
     let mut best_whole = f64::INFINITY;
     let mut best_stepping = 0.0f64;
+    let mut acmlab_step_s = f64::NAN;
     let mut peer: Result<PeerRun, String> = Err("not run".into());
     for _ in 0..ROUNDS {
         let started = Instant::now();
@@ -177,7 +206,10 @@ pub fn bench_peer(exe: &Path, script: &Path) -> Result<PeerBench, BenchError> {
         if let Some(rtf) = number_after(&text, "real-time factor") {
             best_stepping = best_stepping.max(rtf);
         }
-        match (run_peer(script, &csv), &peer) {
+        if let Some(dt) = number_after(&text, "dt =") {
+            acmlab_step_s = dt;
+        }
+        match (run_peer(script, &csv, 1e-3), &peer) {
             (Ok(new), Ok(old)) if new.real_time_factor <= old.real_time_factor => {}
             (Ok(new), _) => peer = Ok(new),
             (Err(e), Err(_)) => {
@@ -187,9 +219,125 @@ pub fn bench_peer(exe: &Path, script: &Path) -> Result<PeerBench, BenchError> {
             (Err(_), Ok(_)) => {}
         }
     }
+    let equal = match &peer {
+        Ok(_) => Some(equal_accuracy(script, dir.path())?),
+        Err(_) => None,
+    };
     Ok(PeerBench {
+        acmlab_step_s,
         acmlab_whole_s: best_whole,
         acmlab_stepping_rtf: best_stepping,
+        equal,
         peer,
     })
+}
+
+/// Step of the reference both are measured against, s.
+pub const REFERENCE_STEP_S: f64 = 2.5e-4;
+/// The peer's steps tried, s.
+const PEER_STEPS_S: [f64; 4] = [2e-3, 1e-3, 5e-4, 2.5e-4];
+
+/// acmlab at its default tolerance and the peer at several steps, each against acmlab at
+/// [`REFERENCE_STEP_S`]; the peer's speed where its error equals acmlab's (interpolated in
+/// log–log between the steps around it: Euler's error and cost both follow a power of dt).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EqualAccuracy {
+    /// The step acmlab's tolerance chose, s.
+    pub acmlab_step_s: f64,
+    /// acmlab's RMS flap-angle error against the reference, °.
+    pub acmlab_error_deg: f64,
+    /// acmlab's own estimate of it, °.
+    pub acmlab_estimate_deg: f64,
+    /// The peer at each step: (dt s, real-time factor, RMS error °).
+    pub peer: Vec<(f64, f64, f64)>,
+    /// The peer's real-time factor at acmlab's error (None if no two steps bracket it).
+    pub peer_rtf_at_equal_error: Option<f64>,
+}
+
+fn experiment() -> crate::model::Preset {
+    let mut p = crate::model::Preset::demonstrator();
+    p.excitation.frequency_hz = FREQUENCY_HZ;
+    p.excitation.cycles = 10;
+    p.excitation.voltage_amplitude_v = 750.0;
+    p
+}
+
+fn equal_accuracy(script: &Path, dir: &Path) -> Result<EqualAccuracy, BenchError> {
+    use super::accuracy::{Accuracy, SAMPLE_INTERVAL_S, errors, sampled_run_estimated};
+    let preset = experiment();
+    let options = crate::sim::SimOptions::from_preset(&preset);
+    let tolerance = preset
+        .simulation
+        .step_tolerance_deg()
+        .unwrap_or(crate::model::DEFAULT_TOLERANCE_DEG);
+    let run = sampled_run_estimated(
+        &preset,
+        options,
+        DURATION_S,
+        SAMPLE_INTERVAL_S,
+        Accuracy::Tolerance(tolerance),
+    )?;
+    // The reference, also as the CSV the peer compares itself with.
+    let fine = crate::sim::SimOptions {
+        time_step_s: REFERENCE_STEP_S,
+        ..options
+    };
+    let reference = crate::run::RunRequest::new(&preset, fine, DURATION_S).run()?;
+    let (t, flap) = reference.flap_curve();
+    // Every recorded row (2 ms): the peer interpolates linearly between them, and a coarser
+    // grid would put interpolation error into its figure.
+    let mut text = String::from("t_s,flap_deg\n");
+    for (t, y) in t.iter().zip(&flap) {
+        text.push_str(&format!("{t},{y}\n"));
+    }
+    let reference_csv = dir.join("reference.csv");
+    std::fs::write(&reference_csv, text)?;
+    let sampled_reference =
+        super::accuracy::sampled_run(&preset, fine, DURATION_S, SAMPLE_INTERVAL_S)?;
+    let (_, acmlab_error_deg) = errors(&run.flap_deg, &sampled_reference.flap_deg);
+    let mut peer = Vec::new();
+    for dt in PEER_STEPS_S {
+        let p = run_peer(script, &reference_csv, dt).map_err(BenchError::Command)?;
+        if let Some(e) = p.rms_deg {
+            peer.push((dt, p.real_time_factor, e));
+        }
+    }
+    Ok(EqualAccuracy {
+        acmlab_step_s: run.step_s,
+        acmlab_error_deg,
+        acmlab_estimate_deg: run.estimate.map_or(f64::NAN, |e| e.rms_deg),
+        peer_rtf_at_equal_error: rtf_at_error(&peer, acmlab_error_deg),
+        peer,
+    })
+}
+
+/// The real-time factor at `error` from (dt, rtf, error) points, interpolated in log–log
+/// between the two points whose errors bracket it.
+pub fn rtf_at_error(points: &[(f64, f64, f64)], error: f64) -> Option<f64> {
+    points.windows(2).find_map(|w| {
+        let ((_, r0, e0), (_, r1, e1)) = (w[0], w[1]);
+        let (lo, hi) = (e0.min(e1), e0.max(e1));
+        if !(lo..=hi).contains(&error) || e0 <= 0.0 || e1 <= 0.0 || e0 == e1 {
+            return None;
+        }
+        let s = (error.ln() - e0.ln()) / (e1.ln() - e0.ln());
+        Some((r0.ln() + s * (r1.ln() - r0.ln())).exp())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rtf_at_error;
+
+    #[test]
+    fn the_peer_speed_at_an_error_is_interpolated_between_the_steps_around_it() {
+        // The figures: Euler 1 ms 0.023° at 137×, 0.5 ms 0.012° at 68×.
+        let points = [(1e-3, 137.0, 0.023), (5e-4, 68.0, 0.012)];
+        let at = |e| rtf_at_error(&points, e).expect("bracketed");
+        assert!((at(0.023) - 137.0).abs() < 1e-9);
+        assert!((at(0.012) - 68.0).abs() < 1e-9);
+        let mid = at(0.017);
+        assert!(68.0 < mid && mid < 137.0, "{mid}");
+        assert_eq!(rtf_at_error(&points, 0.005), None);
+    }
 }

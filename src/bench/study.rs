@@ -76,7 +76,8 @@ fn study_args(nf: usize, jobs: usize, out: &std::path::Path) -> Vec<String> {
     ]
 }
 
-/// Builds and steps one point (no analysis).
+/// Builds and steps one point as a study's point is stepped — the step chosen for the
+/// preset's tolerance, with its error estimate's companion — but with no analysis or output.
 fn step_point(f: f64, m: f64) -> Result<(), BenchError> {
     let p = model::load_with(
         None,
@@ -89,7 +90,9 @@ fn step_point(f: f64, m: f64) -> Result<(), BenchError> {
         ],
     )
     .map_err(|e| BenchError::Preset(e.lines().join("; ")))?;
-    RunRequest::new(&p, SimOptions::from_preset(&p), default_duration_s(&p)).run()?;
+    RunRequest::new(&p, SimOptions::from_preset(&p), default_duration_s(&p))
+        .preset_tolerance()
+        .run()?;
     Ok(())
 }
 

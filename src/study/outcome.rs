@@ -202,7 +202,28 @@ impl StudyBase {
             }
             None => model::load_with(self.preset_path.as_deref(), &self.set, &typed),
         }
-        .map_err(|e| e.lines().join("; "))
+        .map_err(|e| {
+            // The varied keys are the user's --vary, not a --set.
+            let e = match e {
+                ModelError::Invalid(problems) => ModelError::Invalid(
+                    problems
+                        .into_iter()
+                        .map(|mut p| {
+                            if factors.iter().any(|f| f.key == p.field) {
+                                p.field = format!("{} (--vary)", p.field);
+                            }
+                            p
+                        })
+                        .collect(),
+                ),
+                other => other,
+            };
+            let mut text = e.lines().join("; ");
+            for f in factors {
+                text = text.replace(&format!("--set {}", f.key), &format!("--vary {}", f.key));
+            }
+            text
+        })
     }
 
     /// Simulation options of `preset` with this base's β and γ.

@@ -61,6 +61,36 @@ pub struct Manifest {
     pub shard: String,
     /// The table's columns.
     pub columns: Vec<String>,
+    /// How this part's points ended, once it is complete (None while it runs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outcomes: Option<Outcomes>,
+}
+
+/// How many points of a table ran, were invalid or failed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Outcomes {
+    /// Points with results.
+    pub ok: usize,
+    /// Points whose preset was invalid (the row says why).
+    pub invalid: usize,
+    /// Points whose run failed (the row says why).
+    pub failed: usize,
+}
+
+impl Outcomes {
+    /// The outcomes of the rows of a table with `header`, from its status column.
+    pub fn of(header: &[String], rows: &Rows) -> Self {
+        let column = header.iter().position(|h| h == "status");
+        let mut o = Self::default();
+        for row in rows.values() {
+            match column.and_then(|c| row.get(c)).map(String::as_str) {
+                Some("ok") => o.ok += 1,
+                Some(s) if s.starts_with("invalid") => o.invalid += 1,
+                _ => o.failed += 1,
+            }
+        }
+        o
+    }
 }
 
 /// FNV-1a over `bytes`, 64 bit.
@@ -88,6 +118,7 @@ impl Manifest {
             total_points,
             shard: shard.to_string(),
             columns: columns(factors),
+            outcomes: None,
         }
     }
 
@@ -337,12 +368,14 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Vec<String>, Rows, Manifest), TableEr
             manifest.total_points
         )));
     }
-    let rows = merged.into_iter().map(|(i, (r, _))| (i, r)).collect();
+    let rows: Rows = merged.into_iter().map(|(i, (r, _))| (i, r)).collect();
+    let outcomes = Some(Outcomes::of(&header, &rows));
     Ok((
         header,
         rows,
         Manifest {
             shard: "1/1".into(),
+            outcomes,
             ..manifest
         },
     ))

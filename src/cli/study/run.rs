@@ -156,13 +156,22 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
         base.keep_series = Some(dir.clone());
     }
     let plan = plan(&factors, design, seed).map_err(input)?;
-    // A key the preset does not have is a typo, not an invalid point: refuse the study.
-    if let Err(e) = base.preset_at(&factors, &plan.levels[0])
-        && (e.contains("unknown key")
-            || e.contains("expects a name")
-            || e.contains("not a whole number"))
-    {
-        return Err(input(format!("--vary: {e}")));
+    // A key or table the preset does not have is a typo, and a level of the wrong type for
+    // its key cannot run: refuse the study before any run, not as invalid rows. Each
+    // factor's every listed level is tried alone on the base.
+    for (j, f) in factors.iter().enumerate() {
+        let levels = f.grid().unwrap_or_else(|_| vec![plan.levels[0][j].clone()]);
+        for level in levels {
+            if let Err(e) = base.preset_at(std::slice::from_ref(f), std::slice::from_ref(&level))
+                && is_spec_error(&e)
+            {
+                return Err(input(if e.starts_with("--vary") {
+                    e
+                } else {
+                    format!("--vary {e}")
+                }));
+            }
+        }
     }
     let shard = match (&args.shard, &args.shard_from_env) {
         (Some(s), _) => Shard::parse(s).map_err(input)?,
@@ -187,7 +196,7 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
         // The error target each point's step is chosen for (null: the base fixes the step).
         "tolerance_deg": base_preset.simulation.step_tolerance_deg(),
     });
-    let manifest = Manifest::new(spec, plan.len(), shard, &factors);
+    let mut manifest = Manifest::new(spec, plan.len(), shard, &factors);
     let columns = table::columns(&factors);
     if args.resume && table::partial_path(&out).is_file() {
         let old = Manifest::read_beside(&out)?;
@@ -245,6 +254,11 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
     )?;
     progress.finish();
     writer.complete()?;
+    // The whole part's outcomes (resumed points too) go into its manifest.
+    let (header, rows) = table::read_table(&out, Some(&columns))?;
+    let outcomes = table::Outcomes::of(&header, &rows);
+    manifest.outcomes = Some(outcomes);
+    manifest.write_beside(&out)?;
     let wall = started.elapsed().as_secs_f64();
     println!(
         "study: {} points run in {wall:.2} s ({:.3} s per point on {jobs} threads): {} ok, {} invalid, {} failed → {}",
@@ -256,7 +270,6 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
         out.display()
     );
     if shard.count == 1 {
-        let (header, rows) = table::read_table(&out, Some(&columns))?;
         WholeStudy {
             out: &out,
             header: &header,
@@ -271,5 +284,29 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
     } else if args.plot.is_some() {
         eprintln!("note: --plot is drawn for the whole study: give it to `acmlab study merge`");
     }
+    if outcomes.ok == 0 && !rows.is_empty() {
+        return Err(anyhow::anyhow!(
+            "none of the {} points has results ({} invalid, {} failed): see the status column of {}",
+            rows.len(),
+            outcomes.invalid,
+            outcomes.failed,
+            out.display()
+        ));
+    }
     Ok(())
+}
+
+/// Whether a point's preset error is the spec's (a typo or a value of the wrong type for the
+/// key), not the point's (a combination out of range).
+fn is_spec_error(e: &str) -> bool {
+    [
+        "unknown key",
+        "unknown table",
+        "expects a name",
+        "not a whole number",
+        "not true or false",
+        "invalid type",
+    ]
+    .iter()
+    .any(|n| e.contains(n))
 }
