@@ -96,4 +96,41 @@ mod tests {
         assert_eq!(e[1].mu_star, 0.0);
         assert_eq!(e[0].effects, 6);
     }
+
+    #[test]
+    fn mu_star_is_the_mean_of_the_absolute_effects_not_of_the_signed_ones() {
+        // y = (x − ½)²·4: the elementary effects of x are negative below ½ and positive above,
+        // so their signed mean μ nearly cancels while μ* (mean |EE|) does not.
+        let f = vec![
+            Factor::parse("a.x=0:1").expect("f"),
+            Factor::parse("a.y=0:1").expect("f"),
+        ];
+        let p = plan(&f, Design::Morris { r: 20, levels: 4 }, 3).expect("plan");
+        let y: Vec<Vec<f64>> = p
+            .levels
+            .iter()
+            .map(|l| match l[0] {
+                Level::Number(x) => vec![4.0 * (x - 0.5).powi(2)],
+                _ => vec![f64::NAN],
+            })
+            .collect();
+        let e = screen(&p, 2, &y);
+        let unit = p.unit.as_ref().expect("unit points");
+        // The same statistic computed here by hand from the trajectories.
+        let mut effects = Vec::new();
+        for t in 0..unit.len() / 3 {
+            for s in 1..=2 {
+                let (a, b) = (t * 3 + s - 1, t * 3 + s);
+                if unit[a][0] != unit[b][0] {
+                    effects.push((y[b][0] - y[a][0]) / (unit[b][0] - unit[a][0]));
+                }
+            }
+        }
+        let mean_abs = effects.iter().map(|v: &f64| v.abs()).sum::<f64>() / effects.len() as f64;
+        let mean = effects.iter().sum::<f64>() / effects.len() as f64;
+        assert!(effects.iter().any(|v| *v < 0.0) && effects.iter().any(|v| *v > 0.0));
+        assert!((e[0].mu_star - mean_abs).abs() < 1e-12, "{:?}", e[0]);
+        assert!((e[0].mu - mean).abs() < 1e-12);
+        assert!(e[0].mu_star > e[0].mu.abs() + 0.1, "{:?}", e[0]);
+    }
 }
