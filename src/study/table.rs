@@ -380,3 +380,30 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Vec<String>, Rows, Manifest), TableEr
         },
     ))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resume_drops_a_cut_off_last_line_and_keeps_the_complete_rows() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let out = dir.path().join("s.csv");
+        let factors = vec![Factor::parse("flap.width_m=0.05,0.1,0.15").expect("factor")];
+        let cols = columns(&factors);
+        let row = |i: usize| -> String {
+            let mut cells = vec![i.to_string(), "0.05".to_string()];
+            cells.resize(cols.len(), "1".to_string());
+            cells.join(",")
+        };
+        // A killed run: two complete rows and the third cut off mid-line.
+        let complete = format!("{}\n{}\n{}\n", cols.join(","), row(0), row(1));
+        let cut = &row(2)[..row(2).len() / 2];
+        std::fs::write(partial_path(&out), format!("{complete}{cut}")).expect("partial");
+        let (writer, done) = TableWriter::open(&out, &cols, true).expect("resumes");
+        drop(writer);
+        assert_eq!(done.keys().copied().collect::<Vec<_>>(), vec![0, 1]);
+        let left = std::fs::read_to_string(partial_path(&out)).expect("partial");
+        assert_eq!(left, complete, "the cut-off line is gone, the rest untouched");
+    }
+}
