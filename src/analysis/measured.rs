@@ -352,6 +352,24 @@ pub fn best_offset(
 mod tests {
     use super::*;
 
+    #[test]
+    fn a_measurement_over_64_mib_is_refused_before_it_is_read() {
+        // The README's bound, as a number here: a sparse file one byte over 64 MiB.
+        let dir = tempfile::tempdir().expect("tmp");
+        let path = dir.path().join("huge.csv");
+        std::fs::File::create(&path)
+            .and_then(|f| f.set_len(64 * 1024 * 1024 + 1))
+            .expect("sparse file");
+        let e = load_measured(&path).expect_err("refused").to_string();
+        assert!(e.contains("over the limit"), "{e}");
+        // And one byte under it is read (and refused for what it holds, not its size).
+        std::fs::File::create(&path)
+            .and_then(|f| f.set_len(1024))
+            .expect("small file");
+        let e = load_measured(&path).map(|_| ()).expect_err("no rows").to_string();
+        assert!(!e.contains("over the limit"), "{e}");
+    }
+
     /// An endless stream of rows `i·0.01,1`, made as it is read (nothing is held in memory).
     struct EndlessRows {
         next: u64,
