@@ -366,7 +366,10 @@ mod tests {
         std::fs::File::create(&path)
             .and_then(|f| f.set_len(1024))
             .expect("small file");
-        let e = load_measured(&path).map(|_| ()).expect_err("no rows").to_string();
+        let e = load_measured(&path)
+            .map(|_| ())
+            .expect_err("no rows")
+            .to_string();
         assert!(!e.contains("over the limit"), "{e}");
     }
 

@@ -140,12 +140,6 @@ pub(super) fn summarise(
         }
         scale[j] = keys[j].abs().max(1e-300);
     }
-    let mut scaled = jac.clone();
-    for j in 0..p {
-        for i in 0..n {
-            scaled[(i, j)] *= scale[j];
-        }
-    }
     // Per recording: (t, measured, fitted, start) and the raw residuals at the optimum.
     let per_recording: Vec<Vec<(f64, f64, f64, f64)>> = samples
         .iter()
@@ -177,55 +171,11 @@ pub(super) fn summarise(
     let ssr: f64 = raw.iter().map(|r| r * r).sum();
     let rms_all = (ssr / raw.len().max(1) as f64).sqrt();
     let max_abs = raw.iter().fold(0.0f64, |m, r| m.max(r.abs()));
-    let s2 = ssr / (n.saturating_sub(p)).max(1) as f64;
-
-    let svd = scaled.clone().svd(false, true);
-    let sv = svd.singular_values.clone();
-    let v_t = svd.v_t.clone().unwrap_or_else(|| DMatrix::identity(p, p));
-    let smax = sv.iter().fold(0.0f64, |m, s| m.max(*s));
-    let smin = sv.iter().fold(f64::INFINITY, |m, s| m.min(*s));
-    let condition = if smin > 0.0 {
-        smax / smin
-    } else {
-        f64::INFINITY
-    };
-    let null_tol = 1e-7 * smax;
-    // Covariance of the scaled parameters: V Σ⁻² Vᵀ s², over the directions the data sees.
-    let mut cov = DMatrix::<f64>::zeros(p, p);
-    let mut null: Vec<Vec<f64>> = Vec::new();
-    for k in 0..sv.len() {
-        let v: Vec<f64> = (0..p).map(|j| v_t[(k, j)]).collect();
-        if sv[k] <= null_tol {
-            null.push(v);
-            continue;
-        }
-        for a in 0..p {
-            for b in 0..p {
-                cov[(a, b)] += s2 * v[a] * v[b] / (sv[k] * sv[k]);
-            }
-        }
-    }
-    let mut std: Vec<f64> = (0..p).map(|j| cov[(j, j)].sqrt() * scale[j]).collect();
-    let mut corr = vec![vec![0.0; p]; p];
-    for a in 0..p {
-        for b in 0..p {
-            let d = (cov[(a, a)] * cov[(b, b)]).sqrt();
-            corr[a][b] = if d > 0.0 { cov[(a, b)] / d } else { 0.0 };
-        }
-    }
-    for v in &null {
-        for a in 0..p {
-            if v[a].abs() > 1e-3 {
-                std[a] = f64::INFINITY;
-                for b in 0..p {
-                    if b != a && v[b].abs() > 1e-3 {
-                        // Along a null direction the estimates move together as v does.
-                        corr[a][b] = (v[a] * v[b]).signum();
-                    }
-                }
-            }
-        }
-    }
+    let Deviations {
+        std,
+        corr,
+        condition,
+    } = deviations(&jac, &scale, ssr);
     let names = spec.parameter_names();
     let mut warnings = Vec::new();
     for a in 0..p {
@@ -406,6 +356,85 @@ impl Nuisance {
     }
 }
 
+/// Standard deviations, correlations and condition number of least-squares estimates.
+pub(super) struct Deviations {
+    /// One standard deviation per parameter, in its unit (∞ along a direction the data does
+    /// not see).
+    pub std: Vec<f64>,
+    /// Correlations.
+    pub corr: Vec<Vec<f64>>,
+    /// Condition number of the scaled Jacobian.
+    pub condition: f64,
+}
+
+/// The deviations of the estimates from the residuals' Jacobian `jac` (n × p, in the
+/// parameters' own units) and the residual sum of squares `ssr`: covariance s²·(JᵀJ)⁻¹ with
+/// s² = ssr / (n − p), over the directions the data sees; `scale` (the parameters'
+/// magnitudes) scales the columns for the decomposition only.
+pub(super) fn deviations(jac: &DMatrix<f64>, scale: &[f64], ssr: f64) -> Deviations {
+    let (n, p) = (jac.nrows(), jac.ncols());
+    let s2 = ssr / (n.saturating_sub(p)).max(1) as f64;
+
+    let mut scaled = jac.clone();
+    for j in 0..p {
+        for i in 0..n {
+            scaled[(i, j)] *= scale[j];
+        }
+    }
+    let svd = scaled.svd(false, true);
+    let sv = svd.singular_values.clone();
+    let v_t = svd.v_t.clone().unwrap_or_else(|| DMatrix::identity(p, p));
+    let smax = sv.iter().fold(0.0f64, |m, s| m.max(*s));
+    let smin = sv.iter().fold(f64::INFINITY, |m, s| m.min(*s));
+    let condition = if smin > 0.0 {
+        smax / smin
+    } else {
+        f64::INFINITY
+    };
+    let null_tol = 1e-7 * smax;
+    // Covariance of the scaled parameters: V Σ⁻² Vᵀ s², over the directions the data sees.
+    let mut cov = DMatrix::<f64>::zeros(p, p);
+    let mut null: Vec<Vec<f64>> = Vec::new();
+    for k in 0..sv.len() {
+        let v: Vec<f64> = (0..p).map(|j| v_t[(k, j)]).collect();
+        if sv[k] <= null_tol {
+            null.push(v);
+            continue;
+        }
+        for a in 0..p {
+            for b in 0..p {
+                cov[(a, b)] += s2 * v[a] * v[b] / (sv[k] * sv[k]);
+            }
+        }
+    }
+    let mut std: Vec<f64> = (0..p).map(|j| cov[(j, j)].sqrt() * scale[j]).collect();
+    let mut corr = vec![vec![0.0; p]; p];
+    for a in 0..p {
+        for b in 0..p {
+            let d = (cov[(a, a)] * cov[(b, b)]).sqrt();
+            corr[a][b] = if d > 0.0 { cov[(a, b)] / d } else { 0.0 };
+        }
+    }
+    for v in &null {
+        for a in 0..p {
+            if v[a].abs() > 1e-3 {
+                std[a] = f64::INFINITY;
+                for b in 0..p {
+                    if b != a && v[b].abs() > 1e-3 {
+                        // Along a null direction the estimates move together as v does.
+                        corr[a][b] = (v[a] * v[b]).signum();
+                    }
+                }
+            }
+        }
+    }
+    Deviations {
+        std,
+        corr,
+        condition,
+    }
+}
+
 fn finite_or_null(v: f64) -> serde_json::Value {
     if v.is_finite() {
         serde_json::json!(v)
@@ -462,4 +491,50 @@ pub fn report_json(report: &FitReport, validations: &[super::Validation]) -> ser
             "angle_offset_deg": v.angle_offset_deg,
         })).collect::<Vec<_>>(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn deviations_of_a_straight_line_fit_are_the_textbook_ones() {
+        // y = a + b·x at x = 0 … 9: the residuals' Jacobian is [1, x]; with the residual sum
+        // of squares S, cov = S/(n − 2)·(XᵀX)⁻¹, solved here by hand.
+        let x: Vec<f64> = (0..10).map(f64::from).collect();
+        let n = x.len() as f64;
+        let jac = DMatrix::from_fn(x.len(), 2, |i, j| if j == 0 { 1.0 } else { x[i] });
+        let ssr = 0.37;
+        let (sx, sxx) = (x.iter().sum::<f64>(), x.iter().map(|v| v * v).sum::<f64>());
+        let det = n * sxx - sx * sx;
+        let s2 = ssr / (n - 2.0);
+        let (var_a, var_b, cov_ab) = (s2 * sxx / det, s2 * n / det, -s2 * sx / det);
+        for scale in [[1.0, 1.0], [3.0, 0.01]] {
+            let d = deviations(&jac, &scale, ssr);
+            assert!(
+                (d.std[0] - var_a.sqrt()).abs() < 1e-12 * var_a.sqrt(),
+                "{:?}",
+                d.std
+            );
+            assert!(
+                (d.std[1] - var_b.sqrt()).abs() < 1e-12 * var_b.sqrt(),
+                "{:?}",
+                d.std
+            );
+            let rho = cov_ab / (var_a * var_b).sqrt();
+            assert!(
+                (d.corr[0][1] - rho).abs() < 1e-12,
+                "{} against {rho}",
+                d.corr[0][1]
+            );
+        }
+        // A column the data cannot tell from another: infinite deviations.
+        let twin = DMatrix::from_fn(x.len(), 2, |_, _| 1.0);
+        assert!(
+            deviations(&twin, &[1.0, 1.0], ssr)
+                .std
+                .iter()
+                .all(|s| s.is_infinite())
+        );
+    }
 }

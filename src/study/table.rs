@@ -404,6 +404,9 @@ mod tests {
         drop(writer);
         assert_eq!(done.keys().copied().collect::<Vec<_>>(), vec![0, 1]);
         let left = std::fs::read_to_string(partial_path(&out)).expect("partial");
-        assert_eq!(left, complete, "the cut-off line is gone, the rest untouched");
+        assert_eq!(
+            left, complete,
+            "the cut-off line is gone, the rest untouched"
+        );
     }
 }
