@@ -235,7 +235,7 @@ pub fn bench_peer(exe: &Path, script: &Path) -> Result<PeerBench, BenchError> {
 /// Step of the reference both are measured against, s.
 pub const REFERENCE_STEP_S: f64 = 2.5e-4;
 /// The peer's steps tried, s.
-const PEER_STEPS_S: [f64; 4] = [2e-3, 1e-3, 5e-4, 2.5e-4];
+const PEER_STEPS_S: [f64; 5] = [2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4];
 
 /// acmlab at its default tolerance and the peer at several steps, each against acmlab at
 /// [`REFERENCE_STEP_S`]; the peer's speed where its error equals acmlab's (interpolated in
