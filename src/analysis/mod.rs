@@ -1,6 +1,7 @@
 //! Signal analysis shared by every model: identification of the free mode (logarithmic
 //! decrement, least-squares fit), harmonic fits of bursts, and run summaries.
 
+pub mod compare;
 pub mod harmonic;
 pub mod identify;
 pub mod lsq;

@@ -3,9 +3,8 @@
 
 use std::path::PathBuf;
 
-use acmlab::analysis::fit_harmonic;
+use acmlab::analysis::compare::compare_burst;
 use acmlab::analysis::measured::{load_measured, rms_difference};
-use acmlab::analysis::summary::input_phasor;
 use acmlab::run::RunRequest;
 
 use super::InputError;
@@ -51,46 +50,26 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
             e.rms_deg, e.max_deg, run.options.time_step_s
         );
     }
-    let exc = run.excitation.clone();
-    if let (Some(x), Some(burst_end)) = (input_phasor(exc.waveform), exc.end_time_s()) {
-        let window = |ts: &[f64], ys: &[f64], shift: f64| -> (Vec<f64>, Vec<f64>) {
-            ts.iter()
-                .zip(ys)
-                .map(|(t, y)| (t + shift, *y))
-                .filter(|(t, _)| *t >= 0.0 && *t <= burst_end)
-                .unzip()
-        };
-        let (mt, my) = window(&measured.t_s, &measured.angle_deg, args.offset);
-        let (st, sy) = window(&t, &y, 0.0);
-        if let (Some(m), Some(s)) = (
-            fit_harmonic(&mt, &my, exc.frequency_hz, None),
-            fit_harmonic(&st, &sy, exc.frequency_hz, None),
-        ) {
-            println!(
-                "during the burst (harmonic fit at {} Hz):",
-                exc.frequency_hz
-            );
-            println!(
-                "  mean       measured {:8.3}°  simulated {:8.3}°  difference {:+.3}°",
-                m.mean,
-                s.mean,
-                m.mean - s.mean
-            );
-            println!(
-                "  amplitude  measured {:8.3}°  simulated {:8.3}°  difference {:+.3}°",
-                m.amplitude,
-                s.amplitude,
-                m.amplitude - s.amplitude
-            );
-            let (lm, ls) = (
-                m.phase_lag_rad(x).to_degrees(),
-                s.phase_lag_rad(x).to_degrees(),
-            );
-            println!(
-                "  phase lag  measured {lm:8.1}°  simulated {ls:8.1}°  difference {:+.1}°",
-                lm - ls
-            );
-        }
+    if let Some(c) = compare_burst(&measured, args.offset, &t, &y, &run.excitation) {
+        let (m, s) = (c.measured, c.simulated);
+        println!("during the burst (harmonic fit at {} Hz):", c.frequency_hz);
+        println!(
+            "  mean       measured {:8.3}°  simulated {:8.3}°  difference {:+.3}°",
+            m.mean,
+            s.mean,
+            m.mean - s.mean
+        );
+        println!(
+            "  amplitude  measured {:8.3}°  simulated {:8.3}°  difference {:+.3}°",
+            m.amplitude,
+            s.amplitude,
+            m.amplitude - s.amplitude
+        );
+        let (lm, ls) = (c.measured_lag_deg, c.simulated_lag_deg);
+        println!(
+            "  phase lag  measured {lm:8.1}°  simulated {ls:8.1}°  difference {:+.1}°",
+            lm - ls
+        );
     }
     Ok(())
 }
