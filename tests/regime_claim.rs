@@ -91,3 +91,42 @@ fn the_window_s_regime_line_judges_1_hz_at_750_v_against_the_operating_point_mod
         .unwrap_or_default();
     assert_judged_at_the_operating_point(&text);
 }
+
+#[test]
+fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
+    let out = Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args([
+            "simulate",
+            "--waveform",
+            "step",
+            "--voltage",
+            "100",
+            "--duration",
+            "2",
+            "--dt",
+            "0.004",
+        ])
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{out:?}");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let regime = text
+        .lines()
+        .find(|l| l.starts_with("regime:"))
+        .unwrap_or_else(|| panic!("no regime line in\n{text}"));
+    assert!(
+        regime.contains("100 V step has no excitation frequency")
+            && regime.contains("static gain")
+            && regime.contains("operating-point mode")
+            && !regime.contains("Hz is"),
+        "{regime}"
+    );
+    // The held step does no work after its first instant: no ratio to that zero.
+    let energy = text
+        .lines()
+        .find(|l| l.starts_with("energy:"))
+        .unwrap_or_else(|| panic!("no energy line in\n{text}"));
+    assert!(!energy.contains("of the work"), "{energy}");
+    assert!(energy.contains("of the energy dissipated"), "{energy}");
+}

@@ -269,10 +269,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         analogue.operating.held_voltage_v,
         analogue.operating.equilibrium_flap_deg,
     );
-    println!(
-        "regime: {}",
-        analogue.regime_sentence(excitation.frequency_hz)
-    );
+    println!("regime: {}", analogue.input_sentence(&excitation));
     if run.hysteretic {
         let h = &preset.hysteresis;
         println!(
@@ -297,12 +294,30 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         );
     }
     print_summary(summary, "°", 1.0, None);
+    // A ratio to a work of zero (a held step does no work after its first instant) says
+    // nothing: the residual is then given against the energy dissipated.
+    let reference = energies
+        .exciter_work_j
+        .abs()
+        .max(energies.dissipated_j.abs());
     println!(
-        "energy: exciter work {:.4e} J, dissipated {:.4e} J, balance residual {:.2e} J ({:.3} % of the work)",
+        "energy: exciter work {:.4e} J, dissipated {:.4e} J, balance residual {:.2e} J ({})",
         energies.exciter_work_j,
         energies.dissipated_j,
         residual,
-        100.0 * residual / energies.exciter_work_j.abs().max(1e-30)
+        if reference > 1e-12 {
+            format!(
+                "{:.3} % of the {}",
+                100.0 * residual / reference,
+                if energies.exciter_work_j.abs() >= energies.dissipated_j.abs() {
+                    "work"
+                } else {
+                    "energy dissipated"
+                }
+            )
+        } else {
+            "no work done, nothing dissipated".to_string()
+        }
     );
     match &run.meter {
         Some(Ok(m)) => println!(

@@ -160,6 +160,39 @@ impl FlapAnalogue {
         }
     }
 
+    /// What applies to `excitation`, as a sentence: the regime of its frequency
+    /// ([`FlapAnalogue::regime_sentence`]); for a step, which has no frequency, the static
+    /// gain and the free oscillation at the operating point; for a chirp, the range of
+    /// frequency ratios it sweeps.
+    pub fn input_sentence(&self, excitation: &Excitation) -> String {
+        use crate::model::Waveform;
+        match excitation.waveform {
+            Waveform::Step => {
+                let v = excitation.voltage_amplitude_v;
+                let rise = self.operating.equilibrium_flap_deg - self.start.equilibrium_flap_deg;
+                format!(
+                    "a {v} V step has no excitation frequency: the flap settles {rise:+.2}° to {:.2}° (static gain {:.5} °/V) with its free oscillation at the operating-point mode, {:.3} Hz, ζ = {:.3}",
+                    self.operating.equilibrium_flap_deg,
+                    if v.abs() > 0.0 { rise / v } else { f64::NAN },
+                    self.operating.natural_frequency_hz,
+                    self.operating.damping_ratio
+                )
+            }
+            Waveform::Chirp => {
+                let (f0, f1) = (excitation.frequency_hz, excitation.chirp_end_frequency_hz);
+                format!(
+                    "a chirp from {f0:.3} to {f1:.3} Hz sweeps r = {:.2} … {:.2} against the operating-point mode ({:.3} Hz): {} at its start, {} at its end",
+                    f0 / self.natural_frequency_hz,
+                    f1 / self.natural_frequency_hz,
+                    self.natural_frequency_hz,
+                    self.regime(f0).describe(),
+                    self.regime(f1).describe()
+                )
+            }
+            _ => self.regime_sentence(excitation.frequency_hz),
+        }
+    }
+
     /// The regime as a sentence naming both modes, e.g. for `frequency_hz` = 1:
     /// "1.00 Hz is 1.32 × the start mode (0.759 Hz at 0.0°) and 1.61 × the operating-point mode
     /// (0.620 Hz at 10.0°, 375 V held): over-critical …".

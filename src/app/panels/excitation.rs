@@ -104,7 +104,8 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
     });
     match &s.analogue {
         Ok(a) => {
-            ui.label(RichText::new(a.regime_sentence(s.preset.excitation.frequency_hz)).italics());
+            let excitation = crate::excitation::Excitation::from_params(&s.preset.excitation);
+            ui.label(RichText::new(a.input_sentence(&excitation)).italics());
             ui.label(
                 RichText::new(format!("the analytic overlay uses the {}", a.source_text())).small(),
             );
