@@ -94,6 +94,8 @@ fn the_window_s_regime_line_judges_1_hz_at_750_v_against_the_operating_point_mod
 
 #[test]
 fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let json = dir.path().join("step.json");
     let out = Command::cargo_bin("acmlab")
         .expect("binary")
         .args([
@@ -107,6 +109,8 @@ fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
             "--dt",
             "0.004",
         ])
+        .arg("--json")
+        .arg(&json)
         .output()
         .expect("runs");
     assert!(out.status.success(), "{out:?}");
@@ -129,4 +133,41 @@ fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
         .unwrap_or_else(|| panic!("no energy line in\n{text}"));
     assert!(!energy.contains("of the work"), "{energy}");
     assert!(energy.contains("of the energy dissipated"), "{energy}");
+    // The JSON says the same: no ratio, no regime of a frequency.
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+    let s = &doc["summary_deg"];
+    assert!(
+        s["frequency_ratio"].is_null()
+            && s["regime"].is_null()
+            && s["excitation_frequency_hz"].is_null(),
+        "{s}"
+    );
+    // And a study's row: "step_response", no ratios.
+    let csv = dir.path().join("step.csv");
+    let out = Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args([
+            "study",
+            "--vary",
+            "excitation.voltage_amplitude_v=100",
+            "--waveform",
+            "step",
+        ])
+        .args(["--duration", "2", "--dt", "0.004", "--out"])
+        .arg(&csv)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{out:?}");
+    let table = std::fs::read_to_string(&csv).expect("csv");
+    let (header, row) = (
+        table.lines().next().expect("header"),
+        table.lines().nth(1).expect("row"),
+    );
+    let cell = |name: &str| -> String {
+        let i = header.split(',').position(|h| h == name).expect(name);
+        row.split(',').nth(i).expect("cell").to_string()
+    };
+    assert_eq!(cell("regime"), "step_response", "{table}");
+    assert_eq!(cell("r_operating"), "NaN", "{table}");
 }

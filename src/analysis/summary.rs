@@ -12,12 +12,14 @@ use crate::model::Waveform;
 /// What a response did, in the unit of the signal it was computed from.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct ResponseSummary {
-    /// Excitation frequency, Hz.
-    pub excitation_frequency_hz: f64,
-    /// Frequency ratio r = f_e/f0 (f0 identified from the free decay if possible, else the hint's).
-    pub frequency_ratio: f64,
-    /// Under- or over-critical.
-    pub regime: Regime,
+    /// Excitation frequency, Hz (None for a step, which has none).
+    pub excitation_frequency_hz: Option<f64>,
+    /// Frequency ratio r = f_e/f0 (f0 identified from the free decay if possible, else the
+    /// hint's); None for a step.
+    pub frequency_ratio: Option<f64>,
+    /// Under- or over-critical (None for a step: its response is the static gain and the free
+    /// oscillation).
+    pub regime: Option<Regime>,
     /// Mean of the response during the burst, after its transient (fitted).
     pub mean: f64,
     /// Amplitude of the forced harmonic at the excitation frequency (fitted); `None` for a step.
@@ -91,11 +93,12 @@ pub fn summarize(
         },
         None => (y.last().copied().unwrap_or(f64::NAN), None, None),
     };
-    let frequency_ratio = excitation.frequency_hz / f0;
+    let frequency = phasor.map(|_| excitation.frequency_hz);
+    let frequency_ratio = frequency.map(|f| f / f0);
     ResponseSummary {
-        excitation_frequency_hz: excitation.frequency_hz,
+        excitation_frequency_hz: frequency,
         frequency_ratio,
-        regime: Regime::of_ratio(frequency_ratio),
+        regime: frequency_ratio.map(Regime::of_ratio),
         mean,
         amplitude,
         phase_lag_deg,

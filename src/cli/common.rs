@@ -118,11 +118,17 @@ pub fn print_summary(
         Some((r, name)) if r != 0.0 => format!("  ({:.1} % of {name})", 100.0 * v / r),
         _ => String::new(),
     };
-    println!(
-        "against the free oscillation of this run: r = {:.3}, {}",
-        s.frequency_ratio,
-        s.regime.describe()
-    );
+    match (s.frequency_ratio, s.regime, &s.free_oscillation) {
+        (Some(r), Some(regime), _) => println!(
+            "against the free oscillation of this run: r = {r:.3}, {}",
+            regime.describe()
+        ),
+        (_, _, Some(f)) => println!(
+            "the free oscillation of this run: f_d = {:.4} Hz, ζ = {:.4}",
+            f.damped_frequency_hz, f.damping_ratio
+        ),
+        _ => println!("the record holds too little free oscillation to identify it"),
+    }
     println!(
         "mean opening       {:>10.4} {unit}{}",
         s.mean * scale,

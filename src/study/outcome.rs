@@ -309,7 +309,13 @@ pub fn run_preset(
         return Err("the run has no summary".into());
     };
     let residual = run.energy_residual_j();
-    let f = preset.excitation.frequency_hz;
+    // A step has no frequency: no ratios and no regime of one, "step_response" instead.
+    let step = preset.excitation.waveform == crate::model::Waveform::Step;
+    let f = if step {
+        f64::NAN
+    } else {
+        preset.excitation.frequency_hz
+    };
     let r_start = f / analogue.start.natural_frequency_hz;
     let r_operating = f / analogue.natural_frequency_hz;
     Ok(PointOutcome {
@@ -331,7 +337,11 @@ pub fn run_preset(
             run.error_estimate.map_or(f64::NAN, |e| e.max_deg),
             run.options.time_step_s,
         ],
-        regime: regime_name(Regime::of_ratio(r_operating)).to_string(),
+        regime: if step {
+            "step_response".to_string()
+        } else {
+            regime_name(Regime::of_ratio(r_operating)).to_string()
+        },
         status: "ok".into(),
         wall_time_s: 0.0,
     })
