@@ -105,7 +105,7 @@ fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
             "--voltage",
             "100",
             "--duration",
-            "2",
+            "5",
             "--dt",
             "0.004",
         ])

@@ -54,7 +54,12 @@ pub fn summarize(
     let n = t.len().min(y.len());
     let (t, y) = (&t[..n], &y[..n]);
     let t_last = t.last().copied().unwrap_or(0.0);
-    let end = excitation.end_time_s().unwrap_or(t_last).min(t_last);
+    // A step's whole record after its first instant is its free oscillation about the new
+    // equilibrium; a burst's begins at its end.
+    let end = match excitation.waveform {
+        Waveform::Step => 0.0,
+        _ => excitation.end_time_s().unwrap_or(t_last).min(t_last),
+    };
     let split = t.partition_point(|&ti| ti <= end);
     let hint_fd = mode_hint.damped_frequency_hz();
     // The drop right after the burst is the largest, most nonlinear swing: the fit starts at
