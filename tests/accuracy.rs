@@ -2,6 +2,8 @@
 //! against the error measured at a sixteenth of the chosen step, a tighter tolerance, a coarse
 //! forced step.
 
+mod common;
+
 use acmlab::bench::family::{Member, measure_over};
 use acmlab::model::{self, Override};
 
@@ -89,8 +91,7 @@ fn a_coarse_forced_step_reports_a_larger_estimate() {
         assert!(out.status.success(), "{out:?}");
         let text = String::from_utf8_lossy(&out.stdout);
         assert!(text.contains("error estimate of the flap angle"), "{text}");
-        let doc: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+        let doc = common::read_json(&json);
         assert!(doc["tolerance_deg"].is_null(), "--dt fixes the step");
         doc["error_estimate_rms_deg"].as_f64().expect("an estimate")
     };

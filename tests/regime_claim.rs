@@ -3,6 +3,8 @@
 //! the operating point (r ≈ 1.75), and it is the operating point's that decides the regime.
 //! Checked where a user reads it: `simulate`'s regime line and the window's.
 
+mod common;
+
 use acmlab::app::panels::controls_ui;
 use acmlab::app::state::LabState;
 use acmlab::model::Preset;
@@ -134,8 +136,7 @@ fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
     assert!(!energy.contains("of the work"), "{energy}");
     assert!(energy.contains("of the energy dissipated"), "{energy}");
     // The JSON says the same: no ratio, no regime of a frequency.
-    let doc: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+    let doc = common::read_json(&json);
     let s = &doc["summary_deg"];
     assert!(
         s["frequency_ratio"].is_null()

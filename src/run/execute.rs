@@ -11,8 +11,8 @@ use super::request::{AnalogueSource, Meter, RunRequest, steps_for};
 use super::{RunError, RunOutput};
 use crate::analysis::summarize;
 use crate::model::CellFidelity;
-use crate::sim::numerical_damping::{discrete_map, measure_free_decay};
-use crate::sim::{FlapAnalogue, SimOptions, Simulation};
+use crate::sim::numerical_damping::{NumericalDamping, discrete_map, measure_free_decay};
+use crate::sim::{FlapAnalogue, SimError, SimOptions, Simulation};
 
 /// Progress callbacks per run.
 const PROGRESS_UPDATES: u64 = 200;
@@ -46,17 +46,27 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         options,
         duration_s,
         settle: &settle,
-        summary,
-        analogue,
-        meter,
         snapshot_times_s: snapshot_times_s.clone(),
         cancel,
     };
+    let asked = Analyses {
+        summary,
+        analogue,
+        meter,
+    };
     let Some(tolerance) = tolerance_deg else {
-        return estimated_run(plan(options), error_estimate, &mut observer, &mut progress);
+        // The free-decay meter runs on the other core while the run steps.
+        let free_decay = (meter == Meter::FreeDecay).then(|| {
+            let p = preset.clone();
+            std::thread::spawn(move || measure_free_decay(&p, options))
+        });
+        let mut out = estimated_run(plan(options), error_estimate, &mut observer, &mut progress)?;
+        analyse(preset, &mut out, &asked, free_decay)?;
+        return Ok(out);
     };
     // Each attempt is a whole run with its estimate; the next step follows from the estimate
-    // with the scheme's effective order, on the output grid.
+    // with the scheme's effective order, on the output grid. The analyses asked for are made
+    // once, of the last attempt.
     let mut tried = Vec::new();
     let mut step = options.time_step_s;
     let mut wall_s = 0.0;
@@ -86,6 +96,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
                     met,
                     steps_tried_s: tried,
                 });
+                analyse(preset, &mut out, &asked, None)?;
                 return Ok(out);
             }
         }
@@ -181,17 +192,61 @@ fn estimated_run(
     })
 }
 
-/// What [`step_through`] runs: the request without its callbacks.
+/// What [`step_through`] runs: the request without its callbacks and analyses.
 struct StepPlan<'a> {
     preset: &'a crate::model::Preset,
     options: crate::sim::SimOptions,
     duration_s: f64,
     settle: &'a Option<super::Settle>,
+    snapshot_times_s: Vec<f64>,
+    cancel: Option<&'a std::sync::atomic::AtomicBool>,
+}
+
+/// The analyses a request asks of its (last) run.
+struct Analyses<'a> {
     summary: bool,
     analogue: AnalogueSource<'a>,
     meter: Meter,
-    snapshot_times_s: Vec<f64>,
-    cancel: Option<&'a std::sync::atomic::AtomicBool>,
+}
+
+/// Makes the analyses `asked` of the finished run `out` of `preset`: the meter (joining the
+/// free-decay meter's thread if one was started, else measuring at the run's step), the flap
+/// analogue and the response summary.
+fn analyse(
+    preset: &crate::model::Preset,
+    out: &mut RunOutput,
+    asked: &Analyses<'_>,
+    free_decay: Option<std::thread::JoinHandle<Result<NumericalDamping, SimError>>>,
+) -> Result<(), RunError> {
+    let options = out.options;
+    out.meter = match (asked.meter, free_decay) {
+        (_, Some(thread)) => Some(thread.join().unwrap_or_else(|_| {
+            Err(SimError::Internal(
+                "the damping meter thread panicked".into(),
+            ))
+        })),
+        (Meter::FreeDecay, None) => Some(measure_free_decay(preset, options)),
+        (Meter::Default, None) => match options.fidelity {
+            CellFidelity::Condensed => Some(discrete_map(preset, options)),
+            CellFidelity::Full => None,
+        },
+        (Meter::None, None) => None,
+    };
+    out.analogue = match (asked.analogue, asked.summary) {
+        (AnalogueSource::None, false) => None,
+        (AnalogueSource::Cached(cache), _) => Some(cache.get(preset, &out.excitation)?),
+        (AnalogueSource::Compute | AnalogueSource::None, _) => {
+            Some(FlapAnalogue::for_excitation(preset, &out.excitation)?)
+        }
+    };
+    out.summary = match (&out.analogue, asked.summary) {
+        (Some(a), true) => {
+            let (t, flap) = out.flap_curve();
+            Some(summarize(&t, &flap, &out.excitation, &a.oscillator()))
+        }
+        _ => None,
+    };
+    Ok(())
 }
 
 fn step_through(
@@ -204,17 +259,9 @@ fn step_through(
         options,
         duration_s,
         settle,
-        summary,
-        analogue,
-        meter,
         snapshot_times_s,
         cancel,
     } = plan;
-    // The free-decay meter runs on the other core while the run steps.
-    let free_decay = (meter == Meter::FreeDecay).then(|| {
-        let p = preset.clone();
-        std::thread::spawn(move || measure_free_decay(&p, options))
-    });
     let built = Instant::now();
     let mut sim = Simulation::with_options(preset, options).map_err(RunError::Start)?;
     let settled_flap_rad = match settle {
@@ -262,36 +309,8 @@ fn step_through(
     }
     let wall_s = wall.elapsed().as_secs_f64();
 
-    let meter = match (meter, free_decay) {
-        (_, Some(thread)) => Some(thread.join().unwrap_or_else(|_| {
-            Err(crate::sim::SimError::Internal(
-                "the damping meter thread panicked".into(),
-            ))
-        })),
-        (Meter::Default, None) => match options.fidelity {
-            CellFidelity::Condensed => Some(discrete_map(preset, options)),
-            CellFidelity::Full => None,
-        },
-        _ => None,
-    };
-    let analogue = match (analogue, summary) {
-        (AnalogueSource::None, false) => None,
-        (AnalogueSource::Cached(cache), _) => Some(cache.get(preset, sim.excitation())?),
-        (AnalogueSource::Compute | AnalogueSource::None, _) => {
-            Some(FlapAnalogue::for_excitation(preset, sim.excitation())?)
-        }
-    };
     let (beta_per_joint, gamma_per_joint) = sim.effective_scheme();
     let energies = sim.energies();
-    let summary = match (&analogue, summary) {
-        (Some(a), true) => {
-            let rec = sim.recorder();
-            let t = rec.series("t_s").unwrap_or_default();
-            let flap = rec.series("flap_deg").unwrap_or_default();
-            Some(summarize(&t, &flap, sim.excitation(), &a.oscillator()))
-        }
-        _ => None,
-    };
     Ok(RunOutput {
         error_estimate: None,
         tolerance: None,
@@ -299,9 +318,9 @@ fn step_through(
         duration_s,
         steps: done,
         snapshots,
-        summary,
-        analogue,
-        meter,
+        summary: None,
+        analogue: None,
+        meter: None,
         energies,
         initial_mechanical_j: sim.initial_mechanical_energy_j(),
         equilibrium_flap_rad: sim.equilibrium_flap_angle_rad(),
