@@ -349,6 +349,10 @@ fn simulate_rejects_bad_input_with_exit_2_and_no_file() {
     let csv = dir.path().join("s.csv");
     for (args, needle) in [
         (
+            vec!["--tolerance", "5"],
+            "simulation.tolerance_deg (--tolerance) = 5: must be within 0.0001 … 1 °",
+        ),
+        (
             vec!["--frequency", "nan"],
             "excitation.frequency_hz (--frequency) = NaN",
         ),

@@ -37,12 +37,13 @@ pub struct ExcitationArgs {
 }
 
 /// Flags that stand for preset keys, so messages can name what the user typed.
-const FLAG_OF_KEY: [(&str, &str); 5] = [
+const FLAG_OF_KEY: [(&str, &str); 6] = [
     ("excitation.frequency_hz", "--frequency"),
     ("excitation.cycles", "--cycles"),
     ("excitation.voltage_amplitude_v", "--voltage"),
     ("excitation.chirp_end_frequency_hz", "--chirp-to"),
     ("simulation.time_step_s", "--dt"),
+    ("simulation.tolerance_deg", "--tolerance"),
 ];
 
 impl ExcitationArgs {
