@@ -19,6 +19,7 @@
 //! - [`sweep`], [`study`]: many runs — a frequency sweep; design studies over any preset keys
 //!   (grid, Latin hypercube, Sobol, Morris screening), sharded and merged; [`fit`]: preset keys
 //!   calibrated to a measured flap curve, with uncertainties.
+//! - [`still`]: one rendered frame of a run at a simulated time (`render --still`, Python).
 //! - [`app`]: the eframe window: panels, plots and the simulation worker.
 
 pub mod analysis;
@@ -34,6 +35,7 @@ pub mod model;
 pub mod render;
 pub mod run;
 pub mod sim;
+pub mod still;
 pub mod study;
 pub mod sweep;
 pub mod view;

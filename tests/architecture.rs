@@ -124,6 +124,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         ("fit", with(&many, &["study"])),
         ("bench", with(&many, &["sweep", "study"])),
         ("lessons", with(&many, &[])),
+        ("still", with(&many, &[])),
         (
             "app",
             with(&many, &["sweep", "study", "fit", "lessons", "bench"]),

@@ -199,6 +199,66 @@ fn parse_rows(
     Ok(out)
 }
 
+impl Measured {
+    /// A measurement from arrays of times (s) and angles (°) as a notebook holds them, by the
+    /// rules of a file: equal lengths, finite increasing times, angles finite or NaN (a lost
+    /// marker, masked), at least 4 angles and at most [`MAX_MEASURED_ROWS`] rows; `origin`
+    /// names it in messages and sample `i` is reported as row `i`.
+    pub fn from_arrays(
+        t_s: &[f64],
+        angle_deg: &[f64],
+        origin: &str,
+    ) -> Result<Self, MeasuredError> {
+        let data = |message: String| MeasuredError::Data {
+            path: origin.to_string(),
+            message,
+        };
+        if t_s.len() != angle_deg.len() {
+            return Err(data(format!(
+                "{} times but {} angles: the two arrays must be equally long",
+                t_s.len(),
+                angle_deg.len()
+            )));
+        }
+        if t_s.len() > MAX_MEASURED_ROWS {
+            return Err(data(format!(
+                "more than {MAX_MEASURED_ROWS} data rows, the limit of a measurement: resample it or cut it to the burst"
+            )));
+        }
+        for (i, (&t, &a)) in t_s.iter().zip(angle_deg).enumerate() {
+            let row = |message: String| MeasuredError::Line {
+                path: origin.to_string(),
+                line: i,
+                message,
+            };
+            if !t.is_finite() {
+                return Err(row(format!("time {t} s is not a finite number")));
+            }
+            if a.is_infinite() {
+                return Err(row(format!(
+                    "angle {a}° is not finite (NaN marks a lost sample)"
+                )));
+            }
+            if i > 0 && t <= t_s[i - 1] {
+                return Err(row(format!(
+                    "time {t} s does not increase (previous {} s)",
+                    t_s[i - 1]
+                )));
+            }
+        }
+        let n = angle_deg.iter().filter(|a| a.is_finite()).count();
+        if n < 4 {
+            return Err(data(format!(
+                "only {n} data rows with an angle; need at least 4"
+            )));
+        }
+        Ok(Self {
+            t_s: t_s.to_vec(),
+            angle_deg: angle_deg.to_vec(),
+        })
+    }
+}
+
 /// Reads a measurement file.
 pub fn load_measured(path: &Path) -> Result<Measured, MeasuredError> {
     let origin = path.display().to_string();

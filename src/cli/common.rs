@@ -80,20 +80,7 @@ pub fn load_preset(preset: &PresetArgs, extra: &[Override]) -> anyhow::Result<Pr
 }
 
 fn annotate(e: ModelError) -> ModelError {
-    match e {
-        ModelError::Invalid(problems) => ModelError::Invalid(
-            problems
-                .into_iter()
-                .map(|mut p| {
-                    if let Some((_, flag)) = FLAG_OF_KEY.iter().find(|(k, _)| *k == p.field) {
-                        p.field = format!("{} ({flag})", p.field);
-                    }
-                    p
-                })
-                .collect(),
-        ),
-        other => other,
-    }
+    e.naming(&FLAG_OF_KEY)
 }
 
 /// Whether an error comes from the user's input (exit code 2).

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use acmlab::analysis::measured::load_measured;
-use acmlab::fit::{FitReport, FitSpec, FittedValue, FreeKey, Loss, Nuisance, fit};
+use acmlab::fit::{FitReport, FitSpec, FittedValue, Loss, fit};
 use anyhow::anyhow;
 
 use super::InputError;
@@ -77,6 +77,14 @@ fn input(e: impl std::fmt::Display) -> anyhow::Error {
     InputError(anyhow!("{e}")).into()
 }
 
+/// A fit's error for the command line: its input's are the user's (exit 2).
+fn fit_error(e: acmlab::fit::FitError) -> anyhow::Error {
+    match e {
+        acmlab::fit::FitError::Input(m) => input(m),
+        acmlab::fit::FitError::Failed(m) => anyhow!("{m}"),
+    }
+}
+
 /// A `--measured` or `--validate` argument: the file and its `K=V` pairs.
 fn split_recording_arg(text: &str) -> (PathBuf, Vec<(String, String)>) {
     // A file whose own name has an @ is taken whole.
@@ -144,28 +152,13 @@ fn recording(
             }
         }
     }
-    let preset = base
-        .preset_at(&[], &[])
-        .map_err(|e| input(format!("{flag} {text}: {e}")))?;
     let label = path.file_name().map_or_else(
         || path.display().to_string(),
         |n| n.to_string_lossy().into_owned(),
     );
-    let time_shift_s = match shift {
-        Some(s) => Nuisance::Fixed(s),
-        None => Nuisance::Free(acmlab::fit::initial_time_shift(&preset, &base, &measured)),
-    };
-    let angle_offset_deg = offset.map_or(Nuisance::Free(0.0), Nuisance::Fixed);
-    Ok((
-        acmlab::fit::Recording {
-            label,
-            base,
-            measured,
-            time_shift_s,
-            angle_offset_deg,
-        },
-        path,
-    ))
+    let recording = acmlab::fit::setup::recording(&label, base, measured, shift, offset)
+        .map_err(|e| input(format!("{flag} {text}: {e}")))?;
+    Ok((recording, path))
 }
 
 pub fn run(args: FitArgs) -> anyhow::Result<()> {
@@ -198,39 +191,18 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     let (base, preset) = args
         .numerics
         .study_base(&args.preset, &args.excitation, None)?;
-    let table: toml::Table = preset
-        .to_toml_string()
-        .parse()
-        .map_err(|e| anyhow!("the preset does not serialise: {e}"))?;
-    let mut keys = Vec::new();
-    for key in &args.free {
-        let start = acmlab::fit::numeric_value(&table, key).ok_or_else(|| {
-            input(format!(
-                "--free {key}: not a numeric preset key (see acmlab params)"
-            ))
-        })?;
-        keys.push(FreeKey::around(key, start));
-    }
+    let mut bounds = Vec::new();
     for b in &args.bounds {
         let (key, range) = b
             .split_once('=')
             .ok_or_else(|| input(format!("--bounds {b}: expected KEY=LO:HI")))?;
-        let k = keys
-            .iter_mut()
-            .find(|k| k.key == key)
-            .ok_or_else(|| input(format!("--bounds {key}: not one of the --free keys")))?;
         let (lo, hi) = range
             .split_once(':')
             .and_then(|(l, h)| Some((l.trim().parse::<f64>().ok()?, h.trim().parse::<f64>().ok()?)))
             .ok_or_else(|| input(format!("--bounds {b}: expected KEY=LO:HI with numbers")))?;
-        if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) || !(lo..=hi).contains(&k.start) {
-            return Err(input(format!(
-                "--bounds {b}: LO < HI must hold the start value {}",
-                k.start
-            )));
-        }
-        (k.lower, k.upper) = (lo, hi);
+        bounds.push((key.to_string(), lo, hi));
     }
+    let keys = acmlab::fit::setup::free_keys(&preset, &args.free, &bounds).map_err(fit_error)?;
     let held = (args.time_shift, args.angle_offset);
     let mut recordings = Vec::new();
     let mut paths = Vec::new();
@@ -273,10 +245,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let report = with_progress(&runs, || fit(&spec)).map_err(|e| match e {
-        acmlab::fit::FitError::Input(m) => input(m),
-        acmlab::fit::FitError::Failed(m) => anyhow!("{m}"),
-    })?;
+    let report = with_progress(&runs, || fit(&spec)).map_err(fit_error)?;
     print_report(&report);
     let mut validations = Vec::new();
     for (holdout, _) in &holdouts {

@@ -6,9 +6,9 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use acmlab::io::AtomicFile;
-use acmlab::render::{Camera, CameraPreset, offscreen::MAX_SIDE};
+use acmlab::render::{Camera, CameraPreset};
 use acmlab::run::{RunRequest, steps_for};
-use acmlab::sim::Simulation;
+use acmlab::still::{StillError, StillView, render_still};
 use acmlab::view::{FrameRenderer, LayerColoring, Overlays};
 
 use acmlab::view::frame_sinks::{FrameSinks, which_ffmpeg, write_png};
@@ -65,35 +65,31 @@ pub struct ViewArgs {
 impl ViewArgs {
     /// Checks sizes and factors; the overlays they ask for.
     pub fn overlays(&self) -> anyhow::Result<Overlays> {
-        for (flag, v) in [("--width", self.width), ("--height", self.height)] {
-            if !(16..=MAX_SIDE).contains(&v) {
-                return Err(
-                    InputError(anyhow!("{flag} = {v}: must be within 16 … {MAX_SIDE} px")).into(),
-                );
-            }
-        }
-        if u64::from(self.width) * u64::from(self.height) > 4096 * 4096 {
-            return Err(InputError(anyhow!(
-                "{}×{} px is more than 4096×4096 px",
-                self.width,
-                self.height
-            ))
-            .into());
-        }
-        check_range("--exaggeration", f64::from(self.exaggeration), 1.0, 1e5, "")?;
-        if !matches!(self.msaa, 1 | 2 | 4 | 8) {
-            return Err(InputError(anyhow!("--msaa = {}: allowed 1, 2, 4, 8", self.msaa)).into());
-        }
-        Ok(Overlays {
-            springs: self.springs,
-            layer_coloring: match self.coloring {
-                Coloring::Material => LayerColoring::Material,
-                Coloring::Voltage => LayerColoring::Voltage,
-                Coloring::Strain => LayerColoring::Strain,
+        Ok(self.still_view()?.overlays)
+    }
+
+    /// The still's settings, checked.
+    pub fn still_view(&self) -> anyhow::Result<StillView> {
+        let view = StillView {
+            width: self.width,
+            height: self.height,
+            camera: self.camera,
+            msaa: self.msaa,
+            overlays: Overlays {
+                springs: self.springs,
+                layer_coloring: match self.coloring {
+                    Coloring::Material => LayerColoring::Material,
+                    Coloring::Voltage => LayerColoring::Voltage,
+                    Coloring::Strain => LayerColoring::Strain,
+                },
+                trace: self.trace,
+                exaggeration: self.exaggeration,
             },
-            trace: self.trace,
-            exaggeration: self.exaggeration,
-        })
+            hud: !self.no_hud,
+        };
+        view.check(["--width", "--height", "--msaa", "--exaggeration"])
+            .map_err(|e| InputError(anyhow!("{e}")))?;
+        Ok(view)
     }
 }
 
@@ -198,49 +194,21 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         check_range("--still", t, 0.0, 3600.0, "s")?;
         let file = AtomicFile::create(&out)?; // fail early on an unwritable path
         drop(file);
-        // The flap's trace: its angle after every step up to the still.
-        let mut trace = Vec::new();
-        let mut observe = |steps: u64, sim: &Simulation| {
-            if steps == 0 {
-                trace.clear(); // a tolerance's next attempt
-            } else {
-                trace.push(sim.flap_angle_rad());
-            }
-        };
-        let mut run = RunRequest::new(&preset, options, t)
-            .preset_tolerance()
-            .snapshots_at(vec![t])
-            .observe(&mut observe)
-            .run()
-            .map_err(super::common::run_error)?;
-        let snap = run
-            .snapshots
-            .pop()
-            .ok_or_else(|| anyhow!("no snapshot at t = {t} s"))?;
-        let keep = trace.len().saturating_sub(2000);
-        let trace: Vec<f64> = trace[keep..].iter().step_by(20).copied().collect();
-        let mut frames = FrameRenderer::new(args.view.width, args.view.height, args.view.msaa)?;
-        eprintln!(
-            "rendering on {} ({}× MSAA)",
-            frames.gpu.adapter_name(),
-            frames.sample_count()
-        );
-        let img = frames.frame(
-            &preset,
-            &run.layout,
-            &snap,
-            &trace,
-            &camera,
-            &overlays,
-            !args.view.no_hud,
+        let still = render_still(&preset, options, t, &args.view.still_view()?, None).map_err(
+            |e| match e {
+                StillError::Run(e) => super::common::run_error(e),
+                other => anyhow::Error::new(other),
+            },
         )?;
+        eprintln!("rendered on {} ({}× MSAA)", still.adapter, still.msaa);
+        let img = still.image;
         write_png(&out, &img)?;
         println!(
             "wrote {} ({}×{}, t = {t} s, φ = {:.2}°)",
             out.display(),
             img.width(),
             img.height(),
-            snap.flap_angle_rad.to_degrees()
+            still.flap_deg
         );
         return Ok(());
     }

@@ -209,17 +209,11 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         bar.set_length(total);
         bar.set(done)
     };
-    let mut request = RunRequest::new(&preset, options, duration);
-    if !args.no_estimate {
-        request = request.preset_tolerance();
+    let mut request = RunRequest::simulate(&preset, options, duration, !args.no_estimate);
+    if args.free_decay_meter {
+        request = request.meter(Meter::FreeDecay);
     }
     let run = request
-        .summary()
-        .meter(if args.free_decay_meter {
-            Meter::FreeDecay
-        } else {
-            Meter::Default
-        })
         .progress(&mut progress)
         .run()
         .map_err(super::common::run_error)?;

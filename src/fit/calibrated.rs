@@ -32,6 +32,17 @@ pub fn calibrated_preset(
         })
         .collect();
     let names: Vec<String> = measured.iter().map(|p| p.display().to_string()).collect();
+    calibrated_preset_from(preset, r, &sources, &names)
+}
+
+/// As [`calibrated_preset`] for recordings that are not files (a notebook's arrays): each
+/// recording's `sources` line for the heading and its short `names` for the tags.
+pub fn calibrated_preset_from(
+    preset: &Preset,
+    r: &FitReport,
+    sources: &[String],
+    names: &[String],
+) -> Result<String, FitError> {
     let mut p = preset.clone();
     let mut table: toml::Table = p
         .to_toml_string()

@@ -9,10 +9,11 @@
 pub mod calibrated;
 pub mod problem;
 pub mod report;
+pub mod setup;
 pub mod solve;
 pub mod spec;
 
-pub use calibrated::calibrated_preset;
+pub use calibrated::{calibrated_preset, calibrated_preset_from};
 pub use report::{FitReport, FittedValue, RecordingFit};
 pub use solve::{Validation, fit, validate};
 pub use spec::{

@@ -248,9 +248,11 @@ fn run(spec: &FitSpec, recording: usize, values: &[f64], duration_s: f64) -> Opt
         p.fetch_add(1, Ordering::Relaxed);
     }
     let (preset, options) = model_of(spec, recording, values)?;
-    let run = crate::run::RunRequest::new(&preset, options, duration_s)
-        .run()
-        .ok()?;
+    let mut request = crate::run::RunRequest::new(&preset, options, duration_s);
+    if let Some(flag) = &spec.cancel {
+        request = request.cancel(flag);
+    }
+    let run = request.run().ok()?;
     Some(Curve {
         t_s: run.series("t_s")?,
         flap_deg: run.series("flap_deg")?,

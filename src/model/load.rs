@@ -41,6 +41,9 @@ pub enum ModelError {
     /// Values outside their allowed ranges.
     #[error("{}", join_lines(.0))]
     Invalid(Vec<Problem>),
+    /// A dotted key (`table.key`) the schema does not have.
+    #[error("{0}: unknown key (a typo? see assets/demonstrator.toml for the schema)")]
+    UnknownKey(String),
 }
 
 fn join_lines<T: std::fmt::Display>(items: &[T]) -> String {
@@ -55,6 +58,35 @@ impl ModelError {
     /// One line per problem, for printing.
     pub fn lines(&self) -> Vec<String> {
         self.to_string().lines().map(str::to_string).collect()
+    }
+
+    /// Whether the error is only about keys or tables the schema does not have (a typo).
+    pub fn is_unknown_key(&self) -> bool {
+        match self {
+            ModelError::UnknownKey(_) => true,
+            ModelError::Override { message, .. } => message.starts_with("unknown table"),
+            ModelError::Schema(lines) => lines.iter().all(|l| l.contains("unknown key")),
+            _ => false,
+        }
+    }
+
+    /// The error with each field that one of `names` lists (key, what the user typed for it)
+    /// followed by that name in brackets: `excitation.frequency_hz (--frequency) = 0: …`.
+    pub fn naming(self, names: &[(&str, &str)]) -> ModelError {
+        match self {
+            ModelError::Invalid(problems) => ModelError::Invalid(
+                problems
+                    .into_iter()
+                    .map(|mut p| {
+                        if let Some((_, name)) = names.iter().find(|(k, _)| *k == p.field) {
+                            p.field = format!("{} ({name})", p.field);
+                        }
+                        p
+                    })
+                    .collect(),
+            ),
+            other => other,
+        }
     }
 }
 
@@ -282,7 +314,7 @@ pub fn apply_override(doc: &mut toml::Table, arg: &str) -> Result<(), ModelError
 }
 
 /// The tables of the schema itself (the default preset serialised once), plus the optional ones.
-fn known_tables() -> &'static [String] {
+pub(super) fn known_tables() -> &'static [String] {
     static TABLES: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
     TABLES.get_or_init(|| {
         let schema = toml::Table::try_from(Preset::demonstrator()).unwrap_or_default();

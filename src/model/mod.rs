@@ -3,12 +3,14 @@
 //! Knows nothing of physics engines or graphics.
 
 pub mod derived;
+pub mod keys;
 pub mod load;
 pub mod named_enum;
 pub mod params;
 pub mod validate;
 
 pub use derived::{Derived, Element, Table2};
+pub use keys::KeyChange;
 pub use load::{ModelError, Override, load, load_file, load_with};
 pub use params::*;
 pub use validate::{MFC_VOLTAGE_RANGE_V, Problem, validate};

@@ -195,6 +195,25 @@ impl<'a> RunRequest<'a> {
         self
     }
 
+    /// What `acmlab simulate` (and the Python package's `simulate`) asks of a run: the step
+    /// chosen by the preset's tolerance (with `estimate`; else the options' step without an
+    /// estimate), the summary with the flap analogue, and the shipped numerical-damping meter.
+    pub fn simulate(
+        preset: &'a Preset,
+        options: SimOptions,
+        duration_s: f64,
+        estimate: bool,
+    ) -> Self {
+        let request = Self::new(preset, options, duration_s)
+            .summary()
+            .meter(Meter::Default);
+        if estimate {
+            request.preset_tolerance()
+        } else {
+            request
+        }
+    }
+
     /// The options the run steps with.
     pub fn options(&self) -> &SimOptions {
         &self.options

@@ -13,6 +13,7 @@ pub mod outcome;
 pub mod parquet_table;
 pub mod rows;
 pub mod runner;
+pub mod session;
 pub mod shard;
 pub mod table;
 pub mod whole;

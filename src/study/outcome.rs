@@ -86,6 +86,9 @@ pub struct StudyBase {
     pub duration_s: Option<f64>,
     /// Write each run's time series to `point_NNNNNN.csv` in this folder.
     pub keep_series: Option<PathBuf>,
+    /// Stops the point running when raised (its outcome is then "failed: … cancelled", which
+    /// the study does not write).
+    pub cancel: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
     /// The base preset's own text, for a base that is not a file (the window's preset).
     base_text: Option<String>,
     key_types: BTreeMap<String, KeyType>,
@@ -137,12 +140,39 @@ impl StudyBase {
                 gamma,
                 duration_s,
                 keep_series: None,
+                cancel: None,
                 base_text: None,
                 key_types: types,
                 analogues: AnalogueCache::default(),
             },
             base,
         ))
+    }
+
+    /// The base of a study on preset text (a notebook's preset, `origin` naming it in
+    /// messages) with `set` texts, typed overrides, β, γ and the duration, as [`StudyBase::new`].
+    pub fn from_text(
+        text: &str,
+        origin: &str,
+        set: Vec<String>,
+        typed: Vec<Override>,
+        beta: Option<f64>,
+        gamma: Option<f64>,
+        duration_s: Option<f64>,
+    ) -> Result<(Self, Preset), ModelError> {
+        let base = model::load::from_text_with(text, origin, &set, &typed)?;
+        let mut b = Self::of_preset(&model::load::from_text_with(text, origin, &[], &[])?);
+        b.set = set;
+        b.typed = typed;
+        b.beta = beta;
+        b.gamma = gamma;
+        b.duration_s = duration_s;
+        let mut types = BTreeMap::new();
+        if let Ok(table) = base.to_toml_string().parse::<toml::Table>() {
+            key_types(&table, "", &mut types);
+        }
+        b.key_types = types;
+        Ok((b, base))
     }
 
     /// The base of runs of an in-memory `preset` (the window's), with nothing else set.
@@ -160,6 +190,7 @@ impl StudyBase {
             gamma: None,
             duration_s: None,
             keep_series: None,
+            cancel: None,
             base_text: Some(text),
             key_types: types,
             analogues: AnalogueCache::default(),
@@ -262,6 +293,7 @@ impl StudyBase {
             self.duration_of(&preset),
             series.as_deref(),
             &self.analogues,
+            self.cancel.as_deref(),
         ) {
             Ok(mut o) => {
                 o.wall_time_s = started.elapsed().as_secs_f64();
@@ -293,13 +325,16 @@ pub fn run_preset(
     duration_s: f64,
     series: Option<&std::path::Path>,
     analogues: &AnalogueCache,
+    cancel: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<PointOutcome, String> {
-    let run = RunRequest::new(preset, options, duration_s)
+    let mut request = RunRequest::new(preset, options, duration_s)
         .preset_tolerance()
         .summary()
-        .analogue(AnalogueSource::Cached(analogues))
-        .run()
-        .map_err(|e| e.to_string())?;
+        .analogue(AnalogueSource::Cached(analogues));
+    if let Some(flag) = cancel {
+        request = request.cancel(flag);
+    }
+    let run = request.run().map_err(|e| e.to_string())?;
     if let Some(path) = series {
         crate::io::AtomicFile::create(path)
             .and_then(|f| run.table.save_csv(f))

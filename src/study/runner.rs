@@ -12,7 +12,9 @@ use super::outcome::{PointOutcome, StudyBase};
 
 /// Runs the points `indices` (ascending) of `plan` on `jobs` threads; `emit(i, outcome)` is
 /// called in index order from this thread (it may write a file; an error stops the study after
-/// the runs in flight); `progress(done, total)` after each run.
+/// the runs in flight); `progress(done, total)` after each run. Once `base.cancel` is raised no
+/// point starts and nothing more is emitted (the runs in flight stop at their next step), so
+/// what was emitted stays a complete prefix; the caller tells a cancelled study by the flag.
 pub fn run_points<E>(
     base: &StudyBase,
     factors: &[Factor],
@@ -22,6 +24,11 @@ pub fn run_points<E>(
     mut emit: impl FnMut(usize, PointOutcome) -> Result<(), E>,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<(), E> {
+    let cancelled = || {
+        base.cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
+    };
     let next = AtomicUsize::new(0);
     let stop = std::sync::atomic::AtomicBool::new(false);
     let total = indices.len();
@@ -31,7 +38,7 @@ pub fn run_points<E>(
             let tx = tx.clone();
             let (next, stop) = (&next, &stop);
             scope.spawn(move || {
-                while !stop.load(Ordering::Relaxed) {
+                while !stop.load(Ordering::Relaxed) && !cancelled() {
                     let position = next.fetch_add(1, Ordering::SeqCst);
                     let Some(&i) = indices.get(position) else {
                         break;
@@ -51,7 +58,10 @@ pub fn run_points<E>(
         for (position, outcome) in rx {
             waiting.insert(position, outcome);
             while let Some(o) = waiting.remove(&turn) {
-                if result.is_ok() {
+                if cancelled() {
+                    stop.store(true, Ordering::Relaxed);
+                }
+                if result.is_ok() && !stop.load(Ordering::Relaxed) {
                     result = emit(indices[turn], o);
                     if result.is_err() {
                         stop.store(true, Ordering::Relaxed);

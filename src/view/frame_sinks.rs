@@ -46,11 +46,11 @@ pub struct FrameSinks {
     mp4: Option<(SyncSender<image::RgbaImage>, Worker)>,
 }
 
-/// Writes `img` as a PNG atomically.
-pub fn write_png(path: &Path, img: &image::RgbaImage) -> Result<(), SinkError> {
-    let mut file = AtomicFile::create(path)?;
+/// `img` encoded as a PNG (fast compression, adaptive filters): the bytes [`write_png`] writes.
+pub fn png_bytes(img: &image::RgbaImage) -> Result<Vec<u8>, SinkError> {
+    let mut out = Vec::new();
     let encoder = image::codecs::png::PngEncoder::new_with_quality(
-        &mut file,
+        &mut out,
         image::codecs::png::CompressionType::Fast,
         image::codecs::png::FilterType::Adaptive,
     );
@@ -61,8 +61,14 @@ pub fn write_png(path: &Path, img: &image::RgbaImage) -> Result<(), SinkError> {
         img.height(),
         image::ExtendedColorType::Rgba8,
     )
-    .map_err(|e| failed(&format!("cannot encode {}", path.display()), e))?;
-    file.commit()?;
+    .map_err(|e| failed("cannot encode a PNG", e))?;
+    Ok(out)
+}
+
+/// Writes `img` as a PNG atomically.
+pub fn write_png(path: &Path, img: &image::RgbaImage) -> Result<(), SinkError> {
+    let bytes = png_bytes(img)?;
+    AtomicFile::create(path)?.write_all_and_commit(&bytes)?;
     Ok(())
 }
 

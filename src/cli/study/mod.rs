@@ -1,13 +1,12 @@
 //! `acmlab study`: design studies over preset keys (grid, Latin hypercube, Sobol sampling,
 //! Morris screening) on all cores, in shards across machines, resumable; `acmlab study merge`
 //! joins the shards. The work is in `acmlab::study`; these files read flags and write files:
-//! `run` (a study or a shard), `spec_file` (a study TOML), `progress`, `whole` (what a
+//! `run` (a study or a shard), `progress`, `whole` (what a
 //! complete study writes: the Morris table and the chart), `merge`.
 
 mod merge;
 mod progress;
 mod run;
-mod spec_file;
 
 use anyhow::anyhow;
 

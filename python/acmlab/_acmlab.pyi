@@ -1,0 +1,103 @@
+"""The native module of acmlab: conversions between Python and the acmlab library."""
+
+import os
+from typing import Any, Callable, ClassVar, Iterator, Mapping, Sequence, final
+
+_Progress = Callable[[int, int | None], Any] | None
+
+__version__: str
+__all__ = ["Preset", "__version__", "fit", "modes", "render", "simulate", "study", "sweep"]
+
+@final
+class Preset:
+    """A parameter set of the mechanism (the default demonstrator unless loaded), validated."""
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]
+    def __new__(cls) -> Preset: ...
+    @staticmethod
+    def load(path: str | os.PathLike[str]) -> Preset: ...
+    @staticmethod
+    def from_toml(text: str) -> Preset: ...
+    def to_toml(self) -> str: ...
+    def save(self, path: str | os.PathLike[str]) -> None: ...
+    def keys(self) -> list[str]: ...
+    def items(self) -> list[tuple[str, Any]]: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def __getitem__(self, key: str, /) -> Any: ...
+    def __setitem__(self, key: str, value: Any, /) -> None: ...
+    def __delitem__(self, key: str, /) -> None: ...
+    def __contains__(self, key: str, /) -> bool: ...
+    def __len__(self) -> int: ...
+    def __iter__(self) -> Iterator[str]: ...
+    def update(self, values: Mapping[str, Any] | None = None, **more: Any) -> None: ...
+    def copy(self) -> Preset: ...
+    def __copy__(self) -> Preset: ...
+    def __deepcopy__(self, _memo: Any) -> Preset: ...
+    def __eq__(self, other: object, /) -> bool: ...
+    def __reduce__(self) -> tuple[Any, tuple[str]]: ...
+
+def simulate(
+    preset: Preset | None = None,
+    base: Mapping[str, Any] | None = None,
+    estimate: bool = True,
+    progress: _Progress = None,
+) -> dict[str, Any]: ...
+def study(
+    vary: Sequence[str],
+    preset: Preset | None = None,
+    base: Mapping[str, Any] | None = None,
+    sample: str | None = None,
+    method: str | None = None,
+    seed: int | None = None,
+    jobs: int | None = None,
+    out: str | None = None,
+    resume: bool = False,
+    plot: str | None = None,
+    chart_output: str | None = None,
+    progress: _Progress = None,
+) -> dict[str, Any]: ...
+def sweep(
+    preset: Preset | None = None,
+    base: Mapping[str, Any] | None = None,
+    start: float = 0.1,
+    stop: float = 20.0,
+    points: int = 40,
+    decay: float = 4.0,
+    jobs: int | None = None,
+    progress: _Progress = None,
+) -> dict[str, Any]: ...
+def fit(
+    measured: str | tuple[Any, Any, str],
+    free: Sequence[str],
+    preset: Preset | None = None,
+    base: Mapping[str, Any] | None = None,
+    bounds: Sequence[tuple[str, float, float]] | None = None,
+    time_shift: float | None = None,
+    angle_offset: float | None = None,
+    starts: int = 1,
+    seed: int = 1,
+    huber: float | None = None,
+    fd_step: float = 0.001,
+    patience: int = 30,
+    jobs: int | None = None,
+    progress: _Progress = None,
+) -> dict[str, Any]: ...
+def modes(
+    preset: Preset | None = None,
+    held_voltage: float | None = None,
+    base: Mapping[str, Any] | None = None,
+) -> str: ...
+def render(
+    time: float,
+    preset: Preset | None = None,
+    base: Mapping[str, Any] | None = None,
+    width: int = 1280,
+    height: int = 720,
+    camera: str = "front",
+    msaa: int = 4,
+    springs: bool = False,
+    coloring: str = "material",
+    trace: bool = False,
+    exaggeration: float = 1.0,
+    hud: bool = True,
+) -> dict[str, Any]: ...

@@ -1,0 +1,31 @@
+//! The Python package's native module `acmlab._acmlab`: conversions between Python and the
+//! acmlab library, nothing else — every run goes through the library's run, study, fit,
+//! modes and still layers (`tests/architecture.rs` forbids a stepping loop here). The
+//! Python side (`python/acmlab/__init__.py`) wraps the results in `Run`, `FitResult`,
+//! `Image` and pandas tables.
+
+mod base;
+mod detached;
+mod errors;
+mod fit;
+mod modes;
+mod preset;
+mod render;
+mod simulate;
+mod study;
+mod values;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _acmlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_class::<preset::Preset>()?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(study::study, m)?)?;
+    m.add_function(wrap_pyfunction!(study::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
+    m.add_function(wrap_pyfunction!(modes::modes, m)?)?;
+    m.add_function(wrap_pyfunction!(render::render, m)?)?;
+    Ok(())
+}

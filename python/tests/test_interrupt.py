@@ -1,0 +1,47 @@
+"""Ctrl-C stops a study (KeyboardInterrupt, before it finishes) and leaves its partial file
+resumable, as from the CLI."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+import time
+
+import pandas as pd
+import pytest
+
+import acmlab
+
+VARY = {"excitation.frequency_hz": "0.5:2:log:6"}
+BASE = dict(cycles=2, voltage=600.0, duration=3.0, jobs=1)
+
+
+def test_sigint_stops_a_study_which_then_resumes(tmp_path):
+    out = tmp_path / "s.csv"
+    partial = tmp_path / "s.csv.partial"
+
+    def interrupt_after_the_first_row() -> None:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline:
+            if partial.exists() and len(partial.read_text().splitlines()) >= 2:
+                os.kill(os.getpid(), signal.SIGINT)
+                return
+            time.sleep(0.01)
+
+    watcher = threading.Thread(target=interrupt_after_the_first_row, daemon=True)
+    watcher.start()
+    started = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        acmlab.study(VARY, out=out, **BASE)
+    watcher.join()
+    assert not out.exists(), "the study finished before the interrupt"
+    rows = len(partial.read_text().splitlines()) - 1
+    assert 1 <= rows < 6, rows
+    resumed = acmlab.study(VARY, out=out, resume=True, **BASE)
+    whole = acmlab.study(VARY, **BASE)
+    pd.testing.assert_frame_equal(
+        resumed.drop(columns="wall_time_s"), whole.drop(columns="wall_time_s"), check_exact=True
+    )
+    assert out.exists() and not partial.exists()
+    assert time.monotonic() - started < 600
