@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""The Python package against the command line, in one run on this machine:
+
+1. overhead: `acmlab.simulate(...)` against `acmlab simulate ... --json` (the whole process)
+   for the same run, alternated, median of N pairs (target: ≤ 5 % more);
+2. the GIL: two threads simulating at once against the same two runs one after the other
+   (target on 2 cores: ≥ 1.8× faster);
+3. Ctrl-C: seconds from SIGINT to the KeyboardInterrupt for a simulate, a study and a fit,
+   each in its own process (target: ≤ 0.5 s).
+
+    python benches/python_overhead.py [--pairs 5] [--bin target/release/acmlab]
+
+Run it with the package and the binary of the same profile (release for figures to quote).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import acmlab
+
+RUN = dict(frequency=0.5, cycles=10, voltage=750.0)
+CLI_RUN = ["--frequency", "0.5", "--cycles", "10", "--voltage", "750"]
+
+INTERRUPTED = r'''
+import os, signal, sys, threading, time
+import numpy as np
+import acmlab
+kind = sys.argv[1]
+def later():
+    time.sleep(1.5)
+    global sent
+    sent = time.monotonic()
+    os.kill(os.getpid(), signal.SIGINT)
+threading.Thread(target=later, daemon=True).start()
+try:
+    if kind == "simulate":
+        acmlab.simulate(frequency=0.5, cycles=200, voltage=750.0)
+    elif kind == "study":
+        acmlab.study({"excitation.frequency_hz": "0.3:3:log:40"}, cycles=10, out=sys.argv[2])
+    else:
+        t = np.linspace(0, 20, 2001)
+        y = np.sin(t)
+        acmlab.fit((t, y), ["actuator.passive_damping_grade", "actuator.d33_m_per_v"], frequency=0.5, cycles=10, starts=20)
+    print("finished before the interrupt")
+except KeyboardInterrupt:
+    print(f"{time.monotonic() - sent:.3f}")
+'''
+
+
+def overhead(binary: str, pairs: int) -> None:
+    python, cli = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "s.json")
+        acmlab.simulate(**RUN)  # warm caches
+        for _ in range(pairs):
+            t0 = time.perf_counter()
+            acmlab.simulate(**RUN)
+            python.append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            subprocess.run([binary, "simulate", *CLI_RUN, "--json", out], check=True, capture_output=True)
+            cli.append(time.perf_counter() - t0)
+    p, c = statistics.median(python), statistics.median(cli)
+    print(f"simulate 0.5 Hz × 10 (26 s simulated): Python {p:.3f} s, CLI process {c:.3f} s "
+          f"(median of {pairs}): Python/CLI = {p / c:.3f} ({100 * (p / c - 1):+.1f} %; target ≤ +5 %)")
+
+
+def threads(reps: int = 3) -> None:
+    # One run without its error estimate is one thread (with it, a run already keeps both
+    # cores busy: its companion runs beside it).
+    def one() -> None:
+        acmlab.simulate(frequency=0.5, cycles=30, voltage=750.0, estimate=False, dt=0.002)
+
+    one()  # warm-up
+    ratios = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        one()
+        one()
+        serial = time.perf_counter() - t0
+        workers = [threading.Thread(target=one) for _ in range(2)]
+        t0 = time.perf_counter()
+        for w in workers:
+            w.start()
+        for w in workers:
+            w.join()
+        parallel = time.perf_counter() - t0
+        ratios.append((serial / parallel, serial, parallel))
+    ratio, serial, parallel = statistics.median(ratios)
+    print(f"two runs (0.5 Hz × 30, no estimate) one after the other {serial:.3f} s, on two threads "
+          f"at once {parallel:.3f} s: {ratio:.2f}× (median of {reps}; target ≥ 1.8× on 2 cores; "
+          f"{os.cpu_count()} CPUs here)")
+
+
+def interrupts() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        for kind in ["simulate", "study", "fit"]:
+            done = subprocess.run(
+                [sys.executable, "-c", INTERRUPTED, kind, str(Path(tmp) / f"{kind}.csv")],
+                capture_output=True, text=True,
+            )
+            line = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else done.stderr.strip()[-200:]
+            print(f"Ctrl-C during a {kind}: KeyboardInterrupt {line} s after SIGINT (target ≤ 0.5 s)")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--pairs", type=int, default=5)
+    ap.add_argument("--bin", default=os.environ.get("ACMLAB_BIN", "target/release/acmlab"))
+    a = ap.parse_args()
+    print(f"acmlab {acmlab.__version__}, binary {a.bin}")
+    overhead(a.bin, a.pairs)
+    threads()
+    interrupts()
+
+
+if __name__ == "__main__":
+    main()
