@@ -9,6 +9,13 @@
 # _MIN and _STEP (so --array=0-3 or --array=1-7:2 both work), N from SLURM_ARRAY_TASK_COUNT;
 # the threads from SLURM_CPUS_PER_TASK. A task that is pre-empted and requeued continues its
 # partial file (--resume) instead of starting again.
+#
+# The array and the CPUs are sbatch's own flags (`sbatch --array=1-8 --cpus-per-task=4 …`
+# overrides the lines below); the study is overridable from the environment
+# (tests/study_slurm.rs submits this file to a real one-node Slurm with a small grid):
+#   ACMLAB   the acmlab executable (default: acmlab on PATH)
+#   VARY     the varied keys, space-separated KEY=LEVELS (default: a 12 × 5 grid)
+#   BASE     the flags of every run (default: --voltage 750 --cycles 5)
 #SBATCH --job-name=acmlab-study
 #SBATCH --array=1-4
 #SBATCH --cpus-per-task=2
@@ -16,9 +23,13 @@
 #SBATCH --requeue
 #SBATCH --output=study-%A_%a.log
 set -euo pipefail
-acmlab study \
-  --vary excitation.frequency_hz=0.3:3:log:12 \
-  --vary flap.counterweight_mass_kg=0.040:0.056:5 \
-  --voltage 750 --cycles 5 \
+ACMLAB=${ACMLAB:-acmlab}
+VARY=${VARY:-"excitation.frequency_hz=0.3:3:log:12 flap.counterweight_mass_kg=0.040:0.056:5"}
+BASE=${BASE:-"--voltage 750 --cycles 5"}
+STUDY=()
+for v in $VARY; do STUDY+=(--vary "$v"); done
+# shellcheck disable=SC2206 # BASE is a list of flags
+STUDY+=($BASE)
+"$ACMLAB" study "${STUDY[@]}" \
   --shard-from-env slurm --resume \
   --out "study-part-${SLURM_ARRAY_TASK_ID}.csv"
