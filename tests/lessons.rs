@@ -80,6 +80,7 @@ fn number_after(text: &str, marker: &str) -> f64 {
 fn the_over_critical_lesson_quotes_simulate_s_numbers_and_follows_a_frequency_change() {
     let mut s = LabState::new(Preset::demonstrator(), true);
     let mut panel = LessonsPanel::default();
+    panel.ask = false;
     panel.open(4, &mut s);
     let text = wait_text(&mut panel, &s);
 
@@ -117,4 +118,99 @@ fn the_over_critical_lesson_quotes_simulate_s_numbers_and_follows_a_frequency_ch
     let changed = wait_text(&mut panel, &s);
     assert_ne!(changed, text, "the text follows the run");
     assert!(changed.starts_with("At 3.0 Hz"), "{changed}");
+}
+
+#[test]
+fn a_step_asks_first_plays_after_the_choice_and_says_which_was_right() {
+    let state = Lab {
+        lab: LabState::new(Preset::demonstrator(), true),
+        lessons: LessonsPanel::default(),
+    };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(420.0, 700.0))
+        .build_ui_state(
+            |ui, s: &mut Lab| s.lessons.ui(ui, &mut s.lab, &[], false),
+            state,
+        );
+    h.run();
+    h.get_by_label("4").click();
+    h.run();
+    assert!(h.query_by_label_contains("Predict first:").is_some());
+    assert!(
+        !h.state().lab.playback.playing,
+        "the run waits for the prediction"
+    );
+    h.get_by_label_contains("C. It opens to about half").click();
+    h.run();
+    assert!(h.state().lab.playback.playing, "the choice plays the run");
+    assert_eq!(h.state().lessons.picked, Some(Some(2)));
+    let text = {
+        let s = h.state_mut();
+        wait_text(&mut s.lessons, &s.lab)
+    };
+    assert!(
+        text.starts_with("Right: \"It opens to about half the stroke"),
+        "{text}"
+    );
+    assert!(text.contains("lagging"), "{text}");
+    // A wrong choice on the next step is told so, with the run's answer.
+    h.get_by_label("Next").click();
+    h.run();
+    h.get_by_label_contains("A. It follows the voltage").click();
+    h.run();
+    let text = {
+        let s = h.state_mut();
+        wait_text(&mut s.lessons, &s.lab)
+    };
+    assert!(
+        text.starts_with("Not quite: you chose \"It follows"),
+        "{text}"
+    );
+    assert!(text.contains("Only the mean opening remains"), "{text}");
+}
+
+#[test]
+fn the_teachers_guide_gives_this_mechanism_s_answers_and_numbers() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let path = dir.path().join("guide.md");
+    let out = Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args(["lessons", "--guide"])
+        .arg(&path)
+        .output()
+        .expect("lessons runs");
+    assert!(out.status.success(), "{out:?}");
+    let guide = std::fs::read_to_string(&path).expect("guide");
+    let marked: Vec<&str> = guide
+        .lines()
+        .filter(|l| l.ends_with("← this mechanism"))
+        .map(|l| &l[2..3])
+        .collect();
+    // The paper's behaviour: swings after a step, follows slowly, resonates at the mode,
+    // half the stroke above √2, only the mean far above.
+    assert_eq!(marked, ["B", "A", "B", "C", "D"], "{guide}");
+    for n in 1..=5 {
+        assert!(guide.contains(&format!("## Step {n} ·")), "step {n}");
+    }
+    assert!(
+        guide.contains("| flap mode at the operating point (375 V held"),
+        "{guide}"
+    );
+    assert!(guide.matches("**Discuss.**").count() == 5);
+    // Another counterweight: the guide's own numbers.
+    let mut heavy = Preset::demonstrator();
+    heavy.flap.counterweight_mass_kg = 0.056;
+    let other = acmlab::lessons::guide::guide_markdown(&heavy, &mut |_, _| {}).expect("guide");
+    let mode = |g: &str| {
+        g.lines()
+            .find(|l| l.starts_with("| flap mode at the start"))
+            .map(String::from)
+            .expect("the start mode's row")
+    };
+    assert_ne!(
+        mode(&guide),
+        mode(&other),
+        "the heavier counterweight's mode"
+    );
+    assert!(other.contains("counterweight 56.0 g"), "{other}");
 }

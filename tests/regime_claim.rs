@@ -128,15 +128,22 @@ fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
             && !regime.contains("Hz is"),
         "{regime}"
     );
-    // The held step does no work after its first instant: no ratio to that zero.
+    // The step's work is its jump (the layers pulled at once, the springs loaded): counted,
+    // and the balance's residual stays a small share of what went through the ledger.
     let energy = text
         .lines()
         .find(|l| l.starts_with("energy:"))
         .unwrap_or_else(|| panic!("no energy line in\n{text}"));
-    assert!(!energy.contains("of the work"), "{energy}");
-    assert!(energy.contains("of the energy dissipated"), "{energy}");
-    // The JSON says the same: no ratio, no regime of a frequency.
     let doc = common::read_json(&json);
+    let work = doc["exciter_work_j"].as_f64().expect("exciter_work_j");
+    let dissipated = doc["dissipated_j"].as_f64().expect("dissipated_j");
+    let residual = doc["energy_residual_j"]
+        .as_f64()
+        .expect("energy_residual_j");
+    assert!(work > 1e-5, "the step's work is counted: {energy}");
+    assert!(residual.abs() < 0.3 * work.max(dissipated), "{energy}");
+    assert!(energy.contains(" % of the "), "{energy}");
+    // The JSON says the same: no ratio, no regime of a frequency.
     let s = &doc["summary_deg"];
     assert!(
         s["frequency_ratio"].is_null()

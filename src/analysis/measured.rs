@@ -44,6 +44,16 @@ pub enum MeasuredError {
     },
 }
 
+/// A field as a message shows it: on one line (a quoted field may hold line breaks), at most
+/// 60 characters.
+fn shown(field: &str) -> String {
+    let one: String = field.escape_debug().collect();
+    match one.char_indices().nth(60) {
+        Some((i, _)) => format!("{}…", &one[..i]),
+        None => one,
+    }
+}
+
 fn parse_number(field: &str, decimal_comma: bool) -> Option<f64> {
     let f = field.trim().trim_matches('"');
     let f = if decimal_comma {
@@ -143,7 +153,7 @@ fn parse_rows(
                 line,
                 format!(
                     "expected two columns (time s, angle °), found '{}'",
-                    record.iter().collect::<Vec<_>>().join(" ")
+                    shown(&record.iter().collect::<Vec<_>>().join(" "))
                 ),
             ));
         }
@@ -182,7 +192,11 @@ fn parse_rows(
             _ => {
                 return Err(line_err(
                     line,
-                    format!("'{}' and '{}' are not both numbers", &record[0], &record[1]),
+                    format!(
+                        "'{}' and '{}' are not both numbers",
+                        shown(&record[0]),
+                        shown(&record[1])
+                    ),
                 ));
             }
         }

@@ -59,6 +59,8 @@ pub struct GuiOptions {
     pub show_mode: Option<usize>,
     /// Open this lesson (1-based) at the start.
     pub lesson: Option<usize>,
+    /// Ask for a prediction before each lesson's run.
+    pub predict: bool,
     /// Record the 3D view to this clip (.mp4 or .gif) from the start until the window closes.
     pub record: Option<std::path::PathBuf>,
 }
@@ -160,9 +162,11 @@ impl LabApp {
         state.advanced_open = options.opens("advanced");
         let pending_time_s = (options.start_time_s > 0.0).then_some(options.start_time_s);
         let mut lessons = lessons_panel::LessonsPanel::default();
+        lessons.ask = options.predict;
         if let Some(n) = options.lesson {
             lessons.open(n, &mut state);
-            state.playback.playing = !options.paused;
+            // Paused for the prediction unless there is none (or --paused).
+            state.playback.playing = !options.paused && !options.predict;
         }
         let main_view = if options.opens("response") {
             MainView::FrequencyResponse
@@ -361,6 +365,7 @@ impl LabApp {
                             let done = run.complete_for(&self.state.preset);
                             self.lessons.ui(ui, &mut self.state, &run.rows, done);
                         });
+                    self.state.hide_answers = self.lessons.awaiting_prediction();
                     panels::controls_ui(ui, &mut self.state);
                     egui::CollapsingHeader::new("Compare A/B")
                         .default_open(self.options.opens("compare"))
@@ -449,6 +454,16 @@ impl LabApp {
                     &mut self.state.decompose,
                     "decompose analytic: step + harmonic + free (Eq. 16–17)",
                 );
+                // While a lesson waits for its prediction the curves would give the answer away.
+                if self.lessons.awaiting_prediction() {
+                    ui.label(
+                        egui::RichText::new(
+                            "The plots appear once you have made your prediction (Lessons, left).",
+                        )
+                        .weak(),
+                    );
+                    return;
+                }
                 let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
                 let parts = self.state.decompose.then(|| self.overlay.parts());
                 let measured: Option<Vec<[f64; 2]>> = self.state.measured.as_ref().map(|(_, m)| {

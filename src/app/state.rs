@@ -75,6 +75,8 @@ pub struct LabState {
     pub dialogs: FileDialogs,
     /// Whether "Advanced: every parameter" starts open (`gui --open advanced`).
     pub advanced_open: bool,
+    /// A lesson waits for its prediction: what would give the answer away is not shown.
+    pub hide_answers: bool,
 }
 
 impl LabState {
@@ -98,6 +100,7 @@ impl LabState {
             measured_path: "measured.csv".into(),
             measured_offset_s: 0.0,
             analogue: Err("not computed yet".into()),
+            hide_answers: false,
             dialogs: FileDialogs::default(),
             advanced_open: false,
         };

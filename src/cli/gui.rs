@@ -32,9 +32,13 @@ pub struct GuiArgs {
     /// Animate mode N (1 = lowest) in the 3D view from the start.
     #[arg(long, value_name = "N")]
     show_mode: Option<usize>,
-    /// Open lesson N (1…5) at the start: it sets up its run and explains it.
+    /// Open lesson N (1…5) at the start: it sets up its run, asks for a prediction and
+    /// explains the run.
     #[arg(long, value_name = "N")]
     lesson: Option<usize>,
+    /// Lessons without the prediction step: each run plays at once (a demo).
+    #[arg(long)]
+    no_predict: bool,
     /// Record the 3D view from the start to this clip (.mp4 needs ffmpeg, or .gif), until the
     /// window closes (Record / Ctrl+R in the window does the same).
     #[arg(long, value_name = "FILE")]
@@ -104,6 +108,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             open_panels: args.open,
             show_mode: args.show_mode,
             lesson: args.lesson,
+            predict: !args.no_predict,
             record: args.record,
         },
     )

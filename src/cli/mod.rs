@@ -7,6 +7,7 @@ mod common;
 mod compare;
 mod fit;
 mod gui;
+mod lessons;
 mod modes;
 mod params;
 mod render;
@@ -49,6 +50,8 @@ enum Command {
     Study(Box<study::StudyArgs>),
     /// Modal analysis at an operating point: linearised modes, the flap mode, JSON.
     Modes(modes::ModesArgs),
+    /// The five lessons' prediction questions; `--guide FILE.md` writes the teacher's guide.
+    Lessons(lessons::LessonsArgs),
     /// Compare a measured flap-angle CSV with the simulation of the same input.
     Compare(compare::CompareArgs),
     /// Calibrate preset keys to a measured flap curve: values, deviations, correlations.
@@ -74,6 +77,7 @@ pub fn run() -> ExitCode {
         Command::Compare(a) => compare::run(a),
         Command::Fit(a) => fit::run(*a),
         Command::Modes(a) => modes::run(a),
+        Command::Lessons(a) => lessons::run(a),
         Command::Study(a) => study::run(*a),
         Command::Render(a) => render::run(a),
     };

@@ -33,6 +33,8 @@ pub struct Simulation {
     ledger: EnergyLedger,
     initial_mechanical_j: f64,
     initial_gravitational_j: f64,
+    /// Voltage the state at t = 0 rests at (0 V, or the voltage a settle held), V.
+    rest_voltage_v: f64,
     equilibrium_flap_angle_rad: f64,
     energy_scale_j: f64,
     dofs: Vec<DofState>,
@@ -85,6 +87,7 @@ impl Simulation {
             ledger: EnergyLedger::default(),
             initial_mechanical_j: 0.0,
             initial_gravitational_j: 0.0,
+            rest_voltage_v: 0.0,
             equilibrium_flap_angle_rad: 0.0,
             energy_scale_j: 0.0,
             dofs: Vec::new(),
@@ -108,7 +111,11 @@ impl Simulation {
         self.initial_gravitational_j = self.gravitational_energy_j();
         self.initial_mechanical_j = 0.0;
         let e = self.energies();
-        self.initial_mechanical_j = e.kinetic_j + e.elastic_j + e.gravitational_j;
+        // The state rests at `rest_voltage_v`; a signal that starts elsewhere (a step) pulls
+        // the layers at once: that jump is the exciters' work, not initial energy.
+        let jump_j = e.elastic_j - self.elastic_energy_j(self.rest_voltage_v);
+        self.initial_mechanical_j = e.kinetic_j + e.elastic_j - jump_j + e.gravitational_j;
+        self.ledger.exciter_work_j = jump_j;
         self.equilibrium_flap_angle_rad = self.flap_angle_rad();
         self.energy_scale_j = self.energy_scale_j();
         self.recorder = Recorder::new(self.column_names());
@@ -165,6 +172,7 @@ impl Simulation {
             self.apply_spring(&s, x3, 0.0)?;
         }
         self.relax_to_equilibrium()?;
+        self.rest_voltage_v = voltage_v;
         self.start();
         Ok(self.flap_angle_rad())
     }
@@ -347,9 +355,13 @@ impl Simulation {
         self.drive.excitation()
     }
 
-    /// Replaces the input signal (takes effect from the next step).
+    /// Replaces the input signal (takes effect from the next step); a voltage that jumps with
+    /// the switch is the exciters' work on the springs, counted in the energy ledger.
     pub fn set_excitation(&mut self, excitation: Excitation) {
+        let before = self.elastic_energy_j(self.drive.effective_v(self.time_s));
         self.drive.set_excitation(excitation);
+        let after = self.elastic_energy_j(self.drive.effective_v(self.time_s));
+        self.ledger.exciter_work_j += after - before;
     }
 
     /// Flap angle φ (relative rotation in B0, counter-clockwise = open), rad.
@@ -446,8 +458,18 @@ impl Simulation {
     /// Energies of the current state.
     pub fn energies(&self) -> Energies {
         let u = self.drive.effective_v(self.time_s);
-        let elastic = self
-            .mech
+        Energies {
+            kinetic_j: self.kinetic_energy_j(),
+            elastic_j: self.elastic_energy_j(u),
+            gravitational_j: self.gravitational_energy_j() - self.initial_gravitational_j,
+            dissipated_j: self.ledger.dissipated_j,
+            exciter_work_j: self.ledger.exciter_work_j,
+        }
+    }
+
+    /// Elastic energy of the springs in the current state with the MFCs at `u` V, J.
+    fn elastic_energy_j(&self, u: f64) -> f64 {
+        self.mech
             .springs
             .iter()
             .zip(&self.dofs)
@@ -460,14 +482,7 @@ impl Simulation {
                 }
                 e
             })
-            .sum();
-        Energies {
-            kinetic_j: self.kinetic_energy_j(),
-            elastic_j: elastic,
-            gravitational_j: self.gravitational_energy_j() - self.initial_gravitational_j,
-            dissipated_j: self.ledger.dissipated_j,
-            exciter_work_j: self.ledger.exciter_work_j,
-        }
+            .sum()
     }
 
     /// Mechanical energy at t = 0 (kinetic + elastic), J.

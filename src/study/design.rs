@@ -40,6 +40,9 @@ pub struct DesignError(pub String);
 /// Most points of one study.
 pub const MAX_POINTS: usize = 10_000_000;
 
+/// Most points of a Sobol sample (the sequence's length).
+pub const SOBOL_MAX_POINTS: usize = 1 << 16;
+
 impl Design {
     /// Parses `--sample lhs:N` / `sobol:N` (or `--method morris:R`).
     pub fn parse(text: &str) -> Result<Self, DesignError> {
@@ -57,6 +60,10 @@ impl Design {
         }
         match name.trim() {
             "lhs" => Ok(Self::Lhs { n }),
+            // The Owen-scrambled Sobol sequence of sobol_burley has 2^16 points.
+            "sobol" if n > SOBOL_MAX_POINTS => Err(DesignError(format!(
+                "'{text}': Sobol sampling takes at most {SOBOL_MAX_POINTS} points (lhs:N takes more)"
+            ))),
             "sobol" => Ok(Self::Sobol { n }),
             "morris" => Ok(Self::Morris { r: n, levels: 4 }),
             _ => Err(bad()),
@@ -114,6 +121,22 @@ pub fn plan(factors: &[Factor], design: Design, seed: u64) -> Result<Plan, Desig
         ));
     }
     let k = factors.len();
+    // Refused before any point is made: a Morris design has r·(k + 1) points.
+    if let Design::Morris { r, .. } = design
+        && r.saturating_mul(k + 1) > MAX_POINTS
+    {
+        return Err(DesignError(format!(
+            "morris:{r} with {k} keys is {} points: at most {MAX_POINTS}",
+            r.saturating_mul(k + 1)
+        )));
+    }
+    if let Design::Sobol { n } = design
+        && n > SOBOL_MAX_POINTS
+    {
+        return Err(DesignError(format!(
+            "sobol:{n}: Sobol sampling takes at most {SOBOL_MAX_POINTS} points"
+        )));
+    }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let unit: Vec<Vec<f64>> = match design {
         Design::Grid => return grid(factors),

@@ -140,9 +140,17 @@ pub struct StudyFile {
 pub fn read_spec_file(path: &Path) -> Result<StudyFile, StudyError> {
     let text = crate::model::load::read_text_file(path, crate::model::load::MAX_PRESET_BYTES)
         .map_err(|e| input(format!("{}: cannot read ({e})", path.display())))?;
-    let doc: toml::Table = text
-        .parse()
-        .map_err(|e: toml::de::Error| input(format!("{}: {}", path.display(), e.message())))?;
+    parse_spec_text(&text, &path.display().to_string())
+}
+
+/// Parses a study file's text (`origin` names it in messages), as [`read_spec_file`].
+pub fn parse_spec_text(text: &str, origin: &str) -> Result<StudyFile, StudyError> {
+    let doc: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+        input(format!(
+            "{origin}: {}",
+            e.message().split_whitespace().collect::<Vec<_>>().join(" ")
+        ))
+    })?;
     let mut factors = Vec::new();
     if let Some(toml::Value::Table(vary)) = doc.get("vary") {
         for (key, v) in vary {
@@ -159,8 +167,7 @@ pub fn read_spec_file(path: &Path) -> Result<StudyFile, StudyError> {
                 other => other.to_string(),
             };
             factors.push(
-                Factor::parse_levels(key, &spec)
-                    .map_err(|e| input(format!("{}: {e}", path.display())))?,
+                Factor::parse_levels(key, &spec).map_err(|e| input(format!("{origin}: {e}")))?,
             );
         }
     }

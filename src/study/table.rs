@@ -349,23 +349,33 @@ pub fn merge(parts: &[PathBuf]) -> Result<(Vec<String>, Rows, Manifest), TableEr
         }
     }
     let (manifest, header) = first.ok_or_else(|| TableError("no parts to merge".into()))?;
-    let missing: Vec<usize> = (0..manifest.total_points)
-        .filter(|i| !merged.contains_key(i))
-        .collect();
-    if !missing.is_empty() {
-        let shown: Vec<String> = missing.iter().take(10).map(ToString::to_string).collect();
+    if manifest.total_points > super::design::MAX_POINTS {
         return Err(TableError(format!(
-            "{} of {} points are missing (points {}{})",
-            missing.len(),
+            "{}: the manifest's total_points {} is more than a study has (at most {})",
+            parts[0].display(),
             manifest.total_points,
-            shown.join(", "),
-            if missing.len() > 10 { ", …" } else { "" }
+            super::design::MAX_POINTS
         )));
     }
     if let Some(extra) = merged.keys().find(|&&i| i >= manifest.total_points) {
         return Err(TableError(format!(
             "point {extra} is beyond the study's {} points",
             manifest.total_points
+        )));
+    }
+    // Every merged point is below the total: the missing ones are counted, the first ten named.
+    let missing = manifest.total_points - merged.len();
+    if missing > 0 {
+        let shown: Vec<String> = (0..manifest.total_points)
+            .filter(|i| !merged.contains_key(i))
+            .take(10)
+            .map(|i| i.to_string())
+            .collect();
+        return Err(TableError(format!(
+            "{missing} of {} points are missing (points {}{})",
+            manifest.total_points,
+            shown.join(", "),
+            if missing > 10 { ", …" } else { "" }
         )));
     }
     let rows: Rows = merged.into_iter().map(|(i, (r, _))| (i, r)).collect();

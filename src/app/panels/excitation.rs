@@ -103,6 +103,9 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
         }
     });
     match &s.analogue {
+        Ok(_) if s.hide_answers => {
+            ui.label(RichText::new("(the regime is told after your prediction)").weak());
+        }
         Ok(a) => {
             let excitation = crate::excitation::Excitation::from_params(&s.preset.excitation);
             ui.label(RichText::new(a.input_sentence(&excitation)).italics());

@@ -4,6 +4,9 @@
 //! operating point, never canned. Pure functions of (preset, run): the window and the command
 //! line show them, nothing here draws or prints.
 
+pub mod guide;
+pub mod predict;
+
 use crate::analysis::identify::identify_free_decay;
 use crate::analysis::{ResponseSummary, summarize};
 use crate::excitation::Excitation;

@@ -1,0 +1,49 @@
+//! `acmlab lessons`: the five lesson steps with their prediction questions, and `--guide`:
+//! the teacher's guide for the preset's mechanism (Markdown, every number from its own runs).
+
+use std::path::PathBuf;
+
+use acmlab::io::AtomicFile;
+use acmlab::lessons::{LESSON_COUNT, guide::guide_markdown, predict::question, setup, title};
+
+use super::common::{PresetArgs, load_preset};
+use super::simulate::LateProgress;
+
+#[derive(clap::Args, Debug)]
+pub struct LessonsArgs {
+    #[command(flatten)]
+    preset: PresetArgs,
+    /// Write the teacher's guide for this mechanism (Markdown): each step's set-up, goal,
+    /// prediction question with this mechanism's answer, expected numbers and discussion.
+    #[arg(long, value_name = "FILE.md")]
+    guide: Option<PathBuf>,
+}
+
+pub fn run(args: LessonsArgs) -> anyhow::Result<()> {
+    let preset = load_preset(&args.preset, &[])?;
+    let Some(path) = args.guide else {
+        for n in 1..=LESSON_COUNT {
+            let p = setup(n, &preset)?;
+            let q = question(n, &p);
+            println!("{}\n  {}", title(n), q.text);
+            for (i, c) in q.choices.iter().enumerate() {
+                println!("    {}. {c}", char::from(b'A' + i as u8));
+            }
+        }
+        println!(
+            "(acmlab lessons --guide guide.md writes the teacher's guide with this mechanism's answers)"
+        );
+        return Ok(());
+    };
+    let file = AtomicFile::create(&path)?;
+    let mut bar = LateProgress::new(LESSON_COUNT as u64, "simulating the lessons");
+    let text = guide_markdown(&preset, &mut |done, _| bar.set(done as u64))?;
+    bar.finish();
+    file.write_all_and_commit(text.as_bytes())?;
+    println!(
+        "wrote the teacher's guide ({} steps) to {}",
+        LESSON_COUNT,
+        path.display()
+    );
+    Ok(())
+}
