@@ -65,6 +65,17 @@ impl LessonsPanel {
         }
     }
 
+    /// Shows lesson `n` with the preset as it is (a pasted scene): no set-up, the prediction
+    /// asked as on opening.
+    pub fn show(&mut self, n: usize, s: &mut LabState) {
+        self.current = Some(n.clamp(1, LESSON_COUNT));
+        self.explained = None;
+        self.picked = if self.ask { None } else { Some(None) };
+        s.decompose = lessons::focus(n) == lessons::Focus::Decomposition;
+        s.playback.time_s = 0.0;
+        s.playback.playing = !self.ask;
+    }
+
     /// Whether a lesson is open whose prediction has not been made yet (the plots wait).
     pub fn awaiting_prediction(&self) -> bool {
         self.current.is_some() && self.ask && self.picked.is_none()

@@ -61,6 +61,10 @@ pub struct GuiOptions {
     pub lesson: Option<usize>,
     /// Ask for a prediction before each lesson's run.
     pub predict: bool,
+    /// A scene's lesson step: shown with the scene's preset as it is (not set up again).
+    pub scene_lesson: Option<usize>,
+    /// A scene's perspective camera.
+    pub perspective: bool,
     /// Record the 3D view to this clip (.mp4 or .gif) from the start until the window closes.
     pub record: Option<std::path::PathBuf>,
 }
@@ -120,6 +124,9 @@ pub struct LabApp {
     recorder: Option<recorder::Recorder>,
     /// Where the next clip goes (typed in View; empty: a new name each time).
     clip_path: String,
+    /// The scene text typed or pasted, and why the last one could not be applied.
+    scene_text: String,
+    scene_error: Option<String>,
     screenshots: (
         std::sync::mpsc::Sender<std::sync::Arc<egui::ColorImage>>,
         std::sync::mpsc::Receiver<std::sync::Arc<egui::ColorImage>>,
@@ -163,6 +170,12 @@ impl LabApp {
         let pending_time_s = (options.start_time_s > 0.0).then_some(options.start_time_s);
         let mut lessons = lessons_panel::LessonsPanel::default();
         lessons.ask = options.predict;
+        if options.perspective {
+            state.camera = Camera::preset(CameraPreset::Perspective);
+        }
+        if let (Some(n), None) = (options.scene_lesson, options.lesson) {
+            lessons.show(n, &mut state);
+        }
         if let Some(n) = options.lesson {
             lessons.open(n, &mut state);
             // Paused for the prediction unless there is none (or --paused).
@@ -198,7 +211,79 @@ impl LabApp {
             fit: fit_panel::FitPanel::default(),
             recorder: None,
             clip_path: String::new(),
+            scene_text: String::new(),
+            scene_error: None,
             screenshots: std::sync::mpsc::channel(),
+        }
+    }
+
+    /// The scene as text: what differs from the default demonstrator (preset keys, the open
+    /// lesson step, the camera); Copy puts it on the clipboard, Paste applies the field's text.
+    fn scene_ui(&mut self, ui: &mut egui::Ui) {
+        use crate::model::scene::Scene;
+        let camera = match self.state.camera.projection {
+            crate::render::camera::Projection::Perspective => "perspective",
+            crate::render::camera::Projection::Orthographic => "front",
+        };
+        let current = Scene::of(&self.state.preset, self.lessons.current, Some(camera)).to_text();
+        ui.horizontal(|ui| {
+            if ui
+                .button("Copy scene")
+                .on_hover_text("copy this scene as a short text (only what differs from the default demonstrator)")
+                .clicked()
+            {
+                ui.ctx().copy_text(current.clone());
+                self.scene_text = current.clone();
+            }
+            if ui
+                .button("Paste scene")
+                .on_hover_text("apply the scene typed or pasted in the field below")
+                .clicked()
+            {
+                match Scene::parse(&self.scene_text).map_err(|e| e.to_string()).and_then(|scene| {
+                    let preset = scene.preset().map_err(|e| e.to_string())?;
+                    self.state.apply(|p| *p = preset)?;
+                    match scene.lesson {
+                        Some(n) => self.lessons.show(n, &mut self.state),
+                        None => self.lessons.current = None,
+                    }
+                    let preset_camera = if scene.camera.as_deref() == Some("perspective") {
+                        CameraPreset::Perspective
+                    } else {
+                        CameraPreset::Front
+                    };
+                    self.state.camera = Camera::preset(preset_camera);
+                    self.state.framing.request();
+                    Ok(())
+                }) {
+                    Ok(()) => self.scene_error = None,
+                    Err(e) => self.scene_error = Some(e),
+                }
+            }
+        });
+        let field = ui.add(
+            egui::TextEdit::singleline(&mut self.scene_text)
+                .hint_text("paste a scene here, then Paste scene")
+                .desired_width(f32::INFINITY),
+        );
+        field.on_hover_text(
+            "e.g. flap.counterweight_mass_kg=0.056;excitation.frequency_hz=3;lesson=4",
+        );
+        ui.label(
+            egui::RichText::new(if current.is_empty() {
+                "now: the default scene (an empty text)".to_string()
+            } else {
+                format!("now: {current}")
+            })
+            .small()
+            .weak(),
+        );
+        if let Some(e) = &self.scene_error {
+            ui.label(
+                egui::RichText::new(e)
+                    .small()
+                    .color(egui::Color32::from_rgb(230, 80, 70)),
+            );
         }
     }
 
@@ -366,6 +451,9 @@ impl LabApp {
                             self.lessons.ui(ui, &mut self.state, &run.rows, done);
                         });
                     self.state.hide_answers = self.lessons.awaiting_prediction();
+                    egui::CollapsingHeader::new("Scene (share as text)")
+                        .default_open(self.options.opens("scene"))
+                        .show(ui, |ui| self.scene_ui(ui));
                     panels::controls_ui(ui, &mut self.state);
                     egui::CollapsingHeader::new("Compare A/B")
                         .default_open(self.options.opens("compare"))

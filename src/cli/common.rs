@@ -14,6 +14,22 @@ pub struct PresetArgs {
     /// Override a parameter, e.g. --set flap.counterweight_mass_kg=0.07 (repeatable).
     #[arg(long = "set", value_name = "TABLE.KEY=VALUE")]
     pub set: Vec<String>,
+    /// A scene as the window's "Copy scene" gives it: what differs from the default
+    /// demonstrator, e.g. "flap.counterweight_mass_kg=0.056;excitation.frequency_hz=3;lesson=4"
+    /// (its keys are applied after --preset and --set; lesson and camera where they apply).
+    #[arg(long, value_name = "TEXT")]
+    pub scene: Option<String>,
+}
+
+impl PresetArgs {
+    /// The scene given with --scene (None without), checked.
+    pub fn scene(&self) -> anyhow::Result<Option<acmlab::model::scene::Scene>> {
+        self.scene
+            .as_deref()
+            .map(acmlab::model::scene::Scene::parse)
+            .transpose()
+            .map_err(|e| super::InputError(anyhow::anyhow!("--scene: {e}")).into())
+    }
 }
 
 /// The input signal; each flag overrides the preset's [excitation] table.
@@ -71,7 +87,9 @@ impl ExcitationArgs {
 
 /// Loads and validates the preset with all overrides; messages name the flags used.
 pub fn load_preset(preset: &PresetArgs, extra: &[Override]) -> anyhow::Result<Preset> {
-    let preset = model::load_with(preset.preset.as_deref(), &preset.set, extra)
+    let mut typed = preset.scene()?.map(|s| s.overrides()).unwrap_or_default();
+    typed.extend_from_slice(extra);
+    let preset = model::load_with(preset.preset.as_deref(), &preset.set, &typed)
         .map_err(|e| anyhow::Error::new(annotate(e)))?;
     if let Some(note) = preset.analytic.notice() {
         eprintln!("{note}");

@@ -26,7 +26,7 @@ pub struct GuiArgs {
     /// Save a PNG of the window just before exiting (with --exit-after).
     #[arg(long, value_name = "FILE")]
     screenshot: Option<std::path::PathBuf>,
-    /// Open these side panels at start (comma-separated: lessons, compare, response, modes, hysteresis, measured, view, advanced, performance).
+    /// Open these side panels at start (comma-separated: lessons, compare, response, modes, hysteresis, measured, view, advanced, performance, scene).
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     open: Vec<String>,
     /// Animate mode N (1 = lowest) in the 3D view from the start.
@@ -47,6 +47,7 @@ pub struct GuiArgs {
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     let preset = load_preset(&args.preset, &[])?;
+    let scene = args.preset.scene()?;
     if let Some(s) = args.exit_after {
         check_range("--exit-after", s, 0.1, 86_400.0, "s")?;
     }
@@ -77,7 +78,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             .map_err(|e| InputError(anyhow!("--record {e}")))?;
         acmlab::io::AtomicFile::check_writable(path)?;
     }
-    const PANELS: [&str; 9] = [
+    const PANELS: [&str; 10] = [
         "lessons",
         "compare",
         "response",
@@ -87,6 +88,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
         "view",
         "advanced",
         "performance",
+        "scene",
     ];
     if let Some(bad) = args.open.iter().find(|p| !PANELS.contains(&p.as_str())) {
         return Err(InputError(anyhow!("--open {bad}: allowed {}", PANELS.join(", "))).into());
@@ -108,6 +110,10 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             open_panels: args.open,
             show_mode: args.show_mode,
             lesson: args.lesson,
+            scene_lesson: scene.as_ref().and_then(|s| s.lesson),
+            perspective: scene
+                .as_ref()
+                .is_some_and(|s| s.camera.as_deref() == Some("perspective")),
             predict: !args.no_predict,
             record: args.record,
         },

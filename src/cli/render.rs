@@ -39,9 +39,10 @@ pub struct ViewArgs {
     /// Frame height, px.
     #[arg(long, default_value_t = 720)]
     pub height: u32,
-    /// Camera: front (orthographic side view, the paper's Fig. 1) or perspective.
-    #[arg(long, default_value = "front")]
-    pub camera: CameraPreset,
+    /// Camera: front (orthographic side view, the paper's Fig. 1; the default, or a --scene's)
+    /// or perspective.
+    #[arg(long)]
+    pub camera: Option<CameraPreset>,
     /// Multisampling (1, 2, 4; capped by the adapter).
     #[arg(long, default_value_t = 4)]
     pub msaa: u32,
@@ -73,7 +74,7 @@ impl ViewArgs {
         let view = StillView {
             width: self.width,
             height: self.height,
-            camera: self.camera,
+            camera: self.camera.unwrap_or_default(),
             msaa: self.msaa,
             overlays: Overlays {
                 springs: self.springs,
@@ -173,7 +174,14 @@ fn prepare_dir(dir: &Path) -> anyhow::Result<()> {
 pub fn run(args: RenderArgs) -> anyhow::Result<()> {
     let (preset, options) = args.numerics.load(&args.preset, &args.excitation)?;
     let overlays = args.view.overlays()?;
-    let camera = Camera::preset(args.view.camera);
+    // A scene's camera, unless --camera names one.
+    let mut args = args;
+    if args.view.camera.is_none()
+        && let Some(c) = args.preset.scene()?.and_then(|s| s.camera)
+    {
+        args.view.camera = Some(c.parse().map_err(|e: String| anyhow!("--scene: {e}"))?);
+    }
+    let camera = Camera::preset(args.view.camera.unwrap_or_default());
     if let Some(n) = args.mode {
         return render_mode(&args, &preset, n, &camera, &overlays);
     }

@@ -7,6 +7,7 @@ pub mod keys;
 pub mod load;
 pub mod named_enum;
 pub mod params;
+pub mod scene;
 pub mod validate;
 
 pub use derived::{Derived, Element, Table2};
