@@ -160,6 +160,68 @@ impl Table {
         Ok(())
     }
 
+    /// Writes the table for a spreadsheet: a first line `# title` (what the run was: its
+    /// scene), then the header and the rows with the style's field separator and decimal mark
+    /// (`;` and `,` for German spreadsheets). [`Spreadsheet::Plain`] is [`Table::write_csv`].
+    pub fn write_csv_for(
+        &self,
+        out: impl Write,
+        style: Spreadsheet,
+        title: &str,
+    ) -> Result<(), csv::Error> {
+        if style == Spreadsheet::Plain {
+            return self.write_csv(out);
+        }
+        let mut out = out;
+        let title: String = title.chars().filter(|c| *c != '\n' && *c != '\r').collect();
+        writeln!(out, "# {title}")?;
+        let mut w = csv::WriterBuilder::new()
+            .delimiter(style.delimiter())
+            .from_writer(out);
+        w.write_record(&self.columns)?;
+        w.flush()?;
+        let mut out = w
+            .into_inner()
+            .map_err(|e| csv::Error::from(e.into_error()))?;
+        let mut line = Vec::with_capacity(32 * self.columns.len());
+        let mut ryu = ryu::Buffer::new();
+        for row in &self.rows {
+            line.clear();
+            for (i, &v) in row.iter().enumerate() {
+                if i > 0 {
+                    line.push(style.delimiter());
+                }
+                let start = line.len();
+                push_number(&mut line, &mut ryu, v);
+                if style.decimal_comma() {
+                    for c in &mut line[start..] {
+                        if *c == b'.' {
+                            *c = b',';
+                        }
+                    }
+                }
+            }
+            line.push(b'\n');
+            out.write_all(&line)?;
+        }
+        out.flush()?;
+        Ok(())
+    }
+
+    /// Writes the table for a spreadsheet to `file` atomically (see [`Table::write_csv_for`]).
+    pub fn save_csv_for(
+        &self,
+        file: AtomicFile,
+        style: Spreadsheet,
+        title: &str,
+    ) -> Result<(), OutputError> {
+        let path = file.path().to_path_buf();
+        let mut file = file;
+        self.write_csv_for(&mut file, style, title)
+            .map_err(|e| OutputError::new(&path, e))?;
+        file.commit()
+    }
+
     /// Writes the table to `path` atomically.
     pub fn save_csv(&self, file: AtomicFile) -> Result<(), OutputError> {
         let path = file.path().to_path_buf();
@@ -167,6 +229,45 @@ impl Table {
         self.write_csv(&mut file)
             .map_err(|e| OutputError::new(&path, e))?;
         file.commit()
+    }
+}
+
+/// How a table's CSV is written: plain (a program's: `,` and `.`, no title line), or for a
+/// spreadsheet in English (`,` and `.`) or German (`;` and a decimal comma), each with a title
+/// line saying what the run was.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Spreadsheet {
+    /// As programs read it (the default).
+    #[default]
+    Plain,
+    /// `,` between fields, `.` as the decimal mark, a `# title` line.
+    English,
+    /// `;` between fields, `,` as the decimal mark, a `# title` line.
+    German,
+}
+
+impl Spreadsheet {
+    /// `plain`, `en` or `de`.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        match text {
+            "plain" => Ok(Self::Plain),
+            "en" => Ok(Self::English),
+            "de" => Ok(Self::German),
+            other => Err(format!("'{other}': allowed plain, en, de")),
+        }
+    }
+
+    /// The field separator.
+    pub fn delimiter(self) -> u8 {
+        match self {
+            Self::German => b';',
+            _ => b',',
+        }
+    }
+
+    /// Whether numbers are written with a decimal comma.
+    pub fn decimal_comma(self) -> bool {
+        self == Self::German
     }
 }
 

@@ -126,3 +126,52 @@ fn simulate_with_a_scene_is_simulate_with_its_keys() {
         "{err}"
     );
 }
+
+#[test]
+fn a_german_spreadsheet_csv_has_the_scene_semicolons_and_decimal_commas() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = |style: &str, name: &str| {
+        let path = dir.path().join(name);
+        let out = Command::cargo_bin("acmlab")
+            .expect("binary")
+            .args(["simulate", "--duration", "1", "--dt", "0.004"])
+            .args([
+                "--set",
+                "flap.counterweight_mass_kg=0.05",
+                "--spreadsheet",
+                style,
+                "--csv",
+            ])
+            .arg(&path)
+            .output()
+            .expect("runs");
+        assert!(out.status.success(), "{out:?}");
+        std::fs::read_to_string(&path).expect("csv")
+    };
+    let plain = csv("plain", "plain.csv");
+    let de = csv("de", "de.csv");
+    let en = csv("en", "en.csv");
+    let mut de_lines = de.lines();
+    assert_eq!(
+        de_lines.next(),
+        Some(
+            "# acmlab 0.1.0 run; scene: flap.counterweight_mass_kg=0.05;simulation.time_step_s=0.004"
+        )
+    );
+    let header = de_lines.next().expect("header");
+    assert!(header.starts_with("t_s;voltage_v;"), "{header}");
+    // The same numbers: a German row is the plain row with ; and decimal commas.
+    let plain_row = plain.lines().nth(50).expect("a row");
+    let de_row = de.lines().nth(51).expect("a row");
+    assert_eq!(de_row, plain_row.replace(',', ";").replace('.', ","));
+    assert!(de_row.contains(','), "decimal commas: {de_row}");
+    assert_eq!(en.lines().nth(51), Some(plain_row));
+    assert!(en.starts_with("# acmlab 0.1.0 run; scene: "));
+    assert!(
+        !plain.starts_with('#'),
+        "plain CSV stays as programs read it"
+    );
+    // acmlab's own measurement reader takes the German file (the title line is a comment).
+    let m = acmlab::analysis::measured::load_measured(&dir.path().join("de.csv")).expect("reads");
+    assert!(m.t_s.len() > 100);
+}

@@ -124,6 +124,8 @@ pub struct LabApp {
     recorder: Option<recorder::Recorder>,
     /// Where the next clip goes (typed in View; empty: a new name each time).
     clip_path: String,
+    /// How "export CSV" writes the run (plain, or for an English or German spreadsheet).
+    csv_style: crate::io::Spreadsheet,
     /// The scene text typed or pasted, and why the last one could not be applied.
     scene_text: String,
     scene_error: Option<String>,
@@ -211,6 +213,7 @@ impl LabApp {
             fit: fit_panel::FitPanel::default(),
             recorder: None,
             clip_path: String::new(),
+            csv_style: crate::io::Spreadsheet::Plain,
             scene_text: String::new(),
             scene_error: None,
             screenshots: std::sync::mpsc::channel(),
@@ -500,12 +503,51 @@ impl LabApp {
                         .default_open(self.options.opens("performance"))
                         .show(ui, |ui| self.performance_ui(ui));
                     ui.horizontal(|ui| {
+                        use crate::io::Spreadsheet;
+                        egui::ComboBox::from_id_salt("csv style")
+                            .selected_text(match self.csv_style {
+                                Spreadsheet::Plain => "CSV: plain",
+                                Spreadsheet::English => "CSV: spreadsheet (en)",
+                                Spreadsheet::German => "CSV: Tabelle (de: ; und ,)",
+                            })
+                            .show_ui(ui, |ui| {
+                                ui.selectable_value(
+                                    &mut self.csv_style,
+                                    Spreadsheet::Plain,
+                                    "plain (programs: , and .)",
+                                );
+                                ui.selectable_value(
+                                    &mut self.csv_style,
+                                    Spreadsheet::English,
+                                    "spreadsheet, English (, and ., scene line)",
+                                );
+                                ui.selectable_value(
+                                    &mut self.csv_style,
+                                    Spreadsheet::German,
+                                    "Tabelle, deutsch (; und Dezimalkomma, Szenenzeile)",
+                                );
+                            });
                         if ui.button("export CSV").clicked() {
+                            let scene = crate::model::scene::Scene::of(
+                                &self.state.preset,
+                                self.lessons.current,
+                                None,
+                            )
+                            .to_text();
+                            let title = format!(
+                                "acmlab {} run; scene: {}",
+                                env!("CARGO_PKG_VERSION"),
+                                if scene.is_empty() {
+                                    "the default demonstrator"
+                                } else {
+                                    &scene
+                                }
+                            );
                             self.state.message = Some(match &run.table {
                                 Some(t) => {
                                     let path = std::path::Path::new("acmlab-run.csv");
                                     match crate::io::AtomicFile::create(path)
-                                        .and_then(|f| t.save_csv(f))
+                                        .and_then(|f| t.save_csv_for(f, self.csv_style, &title))
                                     {
                                         Ok(()) => ("run written to acmlab-run.csv".into(), false),
                                         Err(e) => (e.to_string(), true),

@@ -31,6 +31,10 @@ pub struct SimulateArgs {
     /// Write the summary and run information as JSON.
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
+    /// Write --csv for a spreadsheet: `de` (`;` and decimal commas) or `en` (`,` and points),
+    /// with a first line naming the run's scene; `plain` (the default) as programs read it.
+    #[arg(long, value_name = "STYLE", default_value = "plain", value_parser = acmlab::io::Spreadsheet::parse)]
+    spreadsheet: acmlab::io::Spreadsheet,
     /// Measure the numerical damping from two free decays of the rapier model (dt and a finer
     /// step) instead of the scheme's one-step map; the only meter of the full cell. Costs about
     /// 0.7 × the 28 s run's steps (condensed) or about the run's own time (full cell), on the other core.
@@ -367,7 +371,8 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
 
     if let Some(file) = csv_file {
         let path = file.path().display().to_string();
-        run.table.save_csv(file)?;
+        let title = super::common::scene_title(&preset, "run");
+        run.table.save_csv_for(file, args.spreadsheet, &title)?;
         println!("wrote {} rows to {path}", run.table.rows.len());
     }
     if let Some(file) = json_file {

@@ -42,6 +42,10 @@ pub struct SweepArgs {
     /// Draw the response as a PNG chart.
     #[arg(long, value_name = "FILE.png")]
     plot: Option<PathBuf>,
+    /// Write --csv for a spreadsheet: `de` (`;` and decimal commas) or `en`, with a first
+    /// line naming the scene; `plain` (the default) as programs read it.
+    #[arg(long, value_name = "STYLE", default_value = "plain", value_parser = acmlab::io::Spreadsheet::parse)]
+    spreadsheet: acmlab::io::Spreadsheet,
 }
 
 pub fn run(args: SweepArgs) -> anyhow::Result<()> {
@@ -119,7 +123,8 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     );
     if let Some(file) = csv_file {
         let path = file.path().display().to_string();
-        to_table(&points).save_csv(file)?;
+        let title = super::common::scene_title(&preset, "frequency response");
+        to_table(&points).save_csv_for(file, args.spreadsheet, &title)?;
         println!("wrote {path}");
     }
     if let Some(file) = plot_file {
