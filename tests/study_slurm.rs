@@ -237,8 +237,11 @@ fn the_slurm_example_runs_requeues_and_merges() {
     let _ = slurm("scontrol")
         .args(["update", &format!("JobId={task}"), "StartTime=now"])
         .status();
+    // Finished: every task's table renamed from its partial file (a requeued task shows in
+    // no queue for a moment between its cancellation and its pending state again).
     wait_for("every task of the array has finished", 600, || {
-        text(slurm("squeue").args(["-h", "-j", &job])).is_empty()
+        (1..=3).all(|k| work.join(format!("study-part-{k}.csv")).is_file())
+            && text(slurm("squeue").args(["-h", "-j", &job])).is_empty()
     });
 
     eprintln!("all tasks done at {:.1} s", started.elapsed().as_secs_f64());
