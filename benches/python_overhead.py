@@ -5,7 +5,7 @@
    for the same run, alternated, median of N pairs (target: ≤ 5 % more);
 2. the GIL: two threads simulating at once against the same two runs one after the other
    (target on 2 cores: ≥ 1.8× faster);
-3. Ctrl-C: seconds from SIGINT to the KeyboardInterrupt for a simulate, a study and a fit,
+3. Ctrl-C: seconds from SIGINT to the KeyboardInterrupt for a simulate, a study, a fit and a sweep,
    each in its own process (target: ≤ 0.5 s).
 
     python benches/python_overhead.py [--pairs 5] [--bin target/release/acmlab]
@@ -45,6 +45,8 @@ try:
         acmlab.simulate(frequency=0.5, cycles=200, voltage=750.0)
     elif kind == "study":
         acmlab.study({"excitation.frequency_hz": "0.3:3:log:40"}, cycles=10, out=sys.argv[2])
+    elif kind == "sweep":
+        acmlab.sweep(start=0.1, stop=20, points=200, cycles=10)
     else:
         t = np.linspace(0, 20, 2001)
         y = np.sin(t)
@@ -101,7 +103,7 @@ def threads(reps: int = 3) -> None:
 
 def interrupts() -> None:
     with tempfile.TemporaryDirectory() as tmp:
-        for kind in ["simulate", "study", "fit"]:
+        for kind in ["simulate", "study", "fit", "sweep"]:
             done = subprocess.run(
                 [sys.executable, "-c", INTERRUPTED, kind, str(Path(tmp) / f"{kind}.csv")],
                 capture_output=True, text=True,

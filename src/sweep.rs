@@ -67,6 +67,26 @@ pub fn sweep(
     threads: usize,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<SweepPoint>, SimError> {
+    sweep_cancellable(
+        preset,
+        frequencies,
+        decay_s,
+        threads,
+        progress,
+        &std::sync::atomic::AtomicBool::new(false),
+    )
+}
+
+/// As [`sweep`], stopped when `cancel` is raised: no point starts after it and the runs in
+/// flight stop at their next step (the sweep then fails with the cancellation).
+pub fn sweep_cancellable(
+    preset: &Preset,
+    frequencies: &[f64],
+    decay_s: f64,
+    threads: usize,
+    progress: &(dyn Fn(usize) + Sync),
+    cancel: &std::sync::atomic::AtomicBool,
+) -> Result<Vec<SweepPoint>, SimError> {
     let analogue = FlapAnalogue::of(preset)?;
     let gain = analogue.gain_deg_per_m;
     let linear = LinearModel::condensed(preset, analogue.operating.held_voltage_v)?;
@@ -83,9 +103,12 @@ pub fn sweep(
         for _ in 0..threads.max(1) {
             scope.spawn(|| {
                 loop {
+                    if cancel.load(Ordering::Relaxed) {
+                        break;
+                    }
                     let i = next.fetch_add(1, Ordering::SeqCst);
                     let Some(&f) = frequencies.get(i) else { break };
-                    let point = run_one(preset, f, decay_s, gain, stroke, &osc, &linear);
+                    let point = run_one(preset, f, decay_s, gain, stroke, &osc, &linear, cancel);
                     if let Ok(mut r) = results.lock() {
                         r[i] = Some(point);
                     }
@@ -105,6 +128,7 @@ pub fn sweep(
         .collect()
 }
 
+#[allow(clippy::too_many_arguments)]
 fn run_one(
     preset: &Preset,
     f: f64,
@@ -113,6 +137,7 @@ fn run_one(
     stroke: f64,
     osc: &Oscillator,
     linear: &LinearModel,
+    cancel: &std::sync::atomic::AtomicBool,
 ) -> Result<SweepPoint, SimError> {
     let mut p = preset.clone();
     p.excitation.frequency_hz = f;
@@ -121,6 +146,7 @@ fn run_one(
     let end = exc.end_time_s().unwrap_or(5.0);
     let run = RunRequest::new(&p, SimOptions::from_preset(&p), end + decay_s)
         .preset_tolerance()
+        .cancel(cancel)
         .run()
         .map_err(RunError::into_sim)?;
     let (t, y) = run.flap_curve();

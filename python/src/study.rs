@@ -197,9 +197,14 @@ pub fn sweep<'py>(
     let threads = jobs.unwrap_or_else(default_jobs).clamp(1, 1024);
     let total = frequencies.len() as u64;
     let swept = detached::run(py, progress, |watch| {
-        acmlab::sweep::sweep(&preset, &frequencies, decay, threads, &|done| {
-            watch.set(done as u64, total)
-        })
+        acmlab::sweep::sweep_cancellable(
+            &preset,
+            &frequencies,
+            decay,
+            threads,
+            &|done| watch.set(done as u64, total),
+            &watch.cancel,
+        )
     })?
     .map_err(|e| error(Kind::Simulation, e))?;
     let table = acmlab::sweep::to_table(&swept);

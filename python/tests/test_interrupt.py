@@ -45,3 +45,14 @@ def test_sigint_stops_a_study_which_then_resumes(tmp_path):
     )
     assert out.exists() and not partial.exists()
     assert time.monotonic() - started < 600
+
+
+def test_sigint_stops_a_sweep():
+    """A sweep of 200 frequencies (minutes of runs) stops at Ctrl-C, not after its points."""
+    timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            acmlab.sweep(start=0.1, stop=20.0, points=200, cycles=10)
+    finally:
+        timer.cancel()
