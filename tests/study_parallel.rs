@@ -1,7 +1,7 @@
 //! `examples/study_parallel.sh`, the file users read, run for real with GNU parallel on a small
 //! grid: its merged table equals one whole `acmlab study` of the same spec (every column but
 //! the wall time). Where `parallel` is not installed the test says so and passes; CI installs it
-//! (`.ci/debian-packages`).
+//! (`.ci/debian-packages-tests`).
 
 use std::path::Path;
 

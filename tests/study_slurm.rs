@@ -1,6 +1,6 @@
 //! `examples/study_slurm.sbatch`, the file users read, submitted to a real one-node Slurm that
 //! this test configures and starts itself (munged, slurmctld, slurmd from Debian's packages,
-//! `.ci/debian-packages`): a small grid as a 3-task array, one task requeued once its partial
+//! `.ci/debian-packages-tests`): a small grid as a 3-task array, one task requeued once its partial
 //! file holds a row, the parts merged — the merged rows equal one whole `acmlab study` of the
 //! same spec (every column but the wall time), the requeued task's log says it resumed and
 //! every log is clean. The daemons it started are stopped by pid, also when the test fails.
