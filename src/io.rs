@@ -137,27 +137,7 @@ impl Table {
     /// the header through the csv writer (quoting), the rows formatted with `ryu` straight
     /// into the output (numbers never need quoting).
     pub fn write_csv(&self, out: impl Write) -> Result<(), csv::Error> {
-        let mut w = csv::Writer::from_writer(out);
-        w.write_record(&self.columns)?;
-        w.flush()?;
-        let mut out = w
-            .into_inner()
-            .map_err(|e| csv::Error::from(e.into_error()))?;
-        let mut line = Vec::with_capacity(32 * self.columns.len());
-        let mut ryu = ryu::Buffer::new();
-        for row in &self.rows {
-            line.clear();
-            for (i, &v) in row.iter().enumerate() {
-                if i > 0 {
-                    line.push(b',');
-                }
-                push_number(&mut line, &mut ryu, v);
-            }
-            line.push(b'\n');
-            out.write_all(&line)?;
-        }
-        out.flush()?;
-        Ok(())
+        self.write_delimited(out, b',', false)
     }
 
     /// Writes the table for a spreadsheet: a first line `# title` (what the run was: its
@@ -175,8 +155,19 @@ impl Table {
         let mut out = out;
         let title: String = title.chars().filter(|c| *c != '\n' && *c != '\r').collect();
         writeln!(out, "# {title}")?;
+        self.write_delimited(out, style.delimiter(), style.decimal_comma())
+    }
+
+    /// The header through the csv writer (quoting), the rows formatted with `ryu` straight
+    /// into the output (numbers never need quoting), fields separated by `delimiter`.
+    fn write_delimited(
+        &self,
+        out: impl Write,
+        delimiter: u8,
+        decimal_comma: bool,
+    ) -> Result<(), csv::Error> {
         let mut w = csv::WriterBuilder::new()
-            .delimiter(style.delimiter())
+            .delimiter(delimiter)
             .from_writer(out);
         w.write_record(&self.columns)?;
         w.flush()?;
@@ -189,11 +180,11 @@ impl Table {
             line.clear();
             for (i, &v) in row.iter().enumerate() {
                 if i > 0 {
-                    line.push(style.delimiter());
+                    line.push(delimiter);
                 }
                 let start = line.len();
                 push_number(&mut line, &mut ryu, v);
-                if style.decimal_comma() {
+                if decimal_comma {
                     for c in &mut line[start..] {
                         if *c == b'.' {
                             *c = b',';

@@ -5,26 +5,8 @@
 
 use std::path::Path;
 
-fn rows_without_wall_time(path: &Path) -> Vec<Vec<String>> {
-    let mut r = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .from_path(path)
-        .expect("table");
-    let rows: Vec<Vec<String>> = r
-        .records()
-        .map(|rec| rec.expect("row").iter().map(String::from).collect())
-        .collect();
-    let wall = rows
-        .first()
-        .and_then(|h| h.iter().position(|c| c == "wall_time_s"))
-        .expect("wall_time_s");
-    rows.into_iter()
-        .map(|mut row| {
-            row.remove(wall);
-            row
-        })
-        .collect()
-}
+mod common;
+use common::rows_without_wall_time;
 
 #[test]
 fn the_gnu_parallel_example_merges_to_the_whole_study() {

@@ -4,7 +4,7 @@
 //! becomes a `SimulationError`, never a `PanicException`.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::Duration;
 
@@ -20,20 +20,21 @@ const POLL: Duration = Duration::from_millis(50);
 pub struct Watch {
     /// Raised on Ctrl-C or an exception in the progress callable.
     pub cancel: Arc<AtomicBool>,
-    done: AtomicU64,
+    /// Units done (a fit counts its model runs straight into it).
+    pub done: Arc<AtomicUsize>,
     total: AtomicU64,
 }
 
 impl Watch {
     /// Reports `done` of `total` units (0: unknown total).
     pub fn set(&self, done: u64, total: u64) {
-        self.done.store(done, Ordering::Relaxed);
+        self.done.store(done as usize, Ordering::Relaxed);
         self.total.store(total, Ordering::Relaxed);
     }
 
     fn read(&self) -> (u64, u64) {
         (
-            self.done.load(Ordering::Relaxed),
+            self.done.load(Ordering::Relaxed) as u64,
             self.total.load(Ordering::Relaxed),
         )
     }

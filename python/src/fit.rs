@@ -1,9 +1,6 @@
 //! `fit`: preset keys calibrated to measured flap curves by the library's fit, the report
 //! handed over as `acmlab fit --json` writes it, with the calibrated preset's TOML.
 
-use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use acmlab::analysis::measured::{Measured, load_measured};
 use acmlab::fit::{FD_STEP, FitError, FitSpec, Loss, PATIENCE};
 use numpy::PyReadonlyArray1;
@@ -121,7 +118,6 @@ pub fn fit<'py>(
     let jobs = jobs
         .unwrap_or_else(acmlab::study::session::default_jobs)
         .clamp(1, 256);
-    let runs = Arc::new(AtomicUsize::new(0));
     let outcome = detached::run(py, progress, |watch| {
         let recording =
             acmlab::fit::setup::recording(&label, study_base, measured, time_shift, angle_offset)
@@ -132,33 +128,21 @@ pub fn fit<'py>(
             loss: huber.map_or(Loss::Squares, Loss::Huber),
             jobs,
             cancel: Some(watch.cancel.clone()),
-            progress: Some(runs.clone()),
+            // The model runs, counted where the calling thread reads progress (total unknown).
+            progress: Some(watch.done.clone()),
             starts,
             seed,
             fd_step,
             patience,
         };
-        // The runs are counted by the fit; this thread passes the count on.
-        let done = std::sync::atomic::AtomicBool::new(false);
-        std::thread::scope(|s| {
-            s.spawn(|| {
-                while !done.load(Ordering::Relaxed) {
-                    watch.set(runs.load(Ordering::Relaxed) as u64, 0);
-                    std::thread::sleep(std::time::Duration::from_millis(20));
-                }
-            });
-            let report = acmlab::fit::fit(&spec);
-            done.store(true, Ordering::Relaxed);
-            watch.set(runs.load(Ordering::Relaxed) as u64, 0);
-            let report = report?;
-            let calibrated = acmlab::fit::calibrated_preset_from(
-                &base_preset,
-                &report,
-                std::slice::from_ref(&source),
-                std::slice::from_ref(&label),
-            )?;
-            Ok::<_, FitError>((report, calibrated))
-        })
+        let report = acmlab::fit::fit(&spec)?;
+        let calibrated = acmlab::fit::calibrated_preset_from(
+            &base_preset,
+            &report,
+            std::slice::from_ref(&source),
+            std::slice::from_ref(&label),
+        )?;
+        Ok::<_, FitError>((report, calibrated))
     })?;
     let (report, calibrated) = outcome.map_err(fit_error)?;
     let json = acmlab::fit::report::report_json(&report, &[]);

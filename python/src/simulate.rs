@@ -27,6 +27,17 @@ pub fn run_error(e: RunError) -> PyErr {
     }
 }
 
+/// A table's columns as float64 arrays by name: the one transpose (the recording is
+/// row-major, numpy wants columns), each handed over without a copy.
+pub fn columns<'py>(py: Python<'py>, table: &acmlab::io::Table) -> PyResult<Bound<'py, PyDict>> {
+    let out = PyDict::new(py);
+    for (i, name) in table.columns.iter().enumerate() {
+        let column: Vec<f64> = table.rows.iter().map(|r| r[i]).collect();
+        out.set_item(name, column.into_pyarray(py))?;
+    }
+    Ok(out)
+}
+
 /// Runs `preset` with the shared keyword arguments `base`; returns a dict: `columns` (the
 /// CSV's names), `series` (name → float64 array), `summary_json` (what `simulate --json`
 /// writes) and `regime` (the sentence `simulate` prints).
@@ -62,15 +73,8 @@ pub fn simulate<'py>(
             format!("the summary does not serialise: {e}"),
         )
     })?;
-    // The one transpose: the recording is row-major, numpy wants columns.
-    let table = run.table;
-    let series = PyDict::new(py);
-    for (i, name) in table.columns.iter().enumerate() {
-        let column: Vec<f64> = table.rows.iter().map(|r| r[i]).collect();
-        series.set_item(name, column.into_pyarray(py))?;
-    }
-    out.set_item("columns", table.columns.clone())?;
-    out.set_item("series", series)?;
+    out.set_item("columns", run.table.columns.clone())?;
+    out.set_item("series", columns(py, &run.table)?)?;
     out.set_item("summary_json", summary)?;
     out.set_item("regime", sentence)?;
     Ok(out)

@@ -208,13 +208,8 @@ pub fn sweep<'py>(
     })?
     .map_err(|e| error(Kind::Simulation, e))?;
     let table = acmlab::sweep::to_table(&swept);
-    let columns = PyDict::new(py);
-    for (i, name) in table.columns.iter().enumerate() {
-        let column: Vec<f64> = table.rows.iter().map(|r| r[i]).collect();
-        columns.set_item(name, column.into_pyarray(py))?;
-    }
     let dict = PyDict::new(py);
     dict.set_item("header", table.columns.clone())?;
-    dict.set_item("columns", columns)?;
+    dict.set_item("columns", crate::simulate::columns(py, &table)?)?;
     Ok(dict)
 }

@@ -4,6 +4,7 @@
 mod central;
 pub mod compare;
 pub mod damping_meter;
+pub mod export;
 pub mod file_dialog;
 pub mod fit_panel;
 pub mod frame_budget;
@@ -18,6 +19,7 @@ pub mod plot_style;
 pub mod plots;
 pub mod recorder;
 pub mod run_view;
+pub mod scene_panel;
 pub mod screenshot;
 pub mod state;
 mod status;
@@ -126,9 +128,8 @@ pub struct LabApp {
     clip_path: String,
     /// How "export CSV" writes the run (plain, or for an English or German spreadsheet).
     csv_style: crate::io::Spreadsheet,
-    /// The scene text typed or pasted, and why the last one could not be applied.
-    scene_text: String,
-    scene_error: Option<String>,
+    /// "Scene (share as text)".
+    scene: scene_panel::ScenePanel,
     screenshots: (
         std::sync::mpsc::Sender<std::sync::Arc<egui::ColorImage>>,
         std::sync::mpsc::Receiver<std::sync::Arc<egui::ColorImage>>,
@@ -214,79 +215,8 @@ impl LabApp {
             recorder: None,
             clip_path: String::new(),
             csv_style: crate::io::Spreadsheet::Plain,
-            scene_text: String::new(),
-            scene_error: None,
+            scene: scene_panel::ScenePanel::default(),
             screenshots: std::sync::mpsc::channel(),
-        }
-    }
-
-    /// The scene as text: what differs from the default demonstrator (preset keys, the open
-    /// lesson step, the camera); Copy puts it on the clipboard, Paste applies the field's text.
-    fn scene_ui(&mut self, ui: &mut egui::Ui) {
-        use crate::model::scene::Scene;
-        let camera = match self.state.camera.projection {
-            crate::render::camera::Projection::Perspective => "perspective",
-            crate::render::camera::Projection::Orthographic => "front",
-        };
-        let current = Scene::of(&self.state.preset, self.lessons.current, Some(camera)).to_text();
-        ui.horizontal(|ui| {
-            if ui
-                .button("Copy scene")
-                .on_hover_text("copy this scene as a short text (only what differs from the default demonstrator)")
-                .clicked()
-            {
-                ui.ctx().copy_text(current.clone());
-                self.scene_text = current.clone();
-            }
-            if ui
-                .button("Paste scene")
-                .on_hover_text("apply the scene typed or pasted in the field below")
-                .clicked()
-            {
-                match Scene::parse(&self.scene_text).map_err(|e| e.to_string()).and_then(|scene| {
-                    let preset = scene.preset().map_err(|e| e.to_string())?;
-                    self.state.apply(|p| *p = preset)?;
-                    match scene.lesson {
-                        Some(n) => self.lessons.show(n, &mut self.state),
-                        None => self.lessons.current = None,
-                    }
-                    let preset_camera = if scene.camera.as_deref() == Some("perspective") {
-                        CameraPreset::Perspective
-                    } else {
-                        CameraPreset::Front
-                    };
-                    self.state.camera = Camera::preset(preset_camera);
-                    self.state.framing.request();
-                    Ok(())
-                }) {
-                    Ok(()) => self.scene_error = None,
-                    Err(e) => self.scene_error = Some(e),
-                }
-            }
-        });
-        let field = ui.add(
-            egui::TextEdit::singleline(&mut self.scene_text)
-                .hint_text("paste a scene here, then Paste scene")
-                .desired_width(f32::INFINITY),
-        );
-        field.on_hover_text(
-            "e.g. flap.counterweight_mass_kg=0.056;excitation.frequency_hz=3;lesson=4",
-        );
-        ui.label(
-            egui::RichText::new(if current.is_empty() {
-                "now: the default scene (an empty text)".to_string()
-            } else {
-                format!("now: {current}")
-            })
-            .small()
-            .weak(),
-        );
-        if let Some(e) = &self.scene_error {
-            ui.label(
-                egui::RichText::new(e)
-                    .small()
-                    .color(egui::Color32::from_rgb(230, 80, 70)),
-            );
         }
     }
 
@@ -456,7 +386,9 @@ impl LabApp {
                     self.state.hide_answers = self.lessons.awaiting_prediction();
                     egui::CollapsingHeader::new("Scene (share as text)")
                         .default_open(self.options.opens("scene"))
-                        .show(ui, |ui| self.scene_ui(ui));
+                        .show(ui, |ui| {
+                            self.scene.ui(ui, &mut self.state, &mut self.lessons)
+                        });
                     panels::controls_ui(ui, &mut self.state);
                     egui::CollapsingHeader::new("Compare A/B")
                         .default_open(self.options.opens("compare"))
@@ -503,59 +435,13 @@ impl LabApp {
                         .default_open(self.options.opens("performance"))
                         .show(ui, |ui| self.performance_ui(ui));
                     ui.horizontal(|ui| {
-                        use crate::io::Spreadsheet;
-                        egui::ComboBox::from_id_salt("csv style")
-                            .selected_text(match self.csv_style {
-                                Spreadsheet::Plain => "CSV: plain",
-                                Spreadsheet::English => "CSV: spreadsheet (en)",
-                                Spreadsheet::German => "CSV: Tabelle (de: ; und ,)",
-                            })
-                            .show_ui(ui, |ui| {
-                                ui.selectable_value(
-                                    &mut self.csv_style,
-                                    Spreadsheet::Plain,
-                                    "plain (programs: , and .)",
-                                );
-                                ui.selectable_value(
-                                    &mut self.csv_style,
-                                    Spreadsheet::English,
-                                    "spreadsheet, English (, and ., scene line)",
-                                );
-                                ui.selectable_value(
-                                    &mut self.csv_style,
-                                    Spreadsheet::German,
-                                    "Tabelle, deutsch (; und Dezimalkomma, Szenenzeile)",
-                                );
-                            });
-                        if ui.button("export CSV").clicked() {
-                            let scene = crate::model::scene::Scene::of(
-                                &self.state.preset,
-                                self.lessons.current,
-                                None,
-                            )
-                            .to_text();
-                            let title = format!(
-                                "acmlab {} run; scene: {}",
-                                env!("CARGO_PKG_VERSION"),
-                                if scene.is_empty() {
-                                    "the default demonstrator"
-                                } else {
-                                    &scene
-                                }
-                            );
-                            self.state.message = Some(match &run.table {
-                                Some(t) => {
-                                    let path = std::path::Path::new("acmlab-run.csv");
-                                    match crate::io::AtomicFile::create(path)
-                                        .and_then(|f| t.save_csv_for(f, self.csv_style, &title))
-                                    {
-                                        Ok(()) => ("run written to acmlab-run.csv".into(), false),
-                                        Err(e) => (e.to_string(), true),
-                                    }
-                                }
-                                None => ("the run is still being simulated".into(), true),
-                            });
-                        }
+                        export::csv_ui(
+                            ui,
+                            &mut self.csv_style,
+                            &mut self.state,
+                            self.lessons.current,
+                            run,
+                        );
                         if ui.button("screenshot").on_hover_text("Ctrl+P").clicked() {
                             self.request_screenshot(ctx);
                         }

@@ -189,14 +189,5 @@ pub fn run_error(e: acmlab::run::RunError) -> anyhow::Error {
 
 /// The title line of a spreadsheet CSV: acmlab's version, what was written and its scene.
 pub fn scene_title(preset: &Preset, what: &str) -> String {
-    let scene = acmlab::model::scene::Scene::of(preset, None, None).to_text();
-    format!(
-        "acmlab {} {what}; scene: {}",
-        env!("CARGO_PKG_VERSION"),
-        if scene.is_empty() {
-            "the default demonstrator".to_string()
-        } else {
-            scene
-        }
-    )
+    acmlab::model::scene::Scene::of(preset, None, None).title(what)
 }

@@ -27,10 +27,15 @@ impl Preset {
     /// that are unset (`simulation.time_step_s`, `excitation.chirp_end_frequency_hz`, …) are
     /// left out until set.
     pub fn keys(&self) -> Vec<String> {
-        let mut out = Vec::new();
+        self.values().into_keys().collect()
+    }
+
+    /// Every key the preset sets with its value, by dotted key (one serialisation for all).
+    pub fn values(&self) -> std::collections::BTreeMap<String, toml::Value> {
+        let mut out = std::collections::BTreeMap::new();
         for (table, value) in self.full_table() {
             if let toml::Value::Table(t) = value {
-                out.extend(t.keys().map(|k| format!("{table}.{k}")));
+                out.extend(t.into_iter().map(|(k, v)| (format!("{table}.{k}"), v)));
             }
         }
         out

@@ -65,24 +65,17 @@ fn parse_value(raw: &str) -> toml::Value {
 impl Scene {
     /// The scene of `preset` (against the default demonstrator) with a lesson and camera.
     pub fn of(preset: &Preset, lesson: Option<usize>, camera: Option<&str>) -> Self {
-        let default = Preset::demonstrator();
-        let mut keys = Vec::new();
-        let mut names = preset.keys();
-        for k in default.keys() {
-            if !names.contains(&k) {
-                names.push(k);
-            }
-        }
-        names.sort();
-        for key in names {
-            let mine = preset.value_of(&key).ok().flatten();
-            let theirs = default.value_of(&key).ok().flatten();
-            if mine != theirs
-                && let Some(v) = mine
-            {
-                keys.push((key, v));
-            }
-        }
+        // The window asks every frame: the default's values are read once.
+        static DEFAULT: std::sync::OnceLock<std::collections::BTreeMap<String, toml::Value>> =
+            std::sync::OnceLock::new();
+        let default = DEFAULT.get_or_init(|| Preset::demonstrator().values());
+        // Keys the preset sets with another value than the default's (sorted by key); a key
+        // only the default sets is an optional one this preset left out.
+        let keys = preset
+            .values()
+            .into_iter()
+            .filter(|(k, v)| default.get(k) != Some(v))
+            .collect();
         Self {
             keys,
             lesson,
@@ -104,6 +97,21 @@ impl Scene {
             parts.push(format!("{CAMERA}={c}"));
         }
         parts.join(";")
+    }
+
+    /// The title line of a spreadsheet CSV of `what` ("run", "frequency response"): acmlab's
+    /// version and this scene.
+    pub fn title(&self, what: &str) -> String {
+        let text = self.to_text();
+        format!(
+            "acmlab {} {what}; scene: {}",
+            env!("CARGO_PKG_VERSION"),
+            if text.is_empty() {
+                "the default demonstrator"
+            } else {
+                &text
+            }
+        )
     }
 
     /// Reads a scene text; an unknown key, a lesson outside 1 … 5, an unknown camera or values

@@ -99,3 +99,26 @@ pub fn read_json(path: &std::path::Path) -> serde_json::Value {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
+
+/// A study table's rows (header first) with the `wall_time_s` column left out: what two runs
+/// of one study share bit for bit.
+pub fn rows_without_wall_time(path: &std::path::Path) -> Vec<Vec<String>> {
+    let mut r = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .from_path(path)
+        .expect("table");
+    let rows: Vec<Vec<String>> = r
+        .records()
+        .map(|rec| rec.expect("row").iter().map(String::from).collect())
+        .collect();
+    let wall = rows
+        .first()
+        .and_then(|h| h.iter().position(|c| c == "wall_time_s"))
+        .expect("wall_time_s");
+    rows.into_iter()
+        .map(|mut row| {
+            row.remove(wall);
+            row
+        })
+        .collect()
+}

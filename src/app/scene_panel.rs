@@ -1,0 +1,87 @@
+//! The "Scene (share as text)" section: the current scene as a short text (only what differs
+//! from the default demonstrator, [`crate::model::scene`]), Copy to the clipboard, and Paste to
+//! apply a scene typed or pasted into the field.
+
+use crate::render::{Camera, CameraPreset};
+
+use super::lessons_panel::LessonsPanel;
+use super::state::LabState;
+
+/// The scene text typed or pasted, and why the last one could not be applied.
+#[derive(Default)]
+pub struct ScenePanel {
+    text: String,
+    error: Option<String>,
+}
+
+impl ScenePanel {
+    /// The scene as text: what differs from the default demonstrator (preset keys, the open
+    /// lesson step, the camera); Copy puts it on the clipboard, Paste applies the field's text.
+    pub fn ui(&mut self, ui: &mut egui::Ui, state: &mut LabState, lessons: &mut LessonsPanel) {
+        use crate::model::scene::Scene;
+        let camera = match state.camera.projection {
+            crate::render::camera::Projection::Perspective => "perspective",
+            crate::render::camera::Projection::Orthographic => "front",
+        };
+        let current = Scene::of(&state.preset, lessons.current, Some(camera)).to_text();
+        ui.horizontal(|ui| {
+            if ui
+                .button("Copy scene")
+                .on_hover_text("copy this scene as a short text (only what differs from the default demonstrator)")
+                .clicked()
+            {
+                ui.ctx().copy_text(current.clone());
+                self.text = current.clone();
+            }
+            if ui
+                .button("Paste scene")
+                .on_hover_text("apply the scene typed or pasted in the field below")
+                .clicked()
+            {
+                match Scene::parse(&self.text).map_err(|e| e.to_string()).and_then(|scene| {
+                    let preset = scene.preset().map_err(|e| e.to_string())?;
+                    state.apply(|p| *p = preset)?;
+                    match scene.lesson {
+                        Some(n) => lessons.show(n, state),
+                        None => lessons.current = None,
+                    }
+                    let preset_camera = if scene.camera.as_deref() == Some("perspective") {
+                        CameraPreset::Perspective
+                    } else {
+                        CameraPreset::Front
+                    };
+                    state.camera = Camera::preset(preset_camera);
+                    state.framing.request();
+                    Ok(())
+                }) {
+                    Ok(()) => self.error = None,
+                    Err(e) => self.error = Some(e),
+                }
+            }
+        });
+        let field = ui.add(
+            egui::TextEdit::singleline(&mut self.text)
+                .hint_text("paste a scene here, then Paste scene")
+                .desired_width(f32::INFINITY),
+        );
+        field.on_hover_text(
+            "e.g. flap.counterweight_mass_kg=0.056;excitation.frequency_hz=3;lesson=4",
+        );
+        ui.label(
+            egui::RichText::new(if current.is_empty() {
+                "now: the default scene (an empty text)".to_string()
+            } else {
+                format!("now: {current}")
+            })
+            .small()
+            .weak(),
+        );
+        if let Some(e) = &self.error {
+            ui.label(
+                egui::RichText::new(e)
+                    .small()
+                    .color(egui::Color32::from_rgb(230, 80, 70)),
+            );
+        }
+    }
+}
