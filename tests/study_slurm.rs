@@ -211,20 +211,64 @@ fn the_slurm_example_runs_requeues_and_merges() {
         started.elapsed().as_secs_f64()
     );
     // A requeued job waits out a begin-time delay (about two minutes) before it may start
-    // again: let it go now, as an operator would.
+    // again: let it go sooner, as an operator would. Not at once: slurmd refuses a launch whose
+    // credential is no newer (in whole seconds) than the revocation of the killed run, and Slurm
+    // then holds the task ("launch failed requeued held") — hence the pause, and the release
+    // below should a launch fail anyway.
     let task = format!("{job}_{requeued}");
     wait_for("the requeued task to be pending", 60, || {
         text(slurm("squeue").args(["-h", "-j", &task, "-o", "%T"])) == "PENDING"
     });
+    std::thread::sleep(Duration::from_secs(3));
     let _ = slurm("scontrol")
         .args(["update", &format!("JobId={task}"), "StartTime=now"])
         .status();
     // Finished: every task's table renamed from its partial file (a requeued task shows in
     // no queue for a moment between its cancellation and its pending state again).
-    wait_for("every task of the array has finished", 600, || {
-        (1..=3).all(|k| work.join(format!("study-part-{k}.csv")).is_file())
-            && text(slurm("squeue").args(["-h", "-j", &job])).is_empty()
-    });
+    let deadline = Instant::now() + Duration::from_secs(600);
+    let mut last_look = Instant::now();
+    loop {
+        let finished = (1..=3).all(|k| work.join(format!("study-part-{k}.csv")).is_file())
+            && text(slurm("squeue").args(["-h", "-j", &job])).is_empty();
+        if finished {
+            break;
+        }
+        if last_look.elapsed() > Duration::from_secs(3) {
+            last_look = Instant::now();
+            let state = text(slurm("squeue").args(["-h", "-j", &task, "-o", "%T %r"]));
+            if state.starts_with("PENDING") && state.to_lowercase().contains("held") {
+                eprintln!("the requeued task is held ({state}): released");
+                let _ = slurm("scontrol").args(["release", &task]).status();
+            }
+            let node = text(slurm("sinfo").args(["-h", "-o", "%T"]));
+            if node.contains("drain") || node.contains("down") {
+                eprintln!("the node is {node}: resumed");
+                let _ = slurm("scontrol")
+                    .args(["update", &format!("NodeName={host}"), "State=RESUME"])
+                    .status();
+            }
+        }
+        if Instant::now() > deadline {
+            let show = |args: &[&str]| text(slurm(args[0]).args(&args[1..]));
+            let tail = |name: &str| {
+                let t = std::fs::read_to_string(d.join(name)).unwrap_or_default();
+                let lines: Vec<&str> = t.lines().collect();
+                lines[lines.len().saturating_sub(40)..].join("\n")
+            };
+            panic!(
+                "timed out after 600 s: every task of the array has finished\n\
+                 squeue:\n{}\nsinfo -R:\n{}\nscontrol show job:\n{}\n\
+                 slurmctld.log:\n{}\nslurmd.log:\n{}\nthe requeued task's log:\n{}",
+                show(&["squeue", "-a", "-o", "%i %T %r"]),
+                show(&["sinfo", "-R"]),
+                show(&["scontrol", "show", "job", &job]),
+                tail("slurmctld.log"),
+                tail("slurmd.log"),
+                std::fs::read_to_string(work.join(format!("study-{task}.log"))).unwrap_or_default(),
+            );
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
 
     eprintln!("all tasks done at {:.1} s", started.elapsed().as_secs_f64());
     for k in 1..=3 {
