@@ -128,7 +128,10 @@ impl LabApp {
 /// The status bar's accuracy label: the step and the run's error estimate, and whether the
 /// estimate exceeds the tolerance (or, with a fixed step, the shipped 0.01°).
 fn accuracy_text(run: &super::run_view::RunView) -> (String, bool) {
-    let dt = format!("dt = {} ms", run.time_step_s * 1e3);
+    let dt = match run.error_estimate {
+        Some(e) if e.extrapolated => format!("dt = {} ms, extrapolated", run.time_step_s * 1e3),
+        _ => format!("dt = {} ms", run.time_step_s * 1e3),
+    };
     match run.error_estimate {
         Some(e) => {
             let target = run

@@ -88,6 +88,11 @@ pub fn sampled_run_estimated(
         Accuracy::Estimated => request.estimate_error().run()?,
         Accuracy::Tolerance(deg) => request.tolerance(deg).run()?,
     };
+    // An extrapolated result is in the table, not in the states the run stepped through.
+    if run.error_estimate.is_some_and(|e| e.extrapolated) {
+        let (t, flap) = run.flap_curve();
+        flap_deg = sample_curve(&t, &flap, sample_s);
+    }
     Ok(SampledRun {
         flap_deg,
         wall_s: run.wall_s,
@@ -97,6 +102,30 @@ pub fn sampled_run_estimated(
             .tolerance
             .map_or_else(|| vec![run.options.time_step_s], |t| t.steps_tried_s),
     })
+}
+
+/// A curve (`t` ascending, s) sampled every `sample_s` from t = 0 to its end, linearly
+/// interpolated.
+fn sample_curve(t: &[f64], y: &[f64], sample_s: f64) -> Vec<f64> {
+    let end = t.last().copied().unwrap_or(0.0);
+    let mut out = Vec::new();
+    let mut j = 0;
+    let mut k = 0u64;
+    while (k as f64) * sample_s <= end + 1e-12 {
+        let at = k as f64 * sample_s;
+        while j + 1 < t.len() && t[j + 1] < at {
+            j += 1;
+        }
+        let v = if j + 1 < t.len() && t[j + 1] > t[j] {
+            let w = ((at - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
+            y[j] + w * (y[j + 1] - y[j])
+        } else {
+            y[j]
+        };
+        out.push(v);
+        k += 1;
+    }
+    out
 }
 
 /// Largest and RMS difference of two sampled curves over their common length, °.

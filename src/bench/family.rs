@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
 use super::BenchError;
-use super::accuracy::{Accuracy, SAMPLE_INTERVAL_S, errors, sampled_run, sampled_run_estimated};
+use super::accuracy::{Accuracy, SAMPLE_INTERVAL_S, errors, sampled_run_estimated};
 use crate::model::{self, Override, Preset};
 use crate::run::{RunError, default_duration_s};
 use crate::sim::SimOptions;
@@ -200,7 +200,20 @@ pub fn measure_over(
         time_step_s: run.step_s / REFERENCE_REFINEMENT,
         ..options
     };
-    let reference = sampled_run(&member.preset, fine, duration, SAMPLE_INTERVAL_S)?;
+    // An extrapolated run is measured against the extrapolated run at h/16: a plain one there
+    // is itself about as far off (0.0005° on the default experiment, against 0.0022° at 1 ms).
+    let reference_accuracy = if run.estimate.is_some_and(|e| e.extrapolated) {
+        Accuracy::Estimated
+    } else {
+        Accuracy::Plain
+    };
+    let reference = sampled_run_estimated(
+        &member.preset,
+        fine,
+        duration,
+        SAMPLE_INTERVAL_S,
+        reference_accuracy,
+    )?;
     let (max_deg, rms_deg) = errors(&run.flap_deg, &reference.flap_deg);
     Ok(MemberError {
         label: member.label.clone(),

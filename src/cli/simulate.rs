@@ -355,6 +355,13 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         );
     }
     match &run.error_estimate {
+        Some(e) if e.extrapolated => println!(
+            "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (the result extrapolated with companion runs at dt = {} s and {} s)",
+            e.rms_deg,
+            e.max_deg,
+            e.companion_step_s,
+            2.0 * e.companion_step_s
+        ),
         Some(e) => println!(
             "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (against a companion run at dt = {} s)",
             e.rms_deg, e.max_deg, e.companion_step_s

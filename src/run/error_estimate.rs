@@ -49,6 +49,9 @@ pub struct ErrorEstimate {
     pub max_deg: f64,
     /// The companion run's step, s.
     pub companion_step_s: f64,
+    /// Whether the result is the Richardson extrapolation 2·y(h) − y(2h) of the run and its
+    /// companion (and the estimate that of the extrapolated result, [`super::extrapolate`]).
+    pub extrapolated: bool,
 }
 
 /// The step ratio r of the companion of a run of `preset` at `options`: twice the step where
@@ -116,6 +119,7 @@ pub fn estimate(
         rms_deg: (sq / pairs.len() as f64).sqrt() / divisor,
         max_deg: max / divisor,
         companion_step_s,
+        extrapolated: false,
     })
 }
 

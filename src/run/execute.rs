@@ -7,6 +7,7 @@ use super::error_estimate::{
     ACCEPT_SHARE, EFFECTIVE_ORDER, ErrorEstimate, MAX_OVER_RMS, MIN_STEP_S, TOLERANCE_MARGIN,
     ToleranceOutcome, companion_options, companion_ratio, estimate,
 };
+use super::extrapolate;
 use super::request::{AnalogueSource, Meter, RunRequest, steps_for};
 use super::{RunError, RunOutput};
 use crate::analysis::summarize;
@@ -68,7 +69,8 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
     // with the scheme's effective order, on the output grid. The analyses asked for are made
     // once, of the last attempt.
     let mut tried = Vec::new();
-    let mut step = options.time_step_s;
+    let interval_s = preset.simulation.output_interval_s;
+    let mut step = first_step(preset, &options, tolerance);
     let mut wall_s = 0.0;
     loop {
         let mut out = estimated_run(
@@ -82,9 +84,23 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         )?;
         tried.push(step);
         wall_s += out.wall_s + out.build_s;
-        let next = out
-            .error_estimate
-            .and_then(|e| next_step(step, &e, tolerance, preset.simulation.output_interval_s));
+        let next = out.error_estimate.and_then(|e| {
+            let next = next_step(step, &e, tolerance, interval_s)?;
+            // Into the range where the run is extrapolated: its largest step there first.
+            let finer = SimOptions {
+                time_step_s: extrapolate::extrapolation_step(next, interval_s),
+                ..options
+            };
+            Some(if extrapolate::applies(preset, &finer) {
+                if e.extrapolated {
+                    finer.time_step_s
+                } else {
+                    extrapolate::extrapolation_step(extrapolate::LARGEST_STEP_S, interval_s)
+                }
+            } else {
+                next
+            })
+        });
         match next {
             Some(s) if tried.len() < MAX_ATTEMPTS => step = s,
             _ => {
@@ -106,6 +122,28 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
 /// Most runs a tolerance may take (the first at the asked step).
 const MAX_ATTEMPTS: usize = 4;
 
+/// Tolerances from this one up are tried first with a plain run at the default step, °:
+/// over the accuracy family a plain run at its default step (4–7 ms) is 0.011–0.05° off, so
+/// a tighter tolerance starts where the run is extrapolated (1 ms on a 2-ms output grid).
+pub const PLAIN_FIRST_FROM_DEG: f64 = 0.03;
+
+/// The step of a tolerance's first attempt: the largest extrapolated step for a tolerance
+/// under [`PLAIN_FIRST_FROM_DEG`] where extrapolation applies, else the default step.
+fn first_step(preset: &crate::model::Preset, options: &SimOptions, tolerance_deg: f64) -> f64 {
+    let extrapolated = SimOptions {
+        time_step_s: extrapolate::extrapolation_step(
+            options.time_step_s,
+            preset.simulation.output_interval_s,
+        ),
+        ..*options
+    };
+    if tolerance_deg < PLAIN_FIRST_FROM_DEG && extrapolate::applies(preset, &extrapolated) {
+        extrapolated.time_step_s
+    } else {
+        options.time_step_s
+    }
+}
+
 /// Whether an estimate is accepted for a tolerance (with the estimate's spread as margin).
 fn accepted(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
     meets(e, ACCEPT_SHARE * tolerance_deg)
@@ -124,8 +162,13 @@ fn next_step(step_s: f64, e: &ErrorEstimate, tolerance_deg: f64, interval_s: f64
     }
     let shortfall = (tolerance_deg / e.rms_deg.max(1e-300))
         .min(MAX_OVER_RMS * tolerance_deg / e.max_deg.max(1e-300));
+    let order = if e.extrapolated {
+        extrapolate::EXTRAPOLATED_ORDER
+    } else {
+        EFFECTIVE_ORDER
+    };
     let factor = (TOLERANCE_MARGIN * shortfall)
-        .powf(1.0 / EFFECTIVE_ORDER)
+        .powf(1.0 / order)
         .clamp(1.0 / 16.0, 0.9);
     Some(on_output_grid(step_s * factor, interval_s).max(MIN_STEP_S))
 }
@@ -157,6 +200,9 @@ fn estimated_run(
         plan.settle,
         plan.cancel,
     );
+    if error_estimate && extrapolate::applies(preset, &options) {
+        return extrapolated_run(plan, observer, progress);
+    }
     std::thread::scope(|scope| {
         let ratio = companion_ratio(preset, &options);
         let companion = error_estimate.then(|| {
@@ -187,6 +233,73 @@ fn estimated_run(
                 ratio,
                 companion_options(&options, ratio).time_step_s,
             );
+        }
+        Ok(out)
+    })
+}
+
+/// The run at h extrapolated with its companion at 2·h (its whole table) and the third run at
+/// 4·h (the flap angle only), both stepped one after the other on another thread while the
+/// run steps; the table the extrapolation, the estimate that of [`extrapolate::estimate`].
+fn extrapolated_run(
+    plan: StepPlan<'_>,
+    observer: &mut Option<super::request::Observer<'_>>,
+    progress: &mut Option<super::request::Progress<'_>>,
+) -> Result<RunOutput, RunError> {
+    let (preset, options, duration_s, settle, cancel) = (
+        plan.preset,
+        plan.options,
+        plan.duration_s,
+        plan.settle,
+        plan.cancel,
+    );
+    let h = options.time_step_s;
+    std::thread::scope(|scope| {
+        let companions = scope.spawn(move || {
+            let coarser = |factor: f64, flap: &mut Vec<f64>| {
+                let mut record =
+                    |_: u64, sim: &Simulation| flap.push(sim.flap_angle_rad().to_degrees());
+                let mut req = RunRequest::new(
+                    preset,
+                    SimOptions {
+                        time_step_s: factor * h,
+                        ..options
+                    },
+                    duration_s,
+                )
+                .observe(&mut record);
+                if let Some(s) = settle {
+                    req = req.settle(s.clone());
+                }
+                if let Some(c) = cancel {
+                    req = req.cancel(c);
+                }
+                req.run()
+            };
+            let (mut twice, mut four) = (Vec::new(), Vec::new());
+            let table = coarser(2.0, &mut twice)?.table;
+            coarser(4.0, &mut four)?;
+            Ok::<_, RunError>((table, twice, four))
+        });
+        let mut flap_deg = Vec::new();
+        let mut out = step_through(
+            plan,
+            &mut |n, sim| {
+                flap_deg.push(sim.flap_angle_rad().to_degrees());
+                if let Some(f) = observer.as_mut() {
+                    f(n, sim);
+                }
+            },
+            progress,
+        )?;
+        let (table, twice, four) = companions.join().unwrap_or_else(|_| {
+            Err(RunError::Sim(crate::sim::SimError::Internal(
+                "the companion run panicked".into(),
+            )))
+        })?;
+        if let Some(extrapolated) = extrapolate::extrapolate_table(&out.table, &table) {
+            out.table = extrapolated;
+            out.error_estimate = extrapolate::estimate(&flap_deg, &twice, &four, h);
         }
         Ok(out)
     })

@@ -15,6 +15,7 @@ pub mod analogue_cache;
 pub mod error;
 pub mod error_estimate;
 mod execute;
+pub mod extrapolate;
 pub mod modes;
 pub mod output;
 pub mod request;

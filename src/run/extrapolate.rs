@@ -1,0 +1,186 @@
+//! Richardson extrapolation of a run with its companions: the result 2·y(h) − y(2h) and the
+//! estimate of its own error from a third run at 4·h.
+//!
+//! The shipped scheme is first order at the steps a tolerance chooses (its error halves with
+//! the step: 0.00049°, 0.00098°, 0.00203° at 1/16, 1/8, 1/4 ms on the default experiment, against
+//! the extrapolated 1/16-ms run), so 2·y(h) − y(2h) cancels the leading term: on the default
+//! experiment at 1 ms 0.0022° instead of 0.0077°, at the cost of the companion the plain run's
+//! estimate already needed. Its own error is estimated from the next pair, R(2h, 4h): with a
+//! remainder of order p, |R(h, 2h) − R(2h, 4h)| / (2^p − 1) ([`EXTRAPOLATED_DIVISOR`]). Above
+//! [`LARGEST_STEP_S`] the pair is out of its asymptotic range (the 80–97 Hz internal modes of
+//! the cell chain are not resolved at 4 ms and the γ each joint may take shrinks): the
+//! extrapolation is then not used.
+
+use super::error_estimate::ErrorEstimate;
+use crate::io::Table;
+use crate::model::{CellFidelity, Preset};
+use crate::sim::SimOptions;
+
+/// Divisor of the extrapolated result's estimate. Two differences bound its error from
+/// above: the extrapolation's own correction |y(h) − y(2h)| (the plain run's error: R is no
+/// worse than y(h)) and the change of R from the next pair, |R(h, 2h) − R(2h, 4h)| (= (2^p − 1)
+/// × R's error for a remainder of order p). Over seven mechanisms at h = 1 ms (the default,
+/// a 600-V step on a soft CFC, 44 g at 3 Hz, CFC 90 GPa, grade 10 000, grade 40 000 at 0.2 Hz,
+/// 10 Hz; each against the extrapolated run at h/16) the smaller of the two was 1.3 … 5.2 ×
+/// the error: divided by 2.6 it lies within ×2 of it for all seven (a remainder of order 1.85).
+pub const EXTRAPOLATED_DIVISOR: f64 = 2.6;
+/// The order the next step of a tolerance assumes for an extrapolated run (its error fell
+/// 2 … 6 × from 1 ms to 0.5 ms over those mechanisms).
+pub const EXTRAPOLATED_ORDER: f64 = 2.0;
+/// Largest step h a run is extrapolated at, s (its third run then steps 4·h = 4 ms).
+pub const LARGEST_STEP_S: f64 = 1e-3;
+
+/// Whether a run of `preset` at `options` is extrapolated when its error is estimated: the
+/// condensed cells without the MFC's hysteresis (whose play operators put kinks into the
+/// stroke that no power series in h describes; the full cell's loop closures leave an error
+/// floor of their own), at a step no coarser than [`LARGEST_STEP_S`] whose double keeps the
+/// output grid (so the two tables share every row).
+pub fn applies(preset: &Preset, options: &SimOptions) -> bool {
+    let h = options.time_step_s;
+    options.fidelity == CellFidelity::Condensed
+        && !preset.hysteresis.is_active()
+        && h <= LARGEST_STEP_S * (1.0 + 1e-9)
+        && shares_rows(h, preset.simulation.output_interval_s)
+}
+
+/// Whether a run at `step_s` and one at twice the step record at the same instants for an
+/// output interval `interval_s`: the interval a whole multiple of 2·`step_s`.
+fn shares_rows(step_s: f64, interval_s: f64) -> bool {
+    let n = interval_s / (2.0 * step_s);
+    n >= 1.0 - 1e-9 && (n - n.round()).abs() < 1e-6
+}
+
+/// The largest step not above `step_s` that [`applies`] may extrapolate at for an output
+/// interval `interval_s`: interval / (2·m).
+pub fn extrapolation_step(step_s: f64, interval_s: f64) -> f64 {
+    let step = step_s.min(LARGEST_STEP_S);
+    if !(interval_s.is_finite() && interval_s > 0.0) {
+        return step;
+    }
+    interval_s / (2.0 * (interval_s / (2.0 * step) - 1e-9).ceil().max(1.0))
+}
+
+/// The table 2·`fine` − `coarse`, row by row, for every column but the time (`t_s`); None if
+/// the two do not share their columns and instants.
+pub fn extrapolate_table(fine: &Table, coarse: &Table) -> Option<Table> {
+    if fine.columns != coarse.columns {
+        return None;
+    }
+    let t = fine.column_index("t_s")?;
+    let rows = fine.rows.len().min(coarse.rows.len());
+    let mut out = Table::new(fine.columns.clone());
+    out.rows.reserve(rows);
+    for (a, b) in fine.rows.iter().zip(&coarse.rows).take(rows) {
+        if (a[t] - b[t]).abs() > 1e-9 * a[t].abs().max(1.0) {
+            return None;
+        }
+        out.rows.push(
+            a.iter()
+                .zip(b)
+                .enumerate()
+                .map(|(k, (&x, &y))| if k == t { x } else { 2.0 * x - y })
+                .collect(),
+        );
+    }
+    Some(out)
+}
+
+/// The extrapolated result's error estimate from the flap angle at every step of the run at
+/// h (`run_deg`), of its companion at 2·h and of the third run at 4·h, °: the smaller of the
+/// two bounds of [`EXTRAPOLATED_DIVISOR`], RMS and max each (None if the three share fewer
+/// than two instants).
+pub fn estimate(
+    run_deg: &[f64],
+    companion_deg: &[f64],
+    third_deg: &[f64],
+    step_s: f64,
+) -> Option<ErrorEstimate> {
+    // At the instants of the third run (every 4th step of the run): the correction
+    // y(h) − y(2h) and the change R(h, 2h) − R(2h, 4h).
+    let (corrections, changes): (Vec<f64>, Vec<f64>) = third_deg
+        .iter()
+        .enumerate()
+        .filter_map(|(k, &c)| {
+            let a = *run_deg.get(4 * k)?;
+            let b = *companion_deg.get(2 * k)?;
+            Some((a - b, (2.0 * a - b) - (2.0 * b - c)))
+        })
+        .unzip();
+    if changes.len() < 2 {
+        return None;
+    }
+    let rms = |v: &[f64]| (v.iter().map(|d| d * d).sum::<f64>() / v.len() as f64).sqrt();
+    let max = |v: &[f64]| v.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+    Some(ErrorEstimate {
+        rms_deg: rms(&corrections).min(rms(&changes)) / EXTRAPOLATED_DIVISOR,
+        max_deg: max(&corrections).min(max(&changes)) / EXTRAPOLATED_DIVISOR,
+        companion_step_s: 2.0 * step_s,
+        extrapolated: true,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A decaying oscillation computed with an error c1·h + c2·h^p.
+    fn curve(h: f64, p: f64, n: usize) -> Vec<f64> {
+        (0..n)
+            .map(|k| {
+                let t = k as f64 * h;
+                (-0.3 * t).exp() * (5.0 * t).sin() * (1.0 + 3.0 * h + 40.0 * h.powf(p))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_extrapolated_estimate_is_within_a_factor_two_for_remainders_of_order_one_and_a_half_to_two_and_a_half()
+     {
+        let h = 0.001;
+        for p in [1.5, 2.0, 2.5] {
+            let n = 8000;
+            let (run, companion, third) = (
+                curve(h, p, n),
+                curve(2.0 * h, p, n / 2),
+                curve(4.0 * h, p, n / 4),
+            );
+            let e = estimate(&run, &companion, &third, h).expect("estimate");
+            // The truth at the instants the estimate sees: R(h, 2h) against the exact curve.
+            let exact = |k: usize| {
+                let t = k as f64 * h;
+                (-0.3 * t).exp() * (5.0 * t).sin()
+            };
+            let errors: Vec<f64> = (0..n / 4)
+                .map(|k| 2.0 * run[4 * k] - companion[2 * k] - exact(4 * k))
+                .collect();
+            let truth = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len() as f64).sqrt();
+            let ratio = e.rms_deg / truth;
+            assert!(
+                (0.5..=2.0).contains(&ratio),
+                "p = {p}: estimate {} against {truth}",
+                e.rms_deg
+            );
+        }
+    }
+
+    #[test]
+    fn a_table_is_extrapolated_column_by_column_but_its_time() {
+        let mut fine = Table::new(["t_s", "flap_deg", "voltage_v"]);
+        fine.rows = vec![vec![0.0, 1.0, 5.0], vec![0.002, 2.0, 6.0]];
+        let mut coarse = fine.clone();
+        coarse.rows[1][1] = 2.5;
+        let r = extrapolate_table(&fine, &coarse).expect("same instants");
+        assert_eq!(r.rows[1], vec![0.002, 1.5, 6.0]);
+        coarse.rows[1][0] = 0.004;
+        assert!(extrapolate_table(&fine, &coarse).is_none());
+    }
+
+    #[test]
+    fn the_step_keeps_both_tables_on_the_output_grid() {
+        assert_eq!(extrapolation_step(7e-3, 2e-3), 1e-3);
+        assert!((extrapolation_step(0.9e-3, 2e-3) - 0.5e-3).abs() < 1e-15);
+        assert!((extrapolation_step(0.4e-3, 2e-3) - 2e-3 / 6.0).abs() < 1e-15);
+        assert!(shares_rows(1e-3, 2e-3) && !shares_rows(2e-3, 2e-3));
+        assert!(shares_rows(2e-3 / 6.0, 2e-3) && !shares_rows(2e-3 / 5.0, 2e-3));
+    }
+}
