@@ -106,7 +106,7 @@ pub fn sampled_run_estimated(
 
 /// A curve (`t` ascending, s) sampled every `sample_s` from t = 0 to its end, linearly
 /// interpolated.
-fn sample_curve(t: &[f64], y: &[f64], sample_s: f64) -> Vec<f64> {
+pub fn sample_curve(t: &[f64], y: &[f64], sample_s: f64) -> Vec<f64> {
     let end = t.last().copied().unwrap_or(0.0);
     let mut out = Vec::new();
     let mut j = 0;

@@ -94,8 +94,8 @@ pub struct PeerBench {
     pub acmlab_whole_s: f64,
     /// Best real-time factor of acmlab's stepping (as the process reports it).
     pub acmlab_stepping_rtf: f64,
-    /// acmlab and the peer at equal accuracy, both against acmlab at 0.25 ms (None if the
-    /// peer could not run).
+    /// acmlab and the peer at equal accuracy, both against acmlab extrapolated at 1/16 ms
+    /// (None if the peer could not run).
     pub equal: Option<EqualAccuracy>,
     /// The peer's best run, or why it could not run.
     pub peer: Result<PeerRun, String>,
@@ -127,7 +127,7 @@ impl PeerBench {
         ];
         if let Some(q) = &self.equal {
             out.push(format!(
-                "at equal accuracy, both against acmlab at {} ms: acmlab's tolerance chose {} ms, error {:.4}° RMS (its estimate {:.4}°)",
+                "at equal accuracy, both against acmlab extrapolated at {} ms: acmlab's tolerance chose {} ms, error {:.4}° RMS (its estimate {:.4}°)",
                 REFERENCE_STEP_S * 1e3,
                 q.acmlab_step_s * 1e3,
                 q.acmlab_error_deg,
@@ -145,9 +145,18 @@ impl PeerBench {
                     DURATION_S / self.acmlab_whole_s,
                     (DURATION_S / self.acmlab_whole_s) / r
                 )),
-                None => out.push(
-                    "  no two peer steps bracket acmlab's error: no equal-accuracy ratio".into(),
-                ),
+                None => match q.peer.last() {
+                    // Finer than the peer's finest step tried: the ratio is at least that step's.
+                    Some((dt, rtf, e)) if *e > q.acmlab_error_deg => out.push(format!(
+                        "  the peer stays above acmlab's error down to {} ms ({e:.4}° at {rtf:.1}×): ratio ≥ {:.2} (target ≥ 2)",
+                        dt * 1e3,
+                        (DURATION_S / self.acmlab_whole_s) / rtf
+                    )),
+                    _ => out.push(
+                        "  no two peer steps bracket acmlab's error: no equal-accuracy ratio"
+                            .into(),
+                    ),
+                },
             }
         }
         match &self.peer {
@@ -232,14 +241,17 @@ pub fn bench_peer(exe: &Path, script: &Path) -> Result<PeerBench, BenchError> {
     })
 }
 
-/// Step of the reference both are measured against, s.
-pub const REFERENCE_STEP_S: f64 = 2.5e-4;
+/// Step of the reference both are measured against, s: acmlab extrapolated from 1/16 and
+/// 1/8 ms (a plain 0.25-ms run, the reference of earlier figures, is itself 0.002° off —
+/// about the error of acmlab's default run now).
+pub const REFERENCE_STEP_S: f64 = 6.25e-5;
 /// The peer's steps tried, s.
-const PEER_STEPS_S: [f64; 5] = [2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4];
+const PEER_STEPS_S: [f64; 7] = [2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5, 3.125e-5];
 
-/// acmlab at its default tolerance and the peer at several steps, each against acmlab at
-/// [`REFERENCE_STEP_S`]; the peer's speed where its error equals acmlab's (interpolated in
-/// log–log between the steps around it: Euler's error and cost both follow a power of dt).
+/// acmlab at its default tolerance and the peer at several steps, each against acmlab
+/// extrapolated at [`REFERENCE_STEP_S`]; the peer's speed where its error equals acmlab's
+/// (interpolated in log–log between the steps around it: Euler's error and cost both follow a
+/// power of dt).
 #[derive(Clone, Debug, PartialEq)]
 pub struct EqualAccuracy {
     /// The step acmlab's tolerance chose, s.
@@ -282,7 +294,9 @@ fn equal_accuracy(script: &Path, dir: &Path) -> Result<EqualAccuracy, BenchError
         time_step_s: REFERENCE_STEP_S,
         ..options
     };
-    let reference = crate::run::RunRequest::new(&preset, fine, DURATION_S).run()?;
+    let reference = crate::run::RunRequest::new(&preset, fine, DURATION_S)
+        .estimate_error()
+        .run()?;
     let (t, flap) = reference.flap_curve();
     // Every recorded row (2 ms): the peer interpolates linearly between them, and a coarser
     // grid would put interpolation error into its figure.
@@ -292,9 +306,8 @@ fn equal_accuracy(script: &Path, dir: &Path) -> Result<EqualAccuracy, BenchError
     }
     let reference_csv = dir.join("reference.csv");
     std::fs::write(&reference_csv, text)?;
-    let sampled_reference =
-        super::accuracy::sampled_run(&preset, fine, DURATION_S, SAMPLE_INTERVAL_S)?;
-    let (_, acmlab_error_deg) = errors(&run.flap_deg, &sampled_reference.flap_deg);
+    let sampled_reference = super::accuracy::sample_curve(&t, &flap, SAMPLE_INTERVAL_S);
+    let (_, acmlab_error_deg) = errors(&run.flap_deg, &sampled_reference);
     let mut peer = Vec::new();
     for dt in PEER_STEPS_S {
         let p = run_peer(script, &reference_csv, dt).map_err(BenchError::Command)?;
