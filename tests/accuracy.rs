@@ -98,3 +98,22 @@ fn a_coarse_forced_step_reports_a_larger_estimate() {
     let (coarse, fine) = (estimate("0.008"), estimate("0.001"));
     assert!(coarse > 3.0 * fine, "8 ms: {coarse}°, 1 ms: {fine}°");
 }
+
+#[test]
+fn the_extrapolated_result_is_closer_than_the_plain_run_at_its_step() {
+    let m = member("condensed, 2 Hz × 2", false, &burst(2.0, 2));
+    let extrapolated = measure_over(&m, Some(0.01), 2.5).expect("runs");
+    let estimate = extrapolated.estimate.expect("an estimate");
+    assert!(estimate.extrapolated, "{extrapolated:?}");
+    let mut plain = m.clone();
+    plain.preset.simulation.time_step_s = Some(extrapolated.dt_s);
+    let plain = measure_over(&plain, None, 2.5).expect("runs");
+    assert!(
+        !plain.estimate.expect("an estimate").extrapolated,
+        "--dt gives the plain run"
+    );
+    assert!(
+        extrapolated.rms_deg < 0.5 * plain.rms_deg,
+        "extrapolated {extrapolated:?} against plain {plain:?}"
+    );
+}

@@ -45,6 +45,8 @@ pub enum Accuracy {
     Plain,
     /// The options' step, with the run's error estimate.
     Estimated,
+    /// The options' step, extrapolated where that is sound, with its estimate.
+    Extrapolated,
     /// The step chosen for this RMS error target, °.
     Tolerance(f64),
 }
@@ -86,6 +88,7 @@ pub fn sampled_run_estimated(
     let run = match accuracy {
         Accuracy::Plain => request.run()?,
         Accuracy::Estimated => request.estimate_error().run()?,
+        Accuracy::Extrapolated => request.extrapolate().run()?,
         Accuracy::Tolerance(deg) => request.tolerance(deg).run()?,
     };
     // An extrapolated result is in the table, not in the states the run stepped through.

@@ -203,7 +203,7 @@ pub fn measure_over(
     // An extrapolated run is measured against the extrapolated run at h/16: a plain one there
     // is itself about as far off (0.0005° on the default experiment, against 0.0022° at 1 ms).
     let reference_accuracy = if run.estimate.is_some_and(|e| e.extrapolated) {
-        Accuracy::Estimated
+        Accuracy::Extrapolated
     } else {
         Accuracy::Plain
     };

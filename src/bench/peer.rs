@@ -295,7 +295,7 @@ fn equal_accuracy(script: &Path, dir: &Path) -> Result<EqualAccuracy, BenchError
         ..options
     };
     let reference = crate::run::RunRequest::new(&preset, fine, DURATION_S)
-        .estimate_error()
+        .extrapolate()
         .run()?;
     let (t, flap) = reference.flap_curve();
     // Every recorded row (2 ms): the peer interpolates linearly between them, and a coarser

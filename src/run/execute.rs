@@ -36,6 +36,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         analogue,
         meter,
         error_estimate,
+        extrapolate: extrapolate_asked,
         tolerance_deg,
         snapshot_times_s,
         mut observer,
@@ -61,7 +62,14 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
             let p = preset.clone();
             std::thread::spawn(move || measure_free_decay(&p, options))
         });
-        let mut out = estimated_run(plan(options), error_estimate, &mut observer, &mut progress)?;
+        // A fixed step is the plain scheme at that step (with its own estimate if asked),
+        // unless the caller asks for the extrapolation.
+        let estimate = match (error_estimate, extrapolate_asked) {
+            (false, _) => None,
+            (true, false) => Some(Estimate::Plain),
+            (true, true) => Some(Estimate::ExtrapolatedWhereSound),
+        };
+        let mut out = estimated_run(plan(options), estimate, &mut observer, &mut progress)?;
         analyse(preset, &mut out, &asked, free_decay)?;
         return Ok(out);
     };
@@ -78,7 +86,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
                 time_step_s: step,
                 ..options
             }),
-            true,
+            Some(Estimate::ExtrapolatedWhereSound),
             &mut observer,
             &mut progress,
         )?;
@@ -186,10 +194,20 @@ pub fn on_output_grid(step_s: f64, interval_s: f64) -> f64 {
     }
 }
 
-/// The run, with its error estimate's companion on another thread while it steps.
+/// Which error estimate a run gets.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Estimate {
+    /// The plain run's, from a companion at another step.
+    Plain,
+    /// The run extrapolated with its companions where [`extrapolate::applies`], else plain.
+    ExtrapolatedWhereSound,
+}
+
+/// The run, with its error estimate's companion on another thread while it steps (`None`:
+/// no estimate).
 fn estimated_run(
     plan: StepPlan<'_>,
-    error_estimate: bool,
+    estimate_kind: Option<Estimate>,
     observer: &mut Option<super::request::Observer<'_>>,
     progress: &mut Option<super::request::Progress<'_>>,
 ) -> Result<RunOutput, RunError> {
@@ -200,9 +218,12 @@ fn estimated_run(
         plan.settle,
         plan.cancel,
     );
-    if error_estimate && extrapolate::applies(preset, &options) {
+    if estimate_kind == Some(Estimate::ExtrapolatedWhereSound)
+        && extrapolate::applies(preset, &options)
+    {
         return extrapolated_run(plan, observer, progress);
     }
+    let error_estimate = estimate_kind.is_some();
     std::thread::scope(|scope| {
         let ratio = companion_ratio(preset, &options);
         let companion = error_estimate.then(|| {

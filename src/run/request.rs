@@ -79,6 +79,7 @@ pub struct RunRequest<'a> {
     pub(super) analogue: AnalogueSource<'a>,
     pub(super) meter: Meter,
     pub(super) error_estimate: bool,
+    pub(super) extrapolate: bool,
     pub(super) tolerance_deg: Option<f64>,
     pub(super) snapshot_times_s: Vec<f64>,
     pub(super) observer: Option<Observer<'a>>,
@@ -99,6 +100,7 @@ impl<'a> RunRequest<'a> {
             analogue: AnalogueSource::None,
             meter: Meter::None,
             error_estimate: false,
+            extrapolate: false,
             tolerance_deg: None,
             snapshot_times_s: Vec::new(),
             observer: None,
@@ -148,8 +150,20 @@ impl<'a> RunRequest<'a> {
         self
     }
 
+    /// At the options' step, the result extrapolated with companions at 2 and 4 × the step
+    /// where [`super::extrapolate::applies`] (with that estimate), else the plain run with its
+    /// estimate: what a tolerance's runs do, at a step the caller fixes (a reference of the
+    /// accuracy benchmarks). Implies [`RunRequest::estimate_error`].
+    pub fn extrapolate(mut self) -> Self {
+        self.extrapolate = true;
+        self.error_estimate = true;
+        self
+    }
+
     /// Chooses the step for an error target: RMS of the flap angle's estimated error at most
-    /// `deg`, its largest at most 3 × `deg`. The first run takes the options' step; while its
+    /// `deg`, its largest at most 3 × `deg`, the result extrapolated where that is sound
+    /// ([`RunRequest::extrapolate`]). The first run takes the options' step (the largest
+    /// extrapolated one for a tolerance under 0.03°); while its
     /// estimate misses, the run is repeated at a finer step on the output grid (up to four
     /// runs; [`super::RunOutput::tolerance`] says what was tried and whether it was met).
     /// Callbacks see every attempt from its first step. Implies [`RunRequest::estimate_error`].
