@@ -179,3 +179,81 @@ fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
     assert_eq!(cell("regime"), "step_response", "{table}");
     assert_eq!(cell("r_operating"), "NaN", "{table}");
 }
+
+#[test]
+fn a_chirp_gets_its_range_of_ratios_and_no_single_frequency_fit() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let json = dir.path().join("chirp.json");
+    let sweep = [
+        "--waveform",
+        "chirp",
+        "--frequency",
+        "0.3",
+        "--chirp-to",
+        "3",
+    ];
+    let out = Command::cargo_bin("acmlab")
+        .expect("binary")
+        .arg("simulate")
+        .args(sweep)
+        .args([
+            "--cycles",
+            "4",
+            "--duration",
+            "8",
+            "--dt",
+            "0.004",
+            "--json",
+        ])
+        .arg(&json)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{out:?}");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("the chirp sweeps r = "), "{text}");
+    assert!(
+        !text.contains("phase lag"),
+        "no harmonic at one frequency:\n{text}"
+    );
+    let doc = common::read_json(&json);
+    let s = &doc["summary_deg"];
+    assert_eq!(
+        s["excitation_frequency_range_hz"],
+        serde_json::json!([0.3, 3.0])
+    );
+    let r = s["frequency_ratio_range"]
+        .as_array()
+        .expect("a ratio range")
+        .iter()
+        .filter_map(serde_json::Value::as_f64)
+        .collect::<Vec<_>>();
+    assert!(r.len() == 2 && r[0] < 1.0 && r[1] > 2.0_f64.sqrt(), "{s}");
+    assert!((r[1] / r[0] - 10.0).abs() < 1e-9, "{s}");
+    assert!(
+        s["frequency_ratio"].is_null() && s["regime"].is_null() && s["amplitude"].is_null(),
+        "{s}"
+    );
+    // And a study's row: "chirp_sweep", no ratio of one frequency.
+    let csv = dir.path().join("chirp.csv");
+    let out = Command::cargo_bin("acmlab")
+        .expect("binary")
+        .args(["study", "--vary", "excitation.voltage_amplitude_v=500"])
+        .args(sweep)
+        .args(["--cycles", "2", "--duration", "4", "--dt", "0.004", "--out"])
+        .arg(&csv)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{out:?}");
+    let table = std::fs::read_to_string(&csv).expect("csv");
+    let (header, row) = (
+        table.lines().next().expect("header"),
+        table.lines().nth(1).expect("row"),
+    );
+    let cell = |name: &str| -> String {
+        let i = header.split(',').position(|h| h == name).expect(name);
+        row.split(',').nth(i).expect("cell").to_string()
+    };
+    assert_eq!(cell("regime"), "chirp_sweep", "{table}");
+    assert_eq!(cell("r_operating"), "NaN", "{table}");
+    assert_eq!(cell("amplitude_deg"), "NaN", "{table}");
+}

@@ -12,19 +12,26 @@ use crate::model::Waveform;
 /// What a response did, in the unit of the signal it was computed from.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct ResponseSummary {
-    /// Excitation frequency, Hz (None for a step, which has none).
+    /// Excitation frequency, Hz (None for a step, which has none, and for a chirp, which
+    /// sweeps [`ResponseSummary::excitation_frequency_range_hz`]).
     pub excitation_frequency_hz: Option<f64>,
     /// Frequency ratio r = f_e/f0 (f0 identified from the free decay if possible, else the
-    /// hint's); None for a step.
+    /// hint's); None for a step and a chirp.
     pub frequency_ratio: Option<f64>,
     /// Under- or over-critical (None for a step: its response is the static gain and the free
-    /// oscillation).
+    /// oscillation; None for a chirp, which may pass through both).
     pub regime: Option<Regime>,
+    /// A chirp's start and end frequency, Hz (None for the other waveforms).
+    pub excitation_frequency_range_hz: Option<[f64; 2]>,
+    /// A chirp's start and end frequency ratio against f0 (None for the other waveforms).
+    pub frequency_ratio_range: Option<[f64; 2]>,
     /// Mean of the response during the burst, after its transient (fitted).
     pub mean: f64,
-    /// Amplitude of the forced harmonic at the excitation frequency (fitted); `None` for a step.
+    /// Amplitude of the forced harmonic at the excitation frequency (fitted); `None` for a step
+    /// and a chirp (no single frequency).
     pub amplitude: Option<f64>,
-    /// Phase lag of the forced harmonic behind the input's, degrees; `None` for a step.
+    /// Phase lag of the forced harmonic behind the input's, degrees; `None` for a step and a
+    /// chirp.
     pub phase_lag_deg: Option<f64>,
     /// Largest value reached.
     pub peak: f64,
@@ -87,7 +94,14 @@ pub fn summarize(
     let free_mode = (fd > 0.0).then_some((sigma, fd));
     let phasor = input_phasor(excitation.waveform);
     let (burst_t, burst_y) = (&t[..split], &y[..split]);
+    let chirp = excitation.waveform == Waveform::Chirp;
     let (mean, amplitude, phase_lag_deg) = match phasor {
+        // A chirp has no one frequency to fit a harmonic at: the mean over its burst.
+        Some(_) if chirp => (
+            burst_y.iter().sum::<f64>() / burst_y.len().max(1) as f64,
+            None,
+            None,
+        ),
         Some(x) => match fit_harmonic(burst_t, burst_y, excitation.frequency_hz, free_mode) {
             Some(fit) => (
                 fit.mean,
@@ -98,12 +112,15 @@ pub fn summarize(
         },
         None => (y.last().copied().unwrap_or(f64::NAN), None, None),
     };
-    let frequency = phasor.map(|_| excitation.frequency_hz);
+    let frequency = phasor.filter(|_| !chirp).map(|_| excitation.frequency_hz);
     let frequency_ratio = frequency.map(|f| f / f0);
+    let range = chirp.then_some([excitation.frequency_hz, excitation.chirp_end_frequency_hz]);
     ResponseSummary {
         excitation_frequency_hz: frequency,
         frequency_ratio,
         regime: frequency_ratio.map(Regime::of_ratio),
+        excitation_frequency_range_hz: range,
+        frequency_ratio_range: range.map(|[a, b]| [a / f0, b / f0]),
         mean,
         amplitude,
         phase_lag_deg,

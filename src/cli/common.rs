@@ -124,6 +124,11 @@ pub fn print_summary(
         Some((r, name)) if r != 0.0 => format!("  ({:.1} % of {name})", 100.0 * v / r),
         _ => String::new(),
     };
+    if let Some([r0, r1]) = s.frequency_ratio_range {
+        println!(
+            "against the free oscillation of this run: the chirp sweeps r = {r0:.3} … {r1:.3} (no single frequency: no harmonic fit)"
+        );
+    }
     match (s.frequency_ratio, s.regime, &s.free_oscillation) {
         (Some(r), Some(regime), _) => println!(
             "against the free oscillation of this run: r = {r:.3}, {}",
@@ -135,8 +140,13 @@ pub fn print_summary(
         ),
         _ => println!("the record holds too little free oscillation to identify it"),
     }
+    let mean_label = if s.frequency_ratio_range.is_some() {
+        "mean over the burst"
+    } else {
+        "mean opening      "
+    };
     println!(
-        "mean opening       {:>10.4} {unit}{}",
+        "{mean_label} {:>10.4} {unit}{}",
         s.mean * scale,
         pct(s.mean)
     );

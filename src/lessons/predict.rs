@@ -146,6 +146,8 @@ mod tests {
                 excitation_frequency_hz: Some(preset.excitation.frequency_hz),
                 frequency_ratio: None,
                 regime: None,
+                excitation_frequency_range_hz: None,
+                frequency_ratio_range: None,
                 mean: 10.0,
                 amplitude: Some(amplitude),
                 phase_lag_deg: Some(lag),

@@ -24,6 +24,11 @@ use crate::sim::SimOptions;
 /// 10 Hz; each against the extrapolated run at h/16) the smaller of the two was 1.3 … 5.2 ×
 /// the error: divided by 2.6 it lies within ×2 of it for all seven (a remainder of order 1.85).
 pub const EXTRAPOLATED_DIVISOR: f64 = 2.6;
+/// The least RMS error an extrapolated run's estimate states, °: the extrapolation converges
+/// to within about this and no further (R(1/4 ms, 1/2 ms) lay 0.0004 … 0.0022° from
+/// R(1/16 ms, 1/8 ms) over the seven mechanisms; on a 304-V sine at 2.66 Hz the two bounds
+/// gave 0.0003° for a measured 0.0011°). Its largest error then at least 3 × this.
+pub const ESTIMATE_FLOOR_DEG: f64 = 1e-3;
 /// The order the next step of a tolerance assumes for an extrapolated run (its error fell
 /// 2 … 6 × from 1 ms to 0.5 ms over those mechanisms).
 pub const EXTRAPOLATED_ORDER: f64 = 2.0;
@@ -87,8 +92,8 @@ pub fn extrapolate_table(fine: &Table, coarse: &Table) -> Option<Table> {
 
 /// The extrapolated result's error estimate from the flap angle at every step of the run at
 /// h (`run_deg`), of its companion at 2·h and of the third run at 4·h, °: the smaller of the
-/// two bounds of [`EXTRAPOLATED_DIVISOR`], RMS and max each (None if the three share fewer
-/// than two instants).
+/// two bounds of [`EXTRAPOLATED_DIVISOR`], RMS and max each, never under
+/// [`ESTIMATE_FLOOR_DEG`] (None if the three share fewer than two instants).
 pub fn estimate(
     run_deg: &[f64],
     companion_deg: &[f64],
@@ -112,8 +117,10 @@ pub fn estimate(
     let rms = |v: &[f64]| (v.iter().map(|d| d * d).sum::<f64>() / v.len() as f64).sqrt();
     let max = |v: &[f64]| v.iter().fold(0.0f64, |m, d| m.max(d.abs()));
     Some(ErrorEstimate {
-        rms_deg: rms(&corrections).min(rms(&changes)) / EXTRAPOLATED_DIVISOR,
-        max_deg: max(&corrections).min(max(&changes)) / EXTRAPOLATED_DIVISOR,
+        rms_deg: (rms(&corrections).min(rms(&changes)) / EXTRAPOLATED_DIVISOR)
+            .max(ESTIMATE_FLOOR_DEG),
+        max_deg: (max(&corrections).min(max(&changes)) / EXTRAPOLATED_DIVISOR)
+            .max(3.0 * ESTIMATE_FLOOR_DEG),
         companion_step_s: 2.0 * step_s,
         extrapolated: true,
     })
@@ -123,12 +130,13 @@ pub fn estimate(
 mod tests {
     use super::*;
 
-    /// A decaying oscillation computed with an error c1·h + c2·h^p.
+    /// A decaying oscillation (amplitude 100°) computed with an error c1·h + c2·h^p, the
+    /// first-order term the larger.
     fn curve(h: f64, p: f64, n: usize) -> Vec<f64> {
         (0..n)
             .map(|k| {
                 let t = k as f64 * h;
-                (-0.3 * t).exp() * (5.0 * t).sin() * (1.0 + 3.0 * h + 40.0 * h.powf(p))
+                100.0 * (-0.3 * t).exp() * (5.0 * t).sin() * (1.0 + 3e3 * h + 4e4 * h.powf(p))
             })
             .collect()
     }
@@ -148,7 +156,7 @@ mod tests {
             // The truth at the instants the estimate sees: R(h, 2h) against the exact curve.
             let exact = |k: usize| {
                 let t = k as f64 * h;
-                (-0.3 * t).exp() * (5.0 * t).sin()
+                100.0 * (-0.3 * t).exp() * (5.0 * t).sin()
             };
             let errors: Vec<f64> = (0..n / 4)
                 .map(|k| 2.0 * run[4 * k] - companion[2 * k] - exact(4 * k))
@@ -161,6 +169,16 @@ mod tests {
                 e.rms_deg
             );
         }
+    }
+
+    #[test]
+    fn the_estimate_never_claims_less_than_the_extrapolations_floor() {
+        let exact: Vec<f64> = (0..400).map(|k| (k as f64 * 0.01).sin()).collect();
+        let every = |n: usize| exact.iter().step_by(n).copied().collect::<Vec<_>>();
+        let e = estimate(&exact, &every(2), &every(4), 1e-3).expect("estimate");
+        assert_eq!(e.rms_deg, ESTIMATE_FLOOR_DEG);
+        assert_eq!(e.max_deg, 3.0 * ESTIMATE_FLOOR_DEG);
+        assert!(e.extrapolated && e.companion_step_s == 2e-3);
     }
 
     #[test]

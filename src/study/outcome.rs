@@ -344,9 +344,12 @@ pub fn run_preset(
         return Err("the run has no summary".into());
     };
     let residual = run.energy_residual_j();
-    // A step has no frequency: no ratios and no regime of one, "step_response" instead.
-    let step = preset.excitation.waveform == crate::model::Waveform::Step;
-    let f = if step {
+    // A step has no frequency: no ratios and no regime of one, "step_response" instead; a
+    // chirp sweeps a range of them: "chirp_sweep".
+    let waveform = preset.excitation.waveform;
+    let step = waveform == crate::model::Waveform::Step;
+    let chirp = waveform == crate::model::Waveform::Chirp;
+    let f = if step || chirp {
         f64::NAN
     } else {
         preset.excitation.frequency_hz
@@ -374,6 +377,8 @@ pub fn run_preset(
         ],
         regime: if step {
             "step_response".to_string()
+        } else if chirp {
+            "chirp_sweep".to_string()
         } else {
             regime_name(Regime::of_ratio(r_operating)).to_string()
         },
