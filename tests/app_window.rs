@@ -272,3 +272,59 @@ fn flap_angle_in_window(img: &image::RgbImage) -> f64 {
     assert!(pts.len() > 20, "flap not found ({} pixels)", pts.len());
     common::principal_axis_angle_deg(&pts)
 }
+
+#[test]
+fn record_window_writes_the_whole_window_with_one_frame_per_step_of_playback_time() {
+    let (_xvfb, display) = start_xvfb();
+    let runtime = tempfile::tempdir().expect("tmp");
+    let clip = runtime.path().join("window.mp4");
+    let out = Command::new(env!("CARGO_BIN_EXE_acmlab"))
+        .args(["gui", "--exit-after", "5", "--record-window", "--record"])
+        .arg(&clip)
+        .env("DISPLAY", &display)
+        .env("XDG_RUNTIME_DIR", runtime.path())
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("acmlab starts");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with("recorded "))
+        .unwrap_or_else(|| panic!("no 'recorded' line: {stdout}"));
+    let numbers: Vec<f64> = line
+        .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .filter_map(|w| w.trim_matches('.').parse().ok())
+        .collect();
+    let (frames, t0, t1) = (numbers[0], numbers[3], numbers[4]);
+    assert!(frames >= 10.0, "too few frames: {line}");
+    // However slowly the window draws while it is read back, the clip keeps playback time:
+    // one frame every 0.25 / 25 = 0.01 s of playback.
+    let expected = ((t1 - t0) / 0.01).round() + 1.0;
+    assert!(
+        (frames - expected).abs() <= 1.0,
+        "{frames} frames for {t0} … {t1} s of playback: {line}"
+    );
+    let probe = Command::new("ffprobe")
+        .args(["-v", "error", "-count_frames", "-select_streams", "v:0"])
+        .args(["-show_entries", "stream=nb_read_frames,width,height"])
+        .args(["-of", "csv=p=0"])
+        .arg(&clip)
+        .output()
+        .expect("ffprobe (apt-get install ffmpeg)");
+    let fields: Vec<f64> = String::from_utf8_lossy(&probe.stdout)
+        .trim()
+        .split(',')
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    assert_eq!(
+        fields,
+        vec![1280.0, 800.0, frames],
+        "the clip is the whole 1280 × 800 window with every frame"
+    );
+}

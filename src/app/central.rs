@@ -3,7 +3,7 @@
 
 use egui::{Color32, RichText};
 
-use super::recorder::{ClipFormat, Recorder};
+use super::recorder::{ClipFormat, ClipSource, Recorder};
 use super::run_view::{RunView, nearest_snapshot};
 use super::worker::PlotRow;
 use super::{LabApp, MainView};
@@ -159,14 +159,19 @@ impl LabApp {
         self.start_recording(&path);
     }
 
-    /// Starts recording the 3D view to `path`; the status bar says why not, if it cannot.
+    /// Starts recording the 3D view (or the whole window, as *View* chooses) to `path`; the
+    /// status bar says why not, if it cannot.
     pub(super) fn start_recording(&mut self, path: &std::path::Path) {
         let Some(v) = &self.viewport else {
             self.state.message = Some(("no wgpu renderer to record".into(), true));
             return;
         };
-        let view_px = v.view_px().unwrap_or((960, 720));
-        match Recorder::start(v.shared_gpu(), path, view_px, self.state.playback.time_s) {
+        let px = match self.clip_source {
+            ClipSource::View => v.view_px().unwrap_or((960, 720)),
+            ClipSource::Window => self.window_px,
+        };
+        let t = self.state.playback.time_s;
+        match Recorder::start_of(self.clip_source, v.shared_gpu(), path, px, t) {
             Ok(rec) => {
                 self.state.message = Some((format!("recording to {}", path.display()), false));
                 self.recorder = Some(rec);
@@ -176,11 +181,36 @@ impl LabApp {
     }
 
     /// Records the frames due since the last one: the run at each due playback time.
-    pub(super) fn record_due_frames(&mut self, run: &RunView) {
+    pub(super) fn record_due_frames(&mut self, ctx: &egui::Context, run: &RunView) {
         let Some(mut rec) = self.recorder.take() else {
             return;
         };
         let due = rec.due(self.state.playback.time_s, self.state.playback.speed);
+        if rec.source() == ClipSource::Window {
+            // The window as drawn this frame, for every frame due now (a window that draws
+            // slower than the clip's rate repeats its picture; the clip keeps its timing).
+            for (times, shot) in self.window_frames.1.try_iter() {
+                let [w, h] = shot.size;
+                let rgba: Vec<u8> = shot.pixels.iter().flat_map(|c| c.to_array()).collect();
+                let Some(img) = image::RgbaImage::from_raw(w as u32, h as u32, rgba) else {
+                    continue;
+                };
+                for t in times {
+                    if let Err(e) = rec.push_image(t, img.clone()) {
+                        self.state.message = Some((e, true));
+                        return;
+                    }
+                }
+            }
+            if !due.is_empty() {
+                let tx = self.window_frames.0.clone();
+                ctx.request_screenshot(move |image| {
+                    let _ = tx.send((due, image));
+                });
+            }
+            self.recorder = Some(rec);
+            return;
+        }
         let snapshots: Vec<Snapshot> = match &self.state.worker {
             Some(w) if !due.is_empty() => {
                 let r = w.record.lock().unwrap_or_else(|p| p.into_inner());

@@ -69,6 +69,8 @@ pub struct GuiOptions {
     pub perspective: bool,
     /// Record the 3D view to this clip (.mp4 or .gif) from the start until the window closes.
     pub record: Option<std::path::PathBuf>,
+    /// Clips show the whole window instead of the 3D view.
+    pub record_window: bool,
 }
 
 impl GuiOptions {
@@ -126,6 +128,15 @@ pub struct LabApp {
     recorder: Option<recorder::Recorder>,
     /// Where the next clip goes (typed in View; empty: a new name each time).
     clip_path: String,
+    /// What the next clip shows: the 3D view or the whole window (chosen in View).
+    clip_source: recorder::ClipSource,
+    /// The window's size, px (what a whole-window clip is sized by).
+    window_px: (u32, u32),
+    /// Whole-window frames on their way: the playback times each picture stands for.
+    window_frames: (
+        std::sync::mpsc::Sender<(Vec<f64>, std::sync::Arc<egui::ColorImage>)>,
+        std::sync::mpsc::Receiver<(Vec<f64>, std::sync::Arc<egui::ColorImage>)>,
+    ),
     /// How "export CSV" writes the run (plain, or for an English or German spreadsheet).
     csv_style: crate::io::Spreadsheet,
     /// "Scene (share as text)".
@@ -155,6 +166,11 @@ impl LabApp {
         if let Some(v) = &viewport {
             log::info!("window renders on {}", v.adapter_name());
         }
+        let clip_source = if options.record_window {
+            recorder::ClipSource::Window
+        } else {
+            recorder::ClipSource::View
+        };
         let layout = Layout::new(&preset);
         // One theme for the panels, the plots and the 3D view, whose background is light.
         cc.egui_ctx.set_theme(egui::Theme::Light);
@@ -214,6 +230,9 @@ impl LabApp {
             fit: fit_panel::FitPanel::default(),
             recorder: None,
             clip_path: String::new(),
+            clip_source,
+            window_px: (1280, 800),
+            window_frames: std::sync::mpsc::channel(),
             csv_style: crate::io::Spreadsheet::Plain,
             scene: scene_panel::ScenePanel::default(),
             screenshots: std::sync::mpsc::channel(),
@@ -230,6 +249,21 @@ impl LabApp {
                 self.state.camera = Camera::preset(CameraPreset::Perspective);
                 self.state.framing.request();
             }
+        });
+        ui.horizontal(|ui| {
+            ui.label("Record");
+            ui.selectable_value(
+                &mut self.clip_source,
+                recorder::ClipSource::View,
+                "3D view + HUD",
+            )
+            .on_hover_text("the 3D view with its HUD line, rendered for the clip");
+            ui.selectable_value(
+                &mut self.clip_source,
+                recorder::ClipSource::Window,
+                "whole window",
+            )
+            .on_hover_text("the window as drawn: panels, plots and the 3D view");
         });
         ui.horizontal(|ui| {
             ui.label("clip file");
@@ -294,6 +328,8 @@ impl eframe::App for LabApp {
         }
 
         self.handle_input(&ctx);
+        let window = ctx.content_rect().size() * ctx.pixels_per_point();
+        self.window_px = (window.x.round() as u32, window.y.round() as u32);
 
         let t_read = Instant::now();
         // What the worker has produced.
@@ -355,7 +391,7 @@ impl eframe::App for LabApp {
             self.options.record = None;
             self.start_recording(&path);
         }
-        self.record_due_frames(&run);
+        self.record_due_frames(&ctx, &run);
 
         self.budget.view_ms =
             FrameBudget::blend(self.budget.view_ms, t_view.elapsed().as_secs_f64() * 1e3);

@@ -1,5 +1,5 @@
-//! Record: the 3D view with its HUD line, recorded to an MP4 (ffmpeg) or an animated GIF while
-//! the run plays, through the same streamed sinks as `acmlab render` (a few frames in flight,
+//! Record: the 3D view with its HUD line — or the whole window, panels and plots included —
+//! recorded to an MP4 (ffmpeg) or an animated GIF while the run plays, through the same streamed sinks as `acmlab render` (a few frames in flight,
 //! so a clip of any length needs the same memory). Frames are taken at fixed steps of playback
 //! time — `speed / rate` simulated seconds apart — so the clip plays smoothly at the speed the
 //! run was watched, however fast the window itself draws.
@@ -79,6 +79,16 @@ pub fn clip_size(view_px: (u32, u32), format: ClipFormat) -> (u32, u32) {
     (even(w), even(h))
 }
 
+/// What a clip shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ClipSource {
+    /// The 3D view with its HUD line, rendered offscreen for the clip.
+    #[default]
+    View,
+    /// The whole window as drawn (screenshots of each due frame).
+    Window,
+}
+
 /// Which playback times are due as frames: one every `speed / rate` simulated seconds.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FrameClock {
@@ -116,6 +126,8 @@ impl FrameClock {
 /// A clip being recorded.
 pub struct Recorder {
     path: PathBuf,
+    source: ClipSource,
+    size: (u32, u32),
     frames: FrameRenderer,
     sinks: FrameSinks,
     clock: FrameClock,
@@ -128,6 +140,17 @@ impl Recorder {
     /// Starts recording to `path` (.mp4 or .gif) frames of the shape of a `view_px` view,
     /// at playback time `t_s`, on `gpu`. Fails at once if the file cannot be written.
     pub fn start(gpu: Gpu, path: &Path, view_px: (u32, u32), t_s: f64) -> Result<Self, String> {
+        Self::start_of(ClipSource::View, gpu, path, view_px, t_s)
+    }
+
+    /// [`Recorder::start`] of `source`; for the whole window `view_px` is the window's size.
+    pub fn start_of(
+        source: ClipSource,
+        gpu: Gpu,
+        path: &Path,
+        view_px: (u32, u32),
+        t_s: f64,
+    ) -> Result<Self, String> {
         let format = ClipFormat::of(path)?;
         let size = clip_size(view_px, format);
         // A software rasteriser records at 2× MSAA: at 4× the window drops to a few frames/s.
@@ -146,6 +169,8 @@ impl Recorder {
         };
         Ok(Self {
             path: path.to_path_buf(),
+            source,
+            size,
             frames,
             sinks,
             clock: FrameClock::starting_at(t_s, DEFAULT_RATE_HZ),
@@ -166,6 +191,28 @@ impl Recorder {
             .frames
             .scene_frame(scene, camera, true)
             .map_err(|e| e.to_string())?;
+        self.sinks
+            .push(self.count, img)
+            .map_err(|e| format!("recording {}: {e}", self.path.display()))?;
+        self.count += 1;
+        self.span_s = Some(self.span_s.map_or((t_s, t_s), |(first, _)| (first, t_s)));
+        Ok(())
+    }
+
+    /// What the clip shows.
+    pub fn source(&self) -> ClipSource {
+        self.source
+    }
+
+    /// Records one frame that is a picture of the whole window (the run at playback time
+    /// `t_s`), scaled to the clip's size if the window has another.
+    pub fn push_image(&mut self, t_s: f64, img: image::RgbaImage) -> Result<(), String> {
+        let (w, h) = self.size;
+        let img = if img.dimensions() == (w, h) {
+            img
+        } else {
+            image::imageops::resize(&img, w, h, image::imageops::FilterType::Triangle)
+        };
         self.sinks
             .push(self.count, img)
             .map_err(|e| format!("recording {}: {e}", self.path.display()))?;

@@ -43,6 +43,10 @@ pub struct GuiArgs {
     /// window closes (Record / Ctrl+R in the window does the same).
     #[arg(long, value_name = "FILE")]
     record: Option<std::path::PathBuf>,
+    /// Clips (--record, Record, Ctrl+R) show the whole window — panels, plots and the 3D view —
+    /// instead of the 3D view with its HUD line (also a choice in View).
+    #[arg(long)]
+    record_window: bool,
 }
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
@@ -116,6 +120,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
                 .is_some_and(|s| s.camera.as_deref() == Some("perspective")),
             predict: !args.no_predict,
             record: args.record,
+            record_window: args.record_window,
         },
     )
     .map_err(|e| anyhow!("the window failed: {e}"))
