@@ -89,6 +89,9 @@ pub enum MainView {
     FrequencyResponse,
 }
 
+/// A picture of the whole window and the playback times (s) it stands for in a clip.
+type WindowFrame = (Vec<f64>, std::sync::Arc<egui::ColorImage>);
+
 /// Progress of the screenshot taken before exiting.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 enum ExitScreenshot {
@@ -134,8 +137,8 @@ pub struct LabApp {
     window_px: (u32, u32),
     /// Whole-window frames on their way: the playback times each picture stands for.
     window_frames: (
-        std::sync::mpsc::Sender<(Vec<f64>, std::sync::Arc<egui::ColorImage>)>,
-        std::sync::mpsc::Receiver<(Vec<f64>, std::sync::Arc<egui::ColorImage>)>,
+        std::sync::mpsc::Sender<WindowFrame>,
+        std::sync::mpsc::Receiver<WindowFrame>,
     ),
     /// How "export CSV" writes the run (plain, or for an English or German spreadsheet).
     csv_style: crate::io::Spreadsheet,
