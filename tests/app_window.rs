@@ -62,6 +62,7 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
         .args(["--exit-after", "16", "--report-fps"])
         .env("DISPLAY", &display)
         .env("XDG_RUNTIME_DIR", runtime.path())
+        .env("ACMLAB_CONFIG_DIR", runtime.path())
         .env_remove("WAYLAND_DISPLAY")
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -129,16 +130,20 @@ fn the_window_runs_under_xvfb_shows_the_lab_and_quits_cleanly() {
     assert!(out.contains("frames/s: "), "no --report-fps line: {out}");
 }
 
-#[test]
-fn record_writes_a_clip_with_one_frame_per_step_of_playback_time() {
+/// Runs the window under a fresh Xvfb for `exit_after` s with `args` and the clip `clip`;
+/// the numbers of its "recorded N frames (D s at R frames/s; playback T0 … T1 s) to FILE"
+/// line and the line.
+fn record_clip(args: &[&str], clip: &std::path::Path, exit_after: &str) -> (Vec<f64>, String) {
     let (_xvfb, display) = start_xvfb();
     let runtime = tempfile::tempdir().expect("tmp");
-    let clip = runtime.path().join("clip.mp4");
     let out = Command::new(env!("CARGO_BIN_EXE_acmlab"))
-        .args(["gui", "--exit-after", "6", "--record"])
-        .arg(&clip)
+        .args(["gui", "--exit-after", exit_after])
+        .args(args)
+        .arg("--record")
+        .arg(clip)
         .env("DISPLAY", &display)
         .env("XDG_RUNTIME_DIR", runtime.path())
+        .env("ACMLAB_CONFIG_DIR", runtime.path())
         .env_remove("WAYLAND_DISPLAY")
         .output()
         .expect("acmlab starts");
@@ -149,15 +154,23 @@ fn record_writes_a_clip_with_one_frame_per_step_of_playback_time() {
         out.status,
         String::from_utf8_lossy(&out.stderr)
     );
-    // "recorded N frames (D s at 25 frames/s; playback T0 … T1 s) to FILE"
     let line = stdout
         .lines()
         .find(|l| l.starts_with("recorded "))
-        .unwrap_or_else(|| panic!("no 'recorded' line: {stdout}"));
-    let numbers: Vec<f64> = line
+        .unwrap_or_else(|| panic!("no 'recorded' line: {stdout}"))
+        .to_string();
+    let numbers = line
         .split(|c: char| !(c.is_ascii_digit() || c == '.'))
         .filter_map(|w| w.trim_matches('.').parse().ok())
         .collect();
+    (numbers, line)
+}
+
+#[test]
+fn record_writes_a_clip_with_one_frame_per_step_of_playback_time() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let clip = dir.path().join("clip.mp4");
+    let (numbers, line) = record_clip(&[], &clip, "6");
     let (frames, rate, t0, t1) = (numbers[0], numbers[2], numbers[3], numbers[4]);
     assert_eq!(rate, 25.0, "{line}");
     assert!(frames >= 25.0, "under a second recorded: {line}");
@@ -275,32 +288,9 @@ fn flap_angle_in_window(img: &image::RgbImage) -> f64 {
 
 #[test]
 fn record_window_writes_the_whole_window_with_one_frame_per_step_of_playback_time() {
-    let (_xvfb, display) = start_xvfb();
-    let runtime = tempfile::tempdir().expect("tmp");
-    let clip = runtime.path().join("window.mp4");
-    let out = Command::new(env!("CARGO_BIN_EXE_acmlab"))
-        .args(["gui", "--exit-after", "5", "--record-window", "--record"])
-        .arg(&clip)
-        .env("DISPLAY", &display)
-        .env("XDG_RUNTIME_DIR", runtime.path())
-        .env_remove("WAYLAND_DISPLAY")
-        .output()
-        .expect("acmlab starts");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let line = stdout
-        .lines()
-        .find(|l| l.starts_with("recorded "))
-        .unwrap_or_else(|| panic!("no 'recorded' line: {stdout}"));
-    let numbers: Vec<f64> = line
-        .split(|c: char| !(c.is_ascii_digit() || c == '.'))
-        .filter_map(|w| w.trim_matches('.').parse().ok())
-        .collect();
+    let dir = tempfile::tempdir().expect("tmp");
+    let clip = dir.path().join("window.mp4");
+    let (numbers, line) = record_clip(&["--record-window"], &clip, "5");
     let (frames, t0, t1) = (numbers[0], numbers[3], numbers[4]);
     assert!(frames >= 10.0, "too few frames: {line}");
     // However slowly the window draws while it is read back, the clip keeps playback time:
@@ -327,4 +317,47 @@ fn record_window_writes_the_whole_window_with_one_frame_per_step_of_playback_tim
         vec![1280.0, 800.0, frames],
         "the clip is the whole 1280 × 800 window with every frame"
     );
+}
+
+#[test]
+fn the_projector_look_and_a_kept_zoom_open_the_window_as_left() {
+    let (_xvfb, display) = start_xvfb();
+    let runtime = tempfile::tempdir().expect("tmp");
+    let settings = runtime.path().join("window.toml");
+    std::fs::write(&settings, "zoom = 1.5\n").expect("settings");
+    let shot = runtime.path().join("projector.png");
+    let out = Command::new(env!("CARGO_BIN_EXE_acmlab"))
+        .args([
+            "gui",
+            "--projector",
+            "--paused",
+            "--exit-after",
+            "4",
+            "--screenshot",
+        ])
+        .arg(&shot)
+        .env("DISPLAY", &display)
+        .env("XDG_RUNTIME_DIR", runtime.path())
+        .env("ACMLAB_CONFIG_DIR", runtime.path())
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("acmlab starts");
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // The projector's panels are white (the standard look's are grey 248): the most common
+    // colour of the window.
+    let img = image::open(&shot).expect("screenshot").to_rgba8();
+    let mut counts = std::collections::HashMap::new();
+    for p in img.pixels() {
+        *counts.entry(p.0).or_insert(0usize) += 1;
+    }
+    let (most, _) = counts.iter().max_by_key(|(_, n)| **n).expect("pixels");
+    assert_eq!(*most, [255, 255, 255, 255], "the projector's white panels");
+    // The zoom the window started with is kept, not overwritten by its first frame.
+    let kept = std::fs::read_to_string(&settings).expect("settings");
+    assert!(kept.contains("zoom = 1.5"), "{kept}");
 }

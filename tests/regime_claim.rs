@@ -94,6 +94,29 @@ fn the_window_s_regime_line_judges_1_hz_at_750_v_against_the_operating_point_mod
     assert_judged_at_the_operating_point(&text);
 }
 
+/// A study table's text and a lookup of its first row's cell by column name.
+fn first_row(csv: &std::path::Path) -> (String, impl Fn(&str) -> String) {
+    let table = std::fs::read_to_string(csv).expect("csv");
+    let mut lines = table.lines();
+    let header: Vec<String> = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(String::from)
+        .collect();
+    let row: Vec<String> = lines
+        .next()
+        .expect("row")
+        .split(',')
+        .map(String::from)
+        .collect();
+    let cell = move |name: &str| -> String {
+        let i = header.iter().position(|h| h == name).expect(name);
+        row[i].clone()
+    };
+    (table, cell)
+}
+
 #[test]
 fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
     let dir = tempfile::tempdir().expect("tmp");
@@ -167,15 +190,7 @@ fn a_step_gets_no_frequency_ratio_but_its_static_gain_and_free_oscillation() {
         .output()
         .expect("runs");
     assert!(out.status.success(), "{out:?}");
-    let table = std::fs::read_to_string(&csv).expect("csv");
-    let (header, row) = (
-        table.lines().next().expect("header"),
-        table.lines().nth(1).expect("row"),
-    );
-    let cell = |name: &str| -> String {
-        let i = header.split(',').position(|h| h == name).expect(name);
-        row.split(',').nth(i).expect("cell").to_string()
-    };
+    let (table, cell) = first_row(&csv);
     assert_eq!(cell("regime"), "step_response", "{table}");
     assert_eq!(cell("r_operating"), "NaN", "{table}");
 }
@@ -244,15 +259,7 @@ fn a_chirp_gets_its_range_of_ratios_and_no_single_frequency_fit() {
         .output()
         .expect("runs");
     assert!(out.status.success(), "{out:?}");
-    let table = std::fs::read_to_string(&csv).expect("csv");
-    let (header, row) = (
-        table.lines().next().expect("header"),
-        table.lines().nth(1).expect("row"),
-    );
-    let cell = |name: &str| -> String {
-        let i = header.split(',').position(|h| h == name).expect(name);
-        row.split(',').nth(i).expect("cell").to_string()
-    };
+    let (table, cell) = first_row(&csv);
     assert_eq!(cell("regime"), "chirp_sweep", "{table}");
     assert_eq!(cell("r_operating"), "NaN", "{table}");
     assert_eq!(cell("amplitude_deg"), "NaN", "{table}");

@@ -14,6 +14,15 @@ import pytest
 import acmlab
 
 VARY = {"excitation.frequency_hz": "0.5:2:log:6"}
+
+
+@pytest.fixture(autouse=True)
+def python_handles_sigint():
+    """Python's own SIGINT handler for each test: a shell that starts pytest in the background
+    (`cmd &` without job control) has it ignore SIGINT, and Python then raises nothing."""
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, before)
 BASE = dict(cycles=2, voltage=600.0, duration=3.0, jobs=1)
 
 

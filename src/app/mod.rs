@@ -24,6 +24,7 @@ pub mod screenshot;
 pub mod state;
 mod status;
 pub mod sweep_panel;
+pub mod theme;
 mod view_blit;
 pub mod viewport;
 pub mod worker;
@@ -71,6 +72,8 @@ pub struct GuiOptions {
     pub record: Option<std::path::PathBuf>,
     /// Clips show the whole window instead of the 3D view.
     pub record_window: bool,
+    /// The projector look (high contrast, larger type) for this session.
+    pub projector: bool,
 }
 
 impl GuiOptions {
@@ -131,6 +134,11 @@ pub struct LabApp {
     recorder: Option<recorder::Recorder>,
     /// Where the next clip goes (typed in View; empty: a new name each time).
     clip_path: String,
+    /// The look and the zoom, kept across restarts in `settings_path`.
+    settings: theme::WindowSettings,
+    settings_path: Option<std::path::PathBuf>,
+    /// Whether the zoom of the settings has taken effect.
+    zoom_applied: bool,
     /// What the next clip shows: the 3D view or the whole window (chosen in View).
     clip_source: recorder::ClipSource,
     /// The window's size, px (what a whole-window clip is sized by).
@@ -151,6 +159,15 @@ pub struct LabApp {
 }
 
 impl LabApp {
+    /// Writes the look and the zoom for the next start (the status bar says if it cannot).
+    fn save_settings(&mut self) {
+        if let Some(path) = &self.settings_path
+            && let Err(e) = self.settings.save(path)
+        {
+            self.state.message = Some((format!("the window's settings: {e}"), true));
+        }
+    }
+
     fn request_screenshot(&self, ctx: &egui::Context) {
         let tx = self.screenshots.0.clone();
         let repaint = ctx.clone();
@@ -175,8 +192,19 @@ impl LabApp {
             recorder::ClipSource::View
         };
         let layout = Layout::new(&preset);
-        // One theme for the panels, the plots and the 3D view, whose background is light.
+        // One theme for the panels, the plots and the 3D view, whose background is light; the
+        // look and the zoom as the last session left them (`--projector` for this session).
         cc.egui_ctx.set_theme(egui::Theme::Light);
+        let settings_path = theme::WindowSettings::default_path();
+        let mut settings = settings_path
+            .as_deref()
+            .map(theme::WindowSettings::load)
+            .unwrap_or_default();
+        if options.projector {
+            settings.look = theme::Look::Projector;
+        }
+        theme::apply(&cc.egui_ctx, settings.look);
+        cc.egui_ctx.set_zoom_factor(settings.zoom);
         // On a software rasteriser anti-aliased (feathered) edges cost a third of the frame.
         if cc
             .wgpu_render_state
@@ -234,6 +262,9 @@ impl LabApp {
             recorder: None,
             clip_path: String::new(),
             clip_source,
+            settings,
+            settings_path,
+            zoom_applied: false,
             window_px: (1280, 800),
             window_frames: std::sync::mpsc::channel(),
             csv_style: crate::io::Spreadsheet::Plain,
@@ -243,6 +274,21 @@ impl LabApp {
     }
 
     fn view_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.label("Look");
+            let before = self.settings.look;
+            ui.selectable_value(&mut self.settings.look, theme::Look::Standard, "standard");
+            ui.selectable_value(&mut self.settings.look, theme::Look::Projector, "projector")
+                .on_hover_text("high contrast, larger type, thicker lines: for a projector");
+            if self.settings.look != before {
+                theme::apply(ui.ctx(), self.settings.look);
+                self.save_settings();
+            }
+            ui.label(format!(
+                "zoom {:.0} % (Ctrl +/−/0)",
+                100.0 * self.settings.zoom
+            ));
+        });
         ui.horizontal(|ui| {
             if ui.button("front").clicked() {
                 self.state.camera = Camera::preset(CameraPreset::Front);
@@ -331,6 +377,15 @@ impl eframe::App for LabApp {
         }
 
         self.handle_input(&ctx);
+        // Ctrl +/−/0 (egui's own shortcuts) changed the zoom: kept for the next start (once
+        // the zoom the window started with has taken effect, a pass after it was set).
+        let zoom = ctx.zoom_factor();
+        if !self.zoom_applied {
+            self.zoom_applied = (zoom - self.settings.zoom).abs() <= 1e-4;
+        } else if (zoom - self.settings.zoom).abs() > 1e-4 {
+            self.settings.zoom = zoom;
+            self.save_settings();
+        }
         let window = ctx.content_rect().size() * ctx.pixels_per_point();
         self.window_px = (window.x.round() as u32, window.y.round() as u32);
 

@@ -191,6 +191,11 @@ impl Recorder {
             .frames
             .scene_frame(scene, camera, true)
             .map_err(|e| e.to_string())?;
+        self.append(t_s, img)
+    }
+
+    /// Hands the frame of playback time `t_s` to the encoders.
+    fn append(&mut self, t_s: f64, img: image::RgbaImage) -> Result<(), String> {
         self.sinks
             .push(self.count, img)
             .map_err(|e| format!("recording {}: {e}", self.path.display()))?;
@@ -213,12 +218,7 @@ impl Recorder {
         } else {
             image::imageops::resize(&img, w, h, image::imageops::FilterType::Triangle)
         };
-        self.sinks
-            .push(self.count, img)
-            .map_err(|e| format!("recording {}: {e}", self.path.display()))?;
-        self.count += 1;
-        self.span_s = Some(self.span_s.map_or((t_s, t_s), |(first, _)| (first, t_s)));
-        Ok(())
+        self.append(t_s, img)
     }
 
     /// Frames recorded so far.

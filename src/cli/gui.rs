@@ -47,6 +47,10 @@ pub struct GuiArgs {
     /// instead of the 3D view with its HUD line (also a choice in View).
     #[arg(long)]
     record_window: bool,
+    /// The projector look for this session: high contrast, type 1.3 × larger, lines twice as
+    /// thick (also in View, where the choice is kept with the zoom for the next start).
+    #[arg(long)]
+    projector: bool,
 }
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
@@ -121,6 +125,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             predict: !args.no_predict,
             record: args.record,
             record_window: args.record_window,
+            projector: args.projector,
         },
     )
     .map_err(|e| anyhow!("the window failed: {e}"))
