@@ -309,10 +309,25 @@ fn equal_accuracy(script: &Path, dir: &Path) -> Result<EqualAccuracy, BenchError
     let sampled_reference = super::accuracy::sample_curve(&t, &flap, SAMPLE_INTERVAL_S);
     let (_, acmlab_error_deg) = errors(&run.flap_deg, &sampled_reference);
     let mut peer = Vec::new();
+    // Each step's best of [`ROUNDS`] runs: one run's real-time factor moves by ±20 % (the
+    // peer prints it from one timing).
     for dt in PEER_STEPS_S {
-        let p = run_peer(script, &reference_csv, dt).map_err(BenchError::Command)?;
-        if let Some(e) = p.rms_deg {
-            peer.push((dt, p.real_time_factor, e));
+        let mut best: Option<PeerRun> = None;
+        for _ in 0..ROUNDS {
+            let p = run_peer(script, &reference_csv, dt).map_err(BenchError::Command)?;
+            if best
+                .as_ref()
+                .is_none_or(|b| p.real_time_factor > b.real_time_factor)
+            {
+                best = Some(p);
+            }
+        }
+        if let Some(PeerRun {
+            real_time_factor,
+            rms_deg: Some(e),
+        }) = best
+        {
+            peer.push((dt, real_time_factor, e));
         }
     }
     Ok(EqualAccuracy {
