@@ -166,6 +166,24 @@ fn record_clip(args: &[&str], clip: &std::path::Path, exit_after: &str) -> (Vec<
     (numbers, line)
 }
 
+/// The video stream's `entries` (ffprobe's names, comma-separated) of `clip`, in ffprobe's
+/// order (width and height before the frame count), frames counted by decoding.
+fn probe_stream(clip: &std::path::Path, entries: &str) -> Vec<f64> {
+    let probe = Command::new("ffprobe")
+        .args(["-v", "error", "-count_frames", "-select_streams", "v:0"])
+        .arg("-show_entries")
+        .arg(format!("stream={entries}"))
+        .args(["-of", "csv=p=0"])
+        .arg(clip)
+        .output()
+        .expect("ffprobe (apt-get install ffmpeg)");
+    String::from_utf8_lossy(&probe.stdout)
+        .trim()
+        .split(',')
+        .map(|v| v.parse().expect("ffprobe prints numbers"))
+        .collect()
+}
+
 #[test]
 fn record_writes_a_clip_with_one_frame_per_step_of_playback_time() {
     let dir = tempfile::tempdir().expect("tmp");
@@ -180,17 +198,12 @@ fn record_writes_a_clip_with_one_frame_per_step_of_playback_time() {
         (frames - expected).abs() <= 1.0,
         "{frames} frames for {t0} … {t1} s of playback: {line}"
     );
-    let probe = Command::new("ffprobe")
-        .args(["-v", "error", "-count_frames", "-select_streams", "v:0"])
-        .args(["-show_entries", "stream=nb_read_frames", "-of", "csv=p=0"])
-        .arg(&clip)
-        .output()
-        .expect("ffprobe (apt-get install ffmpeg)");
-    let counted: f64 = String::from_utf8_lossy(&probe.stdout)
-        .trim()
-        .parse()
-        .expect("ffprobe counts frames");
-    assert_eq!(counted, frames, "the clip holds another number of frames");
+    let counted = probe_stream(&clip, "nb_read_frames");
+    assert_eq!(
+        counted,
+        vec![frames],
+        "the clip holds another number of frames"
+    );
     let duration = Command::new("ffprobe")
         .args([
             "-v",
@@ -300,18 +313,7 @@ fn record_window_writes_the_whole_window_with_one_frame_per_step_of_playback_tim
         (frames - expected).abs() <= 1.0,
         "{frames} frames for {t0} … {t1} s of playback: {line}"
     );
-    let probe = Command::new("ffprobe")
-        .args(["-v", "error", "-count_frames", "-select_streams", "v:0"])
-        .args(["-show_entries", "stream=nb_read_frames,width,height"])
-        .args(["-of", "csv=p=0"])
-        .arg(&clip)
-        .output()
-        .expect("ffprobe (apt-get install ffmpeg)");
-    let fields: Vec<f64> = String::from_utf8_lossy(&probe.stdout)
-        .trim()
-        .split(',')
-        .filter_map(|v| v.parse().ok())
-        .collect();
+    let fields = probe_stream(&clip, "nb_read_frames,width,height");
     assert_eq!(
         fields,
         vec![1280.0, 800.0, frames],

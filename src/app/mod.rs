@@ -21,27 +21,27 @@ pub mod recorder;
 pub mod run_view;
 pub mod scene_panel;
 pub mod screenshot;
+mod side_panels;
 pub mod state;
 mod status;
 pub mod sweep_panel;
 pub mod theme;
 mod view_blit;
+mod view_section;
 pub mod viewport;
 pub mod worker;
 
 use std::time::Instant;
 
-use egui::Color32;
-
 use self::frame_budget::FrameBudget;
 pub use self::launch::{display_available, run};
+use self::side_panels::clear_frame;
 use self::state::LabState;
 use self::viewport::Viewport;
 use self::worker::SNAPSHOT_INTERVAL_S;
 use crate::model::Preset;
 use crate::render::{Camera, CameraPreset};
 use crate::sim::layout::Layout;
-use crate::view::LayerColoring;
 
 /// Options of the window.
 #[derive(Clone, Debug, Default)]
@@ -159,15 +159,6 @@ pub struct LabApp {
 }
 
 impl LabApp {
-    /// Writes the look and the zoom for the next start (the status bar says if it cannot).
-    fn save_settings(&mut self) {
-        if let Some(path) = &self.settings_path
-            && let Err(e) = self.settings.save(path)
-        {
-            self.state.message = Some((format!("the window's settings: {e}"), true));
-        }
-    }
-
     fn request_screenshot(&self, ctx: &egui::Context) {
         let tx = self.screenshots.0.clone();
         let repaint = ctx.clone();
@@ -272,80 +263,6 @@ impl LabApp {
             screenshots: std::sync::mpsc::channel(),
         }
     }
-
-    fn view_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            ui.label("Look");
-            let before = self.settings.look;
-            ui.selectable_value(&mut self.settings.look, theme::Look::Standard, "standard");
-            ui.selectable_value(&mut self.settings.look, theme::Look::Projector, "projector")
-                .on_hover_text("high contrast, larger type, thicker lines: for a projector");
-            if self.settings.look != before {
-                theme::apply(ui.ctx(), self.settings.look);
-                self.save_settings();
-            }
-            ui.label(format!(
-                "zoom {:.0} % (Ctrl +/−/0)",
-                100.0 * self.settings.zoom
-            ));
-        });
-        ui.horizontal(|ui| {
-            if ui.button("front").clicked() {
-                self.state.camera = Camera::preset(CameraPreset::Front);
-                self.state.framing.request();
-            }
-            if ui.button("perspective").clicked() {
-                self.state.camera = Camera::preset(CameraPreset::Perspective);
-                self.state.framing.request();
-            }
-        });
-        ui.horizontal(|ui| {
-            ui.label("Record");
-            ui.selectable_value(
-                &mut self.clip_source,
-                recorder::ClipSource::View,
-                "3D view + HUD",
-            )
-            .on_hover_text("the 3D view with its HUD line, rendered for the clip");
-            ui.selectable_value(
-                &mut self.clip_source,
-                recorder::ClipSource::Window,
-                "whole window",
-            )
-            .on_hover_text("the window as drawn: panels, plots and the 3D view");
-        });
-        ui.horizontal(|ui| {
-            ui.label("clip file");
-            ui.add(
-                egui::TextEdit::singleline(&mut self.clip_path)
-                    .hint_text("acmlab-clip-….mp4 / .gif")
-                    .desired_width(180.0),
-            );
-        });
-        let o = &mut self.state.overlays;
-        ui.checkbox(&mut o.springs, "springs (coloured by load)");
-        ui.checkbox(&mut o.trace, "flap trace");
-        ui.horizontal(|ui| {
-            ui.label("MFC colour");
-            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Material, "material");
-            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Voltage, "voltage");
-            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Strain, "strain");
-        });
-        ui.add(
-            egui::Slider::new(&mut o.exaggeration, 1.0..=2000.0)
-                .logarithmic(true)
-                .text("x4 exaggeration"),
-        );
-        ui.add(
-            egui::Slider::new(&mut self.state.analytic_damping_share, 0.0..=1.0)
-                .text("analytic: damping share σ"),
-        );
-    }
-}
-
-/// A side panel's frame without its fill: the clear colour is the background.
-fn clear_frame(style: &egui::Style) -> egui::Frame {
-    egui::Frame::side_top_panel(style).fill(Color32::TRANSPARENT)
 }
 
 impl eframe::App for LabApp {
@@ -377,15 +294,7 @@ impl eframe::App for LabApp {
         }
 
         self.handle_input(&ctx);
-        // Ctrl +/−/0 (egui's own shortcuts) changed the zoom: kept for the next start (once
-        // the zoom the window started with has taken effect, a pass after it was set).
-        let zoom = ctx.zoom_factor();
-        if !self.zoom_applied {
-            self.zoom_applied = (zoom - self.settings.zoom).abs() <= 1e-4;
-        } else if (zoom - self.settings.zoom).abs() > 1e-4 {
-            self.settings.zoom = zoom;
-            self.save_settings();
-        }
+        self.keep_zoom(&ctx);
         let window = ctx.content_rect().size() * ctx.pixels_per_point();
         self.window_px = (window.x.round() as u32, window.y.round() as u32);
 
@@ -457,152 +366,5 @@ impl eframe::App for LabApp {
         if self.state.playback.playing || !done || mode_animation.is_some() {
             ctx.request_repaint();
         }
-    }
-}
-
-impl LabApp {
-    /// The left column: controls and the analysis sections.
-    fn controls_panel(&mut self, ui: &mut egui::Ui, ctx: &egui::Context, run: &run_view::RunView) {
-        egui::Panel::left("controls")
-            .frame(clear_frame(ui.style()))
-            .default_size(330.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.heading("acmlab");
-                    egui::CollapsingHeader::new("Lessons")
-                        .default_open(
-                            self.options.lesson.is_some() || self.options.opens("lessons"),
-                        )
-                        .show(ui, |ui| {
-                            let done = run.complete_for(&self.state.preset);
-                            self.lessons.ui(ui, &mut self.state, &run.rows, done);
-                        });
-                    self.state.hide_answers = self.lessons.awaiting_prediction();
-                    egui::CollapsingHeader::new("Scene (share as text)")
-                        .default_open(self.options.opens("scene"))
-                        .show(ui, |ui| {
-                            self.scene.ui(ui, &mut self.state, &mut self.lessons)
-                        });
-                    panels::controls_ui(ui, &mut self.state);
-                    egui::CollapsingHeader::new("Compare A/B")
-                        .default_open(self.options.opens("compare"))
-                        .show(ui, |ui| {
-                            let done = run.complete_for(&self.state.preset);
-                            self.compare.ui(ui, &mut self.state, &run.rows, done);
-                        });
-                    ui.horizontal(|ui| {
-                        ui.label("Frequency response:");
-                        if ui
-                            .selectable_label(
-                                self.main_view == MainView::FrequencyResponse,
-                                "show in the main area",
-                            )
-                            .clicked()
-                        {
-                            self.main_view = MainView::FrequencyResponse;
-                        }
-                    });
-                    egui::CollapsingHeader::new("Piezo hysteresis")
-                        .default_open(self.options.opens("hysteresis"))
-                        .show(ui, |ui| {
-                            let t = self.state.playback.time_s;
-                            hysteresis_panel::hysteresis_ui(ui, &mut self.state, &run.rows, t);
-                        });
-                    egui::CollapsingHeader::new("Modes")
-                        .default_open(self.options.opens("modes"))
-                        .show(ui, |ui| self.modes.ui(ui, &self.state.preset));
-                    egui::CollapsingHeader::new("Measured data")
-                        .default_open(self.options.opens("measured"))
-                        .show(ui, |ui| {
-                            let t: Vec<f64> = run.rows.iter().map(|r| r.t).collect();
-                            let y: Vec<f64> = run.rows.iter().map(|r| r.flap_deg).collect();
-                            panels::measured_ui(ui, &mut self.state, &t, &y);
-                            if self.state.measured.is_some() {
-                                ui.separator();
-                                self.fit.ui(ui, &mut self.state);
-                            }
-                        });
-                    egui::CollapsingHeader::new("View")
-                        .default_open(self.options.opens("view"))
-                        .show(ui, |ui| self.view_ui(ui));
-                    egui::CollapsingHeader::new("Performance")
-                        .default_open(self.options.opens("performance"))
-                        .show(ui, |ui| self.performance_ui(ui));
-                    ui.horizontal(|ui| {
-                        export::csv_ui(
-                            ui,
-                            &mut self.csv_style,
-                            &mut self.state,
-                            self.lessons.current,
-                            run,
-                        );
-                        if ui.button("screenshot").on_hover_text("Ctrl+P").clicked() {
-                            self.request_screenshot(ctx);
-                        }
-                    });
-                });
-            });
-    }
-
-    /// The right column: the linked plots with the analytic overlay and a measurement.
-    fn plots_panel(&mut self, ui: &mut egui::Ui, run: &run_view::RunView) {
-        egui::Panel::right("plots")
-            .frame(clear_frame(ui.style()))
-            .default_size(420.0)
-            .show(ui, |ui| {
-                let analytic = self
-                    .overlay
-                    .points(
-                        &self.state.preset,
-                        self.state.analogue.as_ref().ok(),
-                        self.state.analytic_damping_share,
-                        run.duration_s.max(1.0),
-                        run.equilibrium_deg,
-                    )
-                    .to_vec();
-                ui.checkbox(
-                    &mut self.state.decompose,
-                    "decompose analytic: step + harmonic + free (Eq. 16–17)",
-                );
-                // While a lesson waits for its prediction the curves would give the answer away.
-                if self.lessons.awaiting_prediction() {
-                    ui.label(
-                        egui::RichText::new(
-                            "The plots appear once you have made your prediction (Lessons, left).",
-                        )
-                        .weak(),
-                    );
-                    return;
-                }
-                let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
-                let parts = self.state.decompose.then(|| self.overlay.parts());
-                let measured: Option<Vec<[f64; 2]>> = self.state.measured.as_ref().map(|(_, m)| {
-                    m.t_s
-                        .iter()
-                        .zip(&m.angle_deg)
-                        .map(|(t, a)| [t + self.state.measured_offset_s, *a])
-                        .collect()
-                });
-                let pinned = self.compare.pinned.as_ref();
-                if let Some(b) = pinned {
-                    ui.label(
-                        egui::RichText::new(format!("dashed: B = {}", b.label()))
-                            .color(plot_style::GHOST_COLOR),
-                    );
-                }
-                plots::plots_ui(
-                    ui,
-                    &run.rows,
-                    pinned.map(|b| b.rows.as_slice()),
-                    &analytic,
-                    parts,
-                    measured.as_deref(),
-                    self.state.playback.time_s,
-                    h,
-                    crate::model::Derived::new(&self.state.preset)
-                        .first_active()
-                        .map_or(f64::NAN, |e| e.stroke_per_volt_m_per_v * 1e6),
-                );
-            });
     }
 }

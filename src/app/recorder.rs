@@ -128,7 +128,8 @@ pub struct Recorder {
     path: PathBuf,
     source: ClipSource,
     size: (u32, u32),
-    frames: FrameRenderer,
+    /// The 3D view's offscreen renderer (a clip of the view only).
+    frames: Option<FrameRenderer>,
     sinks: FrameSinks,
     clock: FrameClock,
     count: usize,
@@ -155,7 +156,9 @@ impl Recorder {
         let size = clip_size(view_px, format);
         // A software rasteriser records at 2× MSAA: at 4× the window drops to a few frames/s.
         let software = gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu;
-        let frames = FrameRenderer::with_gpu(gpu, size.0, size.1, if software { 2 } else { 4 });
+        // A whole-window clip takes the window's own pictures: no offscreen renderer.
+        let frames = (source == ClipSource::View)
+            .then(|| FrameRenderer::with_gpu(gpu, size.0, size.1, if software { 2 } else { 4 }));
         let sinks = match format {
             ClipFormat::Gif => {
                 let file = AtomicFile::create(path).map_err(|e| e.to_string())?;
@@ -187,8 +190,11 @@ impl Recorder {
     /// Records one frame of `scene` (the run at playback time `t_s`) seen by `camera`, with
     /// its HUD line.
     pub fn push(&mut self, t_s: f64, scene: &Scene, camera: &Camera) -> Result<(), String> {
-        let img = self
+        let frames = self
             .frames
+            .as_mut()
+            .ok_or("a whole-window clip records the window's pictures")?;
+        let img = frames
             .scene_frame(scene, camera, true)
             .map_err(|e| e.to_string())?;
         self.append(t_s, img)

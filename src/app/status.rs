@@ -3,9 +3,10 @@
 
 use egui::{Color32, RichText};
 
+use super::LabApp;
 use super::run_view::RunView;
+use super::side_panels::clear_frame;
 use super::viewport::Viewport;
-use super::{LabApp, clear_frame};
 
 impl LabApp {
     /// The "Performance" section: where a frame's time goes, and why on a software rasteriser.

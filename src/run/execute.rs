@@ -211,24 +211,19 @@ fn estimated_run(
     observer: &mut Option<super::request::Observer<'_>>,
     progress: &mut Option<super::request::Progress<'_>>,
 ) -> Result<RunOutput, RunError> {
-    let (preset, options, duration_s, settle, cancel) = (
-        plan.preset,
-        plan.options,
-        plan.duration_s,
-        plan.settle,
-        plan.cancel,
-    );
+    let options = plan.options;
     if estimate_kind == Some(Estimate::ExtrapolatedWhereSound)
-        && extrapolate::applies(preset, &options)
+        && extrapolate::applies(plan.preset, &options)
     {
         return extrapolated_run(plan, observer, progress);
     }
     let error_estimate = estimate_kind.is_some();
+    let ratio = companion_ratio(plan.preset, &options);
+    let companion_plan = plan.at(companion_options(&options, ratio));
+    let half_plan = plan.at(companion_options(&options, 1));
     std::thread::scope(|scope| {
-        let ratio = companion_ratio(preset, &options);
-        let companion = error_estimate.then(|| {
-            scope.spawn(move || companion_run(preset, &options, duration_s, settle, ratio, cancel))
-        });
+        let companion = error_estimate
+            .then(|| scope.spawn(move || companion_run(companion_plan, half_plan, ratio)));
         let mut flap_deg = Vec::new();
         let mut out = step_through(
             plan,
@@ -267,39 +262,18 @@ fn extrapolated_run(
     observer: &mut Option<super::request::Observer<'_>>,
     progress: &mut Option<super::request::Progress<'_>>,
 ) -> Result<RunOutput, RunError> {
-    let (preset, options, duration_s, settle, cancel) = (
-        plan.preset,
-        plan.options,
-        plan.duration_s,
-        plan.settle,
-        plan.cancel,
-    );
-    let h = options.time_step_s;
+    let h = plan.options.time_step_s;
+    let coarser = |factor: f64| {
+        plan.at(SimOptions {
+            time_step_s: factor * h,
+            ..plan.options
+        })
+    };
+    let (twice_plan, four_plan) = (coarser(2.0), coarser(4.0));
     std::thread::scope(|scope| {
         let companions = scope.spawn(move || {
-            let coarser = |factor: f64, flap: &mut Vec<f64>| {
-                let mut record =
-                    |_: u64, sim: &Simulation| flap.push(sim.flap_angle_rad().to_degrees());
-                let mut req = RunRequest::new(
-                    preset,
-                    SimOptions {
-                        time_step_s: factor * h,
-                        ..options
-                    },
-                    duration_s,
-                )
-                .observe(&mut record);
-                if let Some(s) = settle {
-                    req = req.settle(s.clone());
-                }
-                if let Some(c) = cancel {
-                    req = req.cancel(c);
-                }
-                req.run()
-            };
-            let (mut twice, mut four) = (Vec::new(), Vec::new());
-            let table = coarser(2.0, &mut twice)?.table;
-            coarser(4.0, &mut four)?;
+            let (twice, table) = flap_run(twice_plan)?;
+            let (four, _) = flap_run(four_plan)?;
             Ok::<_, RunError>((table, twice, four))
         });
         let mut flap_deg = Vec::new();
@@ -334,6 +308,32 @@ struct StepPlan<'a> {
     settle: &'a Option<super::Settle>,
     snapshot_times_s: Vec<f64>,
     cancel: Option<&'a std::sync::atomic::AtomicBool>,
+}
+
+impl<'a> StepPlan<'a> {
+    /// The same run (settle phase, duration, cancel flag) at `options`, without snapshots: a
+    /// companion of an error estimate.
+    fn at(&self, options: SimOptions) -> StepPlan<'a> {
+        StepPlan {
+            preset: self.preset,
+            options,
+            duration_s: self.duration_s,
+            settle: self.settle,
+            snapshot_times_s: Vec::new(),
+            cancel: self.cancel,
+        }
+    }
+}
+
+/// Steps `plan`, recording its flap angle at every step, °; with the recorded table.
+fn flap_run(plan: StepPlan<'_>) -> Result<(Vec<f64>, crate::io::Table), RunError> {
+    let mut flap = Vec::new();
+    let out = step_through(
+        plan,
+        &mut |_, sim| flap.push(sim.flap_angle_rad().to_degrees()),
+        &mut None,
+    )?;
+    Ok((flap, out.table))
 }
 
 /// The analyses a request asks of its (last) run.
@@ -472,33 +472,17 @@ fn step_through(
     })
 }
 
-/// The companion of an error estimate: the same run at the step of `ratio`, its flap angle at
-/// every step, °; if twice the step diverges, half the step instead (with its ratio).
+/// The companion of an error estimate: `plan` (the run at the step of `ratio`), its flap
+/// angle at every step, °; if twice the step diverges, `finer` (half the step) instead, with its
+/// ratio.
 fn companion_run(
-    preset: &crate::model::Preset,
-    options: &crate::sim::SimOptions,
-    duration_s: f64,
-    settle: &Option<super::Settle>,
+    plan: StepPlan<'_>,
+    finer: StepPlan<'_>,
     ratio: u32,
-    cancel: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<(Vec<f64>, u32), RunError> {
-    let attempt = |ratio: u32| -> Result<Vec<f64>, RunError> {
-        let mut flap = Vec::new();
-        let mut record = |_: u64, sim: &Simulation| flap.push(sim.flap_angle_rad().to_degrees());
-        let mut req = RunRequest::new(preset, companion_options(options, ratio), duration_s)
-            .observe(&mut record);
-        if let Some(s) = settle {
-            req = req.settle(s.clone());
-        }
-        if let Some(c) = cancel {
-            req = req.cancel(c);
-        }
-        req.run()?;
-        Ok(flap)
-    };
-    match attempt(ratio) {
-        Ok(flap) => Ok((flap, ratio)),
-        Err(RunError::Sim(_)) if ratio == 2 => attempt(1).map(|f| (f, 1)),
+    match flap_run(plan) {
+        Ok((flap, _)) => Ok((flap, ratio)),
+        Err(RunError::Sim(_)) if ratio == 2 => flap_run(finer).map(|(f, _)| (f, 1)),
         Err(e) => Err(e),
     }
 }

@@ -1,0 +1,163 @@
+//! The window's two side columns: the controls with the analysis sections on the left, the
+//! linked plots on the right.
+
+use egui::Color32;
+
+use super::{LabApp, MainView, export, hysteresis_panel, panels, plot_style, plots, run_view};
+
+/// A side panel's frame without its fill: the clear colour is the background.
+pub(super) fn clear_frame(style: &egui::Style) -> egui::Frame {
+    egui::Frame::side_top_panel(style).fill(Color32::TRANSPARENT)
+}
+
+impl LabApp {
+    /// The left column: controls and the analysis sections.
+    pub(super) fn controls_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        ctx: &egui::Context,
+        run: &run_view::RunView,
+    ) {
+        egui::Panel::left("controls")
+            .frame(clear_frame(ui.style()))
+            .default_size(330.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.heading("acmlab");
+                    egui::CollapsingHeader::new("Lessons")
+                        .default_open(
+                            self.options.lesson.is_some() || self.options.opens("lessons"),
+                        )
+                        .show(ui, |ui| {
+                            let done = run.complete_for(&self.state.preset);
+                            self.lessons.ui(ui, &mut self.state, &run.rows, done);
+                        });
+                    self.state.hide_answers = self.lessons.awaiting_prediction();
+                    egui::CollapsingHeader::new("Scene (share as text)")
+                        .default_open(self.options.opens("scene"))
+                        .show(ui, |ui| {
+                            self.scene.ui(ui, &mut self.state, &mut self.lessons)
+                        });
+                    panels::controls_ui(ui, &mut self.state);
+                    egui::CollapsingHeader::new("Compare A/B")
+                        .default_open(self.options.opens("compare"))
+                        .show(ui, |ui| {
+                            let done = run.complete_for(&self.state.preset);
+                            self.compare.ui(ui, &mut self.state, &run.rows, done);
+                        });
+                    ui.horizontal(|ui| {
+                        ui.label("Frequency response:");
+                        if ui
+                            .selectable_label(
+                                self.main_view == MainView::FrequencyResponse,
+                                "show in the main area",
+                            )
+                            .clicked()
+                        {
+                            self.main_view = MainView::FrequencyResponse;
+                        }
+                    });
+                    egui::CollapsingHeader::new("Piezo hysteresis")
+                        .default_open(self.options.opens("hysteresis"))
+                        .show(ui, |ui| {
+                            let t = self.state.playback.time_s;
+                            hysteresis_panel::hysteresis_ui(ui, &mut self.state, &run.rows, t);
+                        });
+                    egui::CollapsingHeader::new("Modes")
+                        .default_open(self.options.opens("modes"))
+                        .show(ui, |ui| self.modes.ui(ui, &self.state.preset));
+                    egui::CollapsingHeader::new("Measured data")
+                        .default_open(self.options.opens("measured"))
+                        .show(ui, |ui| {
+                            let t: Vec<f64> = run.rows.iter().map(|r| r.t).collect();
+                            let y: Vec<f64> = run.rows.iter().map(|r| r.flap_deg).collect();
+                            panels::measured_ui(ui, &mut self.state, &t, &y);
+                            if self.state.measured.is_some() {
+                                ui.separator();
+                                self.fit.ui(ui, &mut self.state);
+                            }
+                        });
+                    egui::CollapsingHeader::new("View")
+                        .default_open(self.options.opens("view"))
+                        .show(ui, |ui| self.view_ui(ui));
+                    egui::CollapsingHeader::new("Performance")
+                        .default_open(self.options.opens("performance"))
+                        .show(ui, |ui| self.performance_ui(ui));
+                    ui.horizontal(|ui| {
+                        export::csv_ui(
+                            ui,
+                            &mut self.csv_style,
+                            &mut self.state,
+                            self.lessons.current,
+                            run,
+                        );
+                        if ui.button("screenshot").on_hover_text("Ctrl+P").clicked() {
+                            self.request_screenshot(ctx);
+                        }
+                    });
+                });
+            });
+    }
+
+    /// The right column: the linked plots with the analytic overlay and a measurement.
+    pub(super) fn plots_panel(&mut self, ui: &mut egui::Ui, run: &run_view::RunView) {
+        egui::Panel::right("plots")
+            .frame(clear_frame(ui.style()))
+            .default_size(420.0)
+            .show(ui, |ui| {
+                let analytic = self
+                    .overlay
+                    .points(
+                        &self.state.preset,
+                        self.state.analogue.as_ref().ok(),
+                        self.state.analytic_damping_share,
+                        run.duration_s.max(1.0),
+                        run.equilibrium_deg,
+                    )
+                    .to_vec();
+                ui.checkbox(
+                    &mut self.state.decompose,
+                    "decompose analytic: step + harmonic + free (Eq. 16–17)",
+                );
+                // While a lesson waits for its prediction the curves would give the answer away.
+                if self.lessons.awaiting_prediction() {
+                    ui.label(
+                        egui::RichText::new(
+                            "The plots appear once you have made your prediction (Lessons, left).",
+                        )
+                        .weak(),
+                    );
+                    return;
+                }
+                let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
+                let parts = self.state.decompose.then(|| self.overlay.parts());
+                let measured: Option<Vec<[f64; 2]>> = self.state.measured.as_ref().map(|(_, m)| {
+                    m.t_s
+                        .iter()
+                        .zip(&m.angle_deg)
+                        .map(|(t, a)| [t + self.state.measured_offset_s, *a])
+                        .collect()
+                });
+                let pinned = self.compare.pinned.as_ref();
+                if let Some(b) = pinned {
+                    ui.label(
+                        egui::RichText::new(format!("dashed: B = {}", b.label()))
+                            .color(plot_style::GHOST_COLOR),
+                    );
+                }
+                plots::plots_ui(
+                    ui,
+                    &run.rows,
+                    pinned.map(|b| b.rows.as_slice()),
+                    &analytic,
+                    parts,
+                    measured.as_deref(),
+                    self.state.playback.time_s,
+                    h,
+                    crate::model::Derived::new(&self.state.preset)
+                        .first_active()
+                        .map_or(f64::NAN, |e| e.stroke_per_volt_m_per_v * 1e6),
+                );
+            });
+    }
+}
