@@ -557,3 +557,126 @@ fn fit_in_the_measured_data_section_finds_a_changed_d33_and_apply_puts_it_in_the
         "Apply puts the fitted value into the preset"
     );
 }
+
+/// The whole window (every panel, the worker, the tab row) on a harness, without eframe or a
+/// GPU: built on the harness's own context at the first frame. It repaints while its worker
+/// simulates, so it is stepped (`run_steps`), never run until it settles. Look and zoom are kept in a
+/// file of the test's own.
+fn window_harness(
+    preset: Preset,
+    settings: &std::path::Path,
+) -> Harness<'static, Option<acmlab::app::LabApp>> {
+    window_harness_with(
+        preset,
+        acmlab::app::GuiOptions {
+            settings_file: Some(settings.to_path_buf()),
+            predict: false,
+            paused: true,
+            ..Default::default()
+        },
+    )
+}
+
+fn window_harness_with(
+    preset: Preset,
+    options: acmlab::app::GuiOptions,
+) -> Harness<'static, Option<acmlab::app::LabApp>> {
+    Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(
+            move |ui, app: &mut Option<acmlab::app::LabApp>| {
+                app.get_or_insert_with(|| {
+                    acmlab::app::LabApp::with_context(
+                        ui.ctx(),
+                        None,
+                        preset.clone(),
+                        options.clone(),
+                    )
+                })
+                .window_ui(ui, None);
+            },
+            None,
+        )
+}
+
+fn window<'a>(h: &'a Harness<'_, Option<acmlab::app::LabApp>>) -> &'a acmlab::app::LabApp {
+    h.state().as_ref().expect("built at the first frame")
+}
+
+#[test]
+fn in_the_whole_window_the_response_tab_runs_a_sweep_and_a_click_on_a_point_runs_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut h = window_harness(Preset::demonstrator(), &dir.path().join("window.toml"));
+    h.run_steps(2);
+    assert!(window(&h).response_points().is_empty());
+    h.get_by_label("Frequency response").click();
+    h.run_steps(2);
+    h.get_by_label("points").set_value_accesskit(2.0);
+    h.get_by_label("from Hz").set_value_accesskit(0.5);
+    h.get_by_label("to Hz").set_value_accesskit(3.0);
+    h.run_steps(2);
+    h.get_by_label("Run sweep").click();
+    h.run_steps(2);
+    let deadline = Instant::now() + Duration::from_secs(300);
+    while window(&h).response_points().len() < 2 {
+        assert!(Instant::now() < deadline, "the sweep did not finish");
+        std::thread::sleep(Duration::from_millis(100));
+        h.run_steps(2);
+    }
+    let (pos, f) = window(&h).response_points()[1];
+    assert!(
+        (f - 3.0).abs() < 1e-9,
+        "the sweep's last point is 3 Hz: {f}"
+    );
+    let before = window(&h).state().preset.excitation.frequency_hz;
+    assert_ne!(before, f);
+    let restarts = window(&h).state().restarts;
+    h.hover_at(pos);
+    h.run_steps(2);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run_steps(2);
+    }
+    let state = window(&h).state();
+    assert_eq!(
+        state.preset.excitation.frequency_hz, f,
+        "clicking the point in the window runs its frequency"
+    );
+    assert!(state.restarts > restarts, "the window's run restarts");
+}
+
+#[test]
+fn every_control_of_the_whole_window_has_an_accessible_name() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let sections = [
+        "modes",
+        "hysteresis",
+        "measured",
+        "view",
+        "advanced",
+        "performance",
+    ];
+    let mut h = window_harness_with(
+        Preset::demonstrator(),
+        acmlab::app::GuiOptions {
+            settings_file: Some(dir.path().join("window.toml")),
+            paused: true,
+            open_panels: sections.iter().map(|s| s.to_string()).collect(),
+            lesson: Some(2),
+            predict: true,
+            ..Default::default()
+        },
+    );
+    h.run_steps(3);
+    let unnamed = h.unnamed_widgets();
+    assert!(unnamed.is_empty(), "3D view tab: {unnamed:#?}");
+    h.get_by_label("Frequency response").click();
+    h.run_steps(3);
+    let unnamed = h.unnamed_widgets();
+    assert!(unnamed.is_empty(), "response tab: {unnamed:#?}");
+}

@@ -15,11 +15,12 @@ pub fn csv_ui(
     lesson: Option<usize>,
     run: &RunView,
 ) {
-    egui::ComboBox::from_id_salt("csv style")
+    // A label of its own: it names the box for assistive technology too.
+    egui::ComboBox::from_label("CSV style")
         .selected_text(match style {
-            Spreadsheet::Plain => "CSV: plain",
-            Spreadsheet::English => "CSV: spreadsheet (en)",
-            Spreadsheet::German => "CSV: Tabelle (de: ; und ,)",
+            Spreadsheet::Plain => "plain",
+            Spreadsheet::English => "spreadsheet (en)",
+            Spreadsheet::German => "Tabelle (de: ; und ,)",
         })
         .show_ui(ui, |ui| {
             ui.selectable_value(style, Spreadsheet::Plain, "plain (programs: , and .)");

@@ -74,6 +74,9 @@ pub struct GuiOptions {
     pub record_window: bool,
     /// The projector look (high contrast, larger type) for this session.
     pub projector: bool,
+    /// Where the look and the zoom are kept (None: the user's configuration folder,
+    /// `WindowSettings::default_path`).
+    pub settings_file: Option<std::path::PathBuf>,
 }
 
 impl GuiOptions {
@@ -159,6 +162,17 @@ pub struct LabApp {
 }
 
 impl LabApp {
+    /// What the window runs and shows: the preset, the excitation, playback.
+    pub fn state(&self) -> &LabState {
+        &self.state
+    }
+
+    /// Where the frequency response's simulated points were last drawn (screen points) and
+    /// their frequencies, Hz: what a click on the plot is matched against.
+    pub fn response_points(&self) -> &[(egui::Pos2, f64)] {
+        self.sweep.drawn_points()
+    }
+
     fn request_screenshot(&self, ctx: &egui::Context) {
         let tx = self.screenshots.0.clone();
         let repaint = ctx.clone();
@@ -168,12 +182,19 @@ impl LabApp {
         });
     }
 
-    pub(crate) fn new(
-        cc: &eframe::CreationContext<'_>,
+    fn new(cc: &eframe::CreationContext<'_>, preset: Preset, options: GuiOptions) -> Self {
+        Self::with_context(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), preset, options)
+    }
+
+    /// The window's content on an egui context of its own (eframe's, or a test harness's):
+    /// without `render_state` the central area says there is no 3D view, everything else works.
+    pub fn with_context(
+        ctx: &egui::Context,
+        render_state: Option<&eframe::egui_wgpu::RenderState>,
         preset: Preset,
         options: GuiOptions,
     ) -> Self {
-        let viewport = cc.wgpu_render_state.as_ref().map(Viewport::new);
+        let viewport = render_state.map(Viewport::new);
         if let Some(v) = &viewport {
             log::info!("window renders on {}", v.adapter_name());
         }
@@ -185,8 +206,11 @@ impl LabApp {
         let layout = Layout::new(&preset);
         // One theme for the panels, the plots and the 3D view, whose background is light; the
         // look and the zoom as the last session left them (`--projector` for this session).
-        cc.egui_ctx.set_theme(egui::Theme::Light);
-        let settings_path = theme::WindowSettings::default_path();
+        ctx.set_theme(egui::Theme::Light);
+        let settings_path = options
+            .settings_file
+            .clone()
+            .or_else(theme::WindowSettings::default_path);
         let mut settings = settings_path
             .as_deref()
             .map(theme::WindowSettings::load)
@@ -194,16 +218,12 @@ impl LabApp {
         if options.projector {
             settings.look = theme::Look::Projector;
         }
-        theme::apply(&cc.egui_ctx, settings.look);
-        cc.egui_ctx.set_zoom_factor(settings.zoom);
+        theme::apply(ctx, settings.look);
+        ctx.set_zoom_factor(settings.zoom);
         // On a software rasteriser anti-aliased (feathered) edges cost a third of the frame.
-        if cc
-            .wgpu_render_state
-            .as_ref()
-            .is_some_and(|rs| rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu)
+        if render_state.is_some_and(|rs| rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu)
         {
-            cc.egui_ctx
-                .tessellation_options_mut(|o| o.feathering = false);
+            ctx.tessellation_options_mut(|o| o.feathering = false);
         }
         let mut state = LabState::new(preset.clone(), true);
         state.playback.playing = !options.paused;
@@ -278,6 +298,14 @@ impl eframe::App for LabApp {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.window_ui(ui, frame.info().cpu_usage);
+    }
+}
+
+impl LabApp {
+    /// One frame of the whole window into `ui`. `cpu_usage_s`: the CPU time eframe measured
+    /// for the last frame, s (None outside eframe).
+    pub fn window_ui(&mut self, ui: &mut egui::Ui, cpu_usage_s: Option<f32>) {
         let ctx = ui.ctx().clone();
         let now = Instant::now();
         let frame_dt = now.duration_since(self.last_frame).as_secs_f64();
@@ -289,7 +317,7 @@ impl eframe::App for LabApp {
             return;
         }
         self.budget.frame_ms = FrameBudget::blend(self.budget.frame_ms, frame_dt * 1e3);
-        if let Some(cpu_s) = frame.info().cpu_usage {
+        if let Some(cpu_s) = cpu_usage_s {
             self.budget.cpu_ms = FrameBudget::blend(self.budget.cpu_ms, f64::from(cpu_s) * 1e3);
         }
 

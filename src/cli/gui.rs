@@ -126,6 +126,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             record: args.record,
             record_window: args.record_window,
             projector: args.projector,
+            settings_file: None,
         },
     )
     .map_err(|e| anyhow!("the window failed: {e}"))
