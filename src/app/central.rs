@@ -58,12 +58,20 @@ impl LabApp {
         ui: &mut egui::Ui,
         run: &RunView,
         mode_animation: Option<&(Snapshot, String)>,
+        narrow: bool,
     ) {
+        if !narrow && self.main_view == MainView::Plots {
+            self.main_view = MainView::Mechanism;
+        }
         egui::CentralPanel::default()
             .frame(egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT))
             .show(ui, |ui| {
-                ui.horizontal(|ui| {
+                super::side_panels::name_pane(ui, "main view");
+                ui.horizontal_wrapped(|ui| {
                     ui.selectable_value(&mut self.main_view, MainView::Mechanism, "3D view");
+                    if narrow {
+                        ui.selectable_value(&mut self.main_view, MainView::Plots, "Plots");
+                    }
                     ui.selectable_value(
                         &mut self.main_view,
                         MainView::FrequencyResponse,
@@ -72,6 +80,10 @@ impl LabApp {
                     ui.separator();
                     self.record_button(ui);
                 });
+                if self.main_view == MainView::Plots {
+                    self.plots_ui(ui, run);
+                    return;
+                }
                 if self.main_view == MainView::FrequencyResponse {
                     let f0 = self
                         .state

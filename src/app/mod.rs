@@ -93,6 +93,8 @@ pub enum MainView {
     Mechanism,
     /// The frequency response: sweep, analytic and linear curves, the regimes.
     FrequencyResponse,
+    /// The linked plots (a tab of their own only in a narrow window; else in their column).
+    Plots,
 }
 
 /// A picture of the whole window and the playback times (s) it stands for in a clip.
@@ -356,6 +358,7 @@ impl LabApp {
         egui::Panel::bottom("transport")
             .frame(clear_frame(ui.style()))
             .show(ui, |ui| {
+                side_panels::name_pane(ui, "transport");
                 panels::transport_ui(
                     ui,
                     &mut self.state,
@@ -371,12 +374,15 @@ impl LabApp {
             t_panels.elapsed().as_secs_f64() * 1e3,
         );
         let t_plots = Instant::now();
-        self.plots_panel(ui, &run);
+        let narrow = ctx.content_rect().width() < side_panels::NARROW_WINDOW_PT;
+        if !narrow {
+            self.plots_panel(ui, &run);
+        }
         self.budget.plots_ms =
             FrameBudget::blend(self.budget.plots_ms, t_plots.elapsed().as_secs_f64() * 1e3);
         let t_view = Instant::now();
         let mode_animation = self.modes.animation(&self.state.preset);
-        self.central_ui(ui, &run, mode_animation.as_ref());
+        self.central_ui(ui, &run, mode_animation.as_ref(), narrow);
         if let Some(path) = self.options.record.clone()
             && self
                 .viewport

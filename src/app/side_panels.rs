@@ -10,6 +10,28 @@ pub(super) fn clear_frame(style: &egui::Style) -> egui::Frame {
     egui::Frame::side_top_panel(style).fill(Color32::TRANSPARENT)
 }
 
+/// Below this width (points: a 1280-pixel window at zoom 1.5 is 853) the plots leave their
+/// column for a tab beside the 3D view: three columns would leave the view too narrow for its
+/// HUD line.
+pub(super) const NARROW_WINDOW_PT: f32 = 1000.0;
+
+/// Names a panel's content for assistive technology (a region of that name) and states what
+/// of it is visible (its clip rectangle, the node's bounds, points like egui's own): a text
+/// reaching past it is cut.
+pub(super) fn name_pane(ui: &egui::Ui, name: &str) {
+    let visible = ui.clip_rect().intersect(ui.max_rect());
+    ui.ctx().accesskit_node_builder(ui.unique_id(), |node| {
+        node.set_role(egui::accesskit::Role::Region);
+        node.set_label(name);
+        node.set_bounds(egui::accesskit::Rect {
+            x0: f64::from(visible.min.x),
+            y0: f64::from(visible.min.y),
+            x1: f64::from(visible.max.x),
+            y1: f64::from(visible.max.y),
+        });
+    });
+}
+
 impl LabApp {
     /// The left column: controls and the analysis sections.
     pub(super) fn controls_panel(
@@ -18,10 +40,14 @@ impl LabApp {
         ctx: &egui::Context,
         run: &run_view::RunView,
     ) {
+        // A third of a narrow window at most, so that the 3D view keeps the rest.
+        let width = ctx.content_rect().width();
         egui::Panel::left("controls")
             .frame(clear_frame(ui.style()))
-            .default_size(330.0)
+            .default_size(330.0_f32.min(0.38 * width))
+            .size_range(200.0..=(0.45 * width).max(200.0))
             .show(ui, |ui| {
+                name_pane(ui, "controls");
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading("acmlab");
                     egui::CollapsingHeader::new("Lessons")
@@ -83,7 +109,7 @@ impl LabApp {
                     egui::CollapsingHeader::new("Performance")
                         .default_open(self.options.opens("performance"))
                         .show(ui, |ui| self.performance_ui(ui));
-                    ui.horizontal(|ui| {
+                    ui.horizontal_wrapped(|ui| {
                         export::csv_ui(
                             ui,
                             &mut self.csv_style,
@@ -105,59 +131,65 @@ impl LabApp {
             .frame(clear_frame(ui.style()))
             .default_size(420.0)
             .show(ui, |ui| {
-                let analytic = self
-                    .overlay
-                    .points(
-                        &self.state.preset,
-                        self.state.analogue.as_ref().ok(),
-                        self.state.analytic_damping_share,
-                        run.duration_s.max(1.0),
-                        run.equilibrium_deg,
-                    )
-                    .to_vec();
-                ui.checkbox(
-                    &mut self.state.decompose,
-                    "decompose analytic: step + harmonic + free (Eq. 16–17)",
-                );
-                // While a lesson waits for its prediction the curves would give the answer away.
-                if self.lessons.awaiting_prediction() {
-                    ui.label(
-                        egui::RichText::new(
-                            "The plots appear once you have made your prediction (Lessons, left).",
-                        )
-                        .weak(),
-                    );
-                    return;
-                }
-                let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
-                let parts = self.state.decompose.then(|| self.overlay.parts());
-                let measured: Option<Vec<[f64; 2]>> = self.state.measured.as_ref().map(|(_, m)| {
-                    m.t_s
-                        .iter()
-                        .zip(&m.angle_deg)
-                        .map(|(t, a)| [t + self.state.measured_offset_s, *a])
-                        .collect()
-                });
-                let pinned = self.compare.pinned.as_ref();
-                if let Some(b) = pinned {
-                    ui.label(
-                        egui::RichText::new(format!("dashed: B = {}", b.label()))
-                            .color(plot_style::GHOST_COLOR),
-                    );
-                }
-                plots::plots_ui(
-                    ui,
-                    &run.rows,
-                    pinned.map(|b| b.rows.as_slice()),
-                    &analytic,
-                    parts,
-                    measured.as_deref(),
-                    self.state.playback.time_s,
-                    h,
-                    crate::model::Derived::new(&self.state.preset)
-                        .first_active()
-                        .map_or(f64::NAN, |e| e.stroke_per_volt_m_per_v * 1e6),
-                );
+                name_pane(ui, "plots");
+                self.plots_ui(ui, run);
             });
+    }
+
+    /// The linked plots (in their column, or in the central tab of a narrow window).
+    pub(super) fn plots_ui(&mut self, ui: &mut egui::Ui, run: &run_view::RunView) {
+        let analytic = self
+            .overlay
+            .points(
+                &self.state.preset,
+                self.state.analogue.as_ref().ok(),
+                self.state.analytic_damping_share,
+                run.duration_s.max(1.0),
+                run.equilibrium_deg,
+            )
+            .to_vec();
+        ui.checkbox(
+            &mut self.state.decompose,
+            "decompose analytic: step + harmonic + free (Eq. 16–17)",
+        );
+        // While a lesson waits for its prediction the curves would give the answer away.
+        if self.lessons.awaiting_prediction() {
+            ui.label(
+                egui::RichText::new(
+                    "The plots appear once you have made your prediction (Lessons, left).",
+                )
+                .weak(),
+            );
+            return;
+        }
+        let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);
+        let parts = self.state.decompose.then(|| self.overlay.parts());
+        let measured: Option<Vec<[f64; 2]>> = self.state.measured.as_ref().map(|(_, m)| {
+            m.t_s
+                .iter()
+                .zip(&m.angle_deg)
+                .map(|(t, a)| [t + self.state.measured_offset_s, *a])
+                .collect()
+        });
+        let pinned = self.compare.pinned.as_ref();
+        if let Some(b) = pinned {
+            ui.label(
+                egui::RichText::new(format!("dashed: B = {}", b.label()))
+                    .color(plot_style::GHOST_COLOR),
+            );
+        }
+        plots::plots_ui(
+            ui,
+            &run.rows,
+            pinned.map(|b| b.rows.as_slice()),
+            &analytic,
+            parts,
+            measured.as_deref(),
+            self.state.playback.time_s,
+            h,
+            crate::model::Derived::new(&self.state.preset)
+                .first_active()
+                .map_or(f64::NAN, |e| e.stroke_per_volt_m_per_v * 1e6),
+        );
     }
 }

@@ -56,7 +56,9 @@ impl LabApp {
         egui::Panel::bottom("status")
             .frame(clear_frame(ui.style()))
             .show(ui, |ui| {
-            ui.horizontal(|ui| {
+            super::side_panels::name_pane(ui, "status");
+            // Wrapped, not cut, in a narrow window.
+            ui.horizontal_wrapped(|ui| {
                 ui.label(format!(
                     "t = {:.3} s / simulated {:.2} s",
                     self.state.playback.time_s, run.available_s
@@ -68,11 +70,15 @@ impl LabApp {
                 ui.separator();
                 ui.label(format!("restart {:.0} ms", run.latency_s * 1e3));
                 ui.separator();
-                ui.label(
-                    self.viewport
-                        .as_ref()
-                        .map_or("no GPU".to_string(), |v| v.adapter_name()),
-                );
+                match &self.viewport {
+                    Some(v) => {
+                        ui.label(v.adapter_short_name())
+                            .on_hover_text(v.adapter_name());
+                    }
+                    None => {
+                        ui.label("no GPU");
+                    }
+                }
                 ui.separator();
                 // The step and the run's own error estimate; the numerical-damping meter of the
                 // flap mode is in its tooltip.

@@ -97,6 +97,11 @@ impl Viewport {
         self.gpu.adapter_name()
     }
 
+    /// The adapter's own name only, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    pub fn adapter_short_name(&self) -> String {
+        self.gpu.adapter.get_info().name
+    }
+
     /// Draws `scene` into the available space and handles camera input; frames the camera
     /// on the scene's framing box when `framing` asks for it.
     pub fn ui(&mut self, ui: &mut Ui, scene: &Scene, camera: &mut Camera, framing: &mut Framing) {
@@ -176,19 +181,20 @@ impl Viewport {
             *camera = Camera::preset(preset);
             framing.request();
         }
-        // HUD line over the image.
-        // Wrapped to the view's width: at the window's default size one line would be cut off.
+        // HUD line over the image: a label (assistive technology reads the run's time, voltage
+        // and angle), wrapped to the view's width, which does not take the camera's drags.
         let hud = scene.hud.join("   ");
-        let galley = ui.painter().layout(
-            hud,
-            egui::FontId::monospace(13.0),
-            egui::Color32::from_rgb(20, 22, 28),
-            (response.rect.width() - 16.0).max(40.0),
-        );
-        ui.painter().galley(
-            response.rect.left_top() + egui::vec2(8.0, 6.0),
-            galley,
-            egui::Color32::from_rgb(20, 22, 28),
-        );
+        let area = response.rect.shrink2(egui::vec2(8.0, 6.0));
+        ui.scope_builder(egui::UiBuilder::new().max_rect(area), |ui| {
+            ui.add(
+                egui::Label::new(
+                    egui::RichText::new(hud)
+                        .font(egui::FontId::monospace(13.0))
+                        .color(egui::Color32::from_rgb(20, 22, 28)),
+                )
+                .wrap()
+                .selectable(false),
+            );
+        });
     }
 }
