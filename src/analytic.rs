@@ -52,6 +52,15 @@ impl Regime {
         }
     }
 
+    /// Its short name: "under-critical", "over-critical, still amplified", "over-critical".
+    pub fn short_name(self) -> &'static str {
+        match self {
+            Self::UnderCritical => "under-critical",
+            Self::OverCriticalAmplified => "over-critical, still amplified",
+            Self::OverCriticalAttenuated => "over-critical",
+        }
+    }
+
     /// A sentence a student can read.
     pub fn describe(self) -> &'static str {
         match self {

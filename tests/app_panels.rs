@@ -675,8 +675,63 @@ fn every_control_of_the_whole_window_has_an_accessible_name() {
     h.run_steps(3);
     let unnamed = h.unnamed_widgets();
     assert!(unnamed.is_empty(), "3D view tab: {unnamed:#?}");
+    let valueless = controls_without_value(&h);
+    assert!(valueless.is_empty(), "3D view tab: {valueless:#?}");
     h.get_by_label("Frequency response").click();
     h.run_steps(3);
     let unnamed = h.unnamed_widgets();
     assert!(unnamed.is_empty(), "response tab: {unnamed:#?}");
+    let valueless = controls_without_value(&h);
+    assert!(valueless.is_empty(), "response tab: {valueless:#?}");
+}
+
+/// Sliders and number fields without a numeric value, boxes and text fields without a text
+/// value, check boxes without a state: what a screen reader could name but not read.
+fn controls_without_value(h: &Harness<'_, Option<acmlab::app::LabApp>>) -> Vec<String> {
+    use egui_kittest::kittest::NodeT;
+    h.root()
+        .children_recursive()
+        .map(|n| n.accesskit_node())
+        .filter(|a| !a.is_hidden())
+        .filter(|a| match a.role() {
+            Role::Slider | Role::SpinButton => a.numeric_value().is_none(),
+            Role::ComboBox | Role::TextInput => a.value().is_none(),
+            Role::CheckBox => a.toggled().is_none(),
+            _ => false,
+        })
+        .map(|a| format!("{:?} {:?}", a.role(), a.label()))
+        .collect()
+}
+
+#[test]
+fn a_live_context_line_says_what_drives_the_flap_and_follows_the_frequency() {
+    use egui_kittest::kittest::NodeT;
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut h = window_harness(Preset::demonstrator(), &dir.path().join("window.toml"));
+    h.run_steps(3);
+    let live = |h: &Harness<'_, Option<acmlab::app::LabApp>>| -> Vec<String> {
+        h.root()
+            .children_recursive()
+            .map(|n| n.accesskit_node())
+            .filter(|a| a.role() == Role::Label && a.live() == egui::accesskit::Live::Polite)
+            .filter_map(|a| a.value())
+            .collect()
+    };
+    let lines = live(&h);
+    assert_eq!(lines.len(), 1, "one live line: {lines:?}");
+    assert!(
+        lines[0].starts_with("driven at 3.51 × the flap mode at the operating point")
+            && lines[0].ends_with(": over-critical"),
+        "2 Hz on the demonstrator: {}",
+        lines[0]
+    );
+    h.get_by_role_and_label(Role::Slider, "frequency")
+        .set_value_accesskit(0.2);
+    h.run_steps(3);
+    let lines = live(&h);
+    assert!(
+        lines[0].starts_with("driven at 0.35 × ") && lines[0].ends_with(": under-critical"),
+        "0.2 Hz: {}",
+        lines[0]
+    );
 }

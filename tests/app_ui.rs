@@ -87,3 +87,65 @@ fn an_invalid_entry_shows_its_reason_and_leaves_the_run_untouched() {
     assert!(h.query_by_label_contains("'abc' is not a number").is_some());
     assert_eq!(h.state().preset.excitation.frequency_hz, 2.0);
 }
+
+/// The slider's value and rail as AccessKit reports them.
+fn slider(h: &Harness<'static, LabState>, label: &str) -> (f64, f64, f64) {
+    use egui_kittest::kittest::NodeT;
+    let node = h.get_by_role_and_label(Role::Slider, label);
+    let a = node.accesskit_node();
+    (
+        a.numeric_value().expect("a value"),
+        a.min_numeric_value().expect("a lower end"),
+        a.max_numeric_value().expect("an upper end"),
+    )
+}
+
+#[test]
+fn arrow_keys_move_a_slider_a_fiftieth_of_its_rail_and_a_five_hundredth_with_shift() {
+    use acmlab::app::panels::slider_keys::{ARROW_STEP, FINE_ARROW_STEP};
+    let mut h = harness(lab());
+    h.run();
+    let (u0, lo, hi) = slider(&h, "voltage amplitude");
+    h.get_by_role_and_label(Role::Slider, "voltage amplitude")
+        .focus();
+    h.run();
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    let u1 = h.state().preset.excitation.voltage_amplitude_v;
+    assert!(
+        (u1 - (u0 + ARROW_STEP * (hi - lo))).abs() < 1e-9,
+        "{u0} V → {u1} V on a rail {lo}…{hi} V"
+    );
+    h.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowRight);
+    h.run();
+    let u2 = h.state().preset.excitation.voltage_amplitude_v;
+    assert!(
+        (u2 - (u1 + FINE_ARROW_STEP * (hi - lo))).abs() < 1e-9,
+        "Shift: {u1} V → {u2} V"
+    );
+    h.key_press(egui::Key::ArrowLeft);
+    h.run();
+    let u3 = h.state().preset.excitation.voltage_amplitude_v;
+    assert!(
+        (u3 - (u2 - ARROW_STEP * (hi - lo))).abs() < 1e-9,
+        "{u2} V → {u3} V"
+    );
+    assert_eq!(
+        slider(&h, "voltage amplitude").0,
+        u3,
+        "AccessKit reads the value"
+    );
+
+    // A logarithmic rail: a share of the logarithm's range.
+    let (f0, flo, fhi) = slider(&h, "frequency");
+    h.get_by_role_and_label(Role::Slider, "frequency").focus();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowRight);
+    h.run();
+    let f1 = h.state().preset.excitation.frequency_hz;
+    let expected = f0 * (fhi / flo).powf(FINE_ARROW_STEP);
+    assert!(
+        (f1 / expected - 1.0).abs() < 1e-9,
+        "{f0} Hz → {f1} Hz, not {expected}"
+    );
+}

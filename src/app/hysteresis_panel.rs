@@ -4,6 +4,7 @@
 use egui::{RichText, Ui};
 use egui_plot::{Line, PlotPoints, Points};
 
+use super::panels::slider_keys::keyed_slider;
 use super::plot_style::lab_plot;
 use super::state::LabState;
 use super::worker::PlotRow;
@@ -55,33 +56,28 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
         report(s, r);
     }
     let mut width = h.loop_width_fraction * 100.0;
-    if ui
-        .add(
-            egui::Slider::new(&mut width, 0.0..=30.0)
-                .suffix(" %")
-                .text("loop width"),
-        )
-        .changed()
+    if keyed_slider(ui, &mut width, 0.0..=30.0, false, |s| {
+        s.suffix(" %").text("loop width")
+    })
+    .changed()
     {
         let r = s.apply(|p| p.hysteresis.loop_width_fraction = width / 100.0);
         report(s, r);
     }
     let mut k0 = h.low_field_gain_ratio;
-    if ui
-        .add(egui::Slider::new(&mut k0, 0.55..=1.0).text("low/high-field d33"))
-        .changed()
+    if keyed_slider(ui, &mut k0, 0.55..=1.0, false, |s| {
+        s.text("low/high-field d33")
+    })
+    .changed()
     {
         let r = s.apply(|p| p.hysteresis.low_field_gain_ratio = k0);
         report(s, r);
     }
     let mut creep = h.creep_per_decade * 100.0;
-    if ui
-        .add(
-            egui::Slider::new(&mut creep, 0.0..=5.0)
-                .suffix(" %/decade")
-                .text("creep"),
-        )
-        .changed()
+    if keyed_slider(ui, &mut creep, 0.0..=5.0, false, |s| {
+        s.suffix(" %/decade").text("creep")
+    })
+    .changed()
     {
         let r = s.apply(|p| p.hysteresis.creep_per_decade = creep / 100.0);
         report(s, r);

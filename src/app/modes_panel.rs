@@ -6,6 +6,7 @@ use std::time::Instant;
 
 use egui::{RichText, Ui};
 
+use super::panels::slider_keys::keyed_slider;
 use crate::excitation::Excitation;
 use crate::model::Preset;
 use crate::sim::{ModalAnalysis, Snapshot};
@@ -139,16 +140,12 @@ impl ModesPanel {
             self.selected = if selected == Some(i) { None } else { Some(i) };
             self.started = Instant::now();
         }
-        ui.add(
-            egui::Slider::new(&mut self.amplitude_deg, 0.5..=20.0)
-                .suffix("°")
-                .text("shown amplitude (largest joint)"),
-        );
-        ui.add(
-            egui::Slider::new(&mut self.period_s, 0.5..=10.0)
-                .suffix(" s")
-                .text("shown period"),
-        );
+        keyed_slider(ui, &mut self.amplitude_deg, 0.5..=20.0, false, |s| {
+            s.suffix("°").text("shown amplitude (largest joint)")
+        });
+        keyed_slider(ui, &mut self.period_s, 0.5..=10.0, false, |s| {
+            s.suffix(" s").text("shown period")
+        });
         if self.selected.is_some() && ui.button("stop the mode animation").clicked() {
             self.selected = None;
         }

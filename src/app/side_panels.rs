@@ -33,6 +33,24 @@ pub(super) fn name_pane(ui: &egui::Ui, name: &str) {
 }
 
 impl LabApp {
+    /// The context line under the title: what drives the flap against which mode, and the
+    /// regime; a polite live region, so assistive technology reads it out when it changes.
+    fn context_line(&self, ui: &mut egui::Ui) {
+        let text = match &self.state.analogue {
+            Ok(_) if self.lessons.awaiting_prediction() => {
+                "the regime is told after your prediction".to_string()
+            }
+            Ok(a) => a.context_line(&crate::excitation::Excitation::from_params(
+                &self.state.preset.excitation,
+            )),
+            Err(e) => format!("no flap mode: {e}"),
+        };
+        let line = ui.label(egui::RichText::new(text).strong());
+        ui.ctx().accesskit_node_builder(line.id, |node| {
+            node.set_live(egui::accesskit::Live::Polite);
+        });
+    }
+
     /// The left column: controls and the analysis sections.
     pub(super) fn controls_panel(
         &mut self,
@@ -50,6 +68,7 @@ impl LabApp {
                 name_pane(ui, "controls");
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading("acmlab");
+                    self.context_line(ui);
                     egui::CollapsingHeader::new("Lessons")
                         .default_open(
                             self.options.lesson.is_some() || self.options.opens("lessons"),

@@ -1,6 +1,7 @@
 //! The *View* section: the look (standard or projector) and the zoom, kept for the next start;
 //! the camera presets, what a clip records and where, the 3D view's overlays.
 
+use super::panels::slider_keys::keyed_slider;
 use super::{LabApp, recorder, theme};
 use crate::render::{Camera, CameraPreset};
 use crate::view::LayerColoring;
@@ -65,14 +66,15 @@ impl LabApp {
             ui.selectable_value(&mut o.layer_coloring, LayerColoring::Voltage, "voltage");
             ui.selectable_value(&mut o.layer_coloring, LayerColoring::Strain, "strain");
         });
-        ui.add(
-            egui::Slider::new(&mut o.exaggeration, 1.0..=2000.0)
-                .logarithmic(true)
-                .text("x4 exaggeration"),
-        );
-        ui.add(
-            egui::Slider::new(&mut self.state.analytic_damping_share, 0.0..=1.0)
-                .text("analytic: damping share σ"),
+        keyed_slider(ui, &mut o.exaggeration, 1.0..=2000.0, true, |s| {
+            s.text("x4 exaggeration")
+        });
+        keyed_slider(
+            ui,
+            &mut self.state.analytic_damping_share,
+            0.0..=1.0,
+            false,
+            |s| s.text("analytic: damping share σ"),
         );
     }
 

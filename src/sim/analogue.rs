@@ -193,6 +193,46 @@ impl FlapAnalogue {
         }
     }
 
+    /// One short line of what drives the flap, for a live context line, e.g. "driven at 3.51 ×
+    /// the flap mode at the operating point (0.571 Hz): over-critical"; for a step its static
+    /// rise and free oscillation, for a chirp its range of ratios.
+    pub fn context_line(&self, excitation: &Excitation) -> String {
+        use crate::model::Waveform;
+        let f0 = self.natural_frequency_hz;
+        let mode = match self.source {
+            AnalogueSource::OperatingPoint => {
+                format!("the flap mode at the operating point ({f0:.3} Hz)")
+            }
+            AnalogueSource::PresetOverride => format!("the preset's flap mode ({f0:.3} Hz)"),
+        };
+        match excitation.waveform {
+            Waveform::Step => format!(
+                "a {} V step: the flap settles at {:.2}° and swings freely at {:.3} Hz",
+                excitation.voltage_amplitude_v,
+                self.operating.equilibrium_flap_deg,
+                self.operating.natural_frequency_hz
+            ),
+            Waveform::Chirp => {
+                let (a, b) = (excitation.frequency_hz, excitation.chirp_end_frequency_hz);
+                format!(
+                    "a chirp from {:.2} to {:.2} × {mode}: {} to {}",
+                    a / f0,
+                    b / f0,
+                    self.regime(a).short_name(),
+                    self.regime(b).short_name()
+                )
+            }
+            _ => {
+                let f = excitation.frequency_hz;
+                format!(
+                    "driven at {:.2} × {mode}: {}",
+                    f / f0,
+                    self.regime(f).short_name()
+                )
+            }
+        }
+    }
+
     /// The regime as a sentence naming both modes, e.g. for `frequency_hz` = 1:
     /// "1.00 Hz is 1.32 × the start mode (0.759 Hz at 0.0°) and 1.61 × the operating-point mode
     /// (0.620 Hz at 10.0°, 375 V held): over-critical …".

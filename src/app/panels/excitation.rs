@@ -2,6 +2,7 @@
 use egui::{RichText, Ui};
 
 use super::super::state::LabState;
+use super::slider_keys::keyed_slider;
 use super::widgets::{number_field, report};
 use crate::model::Waveform;
 
@@ -13,14 +14,10 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
         _ => (e.voltage_min_v, e.voltage_max_v),
     };
     let mut u = e.voltage_amplitude_v;
-    if ui
-        .add(
-            egui::Slider::new(&mut u, lo..=hi)
-                .suffix(" V")
-                .step_by(1.0)
-                .text("voltage amplitude"),
-        )
-        .changed()
+    if keyed_slider(ui, &mut u, lo..=hi, false, |s| {
+        s.suffix(" V").step_by(1.0).text("voltage amplitude")
+    })
+    .changed()
     {
         let r = s.apply(|p| p.excitation.voltage_amplitude_v = u);
         report(s, r);
@@ -48,14 +45,10 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
         .weak(),
     );
     let mut f = e.frequency_hz;
-    if ui
-        .add(
-            egui::Slider::new(&mut f, 0.05..=50.0)
-                .logarithmic(true)
-                .suffix(" Hz")
-                .text("frequency"),
-        )
-        .changed()
+    if keyed_slider(ui, &mut f, 0.05..=50.0, true, |s| {
+        s.suffix(" Hz").text("frequency")
+    })
+    .changed()
     {
         let r = s.apply(|p| p.excitation.frequency_hz = f);
         report(s, r);

@@ -2,6 +2,7 @@
 use egui::Ui;
 
 use super::super::state::LabState;
+use super::slider_keys::keyed_slider;
 
 /// Import of a measured flap-angle CSV, its time offset and the RMS difference to the run.
 pub fn measured_ui(ui: &mut Ui, s: &mut LabState, sim_t: &[f64], sim_deg: &[f64]) {
@@ -26,11 +27,9 @@ pub fn measured_ui(ui: &mut Ui, s: &mut LabState, sim_t: &[f64], sim_deg: &[f64]
         }
     });
     if let Some((name, m)) = &s.measured {
-        ui.add(
-            egui::Slider::new(&mut s.measured_offset_s, -2.0..=2.0)
-                .suffix(" s")
-                .text("time offset"),
-        );
+        keyed_slider(ui, &mut s.measured_offset_s, -2.0..=2.0, false, |s| {
+            s.suffix(" s").text("time offset")
+        });
         let estimate = ui
             .button("estimate offset")
             .on_hover_text("the time shift within ±2 s with the smallest RMS difference")

@@ -3,6 +3,7 @@ use egui::{RichText, Ui};
 
 use super::super::state::LabState;
 use super::params_table::advanced_params;
+use super::slider_keys::keyed_slider;
 use super::vector_params::vector_params_ui;
 use super::widgets::{number_field, report};
 use crate::model::Derived;
@@ -10,25 +11,19 @@ use crate::model::Derived;
 /// Counterweight and, collapsed, every model parameter with the derived Table 2.
 pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
     let mut m_g = s.preset.flap.counterweight_mass_kg * 1e3;
-    if ui
-        .add(
-            egui::Slider::new(&mut m_g, 0.0..=150.0)
-                .suffix(" g")
-                .text("counterweight"),
-        )
-        .changed()
+    if keyed_slider(ui, &mut m_g, 0.0..=150.0, false, |s| {
+        s.suffix(" g").text("counterweight")
+    })
+    .changed()
     {
         let r = s.apply(|p| p.flap.counterweight_mass_kg = m_g * 1e-3);
         report(s, r);
     }
     let mut x_mm = s.preset.flap.counterweight_position_m * 1e3;
-    if ui
-        .add(
-            egui::Slider::new(&mut x_mm, -300.0..=-20.0)
-                .suffix(" mm")
-                .text("position on shaft"),
-        )
-        .changed()
+    if keyed_slider(ui, &mut x_mm, -300.0..=-20.0, false, |s| {
+        s.suffix(" mm").text("position on shaft")
+    })
+    .changed()
     {
         let r = s.apply(|p| p.flap.counterweight_position_m = x_mm * 1e-3);
         report(s, r);

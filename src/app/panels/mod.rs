@@ -6,6 +6,7 @@ pub mod measured;
 pub mod mechanism;
 pub mod params_table;
 pub mod presets;
+pub mod slider_keys;
 pub mod transport;
 pub mod vector_params;
 pub mod widgets;
