@@ -363,3 +363,130 @@ fn the_projector_look_and_a_kept_zoom_open_the_window_as_left() {
     let kept = std::fs::read_to_string(&settings).expect("settings");
     assert!(kept.contains("zoom = 1.5"), "{kept}");
 }
+
+/// A process group killed as a whole on drop (a bus launcher starts its own daemons).
+struct KillGroupOnDrop(std::process::Child);
+
+impl Drop for KillGroupOnDrop {
+    fn drop(&mut self) {
+        let _ = Command::new("kill")
+            .args(["-TERM", "--", &format!("-{}", self.0.id())])
+            .status();
+        let _ = self.0.wait();
+    }
+}
+
+/// What the AT-SPI registry shows of the application `acmlab`: one line per accessible,
+/// "role 'name' value=…" indented by depth (Debian's python3-pyatspi, as Orca reads it).
+const ATSPI_DUMP: &str = r#"
+import pyatspi
+def walk(node, depth, out):
+    if depth > 30: return
+    try:
+        role, name = node.getRoleName(), node.name
+    except Exception:
+        return
+    try:
+        value = " value=%s" % node.queryValue().currentValue
+    except Exception:
+        value = ""
+    out.append("%s%s %r%s" % ("  " * depth, role, name, value))
+    for i in range(node.childCount):
+        walk(node.getChildAtIndex(i), depth + 1, out)
+desktop = pyatspi.Registry.getDesktop(0)
+out = []
+for i in range(desktop.childCount):
+    app = desktop.getChildAtIndex(i)
+    if app is not None and app.name == "acmlab":
+        walk(app, 0, out)
+print("\n".join(out))
+"#;
+
+#[test]
+fn a_screen_reader_finds_the_controls_with_their_names_and_values_through_at_spi() {
+    use std::os::unix::process::CommandExt;
+    let launcher = std::path::Path::new("/usr/libexec/at-spi-bus-launcher");
+    let has_pyatspi = Command::new("/usr/bin/python3")
+        .args(["-c", "import pyatspi"])
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !launcher.exists() || !has_pyatspi {
+        eprintln!(
+            "skipped: no AT-SPI here (apt-get install at-spi2-core python3-pyatspi dbus-daemon dbus-bin; .ci/run does)"
+        );
+        return;
+    }
+    let (_xvfb, display) = start_xvfb();
+    let runtime = tempfile::tempdir().expect("tmp");
+    // A session bus of the test's own, and the accessibility bus on it.
+    let mut bus = Command::new("dbus-daemon")
+        .args(["--session", "--nofork", "--print-address=1"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .process_group(0)
+        .spawn()
+        .expect("dbus-daemon");
+    let mut address = String::new();
+    {
+        use std::io::BufRead;
+        let out = bus.stdout.take().expect("dbus-daemon stdout");
+        std::io::BufReader::new(out)
+            .read_line(&mut address)
+            .expect("dbus-daemon reports its address");
+    }
+    let _bus = KillGroupOnDrop(bus);
+    let address = address.trim().to_string();
+    let _a11y = KillGroupOnDrop(
+        Command::new(launcher)
+            .arg("--launch-immediately")
+            .env("DBUS_SESSION_BUS_ADDRESS", &address)
+            .env("DISPLAY", &display)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .process_group(0)
+            .spawn()
+            .expect("at-spi-bus-launcher"),
+    );
+    std::thread::sleep(Duration::from_secs(2));
+    let _app = KillOnDrop(
+        Command::new(env!("CARGO_BIN_EXE_acmlab"))
+            .args(["gui", "--paused", "--exit-after", "90"])
+            .env("DISPLAY", &display)
+            .env("DBUS_SESSION_BUS_ADDRESS", &address)
+            .env("XDG_RUNTIME_DIR", runtime.path())
+            .env("ACMLAB_CONFIG_DIR", runtime.path())
+            .env_remove("WAYLAND_DISPLAY")
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("acmlab starts"),
+    );
+    let deadline = Instant::now() + Duration::from_secs(75);
+    let tree = loop {
+        std::thread::sleep(Duration::from_secs(3));
+        let out = Command::new("/usr/bin/python3")
+            .args(["-c", ATSPI_DUMP])
+            .env("DBUS_SESSION_BUS_ADDRESS", &address)
+            .env("DISPLAY", &display)
+            .output()
+            .expect("python3 runs");
+        let tree = String::from_utf8_lossy(&out.stdout).to_string();
+        if tree.contains("driven at") || Instant::now() > deadline {
+            break tree;
+        }
+    };
+    for expected in [
+        "landmark 'controls'",
+        "landmark 'transport'",
+        "push button 'play'",
+        "slider 'voltage amplitude' value=750.0",
+        "slider 'frequency' value=2.0",
+        "label 'driven at 3.51 × the flap mode at the operating point (0.571 Hz): over-critical'",
+    ] {
+        assert!(
+            tree.contains(expected),
+            "the AT-SPI tree lacks {expected:?}:\n{tree}"
+        );
+    }
+}
