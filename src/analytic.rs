@@ -52,26 +52,23 @@ impl Regime {
         }
     }
 
-    /// Its short name: "under-critical", "over-critical, still amplified", "over-critical".
-    pub fn short_name(self) -> &'static str {
-        match self {
-            Self::UnderCritical => "under-critical",
-            Self::OverCriticalAmplified => "over-critical, still amplified",
-            Self::OverCriticalAttenuated => "over-critical",
-        }
+    /// Its short name in the current language: "under-critical", "over-critical, still
+    /// amplified", "over-critical".
+    pub fn short_name(self) -> String {
+        crate::i18n::tr(match self {
+            Self::UnderCritical => "regime-under",
+            Self::OverCriticalAmplified => "regime-over-amplified",
+            Self::OverCriticalAttenuated => "regime-over",
+        })
     }
 
-    /// A sentence a student can read.
-    pub fn describe(self) -> &'static str {
-        match self {
-            Self::UnderCritical => "under-critical (r < 1): follows the input, in phase, amplified",
-            Self::OverCriticalAmplified => {
-                "over-critical (1 ≤ r < √2): opens to about half the stroke, harmonic still amplified, lagging"
-            }
-            Self::OverCriticalAttenuated => {
-                "over-critical (r ≥ √2): opens to about half the stroke, small lagging harmonic, free oscillation on top"
-            }
-        }
+    /// A sentence a student can read, in the current language.
+    pub fn describe(self) -> String {
+        crate::i18n::tr(match self {
+            Self::UnderCritical => "regime-under-describe",
+            Self::OverCriticalAmplified => "regime-over-amplified-describe",
+            Self::OverCriticalAttenuated => "regime-over-describe",
+        })
     }
 }
 

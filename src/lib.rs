@@ -9,7 +9,8 @@
 //! - [`hysteresis`]: the MFC's hysteresis and creep (Prandtl–Ishlinskii) and its inverse.
 //! - [`analytic`]: the exact 1-DOF solution of the active layer (Eq. 11–21, corrected).
 //! - [`analysis`]: identification (free decay, harmonic fits) and run summaries.
-//! - [`io`]: atomic output files and CSV tables.
+//! - [`io`]: atomic output files and CSV tables; [`i18n`]: the window's words in English or
+//!   German (Fluent) and numbers with the language's decimal mark.
 //! - [`sim`]: the rapier3d multibody model (condensed or full cells), statics, recorder.
 //! - [`view`]: turns a simulation state into a scene (instances, HUD, legend), frames, charts.
 //! - [`render`]: wgpu meshes, instances, cameras, targets and the HUD band (no domain types).
@@ -29,6 +30,7 @@ pub mod bench;
 pub mod excitation;
 pub mod fit;
 pub mod hysteresis;
+pub mod i18n;
 pub mod io;
 pub mod lessons;
 pub mod model;

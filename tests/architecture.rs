@@ -90,13 +90,14 @@ fn layer_of(src: &Path, file: &Path) -> String {
         .to_string()
 }
 
-const BELOW_SIM: [&str; 6] = [
+const BELOW_SIM: [&str; 7] = [
     "model",
     "excitation",
     "hysteresis",
     "analytic",
     "analysis",
     "io",
+    "i18n",
 ];
 
 fn with(base: &[&'static str], more: &[&'static str]) -> Vec<&'static str> {
@@ -113,8 +114,9 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         ("excitation", vec!["model", "named_enum"]),
         ("hysteresis", vec![]),
         ("io", vec![]),
-        ("analytic", vec!["model", "excitation"]),
-        ("analysis", vec!["model", "excitation", "analytic"]),
+        ("i18n", vec![]),
+        ("analytic", vec!["model", "excitation", "i18n"]),
+        ("analysis", vec!["model", "excitation", "analytic", "i18n"]),
         ("sim", sim),
         ("render", vec![]),
         ("view", view),

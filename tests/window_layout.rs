@@ -48,14 +48,14 @@ fn settle(h: &mut Window) {
 }
 
 /// Every text or control reaching past the visible part of its panel (the region the window
-/// names, window pixels), and past its bottom too except in the scrolled controls column.
+/// names, window pixels), and past its bottom too unless the panel scrolls.
 fn cut_texts(h: &Window) -> Vec<String> {
     let mut cut = Vec::new();
     for node in h.root().children_recursive() {
         let a = node.accesskit_node();
         if matches!(
             a.role(),
-            Role::Pane | Role::GenericContainer | Role::TextRun
+            Role::Pane | Role::Region | Role::GenericContainer | Role::TextRun | Role::ScrollBar
         ) || a.is_hidden()
         {
             continue;
@@ -67,7 +67,8 @@ fn cut_texts(h: &Window) -> Vec<String> {
         let (Some(p), name) = (pane.bounding_box(), pane.label().unwrap_or_default()) else {
             continue;
         };
-        let scrolls = name == "controls";
+        // A column with a scroll bar may reach below what is visible of it: it scrolls.
+        let scrolls = pane.children().any(|c| c.role() == Role::ScrollBar);
         let across = b.x0 < p.x0 - 1.0 || b.x1 > p.x1 + 1.0;
         let below = !scrolls && (b.y0 < p.y0 - 1.0 || b.y1 > p.y1 + 1.0);
         if across || below {
@@ -99,7 +100,14 @@ fn pane(h: &Window, name: &str) -> egui::accesskit::Rect {
         .unwrap_or_else(|| panic!("no panel {name}"))
 }
 
-fn at_zoom_1_5_on_1280_by_720(look: &str, lesson: Option<usize>, picture: &str) {
+fn at_zoom_1_5_on_1280_by_720(
+    look: &str,
+    lesson: Option<usize>,
+    language: acmlab::i18n::Language,
+    picture: &str,
+) {
+    use acmlab::i18n::tr;
+    acmlab::i18n::set_thread_language(Some(language));
     let dir = tempfile::tempdir().expect("temp dir");
     let settings = dir.path().join("window.toml");
     std::fs::write(&settings, format!("look = \"{look}\"\nzoom = 1.0\n")).expect("settings");
@@ -116,7 +124,7 @@ fn at_zoom_1_5_on_1280_by_720(look: &str, lesson: Option<usize>, picture: &str) 
         },
     );
     settle(&mut h);
-    let view = pane(&h, "main view");
+    let view = pane(&h, &tr("region-main-view"));
     assert!(
         view.x1 - view.x0 >= 0.4 * 1280.0,
         "the 3D view keeps 40 % of the width: {view:?}"
@@ -128,20 +136,64 @@ fn at_zoom_1_5_on_1280_by_720(look: &str, lesson: Option<usize>, picture: &str) 
     image
         .save(format!("{}/{picture}", env!("CARGO_TARGET_TMPDIR")))
         .expect("saved");
-    for tab in ["Plots", "Frequency response"] {
-        h.get_by_label(tab).click();
+    for tab in [tr("tab-plots"), tr("tab-frequency-response")] {
+        h.get_by_label(&tab).click();
         settle(&mut h);
         let cut = cut_texts(&h);
         assert!(cut.is_empty(), "{look}, {tab}: cut {cut:#?}");
     }
+    acmlab::i18n::set_thread_language(None);
 }
 
 #[test]
 fn at_zoom_1_5_on_1280_by_720_no_text_is_cut() {
-    at_zoom_1_5_on_1280_by_720("standard", None, "window-zoom-1.5.png");
+    at_zoom_1_5_on_1280_by_720(
+        "standard",
+        None,
+        acmlab::i18n::Language::English,
+        "window-zoom-1.5.png",
+    );
 }
 
 #[test]
 fn the_projector_look_at_zoom_1_5_with_a_lesson_asking_cuts_no_text() {
-    at_zoom_1_5_on_1280_by_720("projector", Some(2), "window-projector-zoom-1.5.png");
+    at_zoom_1_5_on_1280_by_720(
+        "projector",
+        Some(2),
+        acmlab::i18n::Language::English,
+        "window-projector-zoom-1.5.png",
+    );
+}
+
+#[test]
+fn lesson_2_in_german_on_a_projector_at_zoom_1_5_cuts_no_text() {
+    at_zoom_1_5_on_1280_by_720(
+        "projector",
+        Some(2),
+        acmlab::i18n::Language::German,
+        "window-projector-de-zoom-1.5.png",
+    );
+}
+
+#[test]
+fn with_every_text_doubled_nothing_is_cut_at_1280_by_800() {
+    acmlab::i18n::set_thread_language(Some(acmlab::i18n::Language::Pseudo));
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut h = rendered_window(
+        (1280.0, 800.0),
+        1.0,
+        GuiOptions {
+            settings_file: Some(dir.path().join("window.toml")),
+            paused: true,
+            ..Default::default()
+        },
+    );
+    settle(&mut h);
+    let cut = cut_texts(&h);
+    let image = h.render().expect("rendered");
+    image
+        .save(format!("{}/window-pseudo.png", env!("CARGO_TARGET_TMPDIR")))
+        .expect("saved");
+    assert!(cut.is_empty(), "pseudo-locale: cut {cut:#?}");
+    acmlab::i18n::set_thread_language(None);
 }

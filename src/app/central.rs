@@ -7,6 +7,7 @@ use super::recorder::{ClipFormat, ClipSource, Recorder};
 use super::run_view::{RunView, nearest_snapshot};
 use super::worker::PlotRow;
 use super::{LabApp, MainView};
+use crate::i18n::{num, tr, tr_args};
 use crate::render::Scene;
 use crate::sim::Snapshot;
 use crate::view::{Overlays, build_scene, ghost};
@@ -66,16 +67,20 @@ impl LabApp {
         egui::CentralPanel::default()
             .frame(egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT))
             .show(ui, |ui| {
-                super::side_panels::name_pane(ui, "main view");
+                super::side_panels::name_pane(ui, &tr("region-main-view"));
                 ui.horizontal_wrapped(|ui| {
-                    ui.selectable_value(&mut self.main_view, MainView::Mechanism, "3D view");
+                    ui.selectable_value(
+                        &mut self.main_view,
+                        MainView::Mechanism,
+                        tr("tab-3d-view"),
+                    );
                     if narrow {
-                        ui.selectable_value(&mut self.main_view, MainView::Plots, "Plots");
+                        ui.selectable_value(&mut self.main_view, MainView::Plots, tr("tab-plots"));
                     }
                     ui.selectable_value(
                         &mut self.main_view,
                         MainView::FrequencyResponse,
-                        "Frequency response",
+                        tr("tab-frequency-response"),
                     );
                     ui.separator();
                     self.record_button(ui);
@@ -118,13 +123,13 @@ impl LabApp {
                         v.ui(ui, &scene, &mut self.state.camera, &mut self.state.framing);
                     }
                     (None, _) => {
-                        ui.label("no wgpu renderer");
+                        ui.label(tr("no-renderer"));
                     }
                     (_, None) => {
                         ui.label(
                             run.error
                                 .clone()
-                                .unwrap_or_else(|| "starting the simulation…".into()),
+                                .unwrap_or_else(|| tr("starting-simulation")),
                         );
                     }
                 }
@@ -138,16 +143,17 @@ impl LabApp {
             .as_ref()
             .map(|r| (r.frame_count(), r.duration_s()));
         let text = match recording {
-            Some((n, s)) => RichText::new(format!("Stop recording ({n} frames, {s:.1} s)"))
-                .color(Color32::from_rgb(200, 40, 40)),
-            None => RichText::new("Record"),
+            Some((n, s)) => RichText::new(tr_args(
+                "record-stop",
+                &[("frames", n.to_string()), ("seconds", num(s, 1))],
+            ))
+            .color(Color32::from_rgb(200, 40, 40)),
+            None => RichText::new(tr("record")),
         };
         if ui
             .add_enabled(self.viewport.is_some(), egui::Button::new(text))
-            .on_hover_text(
-                "Ctrl+R: record the 3D view with its HUD line to an MP4 (or a .gif named in View) while the run plays",
-            )
-            .on_disabled_hover_text("no wgpu renderer")
+            .on_hover_text(tr("record-hover"))
+            .on_disabled_hover_text(tr("no-renderer"))
             .clicked()
         {
             self.toggle_recording();

@@ -16,7 +16,7 @@ pub fn csv_ui(
     run: &RunView,
 ) {
     // A label of its own: it names the box for assistive technology too.
-    egui::ComboBox::from_label("CSV style")
+    egui::ComboBox::from_label(crate::i18n::tr("csv-style"))
         .selected_text(match style {
             Spreadsheet::Plain => "plain",
             Spreadsheet::English => "spreadsheet (en)",
@@ -35,7 +35,7 @@ pub fn csv_ui(
                 "Tabelle, deutsch (; und Dezimalkomma, Szenenzeile)",
             );
         });
-    if ui.button("export CSV").clicked() {
+    if ui.button(crate::i18n::tr("button-export-csv")).clicked() {
         let title = Scene::of(&state.preset, lesson, None).title("run");
         state.message = Some(match &run.table {
             Some(t) => {

@@ -56,27 +56,35 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
         report(s, r);
     }
     let mut width = h.loop_width_fraction * 100.0;
-    if keyed_slider(ui, &mut width, 0.0..=30.0, false, |s| {
-        s.suffix(" %").text("loop width")
-    })
-    .changed()
-    {
+    if keyed_slider(ui, &mut width, 0.0..=30.0, false, "loop width", " %", |s| s).changed() {
         let r = s.apply(|p| p.hysteresis.loop_width_fraction = width / 100.0);
         report(s, r);
     }
     let mut k0 = h.low_field_gain_ratio;
-    if keyed_slider(ui, &mut k0, 0.55..=1.0, false, |s| {
-        s.text("low/high-field d33")
-    })
+    if keyed_slider(
+        ui,
+        &mut k0,
+        0.55..=1.0,
+        false,
+        "low/high-field d33",
+        "",
+        |s| s,
+    )
     .changed()
     {
         let r = s.apply(|p| p.hysteresis.low_field_gain_ratio = k0);
         report(s, r);
     }
     let mut creep = h.creep_per_decade * 100.0;
-    if keyed_slider(ui, &mut creep, 0.0..=5.0, false, |s| {
-        s.suffix(" %/decade").text("creep")
-    })
+    if keyed_slider(
+        ui,
+        &mut creep,
+        0.0..=5.0,
+        false,
+        "creep",
+        " %/decade",
+        |s| s,
+    )
     .changed()
     {
         let r = s.apply(|p| p.hysteresis.creep_per_decade = creep / 100.0);

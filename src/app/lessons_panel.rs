@@ -3,6 +3,7 @@
 //! then says which answer the run bears out, with its own numbers; a sentence that follows the
 //! user's changes; and the teacher's guide written for the current mechanism.
 
+use crate::i18n::{tr, tr_args};
 use std::sync::mpsc::{Receiver, TryRecvError};
 
 use egui::{RichText, Ui};
@@ -128,7 +129,13 @@ impl LessonsPanel {
     /// The prediction step: the question and its choices; a choice (or Skip) plays the run.
     fn ask_ui(&mut self, ui: &mut Ui, s: &mut LabState, n: usize) {
         let q = predict::question(n, &s.preset);
-        ui.label(RichText::new(format!("Predict first: {}", q.text)).strong());
+        ui.label(
+            RichText::new(tr_args(
+                "lesson-predict-first",
+                &[("question", q.text.clone())],
+            ))
+            .strong(),
+        );
         for (i, choice) in q.choices.iter().enumerate() {
             let label = format!("{}. {choice}", char::from(b'A' + i as u8));
             if ui.button(label).clicked() {
@@ -138,8 +145,8 @@ impl LessonsPanel {
             }
         }
         if ui
-            .button("Skip")
-            .on_hover_text("play the run without a prediction")
+            .button(tr("lesson-skip"))
+            .on_hover_text(tr("lesson-skip-hover"))
             .clicked()
         {
             self.picked = Some(None);
@@ -162,14 +169,14 @@ impl LessonsPanel {
                 }
             }
         }
-        ui.horizontal(|ui| {
-            let l = ui.label("guide");
+        ui.horizontal_wrapped(|ui| {
+            let l = ui.label(tr("lesson-guide"));
             ui.add(egui::TextEdit::singleline(&mut self.guide_path).desired_width(120.0))
                 .labelled_by(l.id);
             let busy = self.guide.is_some();
             let button = ui
-                .add_enabled(!busy, egui::Button::new("Write guide"))
-                .on_hover_text("the teacher's guide for this mechanism: each step's set-up, goal, question with this mechanism's answer, expected numbers (Markdown; five runs)");
+                .add_enabled(!busy, egui::Button::new(tr("lesson-write-guide")))
+                .on_hover_text(tr("lesson-write-guide-hover"));
             if button.clicked() {
                 let (tx, rx) = std::sync::mpsc::channel();
                 let base = s.preset.clone();
@@ -224,27 +231,22 @@ impl LessonsPanel {
             }
             let current = self.current.unwrap_or(0);
             if ui
-                .add_enabled(current > 1, egui::Button::new("Back"))
+                .add_enabled(current > 1, egui::Button::new(tr("lesson-back")))
                 .clicked()
             {
                 self.open(current - 1, s);
             }
             if ui
-                .add_enabled(current < LESSON_COUNT, egui::Button::new("Next"))
+                .add_enabled(current < LESSON_COUNT, egui::Button::new(tr("lesson-next")))
                 .clicked()
             {
                 self.open(current + 1, s);
             }
         });
-        ui.checkbox(&mut self.ask, "Ask for a prediction before each run");
+        ui.checkbox(&mut self.ask, tr("lesson-ask"));
         self.guide_ui(ui, s);
         let Some(n) = self.current else {
-            ui.label(
-                RichText::new(
-                    "Five steps through under- and over-critical excitation: pick 1 to start.",
-                )
-                .weak(),
-            );
+            ui.label(RichText::new(tr("lesson-pick")).weak());
             return;
         };
         ui.label(RichText::new(lessons::title(n)).strong());
@@ -260,9 +262,7 @@ impl LessonsPanel {
         let done = done && s.preset == before;
         match self.text(s, rows, done) {
             None => {
-                ui.label(
-                    RichText::new("the run plays; its verdict follows when it has ended…").weak(),
-                );
+                ui.label(RichText::new(tr("lesson-playing")).weak());
             }
             Some(Ok(text)) => {
                 ui.label(text);
@@ -280,12 +280,9 @@ impl LessonsPanel {
             );
         }
         if lessons::focus(n) == lessons::Focus::Decomposition {
-            ui.label(
-                RichText::new("Look at the flap plot, with the analytic decomposition drawn.")
-                    .small(),
-            );
+            ui.label(RichText::new(tr("lesson-look-decomposition")).small());
         } else {
-            ui.label(RichText::new("Look at the flap plot (top right).").small());
+            ui.label(RichText::new(tr("lesson-look")).small());
         }
     }
 }

@@ -358,7 +358,7 @@ impl LabApp {
         egui::Panel::bottom("transport")
             .frame(clear_frame(ui.style()))
             .show(ui, |ui| {
-                side_panels::name_pane(ui, "transport");
+                side_panels::name_pane(ui, &crate::i18n::tr("region-transport"));
                 panels::transport_ui(
                     ui,
                     &mut self.state,

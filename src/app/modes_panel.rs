@@ -140,12 +140,24 @@ impl ModesPanel {
             self.selected = if selected == Some(i) { None } else { Some(i) };
             self.started = Instant::now();
         }
-        keyed_slider(ui, &mut self.amplitude_deg, 0.5..=20.0, false, |s| {
-            s.suffix("°").text("shown amplitude (largest joint)")
-        });
-        keyed_slider(ui, &mut self.period_s, 0.5..=10.0, false, |s| {
-            s.suffix(" s").text("shown period")
-        });
+        keyed_slider(
+            ui,
+            &mut self.amplitude_deg,
+            0.5..=20.0,
+            false,
+            "shown amplitude (largest joint)",
+            "°",
+            |s| s,
+        );
+        keyed_slider(
+            ui,
+            &mut self.period_s,
+            0.5..=10.0,
+            false,
+            "shown period",
+            " s",
+            |s| s,
+        );
         if self.selected.is_some() && ui.button("stop the mode animation").clicked() {
             self.selected = None;
         }

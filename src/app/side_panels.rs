@@ -3,6 +3,8 @@
 
 use egui::Color32;
 
+use crate::i18n::{tr, tr_args};
+
 use super::{LabApp, MainView, export, hysteresis_panel, panels, plot_style, plots, run_view};
 
 /// A side panel's frame without its fill: the clear colour is the background.
@@ -19,7 +21,7 @@ pub(super) const NARROW_WINDOW_PT: f32 = 1000.0;
 /// of it is visible (its clip rectangle, the node's bounds, points like egui's own): a text
 /// reaching past it is cut.
 pub(super) fn name_pane(ui: &egui::Ui, name: &str) {
-    let visible = ui.clip_rect().intersect(ui.max_rect());
+    let visible = ui.clip_rect();
     ui.ctx().accesskit_node_builder(ui.unique_id(), |node| {
         node.set_role(egui::accesskit::Role::Region);
         node.set_label(name);
@@ -37,13 +39,11 @@ impl LabApp {
     /// regime; a polite live region, so assistive technology reads it out when it changes.
     fn context_line(&self, ui: &mut egui::Ui) {
         let text = match &self.state.analogue {
-            Ok(_) if self.lessons.awaiting_prediction() => {
-                "the regime is told after your prediction".to_string()
-            }
+            Ok(_) if self.lessons.awaiting_prediction() => tr("context-after-prediction"),
             Ok(a) => a.context_line(&crate::excitation::Excitation::from_params(
                 &self.state.preset.excitation,
             )),
-            Err(e) => format!("no flap mode: {e}"),
+            Err(e) => tr_args("no-flap-mode", &[("reason", e.to_string())]),
         };
         let line = ui.label(egui::RichText::new(text).strong());
         ui.ctx().accesskit_node_builder(line.id, |node| {
@@ -65,11 +65,11 @@ impl LabApp {
             .default_size(330.0_f32.min(0.38 * width))
             .size_range(200.0..=(0.45 * width).max(200.0))
             .show(ui, |ui| {
-                name_pane(ui, "controls");
+                name_pane(ui, &tr("region-controls"));
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.heading("acmlab");
+                    ui.heading(tr("app-title"));
                     self.context_line(ui);
-                    egui::CollapsingHeader::new("Lessons")
+                    egui::CollapsingHeader::new(tr("section-lessons"))
                         .default_open(
                             self.options.lesson.is_some() || self.options.opens("lessons"),
                         )
@@ -78,40 +78,40 @@ impl LabApp {
                             self.lessons.ui(ui, &mut self.state, &run.rows, done);
                         });
                     self.state.hide_answers = self.lessons.awaiting_prediction();
-                    egui::CollapsingHeader::new("Scene (share as text)")
+                    egui::CollapsingHeader::new(tr("section-scene"))
                         .default_open(self.options.opens("scene"))
                         .show(ui, |ui| {
                             self.scene.ui(ui, &mut self.state, &mut self.lessons)
                         });
                     panels::controls_ui(ui, &mut self.state);
-                    egui::CollapsingHeader::new("Compare A/B")
+                    egui::CollapsingHeader::new(tr("section-compare"))
                         .default_open(self.options.opens("compare"))
                         .show(ui, |ui| {
                             let done = run.complete_for(&self.state.preset);
                             self.compare.ui(ui, &mut self.state, &run.rows, done);
                         });
                     ui.horizontal(|ui| {
-                        ui.label("Frequency response:");
+                        ui.label(tr("response-in-main"));
                         if ui
                             .selectable_label(
                                 self.main_view == MainView::FrequencyResponse,
-                                "show in the main area",
+                                tr("response-show"),
                             )
                             .clicked()
                         {
                             self.main_view = MainView::FrequencyResponse;
                         }
                     });
-                    egui::CollapsingHeader::new("Piezo hysteresis")
+                    egui::CollapsingHeader::new(tr("section-hysteresis"))
                         .default_open(self.options.opens("hysteresis"))
                         .show(ui, |ui| {
                             let t = self.state.playback.time_s;
                             hysteresis_panel::hysteresis_ui(ui, &mut self.state, &run.rows, t);
                         });
-                    egui::CollapsingHeader::new("Modes")
+                    egui::CollapsingHeader::new(tr("section-modes"))
                         .default_open(self.options.opens("modes"))
                         .show(ui, |ui| self.modes.ui(ui, &self.state.preset));
-                    egui::CollapsingHeader::new("Measured data")
+                    egui::CollapsingHeader::new(tr("section-measured"))
                         .default_open(self.options.opens("measured"))
                         .show(ui, |ui| {
                             let t: Vec<f64> = run.rows.iter().map(|r| r.t).collect();
@@ -122,10 +122,10 @@ impl LabApp {
                                 self.fit.ui(ui, &mut self.state);
                             }
                         });
-                    egui::CollapsingHeader::new("View")
+                    egui::CollapsingHeader::new(tr("section-view"))
                         .default_open(self.options.opens("view"))
                         .show(ui, |ui| self.view_ui(ui));
-                    egui::CollapsingHeader::new("Performance")
+                    egui::CollapsingHeader::new(tr("section-performance"))
                         .default_open(self.options.opens("performance"))
                         .show(ui, |ui| self.performance_ui(ui));
                     ui.horizontal_wrapped(|ui| {
@@ -136,7 +136,11 @@ impl LabApp {
                             self.lessons.current,
                             run,
                         );
-                        if ui.button("screenshot").on_hover_text("Ctrl+P").clicked() {
+                        if ui
+                            .button(tr("button-screenshot"))
+                            .on_hover_text("Ctrl+P")
+                            .clicked()
+                        {
                             self.request_screenshot(ctx);
                         }
                     });
@@ -150,7 +154,7 @@ impl LabApp {
             .frame(clear_frame(ui.style()))
             .default_size(420.0)
             .show(ui, |ui| {
-                name_pane(ui, "plots");
+                name_pane(ui, &tr("region-plots"));
                 self.plots_ui(ui, run);
             });
     }
@@ -167,18 +171,10 @@ impl LabApp {
                 run.equilibrium_deg,
             )
             .to_vec();
-        ui.checkbox(
-            &mut self.state.decompose,
-            "decompose analytic: step + harmonic + free (Eq. 16–17)",
-        );
+        ui.checkbox(&mut self.state.decompose, tr("decompose"));
         // While a lesson waits for its prediction the curves would give the answer away.
         if self.lessons.awaiting_prediction() {
-            ui.label(
-                egui::RichText::new(
-                    "The plots appear once you have made your prediction (Lessons, left).",
-                )
-                .weak(),
-            );
+            ui.label(egui::RichText::new(tr("plots-after-prediction")).weak());
             return;
         }
         let h = ((ui.available_height() - 30.0) / 3.0).max(80.0);

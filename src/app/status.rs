@@ -7,6 +7,7 @@ use super::LabApp;
 use super::run_view::RunView;
 use super::side_panels::clear_frame;
 use super::viewport::Viewport;
+use crate::i18n::{num, shortest, tr, tr_args};
 
 impl LabApp {
     /// The "Performance" section: where a frame's time goes, and why on a software rasteriser.
@@ -56,19 +57,31 @@ impl LabApp {
         egui::Panel::bottom("status")
             .frame(clear_frame(ui.style()))
             .show(ui, |ui| {
-            super::side_panels::name_pane(ui, "status");
+            super::side_panels::name_pane(ui, &tr("region-status"));
             // Wrapped, not cut, in a narrow window.
             ui.horizontal_wrapped(|ui| {
-                ui.label(format!(
-                    "t = {:.3} s / simulated {:.2} s",
-                    self.state.playback.time_s, run.available_s
+                ui.label(tr_args(
+                    "status-time",
+                    &[
+                        ("time", num(self.state.playback.time_s, 3)),
+                        ("simulated", num(run.available_s, 2)),
+                    ],
                 ));
                 ui.separator();
-                ui.label(format!("sim {:.0}× real time", run.real_time_factor));
+                ui.label(tr_args(
+                    "status-real-time",
+                    &[("factor", num(run.real_time_factor, 0))],
+                ));
                 ui.separator();
-                ui.label(format!("{:.0} frames/s", self.frame_rate.recent));
+                ui.label(tr_args(
+                    "status-frames",
+                    &[("fps", num(self.frame_rate.recent, 0))],
+                ));
                 ui.separator();
-                ui.label(format!("restart {:.0} ms", run.latency_s * 1e3));
+                ui.label(tr_args(
+                    "status-restart",
+                    &[("ms", num(run.latency_s * 1e3, 0))],
+                ));
                 ui.separator();
                 match &self.viewport {
                     Some(v) => {
@@ -76,7 +89,7 @@ impl LabApp {
                             .on_hover_text(v.adapter_name());
                     }
                     None => {
-                        ui.label("no GPU");
+                        ui.label(tr("no-gpu"));
                     }
                 }
                 ui.separator();
@@ -135,9 +148,10 @@ impl LabApp {
 /// The status bar's accuracy label: the step and the run's error estimate, and whether the
 /// estimate exceeds the tolerance (or, with a fixed step, the shipped 0.01°).
 fn accuracy_text(run: &super::run_view::RunView) -> (String, bool) {
+    let ms = shortest(run.time_step_s * 1e3);
     let dt = match run.error_estimate {
-        Some(e) if e.extrapolated => format!("dt = {} ms, extrapolated", run.time_step_s * 1e3),
-        _ => format!("dt = {} ms", run.time_step_s * 1e3),
+        Some(e) if e.extrapolated => tr_args("status-dt-extrapolated", &[("ms", ms)]),
+        _ => tr_args("status-dt", &[("ms", ms)]),
     };
     match run.error_estimate {
         Some(e) => {
@@ -145,14 +159,18 @@ fn accuracy_text(run: &super::run_view::RunView) -> (String, bool) {
                 .tolerance_deg
                 .unwrap_or(crate::model::DEFAULT_TOLERANCE_DEG);
             (
-                format!(
-                    "{dt}, error ≈ {:.4}° RMS ({:.3}° max)",
-                    e.rms_deg, e.max_deg
+                tr_args(
+                    "status-error",
+                    &[
+                        ("dt", dt),
+                        ("rms", num(e.rms_deg, 4)),
+                        ("max", num(e.max_deg, 3)),
+                    ],
                 ),
                 e.rms_deg > target,
             )
         }
-        None if run.done => (format!("{dt}, no error estimate"), false),
-        None => (format!("{dt}, error: estimating…"), false),
+        None if run.done => (tr_args("status-no-estimate", &[("dt", dt)]), false),
+        None => (tr_args("status-estimating", &[("dt", dt)]), false),
     }
 }

@@ -66,15 +66,23 @@ impl LabApp {
             ui.selectable_value(&mut o.layer_coloring, LayerColoring::Voltage, "voltage");
             ui.selectable_value(&mut o.layer_coloring, LayerColoring::Strain, "strain");
         });
-        keyed_slider(ui, &mut o.exaggeration, 1.0..=2000.0, true, |s| {
-            s.text("x4 exaggeration")
-        });
+        keyed_slider(
+            ui,
+            &mut o.exaggeration,
+            1.0..=2000.0,
+            true,
+            "x4 exaggeration",
+            "",
+            |s| s,
+        );
         keyed_slider(
             ui,
             &mut self.state.analytic_damping_share,
             0.0..=1.0,
             false,
-            |s| s.text("analytic: damping share σ"),
+            "analytic: damping share σ",
+            "",
+            |s| s,
         );
     }
 

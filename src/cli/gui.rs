@@ -51,9 +51,19 @@ pub struct GuiArgs {
     /// thick (also in View, where the choice is kept with the zoom for the next start).
     #[arg(long)]
     projector: bool,
+    /// The window's language: en, de (German, decimal comma) or pseudo (every text doubled, to
+    /// see where a longer language is cut); default: the system locale (LC_ALL, LC_MESSAGES,
+    /// LANG), English unless it is German.
+    #[arg(long, value_name = "LANG")]
+    lang: Option<String>,
 }
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
+    let language = match &args.lang {
+        Some(code) => acmlab::i18n::Language::parse(code).map_err(|e| InputError(e.into()))?,
+        None => acmlab::i18n::Language::from_environment(),
+    };
+    acmlab::i18n::set_process_language(language);
     let preset = load_preset(&args.preset, &[])?;
     let scene = args.preset.scene()?;
     if let Some(s) = args.exit_after {

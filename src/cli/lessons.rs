@@ -17,9 +17,16 @@ pub struct LessonsArgs {
     /// prediction question with this mechanism's answer, expected numbers and discussion.
     #[arg(long, value_name = "FILE.md")]
     guide: Option<PathBuf>,
+    /// The language of the steps and the guide: en or de (German terms, decimal commas);
+    /// default English.
+    #[arg(long, value_name = "LANG", default_value = "en")]
+    lang: String,
 }
 
 pub fn run(args: LessonsArgs) -> anyhow::Result<()> {
+    let language =
+        acmlab::i18n::Language::parse(&args.lang).map_err(|e| super::InputError(e.into()))?;
+    acmlab::i18n::set_process_language(language);
     let preset = load_preset(&args.preset, &[])?;
     let Some(path) = args.guide else {
         for n in 1..=LESSON_COUNT {

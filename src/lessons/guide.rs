@@ -9,6 +9,7 @@ use std::fmt::Write as _;
 
 use super::predict::{question, right_answer, static_amplitude_deg, verdict};
 use super::{LESSON_COUNT, LessonRun, setup, title};
+use crate::i18n::{num, shortest, tr, tr_args};
 use crate::model::{Preset, Waveform};
 use crate::run::{RunError, RunRequest};
 
@@ -23,126 +24,141 @@ pub enum GuideError {
     Run(usize, RunError),
 }
 
-/// What each step is for.
-fn goal(n: usize) -> &'static str {
-    match n {
-        1 => {
-            "The flap is an oscillator of its own: after a step it swings at its natural frequency and the swing dies away with its damping. Everything later is measured against this mode."
-        }
-        2 => {
-            "Excited well below its mode, the flap follows the voltage: its angle is the static response of the mechanism, amplified a little, nearly in phase."
-        }
-        3 => {
-            "At its mode the flap swings widest and lags about a quarter period. The mode that counts is the one at the operating point: the opened flap is softer than at rest."
-        }
-        4 => {
-            "Above √2 times the mode the flap cannot follow: it opens to about half the stroke and oscillates small and lagging, with its free oscillation on top at first; after the burst it drops back."
-        }
-        _ => {
-            "Far above the mode only the mean opening remains: the oscillation all but vanishes, the mechanism filters the excitation."
-        }
-    }
+/// What each step is for (the current language).
+fn goal(n: usize) -> String {
+    tr(&format!("guide-goal-{}", n.clamp(1, LESSON_COUNT)))
 }
 
 /// Questions for the class after the run.
-fn discussion(n: usize) -> [&'static str; 2] {
-    match n {
-        1 => [
-            "How would a heavier counterweight change the frequency of the swing? Try it.",
-            "Why does the swing die away, and where does its energy go?",
-        ],
-        2 => [
-            "Why does the flap lag the voltage hardly at all here?",
-            "What limits how far the flap opens at this slow excitation?",
-        ],
-        3 => [
-            "Why is the resonance lower than the mode measured at rest?",
-            "What would happen to the swing with less damping in the CFC layer?",
-        ],
-        4 => [
-            "Why is the mean opening about half of the static stroke?",
-            "Where does the free oscillation at the start come from, and why does it fade?",
-        ],
-        _ => [
-            "Why does the oscillation shrink as the frequency rises, while the mean stays?",
-            "What does the mechanism do to the excitation, seen as a filter?",
-        ],
-    }
+fn discussion(n: usize) -> [String; 2] {
+    let n = n.clamp(1, LESSON_COUNT);
+    [
+        tr(&format!("guide-discuss-{n}-1")),
+        tr(&format!("guide-discuss-{n}-2")),
+    ]
 }
 
 fn setup_table(out: &mut String, p: &Preset) {
     let e = &p.excitation;
     let signal = match e.waveform {
-        Waveform::Step => format!("step to {:.0} V, held", e.voltage_amplitude_v),
-        w => format!(
-            "{w} 0 … {:.0} V, {} cycles at {} Hz",
-            e.voltage_amplitude_v, e.cycles, e.frequency_hz
+        Waveform::Step => tr_args(
+            "guide-signal-step",
+            &[("voltage", num(e.voltage_amplitude_v, 0))],
+        ),
+        w => tr_args(
+            "guide-signal-burst",
+            &[
+                ("waveform", tr(&format!("waveform-{}", w.name()))),
+                ("voltage", num(e.voltage_amplitude_v, 0)),
+                ("cycles", e.cycles.to_string()),
+                ("frequency", shortest(e.frequency_hz)),
+            ],
         ),
     };
-    let _ = writeln!(out, "| set-up | |\n|---|---|");
-    let _ = writeln!(out, "| signal | {signal} |");
+    let _ = writeln!(out, "| {} | |\n|---|---|", tr("guide-setup"));
+    let _ = writeln!(out, "| {} | {signal} |", tr("guide-signal"));
     let _ = writeln!(
         out,
-        "| counterweight | {:.1} g at {:.0} mm behind the bearing |",
-        p.flap.counterweight_mass_kg * 1e3,
-        -p.flap.counterweight_position_m * 1e3
+        "| {} | {} |",
+        tr("guide-counterweight"),
+        tr_args(
+            "guide-counterweight-value",
+            &[
+                ("mass", num(p.flap.counterweight_mass_kg * 1e3, 1)),
+                ("position", num(-p.flap.counterweight_position_m * 1e3, 0)),
+            ],
+        )
     );
-    let _ = writeln!(out, "| cell model | {} |", p.simulation.cells.name());
+    let _ = writeln!(
+        out,
+        "| {} | {} |",
+        tr("guide-cell-model"),
+        p.simulation.cells.name()
+    );
+}
+
+/// "frequency Hz, ζ = zeta" of a mode.
+fn mode_value(frequency_hz: f64, zeta: f64) -> String {
+    tr_args(
+        "guide-mode-value",
+        &[("frequency", num(frequency_hz, 3)), ("zeta", num(zeta, 3))],
+    )
 }
 
 fn numbers_table(out: &mut String, n: usize, p: &Preset, run: &LessonRun) {
     let a = &run.analogue;
     let s = &run.summary;
-    let _ = writeln!(out, "| expected | this mechanism |\n|---|---|");
-    let _ = writeln!(
-        out,
-        "| flap mode at the start (0 V, φ = {:.1}°) | {:.3} Hz, ζ = {:.3} |",
-        a.start.equilibrium_flap_deg, a.start.natural_frequency_hz, a.start.damping_ratio
+    let mut row = |name: String, value: String| {
+        let _ = writeln!(out, "| {name} | {value} |");
+    };
+    row(tr("guide-expected"), tr("guide-this-mechanism"));
+    let _ = writeln!(out, "|---|---|");
+    let mut row = |name: String, value: String| {
+        let _ = writeln!(out, "| {name} | {value} |");
+    };
+    row(
+        tr_args(
+            "guide-mode-start",
+            &[("angle", num(a.start.equilibrium_flap_deg, 1))],
+        ),
+        mode_value(a.start.natural_frequency_hz, a.start.damping_ratio),
     );
-    let _ = writeln!(
-        out,
-        "| flap mode at the operating point ({:.0} V held, φ = {:.1}°) | {:.3} Hz, ζ = {:.3} |",
-        a.operating.held_voltage_v,
-        a.operating.equilibrium_flap_deg,
-        a.natural_frequency_hz,
-        a.damping_ratio
+    row(
+        tr_args(
+            "guide-mode-operating",
+            &[
+                ("voltage", num(a.operating.held_voltage_v, 0)),
+                ("angle", num(a.operating.equilibrium_flap_deg, 1)),
+            ],
+        ),
+        mode_value(a.natural_frequency_hz, a.damping_ratio),
     );
-    let _ = writeln!(
-        out,
-        "| static gain at the operating point | {:.3} ° per µm of stroke |",
-        a.gain_deg_per_m * 1e-6
+    row(
+        tr("guide-static-gain"),
+        tr_args(
+            "guide-static-gain-value",
+            &[("gain", num(a.gain_deg_per_m * 1e-6, 3))],
+        ),
     );
-    let _ = writeln!(out, "| mean opening | {:.2}° |", s.mean);
+    row(tr("guide-mean"), format!("{}°", num(s.mean, 2)));
     if n != 1 {
-        let _ = writeln!(
-            out,
-            "| frequency ratio r (operating point) | {:.2} |",
-            p.excitation.frequency_hz / a.natural_frequency_hz
+        row(
+            tr("guide-ratio"),
+            num(p.excitation.frequency_hz / a.natural_frequency_hz, 2),
         );
-        let _ = writeln!(
-            out,
-            "| oscillation, lag | ±{:.2}°, {:.0}° (static ±{:.2}°) |",
-            s.amplitude.unwrap_or(f64::NAN),
-            s.phase_lag_deg.unwrap_or(f64::NAN),
-            static_amplitude_deg(p, run)
+        row(
+            tr("guide-oscillation"),
+            tr_args(
+                "guide-oscillation-value",
+                &[
+                    ("amplitude", num(s.amplitude.unwrap_or(f64::NAN), 2)),
+                    ("lag", num(s.phase_lag_deg.unwrap_or(f64::NAN), 0)),
+                    ("static", num(static_amplitude_deg(p, run), 2)),
+                ],
+            ),
         );
     }
-    let _ = writeln!(
-        out,
-        "| peak, final | {:.2}°, {:.2}° |",
-        s.peak, s.final_value
+    row(
+        tr("guide-peak-final"),
+        format!("{}°, {}°", num(s.peak, 2), num(s.final_value, 2)),
     );
     if let Some(f) = &s.free_oscillation {
-        let _ = writeln!(
-            out,
-            "| free oscillation (identified) | {:.3} Hz damped, ζ = {:.3} |",
-            f.damped_frequency_hz, f.damping_ratio
+        row(
+            tr("guide-free"),
+            tr_args(
+                "guide-free-value",
+                &[
+                    ("frequency", num(f.damped_frequency_hz, 3)),
+                    ("zeta", num(f.damping_ratio, 3)),
+                ],
+            ),
         );
     }
 }
 
-/// The guide (Markdown) for `base`'s mechanism: each lesson's run simulated (the step chosen
-/// by the preset's tolerance) and analysed; `progress(done, 5)` after each.
+/// The guide (Markdown, in the current language) for `base`'s mechanism: each lesson's run
+/// simulated (the step chosen by the preset's tolerance) and analysed; `progress(done, 5)`
+/// after each.
 pub fn guide_markdown(
     base: &Preset,
     progress: &mut dyn FnMut(usize, usize),
@@ -150,13 +166,19 @@ pub fn guide_markdown(
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "# Teacher's guide: under- and over-critical excitation of the compliant flap\n\n\
-         Generated by acmlab {} for this mechanism (counterweight {:.1} g, CFC E = {:.0} GPa); \
-         every number below comes from its own simulated runs and linearised modes. Open the \
-         window's *Lessons* to run each step; students predict before the run plays.\n",
-        env!("CARGO_PKG_VERSION"),
-        base.flap.counterweight_mass_kg * 1e3,
-        base.actuator.passive_youngs_modulus_pa * 1e-9,
+        "{}\n\n{}\n",
+        tr("guide-title"),
+        tr_args(
+            "guide-intro",
+            &[
+                ("version", env!("CARGO_PKG_VERSION").to_string()),
+                ("mass", num(base.flap.counterweight_mass_kg * 1e3, 1)),
+                (
+                    "modulus",
+                    num(base.actuator.passive_youngs_modulus_pa * 1e-9, 0)
+                ),
+            ],
+        )
     );
     for n in 1..=LESSON_COUNT {
         let p = setup(n, base).map_err(|e| GuideError::Lesson(n, e.to_string()))?;
@@ -169,27 +191,25 @@ pub fn guide_markdown(
             LessonRun::analyse(&p, &t, &y).map_err(|e| GuideError::Lesson(n, e.to_string()))?;
         let q = question(n, &p);
         let right = right_answer(n, &p, &lesson);
-        let _ = writeln!(out, "## Step {}\n", title(n));
+        let _ = writeln!(out, "## {} {}\n", tr("guide-step"), title(n));
         setup_table(&mut out, &p);
-        let _ = writeln!(out, "\n**Learning goal.** {}\n", goal(n));
-        let _ = writeln!(out, "**Ask first.** {}\n", q.text);
+        let _ = writeln!(out, "\n**{}** {}\n", tr("guide-goal"), goal(n));
+        let _ = writeln!(out, "**{}** {}\n", tr("guide-ask"), q.text);
+        let mark = format!(" {}", tr("guide-this-mechanism-mark"));
         for (i, c) in q.choices.iter().enumerate() {
             let letter = char::from(b'A' + i as u8);
-            let mark = if i == right {
-                " ← this mechanism"
-            } else {
-                ""
-            };
+            let mark = if i == right { mark.as_str() } else { "" };
             let _ = writeln!(out, "- {letter}. {c}{mark}");
         }
         let _ = writeln!(
             out,
-            "\n**What the run shows.** {}\n",
+            "\n**{}** {}\n",
+            tr("guide-shows"),
             verdict(n, &p, &lesson, None)
         );
         numbers_table(&mut out, n, &p, &lesson);
         let [d1, d2] = discussion(n);
-        let _ = writeln!(out, "\n**Discuss.**\n\n1. {d1}\n2. {d2}\n");
+        let _ = writeln!(out, "\n**{}**\n\n1. {d1}\n2. {d2}\n", tr("guide-discuss"));
         progress(n, LESSON_COUNT);
     }
     Ok(out)

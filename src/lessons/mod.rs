@@ -10,6 +10,7 @@ pub mod predict;
 use crate::analysis::identify::identify_free_decay;
 use crate::analysis::{ResponseSummary, summarize};
 use crate::excitation::Excitation;
+use crate::i18n::{num, tr, tr_args};
 use crate::model::{Preset, Waveform};
 use crate::sim::{FlapAnalogue, SimError};
 
@@ -25,15 +26,9 @@ pub enum Focus {
     Decomposition,
 }
 
-/// Lesson `n` (1-based): its title and the plot it is about.
-pub fn title(n: usize) -> &'static str {
-    match n {
-        1 => "1 · The flap's own motion",
-        2 => "2 · Slow excitation: the flap follows",
-        3 => "3 · Resonance at the operating point",
-        4 => "4 · Over-critical: half the stroke, small and lagging",
-        _ => "5 · Far above: only the mean remains",
-    }
+/// Lesson `n`'s title (1-based), in the current language.
+pub fn title(n: usize) -> String {
+    tr(&format!("lesson-title-{}", n.clamp(1, LESSON_COUNT)))
 }
 
 /// The plot lesson `n` is about.
@@ -122,50 +117,66 @@ impl LessonRun {
 pub fn ratio_sentence(analogue: &FlapAnalogue, frequency_hz: f64) -> String {
     let r_op = frequency_hz / analogue.natural_frequency_hz;
     let r_start = frequency_hz / analogue.start.natural_frequency_hz;
-    let regime = if r_op < 1.0 {
-        "under-critical: the flap follows the voltage"
+    let regime = tr(if r_op < 1.0 {
+        "ratio-regime-under"
     } else if r_op < std::f64::consts::SQRT_2 {
-        "over-critical but below √2: the flap opens to about half the stroke and the harmonic is still amplified"
+        "ratio-regime-over-amplified"
     } else {
-        "over-critical above √2: the flap opens to about half the stroke and the harmonic is attenuated"
-    };
-    format!(
-        "Now {frequency_hz:.3} Hz: r = {r_op:.2} against the operating-point mode ({:.3} Hz) — {regime} (r = {r_start:.2} against the {:.3} Hz mode at the horizontal start).",
-        analogue.natural_frequency_hz, analogue.start.natural_frequency_hz
+        "ratio-regime-over"
+    });
+    tr_args(
+        "ratio-sentence",
+        &[
+            ("frequency", num(frequency_hz, 3)),
+            ("ratio", num(r_op, 2)),
+            ("mode", num(analogue.natural_frequency_hz, 3)),
+            ("regime", regime),
+            ("ratio-start", num(r_start, 2)),
+            ("start", num(analogue.start.natural_frequency_hz, 3)),
+        ],
     )
 }
 
-/// Lesson `n`'s explanation of `run`, a run of `preset`: 2–4 sentences with the run's numbers.
+/// Lesson `n`'s explanation of `run`, a run of `preset`: 2–4 sentences with the run's numbers
+/// (the current language).
 pub fn explain(n: usize, preset: &Preset, run: &LessonRun) -> String {
     let s = &run.summary;
     let a = &run.analogue;
     let f = preset.excitation.frequency_hz;
     let u = preset.excitation.voltage_amplitude_v;
     let free = s.free_oscillation.as_ref();
-    let identified = free.map_or(
-        "too little decay in the record to identify it".to_string(),
-        |d| {
-            format!(
-                "{:.3} Hz (damped) with ζ = {:.3}",
-                d.damped_frequency_hz, d.damping_ratio
-            )
-        },
-    );
+    let identified = free.map_or(tr("explain-free-none"), |d| {
+        tr_args(
+            "explain-free",
+            &[
+                ("frequency", num(d.damped_frequency_hz, 3)),
+                ("zeta", num(d.damping_ratio, 3)),
+            ],
+        )
+    });
     let harmonic = match (s.amplitude, s.phase_lag_deg) {
-        (Some(amp), Some(lag)) => format!("±{amp:.2}° lagging {lag:.0}°"),
-        _ => "no harmonic".to_string(),
+        (Some(amp), Some(lag)) => tr_args(
+            "explain-harmonic",
+            &[("amplitude", num(amp, 2)), ("lag", num(lag, 0))],
+        ),
+        _ => tr("explain-no-harmonic"),
     };
     let op = &a.operating;
+    let ratio = f / a.natural_frequency_hz;
     match n {
-        1 => format!(
-            "A {u:.0} V step opens the flap to {:.2}° (peak {:.2}°), and it swings freely around that angle. Identified from this run: {identified}. The linearised mechanism at this operating point ({:.0} V held, φ = {:.2}°) has its flap mode at {:.3} Hz (undamped) with ζ = {:.3}; at the horizontal start it is {:.3} Hz.",
-            s.mean,
-            s.peak,
-            op.held_voltage_v,
-            op.equilibrium_flap_deg,
-            a.natural_frequency_hz,
-            a.damping_ratio,
-            a.start.natural_frequency_hz
+        1 => tr_args(
+            "explain-1",
+            &[
+                ("voltage", num(u, 0)),
+                ("mean", num(s.mean, 2)),
+                ("peak", num(s.peak, 2)),
+                ("identified", identified),
+                ("held", num(op.held_voltage_v, 0)),
+                ("angle", num(op.equilibrium_flap_deg, 2)),
+                ("frequency", num(a.natural_frequency_hz, 3)),
+                ("zeta", num(a.damping_ratio, 3)),
+                ("start", num(a.start.natural_frequency_hz, 3)),
+            ],
         ),
         2 => {
             let stroke_um = 0.5
@@ -176,40 +187,64 @@ pub fn explain(n: usize, preset: &Preset, run: &LessonRun) -> String {
                 * 1e6;
             let gain = a.gain_deg_per_m * 1e-6;
             let dynamic = s.amplitude.map_or(String::new(), |amp| {
-                format!(
-                    " — the run shows ±{amp:.2}°, {:.2} × that: the slow resonance adds a little",
-                    amp / (gain * stroke_um).max(1e-12)
+                tr_args(
+                    "explain-2-dynamic",
+                    &[
+                        ("amplitude", num(amp, 2)),
+                        ("factor", num(amp / (gain * stroke_um).max(1e-12), 2)),
+                    ],
                 )
             });
-            format!(
-                "At {f:.2} Hz the excitation is slow: r = {:.2} against the operating-point mode ({:.3} Hz). The flap follows the voltage almost in phase ({harmonic}) around a mean of {:.2}°, reaching {:.2}°. With the static gain there, {gain:.3}° per µm of stroke, the input's harmonic of ±{stroke_um:.2} µm gives ±{:.2}°{dynamic}.",
-                f / a.natural_frequency_hz,
-                a.natural_frequency_hz,
-                s.mean,
-                s.peak,
-                gain * stroke_um
+            tr_args(
+                "explain-2",
+                &[
+                    ("frequency", num(f, 2)),
+                    ("ratio", num(ratio, 2)),
+                    ("mode", num(a.natural_frequency_hz, 3)),
+                    ("harmonic", harmonic),
+                    ("mean", num(s.mean, 2)),
+                    ("peak", num(s.peak, 2)),
+                    ("gain", num(gain, 3)),
+                    ("stroke", num(stroke_um, 2)),
+                    ("static", num(gain * stroke_um, 2)),
+                    ("dynamic", dynamic),
+                ],
             )
         }
-        3 => format!(
-            "At {f:.3} Hz the burst drives the flap at its own mode around the operating point: the largest swing ({harmonic} behind the voltage — a linear 1-DOF oscillator driven at its mode would lag 90°; peak {:.2}°) and long transients. This mode ({:.3} Hz at φ = {:.1}°, {:.0} V held) is lower than at the horizontal start ({:.3} Hz): the flap softens as it opens, so the resonance of the opened flap sits below the 0.75 Hz one measures at rest. After the burst it swings freely at {identified}.",
-            s.peak,
-            a.natural_frequency_hz,
-            op.equilibrium_flap_deg,
-            op.held_voltage_v,
-            a.start.natural_frequency_hz
+        3 => tr_args(
+            "explain-3",
+            &[
+                ("frequency", num(f, 3)),
+                ("harmonic", harmonic),
+                ("peak", num(s.peak, 2)),
+                ("mode", num(a.natural_frequency_hz, 3)),
+                ("angle", num(op.equilibrium_flap_deg, 1)),
+                ("held", num(op.held_voltage_v, 0)),
+                ("start", num(a.start.natural_frequency_hz, 3)),
+                ("identified", identified),
+            ],
         ),
-        4 => format!(
-            "At {f:.1} Hz (r = {:.2} against the operating-point mode, above √2 = 1.41) the flap cannot follow: it opens to a mean of {:.2}°, about half of its {:.1}° static stroke, and oscillates around it {harmonic} — small and lagging. The free oscillation at the flap's own frequency rides on top in the first cycles (drawn: the analytic step part, forced harmonic and free oscillation). After the last cycle it drops back to {:.2}°.",
-            f / a.natural_frequency_hz,
-            s.mean,
-            2.0 * op.equilibrium_flap_deg,
-            s.final_value
+        4 => tr_args(
+            "explain-4",
+            &[
+                ("frequency", num(f, 1)),
+                ("ratio", num(ratio, 2)),
+                ("mean", num(s.mean, 2)),
+                ("stroke", num(2.0 * op.equilibrium_flap_deg, 1)),
+                ("harmonic", harmonic),
+                ("final", num(s.final_value, 2)),
+            ],
         ),
-        _ => format!(
-            "At {f:.0} Hz (r = {:.1}) only the mean remains: {:.2}° with a harmonic of {harmonic}. When the burst ends the flap drops back and swings freely at {identified}, ending at {:.2}° — back at the horizontal. With the hysteresis preset (assets/demonstrator-hysteresis.toml) it does not return all the way: the MFC keeps part of its stroke, as in the paper's experiment.",
-            f / a.natural_frequency_hz,
-            s.mean,
-            s.final_value
+        _ => tr_args(
+            "explain-5",
+            &[
+                ("frequency", num(f, 0)),
+                ("ratio", num(ratio, 1)),
+                ("mean", num(s.mean, 2)),
+                ("harmonic", harmonic),
+                ("identified", identified),
+                ("final", num(s.final_value, 2)),
+            ],
         ),
     }
 }

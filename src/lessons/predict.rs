@@ -4,50 +4,51 @@
 //! stored — and the explanation says why, with the run's numbers.
 
 use super::LessonRun;
+use crate::i18n::{num, shortest, tr, tr_args};
 use crate::model::{Derived, Preset, Waveform};
 
-/// A lesson step's question and its choices.
+/// A lesson step's question and its choices (the current language).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Question {
     /// The question, with the step's excitation.
     pub text: String,
     /// Three or four answers a student picks from.
-    pub choices: Vec<&'static str>,
+    pub choices: Vec<String>,
 }
 
-/// The burst lessons' four answers, from slow to far above the mode.
+/// The burst lessons' four answers, from slow to far above the mode (message IDs).
 const BURST_CHOICES: [&str; 4] = [
-    "It follows the voltage, nearly in phase",
-    "It swings widest, lagging about a quarter period",
-    "It opens to about half the stroke and oscillates small, lagging",
-    "Only the mean opening remains; the oscillation all but vanishes",
+    "choice-burst-1",
+    "choice-burst-2",
+    "choice-burst-3",
+    "choice-burst-4",
 ];
 
-/// Lesson 1's three answers to a voltage step.
-const STEP_CHOICES: [&str; 3] = [
-    "It moves to a new angle and stays there, without swinging",
-    "It overshoots and swings around a new angle, dying away",
-    "It jumps up and falls straight back to horizontal",
-];
+/// Lesson 1's three answers to a voltage step (message IDs).
+const STEP_CHOICES: [&str; 3] = ["choice-step-1", "choice-step-2", "choice-step-3"];
 
 /// Lesson `n`'s question for its set-up `preset` (what [`super::setup`] made).
 pub fn question(n: usize, preset: &Preset) -> Question {
     let e = &preset.excitation;
     if n == 1 || e.waveform == Waveform::Step {
         return Question {
-            text: format!(
-                "A {:.0} V step is applied to both MFCs and then held. What does the flap do?",
-                e.voltage_amplitude_v
+            text: tr_args(
+                "question-step",
+                &[("voltage", num(e.voltage_amplitude_v, 0))],
             ),
-            choices: STEP_CHOICES.to_vec(),
+            choices: STEP_CHOICES.iter().map(|c| tr(c)).collect(),
         };
     }
     Question {
-        text: format!(
-            "A pulsating 0 … {:.0} V burst of {} cycles drives the flap at {} Hz. How does the flap respond while it lasts?",
-            e.voltage_amplitude_v, e.cycles, e.frequency_hz
+        text: tr_args(
+            "question-burst",
+            &[
+                ("voltage", num(e.voltage_amplitude_v, 0)),
+                ("cycles", e.cycles.to_string()),
+                ("frequency", shortest(e.frequency_hz)),
+            ],
         ),
-        choices: BURST_CHOICES.to_vec(),
+        choices: BURST_CHOICES.iter().map(|c| tr(c)).collect(),
     }
 }
 
@@ -103,33 +104,56 @@ pub fn verdict(n: usize, preset: &Preset, run: &LessonRun, picked: Option<usize>
     let s = &run.summary;
     let why = if n == 1 || preset.excitation.waveform == Waveform::Step {
         match &s.free_oscillation {
-            Some(f) => format!(
-                "the run swings at {:.3} Hz with ζ = {:.3} (under 1: it overshoots) around {:.2}°",
-                f.damped_frequency_hz, f.damping_ratio, s.mean
+            Some(f) => tr_args(
+                "why-step-swings",
+                &[
+                    ("frequency", num(f.damped_frequency_hz, 3)),
+                    ("zeta", num(f.damping_ratio, 3)),
+                    ("mean", num(s.mean, 2)),
+                ],
             ),
-            None => format!(
-                "the run settles at {:.2}° without a free oscillation",
-                s.mean
-            ),
+            None => tr_args("why-step-settles", &[("mean", num(s.mean, 2))]),
         }
     } else {
         let stat = static_amplitude_deg(preset, run);
-        format!(
-            "the run oscillates ±{:.2}° ({:.2} × the static ±{stat:.2}° of the linearised mechanism) lagging {:.0}°, at r = {:.2} against the operating-point mode",
-            s.amplitude.unwrap_or(0.0),
-            s.amplitude.unwrap_or(0.0) / stat.max(1e-12),
-            s.phase_lag_deg.unwrap_or(0.0),
-            preset.excitation.frequency_hz / run.analogue.natural_frequency_hz
+        let amplitude = s.amplitude.unwrap_or(0.0);
+        tr_args(
+            "why-burst",
+            &[
+                ("amplitude", num(amplitude, 2)),
+                ("factor", num(amplitude / stat.max(1e-12), 2)),
+                ("static", num(stat, 2)),
+                ("lag", num(s.phase_lag_deg.unwrap_or(0.0), 0)),
+                (
+                    "ratio",
+                    num(
+                        preset.excitation.frequency_hz / run.analogue.natural_frequency_hz,
+                        2,
+                    ),
+                ),
+            ],
         )
     };
     let head = match picked {
-        Some(p) if p == right => format!("Right: \"{}\" — {why}.", q.choices[right]),
-        Some(p) => format!(
-            "Not quite: you chose \"{}\", the run shows \"{}\" — {why}.",
-            q.choices.get(p).copied().unwrap_or("?"),
-            q.choices[right]
+        Some(p) if p == right => tr_args(
+            "verdict-right",
+            &[("choice", q.choices[right].clone()), ("why", why)],
         ),
-        None => format!("The answer: \"{}\" — {why}.", q.choices[right]),
+        Some(p) => tr_args(
+            "verdict-wrong",
+            &[
+                (
+                    "chosen",
+                    q.choices.get(p).cloned().unwrap_or_else(|| "?".into()),
+                ),
+                ("right", q.choices[right].clone()),
+                ("why", why),
+            ],
+        ),
+        None => tr_args(
+            "verdict-skipped",
+            &[("right", q.choices[right].clone()), ("why", why)],
+        ),
     };
     format!("{head} {}", super::explain(n, preset, run))
 }

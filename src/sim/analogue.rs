@@ -14,6 +14,7 @@ use super::modes::ModalAnalysis;
 use super::statics;
 use crate::analytic::{Oscillator, Regime};
 use crate::excitation::Excitation;
+use crate::i18n::{num, signed_num, tr, tr_args};
 use crate::model::{Derived, Preset};
 
 /// The flap mode at one operating point.
@@ -147,16 +148,17 @@ impl FlapAnalogue {
         Regime::of_ratio(frequency_hz / self.natural_frequency_hz)
     }
 
-    /// Where the overlay's f0 comes from, in words.
+    /// Where the overlay's f0 comes from, in words (the current language).
     pub fn source_text(&self) -> String {
         match self.source {
-            AnalogueSource::OperatingPoint => format!(
-                "flap mode at the operating point ({:.0} V held, φ = {:.1}°)",
-                self.operating.held_voltage_v, self.operating.equilibrium_flap_deg
+            AnalogueSource::OperatingPoint => tr_args(
+                "source-operating",
+                &[
+                    ("voltage", num(self.operating.held_voltage_v, 0)),
+                    ("angle", num(self.operating.equilibrium_flap_deg, 1)),
+                ],
             ),
-            AnalogueSource::PresetOverride => {
-                "preset override ([analytic] override_flap_mode = true)".to_string()
-            }
+            AnalogueSource::PresetOverride => tr("source-preset"),
         }
     }
 
@@ -170,23 +172,32 @@ impl FlapAnalogue {
             Waveform::Step => {
                 let v = excitation.voltage_amplitude_v;
                 let rise = self.operating.equilibrium_flap_deg - self.start.equilibrium_flap_deg;
-                format!(
-                    "a {v} V step has no excitation frequency: the flap settles {rise:+.2}° to {:.2}° (static gain {:.5} °/V) with its free oscillation at the operating-point mode, {:.3} Hz, ζ = {:.3}",
-                    self.operating.equilibrium_flap_deg,
-                    if v.abs() > 0.0 { rise / v } else { f64::NAN },
-                    self.operating.natural_frequency_hz,
-                    self.operating.damping_ratio
+                let gain = if v.abs() > 0.0 { rise / v } else { f64::NAN };
+                tr_args(
+                    "input-step",
+                    &[
+                        ("voltage", format!("{v}")),
+                        ("rise", signed_num(rise, 2)),
+                        ("angle", num(self.operating.equilibrium_flap_deg, 2)),
+                        ("gain", num(gain, 5)),
+                        ("frequency", num(self.operating.natural_frequency_hz, 3)),
+                        ("zeta", num(self.operating.damping_ratio, 3)),
+                    ],
                 )
             }
             Waveform::Chirp => {
                 let (f0, f1) = (excitation.frequency_hz, excitation.chirp_end_frequency_hz);
-                format!(
-                    "a chirp from {f0:.3} to {f1:.3} Hz sweeps r = {:.2} … {:.2} against the operating-point mode ({:.3} Hz): {} at its start, {} at its end",
-                    f0 / self.natural_frequency_hz,
-                    f1 / self.natural_frequency_hz,
-                    self.natural_frequency_hz,
-                    self.regime(f0).describe(),
-                    self.regime(f1).describe()
+                tr_args(
+                    "input-chirp",
+                    &[
+                        ("from", num(f0, 3)),
+                        ("to", num(f1, 3)),
+                        ("ratio-from", num(f0 / self.natural_frequency_hz, 2)),
+                        ("ratio-to", num(f1 / self.natural_frequency_hz, 2)),
+                        ("frequency", num(self.natural_frequency_hz, 3)),
+                        ("first", self.regime(f0).describe()),
+                        ("last", self.regime(f1).describe()),
+                    ],
                 )
             }
             _ => self.regime_sentence(excitation.frequency_hz),
@@ -195,39 +206,49 @@ impl FlapAnalogue {
 
     /// One short line of what drives the flap, for a live context line, e.g. "driven at 3.51 ×
     /// the flap mode at the operating point (0.571 Hz): over-critical"; for a step its static
-    /// rise and free oscillation, for a chirp its range of ratios.
+    /// rise and free oscillation, for a chirp its range of ratios (the current language).
     pub fn context_line(&self, excitation: &Excitation) -> String {
         use crate::model::Waveform;
         let f0 = self.natural_frequency_hz;
         let mode = match self.source {
             AnalogueSource::OperatingPoint => {
-                format!("the flap mode at the operating point ({f0:.3} Hz)")
+                tr_args("context-mode-operating", &[("frequency", num(f0, 3))])
             }
-            AnalogueSource::PresetOverride => format!("the preset's flap mode ({f0:.3} Hz)"),
+            AnalogueSource::PresetOverride => {
+                tr_args("context-mode-preset", &[("frequency", num(f0, 3))])
+            }
         };
         match excitation.waveform {
-            Waveform::Step => format!(
-                "a {} V step: the flap settles at {:.2}° and swings freely at {:.3} Hz",
-                excitation.voltage_amplitude_v,
-                self.operating.equilibrium_flap_deg,
-                self.operating.natural_frequency_hz
+            Waveform::Step => tr_args(
+                "context-step",
+                &[
+                    ("voltage", format!("{}", excitation.voltage_amplitude_v)),
+                    ("angle", num(self.operating.equilibrium_flap_deg, 2)),
+                    ("frequency", num(self.operating.natural_frequency_hz, 3)),
+                ],
             ),
             Waveform::Chirp => {
                 let (a, b) = (excitation.frequency_hz, excitation.chirp_end_frequency_hz);
-                format!(
-                    "a chirp from {:.2} to {:.2} × {mode}: {} to {}",
-                    a / f0,
-                    b / f0,
-                    self.regime(a).short_name(),
-                    self.regime(b).short_name()
+                tr_args(
+                    "context-chirp",
+                    &[
+                        ("from", num(a / f0, 2)),
+                        ("to", num(b / f0, 2)),
+                        ("mode", mode),
+                        ("first", self.regime(a).short_name()),
+                        ("last", self.regime(b).short_name()),
+                    ],
                 )
             }
             _ => {
                 let f = excitation.frequency_hz;
-                format!(
-                    "driven at {:.2} × {mode}: {}",
-                    f / f0,
-                    self.regime(f).short_name()
+                tr_args(
+                    "context-driven",
+                    &[
+                        ("ratio", num(f / f0, 2)),
+                        ("mode", mode),
+                        ("regime", self.regime(f).short_name()),
+                    ],
                 )
             }
         }
@@ -235,27 +256,35 @@ impl FlapAnalogue {
 
     /// The regime as a sentence naming both modes, e.g. for `frequency_hz` = 1:
     /// "1.00 Hz is 1.32 × the start mode (0.759 Hz at 0.0°) and 1.61 × the operating-point mode
-    /// (0.620 Hz at 10.0°, 375 V held): over-critical …".
+    /// (0.620 Hz at 10.0°, 375 V held): over-critical …" (the current language).
     pub fn regime_sentence(&self, frequency_hz: f64) -> String {
         let r_start = frequency_hz / self.start.natural_frequency_hz;
         let r_op = frequency_hz / self.natural_frequency_hz;
         let against = match self.source {
-            AnalogueSource::OperatingPoint => format!(
-                "the operating-point mode ({:.3} Hz at {:.1}°, {:.0} V held)",
-                self.natural_frequency_hz,
-                self.operating.equilibrium_flap_deg,
-                self.operating.held_voltage_v
+            AnalogueSource::OperatingPoint => tr_args(
+                "regime-against-operating",
+                &[
+                    ("frequency", num(self.natural_frequency_hz, 3)),
+                    ("angle", num(self.operating.equilibrium_flap_deg, 1)),
+                    ("voltage", num(self.operating.held_voltage_v, 0)),
+                ],
             ),
-            AnalogueSource::PresetOverride => format!(
-                "the preset's override f0 = {:.3} Hz",
-                self.natural_frequency_hz
+            AnalogueSource::PresetOverride => tr_args(
+                "regime-against-preset",
+                &[("frequency", num(self.natural_frequency_hz, 3))],
             ),
         };
-        format!(
-            "{frequency_hz:.3} Hz is {r_start:.2} × the start mode ({:.3} Hz at {:.1}°) and {r_op:.2} × {against}: {}",
-            self.start.natural_frequency_hz,
-            self.start.equilibrium_flap_deg,
-            Regime::of_ratio(r_op).describe()
+        tr_args(
+            "regime-sentence",
+            &[
+                ("frequency", num(frequency_hz, 3)),
+                ("ratio-start", num(r_start, 2)),
+                ("start", num(self.start.natural_frequency_hz, 3)),
+                ("start-angle", num(self.start.equilibrium_flap_deg, 1)),
+                ("ratio", num(r_op, 2)),
+                ("against", against),
+                ("regime", Regime::of_ratio(r_op).describe()),
+            ],
         )
     }
 }

@@ -330,8 +330,8 @@ pub fn build_scene(
         }
     }
 
-    let mut hud = vec![format!(
-        "t = {:7.3} s   U = {:6.1} V   φ = {:+7.2}°   f = {:.3} Hz   {}",
+    let numbers = format!(
+        "t = {:7.3} s   U = {:6.1} V   φ = {:+7.2}°   f = {:.3} Hz",
         snap.time_s,
         snap.voltage_v,
         snap.flap_angle_rad.to_degrees(),
@@ -340,9 +340,18 @@ pub fn build_scene(
         } else {
             0.0
         }),
+    );
+    let numbers = if crate::i18n::language().decimal_comma() {
+        numbers.replace('.', ",")
+    } else {
+        numbers
+    };
+    let mut hud = vec![format!(
+        "{numbers}   {}",
         match snap.cycle {
-            Some((k, n)) => format!("cycle {k} of {n}"),
-            None => "input off".to_string(),
+            Some((k, n)) =>
+                crate::i18n::tr_args("hud-cycle", &[("k", k.to_string()), ("n", n.to_string())]),
+            None => crate::i18n::tr("hud-input-off"),
         }
     )];
     if (overlays.exaggeration - 1.0).abs() > 1e-6 {

@@ -4,6 +4,7 @@ use egui::{RichText, Ui};
 use super::super::state::LabState;
 use super::slider_keys::keyed_slider;
 use super::widgets::{number_field, report};
+use crate::i18n::{tr, tr_args};
 use crate::model::Waveform;
 
 /// Voltage, frequency, cycles and signal shape.
@@ -14,9 +15,15 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
         _ => (e.voltage_min_v, e.voltage_max_v),
     };
     let mut u = e.voltage_amplitude_v;
-    if keyed_slider(ui, &mut u, lo..=hi, false, |s| {
-        s.suffix(" V").step_by(1.0).text("voltage amplitude")
-    })
+    if keyed_slider(
+        ui,
+        &mut u,
+        lo..=hi,
+        false,
+        tr("voltage-amplitude"),
+        " V",
+        |s| s.step_by(1.0),
+    )
     .changed()
     {
         let r = s.apply(|p| p.excitation.voltage_amplitude_v = u);
@@ -27,29 +34,32 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
             ui,
             s,
             "excitation.voltage_amplitude_v",
-            "voltage, typed (V)",
+            &tr("voltage-typed"),
             u,
             |p, v| p.excitation.voltage_amplitude_v = v,
         );
     });
     ui.label(
-        RichText::new(format!(
-            "MFC allows {lo} … {hi} V ({})",
-            if e.waveform == Waveform::Sine {
-                "bipolar sine"
-            } else {
-                "pulsating 0…U"
-            }
+        RichText::new(tr_args(
+            "voltage-allowed",
+            &[
+                ("low", format!("{lo}")),
+                ("high", format!("{hi}")),
+                (
+                    "kind",
+                    tr(if e.waveform == Waveform::Sine {
+                        "voltage-bipolar"
+                    } else {
+                        "voltage-pulsating"
+                    }),
+                ),
+            ],
         ))
         .small()
         .weak(),
     );
     let mut f = e.frequency_hz;
-    if keyed_slider(ui, &mut f, 0.05..=50.0, true, |s| {
-        s.suffix(" Hz").text("frequency")
-    })
-    .changed()
-    {
+    if keyed_slider(ui, &mut f, 0.05..=50.0, true, tr("frequency"), " Hz", |s| s).changed() {
         let r = s.apply(|p| p.excitation.frequency_hz = f);
         report(s, r);
     }
@@ -58,14 +68,14 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
             ui,
             s,
             "excitation.frequency_hz",
-            "frequency, typed (Hz)",
+            &tr("frequency-typed"),
             f,
             |p, v| p.excitation.frequency_hz = v,
         );
     });
     let mut n = e.cycles;
     ui.horizontal(|ui| {
-        let l = ui.label("cycles");
+        let l = ui.label(tr("cycles"));
         if ui
             .add(egui::DragValue::new(&mut n).range(1..=1000))
             .labelled_by(l.id)
@@ -75,11 +85,11 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
             report(s, r);
         }
         let mut w = e.waveform;
-        egui::ComboBox::from_label("shape")
-            .selected_text(w.name())
+        egui::ComboBox::from_label(tr("shape"))
+            .selected_text(waveform_label(w))
             .show_ui(ui, |ui| {
                 for option in [Waveform::Pulsating, Waveform::Step, Waveform::Sine] {
-                    ui.selectable_value(&mut w, option, option.name());
+                    ui.selectable_value(&mut w, option, waveform_label(option));
                 }
             });
         if w != e.waveform {
@@ -97,17 +107,25 @@ pub fn excitation_ui(ui: &mut Ui, s: &mut LabState) {
     });
     match &s.analogue {
         Ok(_) if s.hide_answers => {
-            ui.label(RichText::new("(the regime is told after your prediction)").weak());
+            ui.label(RichText::new(tr("regime-after-prediction")).weak());
         }
         Ok(a) => {
             let excitation = crate::excitation::Excitation::from_params(&s.preset.excitation);
             ui.label(RichText::new(a.input_sentence(&excitation)).italics());
             ui.label(
-                RichText::new(format!("the analytic overlay uses the {}", a.source_text())).small(),
+                RichText::new(tr_args("overlay-uses", &[("source", a.source_text())])).small(),
             );
         }
         Err(e) => {
-            ui.label(RichText::new(format!("no flap mode: {e}")).color(egui::Color32::YELLOW));
+            ui.label(
+                RichText::new(tr_args("no-flap-mode", &[("reason", e.to_string())]))
+                    .color(egui::Color32::YELLOW),
+            );
         }
     }
+}
+
+/// A signal shape's name in the current language.
+fn waveform_label(w: Waveform) -> String {
+    tr(&format!("waveform-{}", w.name()))
 }

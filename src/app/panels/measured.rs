@@ -27,9 +27,15 @@ pub fn measured_ui(ui: &mut Ui, s: &mut LabState, sim_t: &[f64], sim_deg: &[f64]
         }
     });
     if let Some((name, m)) = &s.measured {
-        keyed_slider(ui, &mut s.measured_offset_s, -2.0..=2.0, false, |s| {
-            s.suffix(" s").text("time offset")
-        });
+        keyed_slider(
+            ui,
+            &mut s.measured_offset_s,
+            -2.0..=2.0,
+            false,
+            "time offset",
+            " s",
+            |s| s,
+        );
         let estimate = ui
             .button("estimate offset")
             .on_hover_text("the time shift within ±2 s with the smallest RMS difference")

@@ -6,29 +6,42 @@ use super::params_table::advanced_params;
 use super::slider_keys::keyed_slider;
 use super::vector_params::vector_params_ui;
 use super::widgets::{number_field, report};
+use crate::i18n::tr;
 use crate::model::Derived;
 
 /// Counterweight and, collapsed, every model parameter with the derived Table 2.
 pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
     let mut m_g = s.preset.flap.counterweight_mass_kg * 1e3;
-    if keyed_slider(ui, &mut m_g, 0.0..=150.0, false, |s| {
-        s.suffix(" g").text("counterweight")
-    })
+    if keyed_slider(
+        ui,
+        &mut m_g,
+        0.0..=150.0,
+        false,
+        tr("counterweight"),
+        " g",
+        |s| s,
+    )
     .changed()
     {
         let r = s.apply(|p| p.flap.counterweight_mass_kg = m_g * 1e-3);
         report(s, r);
     }
     let mut x_mm = s.preset.flap.counterweight_position_m * 1e3;
-    if keyed_slider(ui, &mut x_mm, -300.0..=-20.0, false, |s| {
-        s.suffix(" mm").text("position on shaft")
-    })
+    if keyed_slider(
+        ui,
+        &mut x_mm,
+        -300.0..=-20.0,
+        false,
+        tr("position-on-shaft"),
+        " mm",
+        |s| s,
+    )
     .changed()
     {
         let r = s.apply(|p| p.flap.counterweight_position_m = x_mm * 1e-3);
         report(s, r);
     }
-    egui::CollapsingHeader::new("Advanced: every parameter")
+    egui::CollapsingHeader::new(tr("advanced"))
         .default_open(s.advanced_open)
         .show(ui, |ui| {
             for (group, params) in advanced_params() {
@@ -48,33 +61,33 @@ pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
             ui.separator();
             vector_params_ui(ui, s);
             ui.separator();
-            ui.label(RichText::new("Derived, first active cell (the paper's Table 2)").strong());
+            ui.label(RichText::new(tr("table2-title")).strong());
             let t = Derived::new(&s.preset).table2();
             egui::Grid::new("table2").num_columns(2).show(ui, |ui| {
                 for (name, v, unit) in [
                     (
-                        "torsion rigidity (each of 2)",
+                        "table2-torsion-rigidity",
                         t.torsion_rigidity_nmm_per_deg,
                         "N·mm/°",
                     ),
                     (
-                        "torsion damping",
+                        "table2-torsion-damping",
                         t.torsion_damping_nmm_per_deg_s,
                         "N·mm/(°/s)",
                     ),
                     (
-                        "traction rigidity k_l",
+                        "table2-traction-rigidity",
                         t.traction_rigidity_n_per_mm,
                         "N/mm",
                     ),
                     (
-                        "traction damping d_l",
+                        "table2-traction-damping",
                         t.traction_damping_n_per_mm_s,
                         "N/(mm/s)",
                     ),
-                    ("stroke A_a", t.stroke_mm, "mm"),
+                    ("table2-stroke", t.stroke_mm, "mm"),
                 ] {
-                    ui.label(name);
+                    ui.label(tr(name));
                     ui.label(format!("{v:.5} {unit}"));
                     ui.end_row();
                 }

@@ -3,6 +3,7 @@ use egui::{RichText, Ui};
 
 use super::super::file_dialog::{DialogPurpose, UNAVAILABLE, native_dialog_available};
 use super::super::state::{LabState, PAPER_FREQUENCIES_HZ};
+use crate::i18n::{shortest, tr};
 
 /// A button that opens a native file dialog: disabled, saying why, where none can appear or
 /// while one is open.
@@ -10,7 +11,7 @@ pub fn dialog_button(ui: &mut Ui, s: &LabState, text: &str) -> egui::Response {
     let available = native_dialog_available();
     let button = ui.add_enabled(available && !s.dialogs.is_open(), egui::Button::new(text));
     if available {
-        button.on_hover_text("native file dialog")
+        button.on_hover_text(tr("presets-native-dialog"))
     } else {
         button.on_disabled_hover_text(UNAVAILABLE)
     }
@@ -18,41 +19,37 @@ pub fn dialog_button(ui: &mut Ui, s: &LabState, text: &str) -> egui::Response {
 
 /// The paper's five cases, and loading/saving preset files.
 pub fn presets_ui(ui: &mut Ui, s: &mut LabState) {
-    ui.label("The paper's cases (750 V, 5 cycles):");
+    ui.label(tr("presets-paper-cases"));
     ui.horizontal_wrapped(|ui| {
         for f in PAPER_FREQUENCIES_HZ {
-            if ui.button(format!("{f} Hz")).clicked() {
+            if ui.button(format!("{} Hz", shortest(f))).clicked() {
                 s.paper_case(f);
             }
         }
     });
-    ui.horizontal(|ui| {
-        let l = ui.label("file");
+    ui.horizontal_wrapped(|ui| {
+        let l = ui.label(tr("presets-file"));
         ui.add(egui::TextEdit::singleline(&mut s.preset_path).desired_width(150.0))
             .labelled_by(l.id);
-        if ui.button("Load").clicked() {
+        if ui.button(tr("presets-load")).clicked() {
             let path = std::path::PathBuf::from(s.preset_path.trim());
             s.load_preset(&path);
         }
-        if ui.button("Save").clicked() {
+        if ui.button(tr("presets-save")).clicked() {
             let path = std::path::PathBuf::from(s.preset_path.trim());
             s.save_preset(&path);
         }
     });
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let start = std::path::PathBuf::from(s.preset_path.trim());
-        if dialog_button(ui, s, "Open…").clicked() {
+        if dialog_button(ui, s, &tr("presets-open")).clicked() {
             s.dialogs
                 .open(DialogPurpose::LoadPreset, &start, ui.ctx().clone());
         }
-        if dialog_button(ui, s, "Save as…").clicked() {
+        if dialog_button(ui, s, &tr("presets-save-as")).clicked() {
             s.dialogs
                 .open(DialogPurpose::SavePreset, &start, ui.ctx().clone());
         }
     });
-    ui.label(
-        RichText::new("or drop a .toml preset onto the window")
-            .small()
-            .weak(),
-    );
+    ui.label(RichText::new(tr("presets-drop")).small().weak());
 }

@@ -12,21 +12,36 @@ pub const ARROW_STEP: f64 = 0.02;
 /// The share of the rail an arrow key moves the handle with Shift held.
 pub const FINE_ARROW_STEP: f64 = 0.002;
 
-/// Adds a slider for `value` over `range` (a logarithmic rail if `logarithmic`), set up
-/// further by `configure` (suffix, text, …), whose arrow keys move it by [`ARROW_STEP`] of
-/// the rail, or [`FINE_ARROW_STEP`] with Shift. Its response says `changed` for those too.
+/// Adds a slider for `value` over `range` (a logarithmic rail if `logarithmic`) named `text`,
+/// its number followed by `suffix`, set up further by `configure` (a step, …); its arrow keys
+/// move it by [`ARROW_STEP`] of the rail, or [`FINE_ARROW_STEP`] with Shift, and its response
+/// says `changed` for those too. The rail gives way (down to [`MIN_RAIL_PT`]) so that rail,
+/// number and name fit the width there is: a longer language or a larger type is not cut.
 pub fn keyed_slider<N: Numeric>(
     ui: &mut Ui,
     value: &mut N,
     range: RangeInclusive<N>,
     logarithmic: bool,
+    text: impl Into<String>,
+    suffix: &str,
     configure: impl for<'a> FnOnce(Slider<'a>) -> Slider<'a>,
 ) -> Response {
+    let text: String = text.into();
     let before = value.to_f64();
     let rail = range.start().to_f64()..=range.end().to_f64();
-    let mut response = ui.add(configure(
-        Slider::new(value, range).logarithmic(logarithmic),
-    ));
+    let slider = localized(
+        Slider::new(value, range)
+            .logarithmic(logarithmic)
+            .suffix(suffix)
+            .text(text.as_str()),
+    );
+    let rail_pt = rail_width(ui, before, &text, suffix);
+    let mut response = ui
+        .scope(|ui| {
+            ui.spacing_mut().slider_width = rail_pt;
+            ui.add(configure(slider))
+        })
+        .inner;
     if response.has_focus() {
         let (presses, fine) = ui.input(|i| {
             (
@@ -41,6 +56,42 @@ pub fn keyed_slider<N: Numeric>(
         }
     }
     response
+}
+
+/// `slider` showing and taking its number with the language's decimal mark.
+pub fn localized(slider: Slider<'_>) -> Slider<'_> {
+    if !crate::i18n::language().decimal_comma() {
+        return slider;
+    }
+    slider
+        .custom_formatter(|v, decimals| {
+            egui::emath::format_with_decimals_in_range(v, decimals).replace('.', ",")
+        })
+        .custom_parser(|text| text.trim().replace(',', ".").parse().ok())
+}
+
+/// The narrowest rail a slider keeps, points.
+pub const MIN_RAIL_PT: f32 = 40.0;
+
+/// The rail's width, points: the style's, or less so that the number (`value` with `suffix`,
+/// as wide as three decimals make it) and the name `text` fit beside it.
+fn rail_width(ui: &Ui, value: f64, text: &str, suffix: &str) -> f32 {
+    let width_of = |t: String| {
+        egui::WidgetText::from(t)
+            .into_galley(
+                ui,
+                Some(egui::TextWrapMode::Extend),
+                f32::INFINITY,
+                egui::TextStyle::Body,
+            )
+            .size()
+            .x
+    };
+    let spacing = ui.spacing();
+    let number = width_of(format!("{value:.3}{suffix}")) + 2.0 * spacing.button_padding.x;
+    let name = width_of(text.to_string());
+    let rest = number.max(spacing.interact_size.x) + name + 2.0 * spacing.item_spacing.x;
+    (ui.available_width() - rest).clamp(MIN_RAIL_PT, spacing.slider_width.max(MIN_RAIL_PT))
 }
 
 /// `value` moved by `share` of the rail `range` (of its logarithm on a logarithmic rail of

@@ -6,11 +6,18 @@ use egui::{Color32, RichText, Ui};
 use super::super::state::LabState;
 use crate::model::Preset;
 
+/// `v` as a typed field shows it: shortest, an exponent outside 1e-3 … 1e6, the language's
+/// decimal mark.
 pub fn fmt(v: f64) -> String {
-    if v != 0.0 && (v.abs() < 1e-3 || v.abs() >= 1e6) {
+    let text = if v != 0.0 && (v.abs() < 1e-3 || v.abs() >= 1e6) {
         format!("{v:e}")
     } else {
         format!("{v}")
+    };
+    if crate::i18n::language().decimal_comma() {
+        text.replace('.', ",")
+    } else {
+        text
     }
 }
 
@@ -49,8 +56,10 @@ pub fn number_field(
         };
         let entry = s.entries.entry(key.to_string()).or_default();
         entry.1 = outcome.err();
-        if entry.1.is_none() {
-            entry.0 = text;
+        if entry.1.is_none()
+            && let Ok(v) = text.parse::<f64>()
+        {
+            entry.0 = fmt(v);
         }
     }
     if let Some((_, Some(err))) = s.entries.get(key) {

@@ -1,0 +1,223 @@
+# acmlab's words, English. Every message here has a German twin in de.ftl with the same
+# arguments (tests/i18n.rs). Numbers arrive written out in the language's decimal mark.
+
+## The window's frame
+app-title = acmlab
+tab-3d-view = 3D view
+tab-plots = Plots
+tab-frequency-response = Frequency response
+region-controls = controls
+region-plots = plots
+region-main-view = main view
+region-status = status
+region-transport = transport
+section-lessons = Lessons
+section-scene = Scene (share as text)
+section-compare = Compare A/B
+section-excitation = Excitation
+section-mechanism = Mechanism
+section-presets = Presets
+section-hysteresis = Piezo hysteresis
+section-modes = Modes
+section-measured = Measured data
+section-view = View
+section-performance = Performance
+response-in-main = Frequency response:
+response-show = show in the main area
+button-screenshot = screenshot
+csv-style = CSV style
+button-export-csv = export CSV
+no-renderer = no wgpu renderer
+starting-simulation = starting the simulation…
+record = Record
+record-stop = Stop recording ({ $frames } frames, { $seconds } s)
+record-hover = Ctrl+R: record the 3D view with its HUD line to an MP4 (or a .gif named in View) while the run plays
+decompose = decompose analytic: step + harmonic + free (Eq. 16–17)
+plots-after-prediction = The plots appear once you have made your prediction (Lessons, left).
+
+## Transport
+play = play
+pause = pause
+step = step
+reset = reset
+speed = speed
+loop = loop
+time = time
+time-of = of { $duration } s
+
+## Excitation
+voltage-amplitude = voltage amplitude
+voltage-typed = voltage, typed (V)
+voltage-allowed = MFC allows { $low } … { $high } V ({ $kind })
+voltage-bipolar = bipolar sine
+voltage-pulsating = pulsating 0…U
+frequency = frequency
+frequency-typed = frequency, typed (Hz)
+cycles = cycles
+shape = shape
+waveform-pulsating = pulsating
+waveform-step = step
+waveform-sine = sine
+waveform-chirp = chirp
+regime-after-prediction = (the regime is told after your prediction)
+overlay-uses = the analytic overlay uses the { $source }
+no-flap-mode = no flap mode: { $reason }
+
+## Mechanism
+counterweight = counterweight
+position-on-shaft = position on shaft
+advanced = Advanced: every parameter
+table2-title = Derived, first active cell (the paper's Table 2)
+table2-torsion-rigidity = torsion rigidity (each of 2)
+table2-torsion-damping = torsion damping
+table2-traction-rigidity = traction rigidity k_l
+table2-traction-damping = traction damping d_l
+table2-stroke = stroke A_a
+
+## Presets
+presets-paper-cases = The paper's cases (750 V, 5 cycles):
+presets-file = file
+presets-load = Load
+presets-save = Save
+presets-open = Open…
+presets-save-as = Save as…
+presets-native-dialog = native file dialog
+presets-drop = or drop a .toml preset onto the window
+
+## Status bar
+status-time = t = { $time } s / simulated { $simulated } s
+status-real-time = sim { $factor }× real time
+status-frames = { $fps } frames/s
+status-restart = restart { $ms } ms
+no-gpu = no GPU
+
+## What drives the flap (the live context line) and the regimes
+context-driven = driven at { $ratio } × { $mode }: { $regime }
+context-step = a { $voltage } V step: the flap settles at { $angle }° and swings freely at { $frequency } Hz
+context-chirp = a chirp from { $from } to { $to } × { $mode }: { $first } to { $last }
+context-mode-operating = the flap mode at the operating point ({ $frequency } Hz)
+context-mode-preset = the preset's flap mode ({ $frequency } Hz)
+context-after-prediction = the regime is told after your prediction
+regime-under = under-critical
+regime-over-amplified = over-critical, still amplified
+regime-over = over-critical
+regime-under-describe = under-critical (r < 1): follows the input, in phase, amplified
+regime-over-amplified-describe = over-critical (1 ≤ r < √2): opens to about half the stroke, harmonic still amplified, lagging
+regime-over-describe = over-critical (r ≥ √2): opens to about half the stroke, small lagging harmonic, free oscillation on top
+regime-sentence = { $frequency } Hz is { $ratio-start } × the start mode ({ $start } Hz at { $start-angle }°) and { $ratio } × { $against }: { $regime }
+regime-against-operating = the operating-point mode ({ $frequency } Hz at { $angle }°, { $voltage } V held)
+regime-against-preset = the preset's override f0 = { $frequency } Hz
+input-step = a { $voltage } V step has no excitation frequency: the flap settles { $rise }° to { $angle }° (static gain { $gain } °/V) with its free oscillation at the operating-point mode, { $frequency } Hz, ζ = { $zeta }
+input-chirp = a chirp from { $from } to { $to } Hz sweeps r = { $ratio-from } … { $ratio-to } against the operating-point mode ({ $frequency } Hz): { $first } at its start, { $last } at its end
+source-operating = flap mode at the operating point ({ $voltage } V held, φ = { $angle }°)
+source-preset = preset override ([analytic] override_flap_mode = true)
+
+## Lessons (the section's own words; the steps' texts follow in a later change)
+lesson-predict-first = Predict first: { $question }
+lesson-skip = Skip
+lesson-skip-hover = play the run without a prediction
+lesson-guide = guide
+lesson-write-guide = Write guide
+lesson-write-guide-hover = the teacher's guide for this mechanism: each step's set-up, goal, question with this mechanism's answer, expected numbers (Markdown; five runs)
+lesson-back = Back
+lesson-next = Next
+lesson-ask = Ask for a prediction before each run
+lesson-pick = Five steps through under- and over-critical excitation: pick 1 to start.
+lesson-playing = the run plays; its verdict follows when it has ended…
+lesson-look-decomposition = Look at the flap plot, with the analytic decomposition drawn.
+lesson-look = Look at the flap plot (top right).
+
+## The lesson steps (lessons::title, ratio_sentence, explain)
+lesson-title-1 = 1 · The flap's own motion
+lesson-title-2 = 2 · Slow excitation: the flap follows
+lesson-title-3 = 3 · Resonance at the operating point
+lesson-title-4 = 4 · Over-critical: half the stroke, small and lagging
+lesson-title-5 = 5 · Far above: only the mean remains
+ratio-regime-under = under-critical: the flap follows the voltage
+ratio-regime-over-amplified = over-critical but below √2: the flap opens to about half the stroke and the harmonic is still amplified
+ratio-regime-over = over-critical above √2: the flap opens to about half the stroke and the harmonic is attenuated
+ratio-sentence = Now { $frequency } Hz: r = { $ratio } against the operating-point mode ({ $mode } Hz) — { $regime } (r = { $ratio-start } against the { $start } Hz mode at the horizontal start).
+explain-free-none = too little decay in the record to identify it
+explain-free = { $frequency } Hz (damped) with ζ = { $zeta }
+explain-harmonic = ±{ $amplitude }° lagging { $lag }°
+explain-no-harmonic = no harmonic
+explain-1 = A { $voltage } V step opens the flap to { $mean }° (peak { $peak }°), and it swings freely around that angle. Identified from this run: { $identified }. The linearised mechanism at this operating point ({ $held } V held, φ = { $angle }°) has its flap mode at { $frequency } Hz (undamped) with ζ = { $zeta }; at the horizontal start it is { $start } Hz.
+explain-2-dynamic = {" "}— the run shows ±{ $amplitude }°, { $factor } × that: the slow resonance adds a little
+explain-2 = At { $frequency } Hz the excitation is slow: r = { $ratio } against the operating-point mode ({ $mode } Hz). The flap follows the voltage almost in phase ({ $harmonic }) around a mean of { $mean }°, reaching { $peak }°. With the static gain there, { $gain }° per µm of stroke, the input's harmonic of ±{ $stroke } µm gives ±{ $static }°{ $dynamic }.
+explain-3 = At { $frequency } Hz the burst drives the flap at its own mode around the operating point: the largest swing ({ $harmonic } behind the voltage — a linear 1-DOF oscillator driven at its mode would lag 90°; peak { $peak }°) and long transients. This mode ({ $mode } Hz at φ = { $angle }°, { $held } V held) is lower than at the horizontal start ({ $start } Hz): the flap softens as it opens, so the resonance of the opened flap sits below the 0.75 Hz one measures at rest. After the burst it swings freely at { $identified }.
+explain-4 = At { $frequency } Hz (r = { $ratio } against the operating-point mode, above √2 = 1.41) the flap cannot follow: it opens to a mean of { $mean }°, about half of its { $stroke }° static stroke, and oscillates around it { $harmonic } — small and lagging. The free oscillation at the flap's own frequency rides on top in the first cycles (drawn: the analytic step part, forced harmonic and free oscillation). After the last cycle it drops back to { $final }°.
+explain-5 = At { $frequency } Hz (r = { $ratio }) only the mean remains: { $mean }° with a harmonic of { $harmonic }. When the burst ends the flap drops back and swings freely at { $identified }, ending at { $final }° — back at the horizontal. With the hysteresis preset (assets/demonstrator-hysteresis.toml) it does not return all the way: the MFC keeps part of its stroke, as in the paper's experiment.
+
+## Predict, observe, explain (lessons::predict)
+choice-burst-1 = It follows the voltage, nearly in phase
+choice-burst-2 = It swings widest, lagging about a quarter period
+choice-burst-3 = It opens to about half the stroke and oscillates small, lagging
+choice-burst-4 = Only the mean opening remains; the oscillation all but vanishes
+choice-step-1 = It moves to a new angle and stays there, without swinging
+choice-step-2 = It overshoots and swings around a new angle, dying away
+choice-step-3 = It jumps up and falls straight back to horizontal
+question-step = A { $voltage } V step is applied to both MFCs and then held. What does the flap do?
+question-burst = A pulsating 0 … { $voltage } V burst of { $cycles } cycles drives the flap at { $frequency } Hz. How does the flap respond while it lasts?
+why-step-swings = the run swings at { $frequency } Hz with ζ = { $zeta } (under 1: it overshoots) around { $mean }°
+why-step-settles = the run settles at { $mean }° without a free oscillation
+why-burst = the run oscillates ±{ $amplitude }° ({ $factor } × the static ±{ $static }° of the linearised mechanism) lagging { $lag }°, at r = { $ratio } against the operating-point mode
+verdict-right = Right: "{ $choice }" — { $why }.
+verdict-wrong = Not quite: you chose "{ $chosen }", the run shows "{ $right }" — { $why }.
+verdict-skipped = The answer: "{ $right }" — { $why }.
+
+## The teacher's guide (lessons::guide)
+guide-title = # Teacher's guide: under- and over-critical excitation of the compliant flap
+guide-intro = Generated by acmlab { $version } for this mechanism (counterweight { $mass } g, CFC E = { $modulus } GPa); every number below comes from its own simulated runs and linearised modes. Open the window's *Lessons* to run each step; students predict before the run plays.
+guide-step = Step
+guide-goal = Learning goal.
+guide-ask = Ask first.
+guide-this-mechanism-mark = ← this mechanism
+guide-shows = What the run shows.
+guide-discuss = Discuss.
+guide-goal-1 = The flap is an oscillator of its own: after a step it swings at its natural frequency and the swing dies away with its damping. Everything later is measured against this mode.
+guide-goal-2 = Excited well below its mode, the flap follows the voltage: its angle is the static response of the mechanism, amplified a little, nearly in phase.
+guide-goal-3 = At its mode the flap swings widest and lags about a quarter period. The mode that counts is the one at the operating point: the opened flap is softer than at rest.
+guide-goal-4 = Above √2 times the mode the flap cannot follow: it opens to about half the stroke and oscillates small and lagging, with its free oscillation on top at first; after the burst it drops back.
+guide-goal-5 = Far above the mode only the mean opening remains: the oscillation all but vanishes, the mechanism filters the excitation.
+guide-discuss-1-1 = How would a heavier counterweight change the frequency of the swing? Try it.
+guide-discuss-1-2 = Why does the swing die away, and where does its energy go?
+guide-discuss-2-1 = Why does the flap lag the voltage hardly at all here?
+guide-discuss-2-2 = What limits how far the flap opens at this slow excitation?
+guide-discuss-3-1 = Why is the resonance lower than the mode measured at rest?
+guide-discuss-3-2 = What would happen to the swing with less damping in the CFC layer?
+guide-discuss-4-1 = Why is the mean opening about half of the static stroke?
+guide-discuss-4-2 = Where does the free oscillation at the start come from, and why does it fade?
+guide-discuss-5-1 = Why does the oscillation shrink as the frequency rises, while the mean stays?
+guide-discuss-5-2 = What does the mechanism do to the excitation, seen as a filter?
+guide-signal-step = step to { $voltage } V, held
+guide-signal-burst = { $waveform } 0 … { $voltage } V, { $cycles } cycles at { $frequency } Hz
+guide-setup = set-up
+guide-signal = signal
+guide-counterweight = counterweight
+guide-counterweight-value = { $mass } g at { $position } mm behind the bearing
+guide-cell-model = cell model
+guide-expected = expected
+guide-this-mechanism = this mechanism
+guide-mode-start = flap mode at the start (0 V, φ = { $angle }°)
+guide-mode-operating = flap mode at the operating point ({ $voltage } V held, φ = { $angle }°)
+guide-mode-value = { $frequency } Hz, ζ = { $zeta }
+guide-static-gain = static gain at the operating point
+guide-static-gain-value = { $gain } ° per µm of stroke
+guide-mean = mean opening
+guide-ratio = frequency ratio r (operating point)
+guide-oscillation = oscillation, lag
+guide-oscillation-value = ±{ $amplitude }°, { $lag }° (static ±{ $static }°)
+guide-peak-final = peak, final
+guide-free = free oscillation (identified)
+guide-free-value = { $frequency } Hz damped, ζ = { $zeta }
+
+## The HUD line of the 3D view
+hud-cycle = cycle { $k } of { $n }
+hud-input-off = input off
+
+## The status bar's step and error estimate
+status-dt = dt = { $ms } ms
+status-dt-extrapolated = dt = { $ms } ms, extrapolated
+status-error = { $dt }, error ≈ { $rms }° RMS ({ $max }° max)
+status-no-estimate = { $dt }, no error estimate
+status-estimating = { $dt }, error: estimating…

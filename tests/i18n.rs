@@ -1,0 +1,200 @@
+//! The window's words in two languages: the English and German Fluent resources carry the same
+//! messages with the same arguments, every message the code asks for exists, and the window
+//! speaks German with decimal commas when told to.
+
+mod common;
+use std::collections::{BTreeMap, BTreeSet};
+
+use acmlab::app::panels::controls_ui;
+use acmlab::app::state::LabState;
+use acmlab::i18n::{ENGLISH_FTL, GERMAN_FTL, Language, set_thread_language};
+use acmlab::model::Preset;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT, Queryable};
+use fluent_syntax::ast;
+
+/// Each message's ID and the names of the variables (`$name`) its value uses.
+fn messages(ftl: &str) -> BTreeMap<String, BTreeSet<String>> {
+    let resource = fluent_syntax::parser::parse(ftl).unwrap_or_else(|(_, errors)| {
+        panic!("the resource does not parse: {errors:?}");
+    });
+    fn variables(pattern: &ast::Pattern<&str>, out: &mut BTreeSet<String>) {
+        for element in &pattern.elements {
+            if let ast::PatternElement::Placeable { expression } = element {
+                expression_variables(expression, out);
+            }
+        }
+    }
+    fn expression_variables(e: &ast::Expression<&str>, out: &mut BTreeSet<String>) {
+        match e {
+            ast::Expression::Inline(i) => inline_variables(i, out),
+            ast::Expression::Select { selector, variants } => {
+                inline_variables(selector, out);
+                for v in variants {
+                    variables(&v.value, out);
+                }
+            }
+        }
+    }
+    fn inline_variables(i: &ast::InlineExpression<&str>, out: &mut BTreeSet<String>) {
+        match i {
+            ast::InlineExpression::VariableReference { id } => {
+                out.insert(id.name.to_string());
+            }
+            ast::InlineExpression::Placeable { expression } => {
+                expression_variables(expression, out)
+            }
+            _ => {}
+        }
+    }
+    let mut out = BTreeMap::new();
+    for entry in resource.body {
+        if let ast::Entry::Message(m) = entry {
+            let mut vars = BTreeSet::new();
+            if let Some(p) = &m.value {
+                variables(p, &mut vars);
+            }
+            assert!(
+                out.insert(m.id.name.to_string(), vars).is_none(),
+                "message {} twice",
+                m.id.name
+            );
+        }
+    }
+    out
+}
+
+#[test]
+fn english_and_german_have_the_same_messages_with_the_same_arguments() {
+    let en = messages(ENGLISH_FTL);
+    let de = messages(GERMAN_FTL);
+    assert!(en.len() > 100, "only {} English messages", en.len());
+    let only_en: Vec<_> = en.keys().filter(|k| !de.contains_key(*k)).collect();
+    let only_de: Vec<_> = de.keys().filter(|k| !en.contains_key(*k)).collect();
+    assert!(
+        only_en.is_empty() && only_de.is_empty(),
+        "only English: {only_en:?}; only German: {only_de:?}"
+    );
+    let differ: Vec<_> = en
+        .iter()
+        .filter(|(k, v)| de.get(*k) != Some(v))
+        .map(|(k, v)| format!("{k}: en {v:?}, de {:?}", de[k]))
+        .collect();
+    assert!(differ.is_empty(), "arguments differ: {differ:#?}");
+}
+
+/// The message IDs the code asks for: the literal first argument of every `tr(` and
+/// `tr_args(` call in `src/`, and the signal shapes' `waveform-…`.
+fn ids_in_code() -> BTreeSet<String> {
+    fn walk(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+        for e in std::fs::read_dir(dir).expect("src") {
+            let p = e.expect("entry").path();
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                out.push(p);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    walk(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src"),
+        &mut files,
+    );
+    let mut ids = BTreeSet::new();
+    for f in files {
+        let text = std::fs::read_to_string(&f).expect("read");
+        // A literal ID: the call's first string.
+        for call in ["tr(\"", "tr_args(\""] {
+            for (i, _) in text.match_indices(call) {
+                // Not the end of another name (`instr("…")`).
+                let before = text[..i].chars().next_back().unwrap_or(' ');
+                if before.is_alphanumeric() || before == '_' {
+                    continue;
+                }
+                let tail = &text[i + call.len()..];
+                if let Some(end) = tail.find('"') {
+                    ids.insert(tail[..end].to_string());
+                }
+            }
+        }
+        // An ID chosen by `if` or `match`: every kebab-case string up to the call's end.
+        for call in ["tr(if", "tr(match"] {
+            for (i, _) in text.match_indices(call) {
+                let tail = &text[i..];
+                let end = tail.find("})").unwrap_or(tail.len());
+                for lit in tail[..end].split('"').skip(1).step_by(2) {
+                    if lit.contains('-')
+                        && lit
+                            .chars()
+                            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+                    {
+                        ids.insert(lit.to_string());
+                    }
+                }
+            }
+        }
+    }
+    for w in ["pulsating", "step", "sine", "chirp"] {
+        ids.insert(format!("waveform-{w}"));
+    }
+    ids
+}
+
+#[test]
+fn every_message_the_code_asks_for_exists() {
+    let en = messages(ENGLISH_FTL);
+    let ids = ids_in_code();
+    assert!(ids.len() > 80, "only {} IDs found in the code", ids.len());
+    let missing: Vec<_> = ids.iter().filter(|id| !en.contains_key(*id)).collect();
+    assert!(
+        missing.is_empty(),
+        "asked for but not in en.ftl: {missing:?}"
+    );
+}
+
+fn controls(language: Language) -> Harness<'static, LabState> {
+    set_thread_language(Some(language));
+    Harness::builder()
+        .with_size(egui::vec2(420.0, 900.0))
+        .build_ui_state(
+            |ui, s: &mut LabState| controls_ui(ui, s),
+            LabState::new(Preset::demonstrator(), false),
+        )
+}
+
+#[test]
+fn in_german_the_controls_have_german_labels_and_decimal_commas() {
+    let mut h = controls(Language::German);
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "Spannungsamplitude");
+    h.get_by_role_and_label(Role::Slider, "Gegengewicht");
+    h.get_by_label("Erregung");
+    let sentence = h
+        .root()
+        .children_recursive()
+        .filter_map(|n| n.accesskit_node().value())
+        .find(|v| v.starts_with("2,000 Hz sind"))
+        .expect("the regime sentence in German");
+    assert!(
+        sentence.contains("2,65 × die Eigenfrequenz im Start") && sentence.contains("überkritisch"),
+        "{sentence}"
+    );
+    common::type_into(&mut h, "Erregerfrequenz, getippt (Hz)", "0,5");
+    assert_eq!(
+        h.state().preset.excitation.frequency_hz,
+        0.5,
+        "typed with a decimal comma"
+    );
+    set_thread_language(None);
+}
+
+#[test]
+fn in_english_the_same_controls_keep_their_english_labels() {
+    let mut h = controls(Language::English);
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "voltage amplitude");
+    assert!(h.query_by_label("Spannungsamplitude").is_none());
+    set_thread_language(None);
+}
