@@ -198,3 +198,32 @@ fn in_english_the_same_controls_keep_their_english_labels() {
     assert!(h.query_by_label("Spannungsamplitude").is_none());
     set_thread_language(None);
 }
+
+#[test]
+fn every_parameter_of_advanced_has_its_label_in_both_languages() {
+    use acmlab::app::panels::params_table::{advanced_params, group_label, param_label};
+    for (language, check) in [(Language::English, true), (Language::German, false)] {
+        set_thread_language(Some(language));
+        for (group, params) in advanced_params() {
+            let g = group_label(group);
+            assert!(
+                !g.starts_with("param-group-"),
+                "{language:?}: no name for {group}"
+            );
+            for p in params {
+                let label = param_label(&p);
+                assert!(
+                    !label.starts_with("param-"),
+                    "{language:?}: no label for {}",
+                    p.key
+                );
+                if check {
+                    assert_eq!(label, p.label, "the English label of {}", p.key);
+                } else {
+                    assert_ne!(label, p.label, "{} has no German label", p.key);
+                }
+            }
+        }
+    }
+    set_thread_language(None);
+}

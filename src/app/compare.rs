@@ -2,6 +2,7 @@
 //! plot rows — while the user changes parameters; it is drawn as a translucent ghost in the 3D
 //! view and dashed in the plots, and summarised beside the current run (A).
 
+use crate::i18n::{tr, tr_args};
 use egui::{RichText, Ui};
 
 use super::run_view::nearest_snapshot;
@@ -89,14 +90,14 @@ pub struct AbCompare {
 }
 
 /// One line of the side-by-side table: name, value of A, value of B.
-pub type SummaryLine = (&'static str, String, String);
+pub type SummaryLine = (String, String, String);
 
 impl AbCompare {
     /// Pins the current run of `s` as B (the message says why not, if it cannot be).
     pub fn pin(&mut self, s: &mut LabState) {
         match PinnedRun::take(s) {
             Ok(b) => {
-                s.message = Some((format!("pinned as B: {}", b.label()), false));
+                s.message = Some((tr_args("compare-pinned", &[("run", b.label())]), false));
                 self.pinned = Some(b);
             }
             Err(e) => s.message = Some((e, true)),
@@ -148,18 +149,18 @@ impl AbCompare {
             }
         };
         let names = [
-            "mean opening",
-            "amplitude",
-            "phase lag",
-            "peak",
-            "final",
-            "flap mode (operating point)",
+            tr("sweep-mean-opening"),
+            tr("compare-amplitude"),
+            tr("compare-phase-lag"),
+            tr("compare-peak"),
+            tr("compare-final"),
+            tr("compare-flap-mode"),
         ];
         Some(
             names
                 .iter()
                 .zip(cells(&a).into_iter().zip(cells(&b)))
-                .map(|(n, (a, b))| (*n, a, b))
+                .map(|(n, (a, b))| (n.clone(), a, b))
                 .collect(),
         )
     }
@@ -169,29 +170,32 @@ impl AbCompare {
     pub fn ui(&mut self, ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], done: bool) {
         ui.horizontal(|ui| {
             if ui
-                .add_enabled(done, egui::Button::new("Pin as B"))
-                .on_hover_text("keep this run as B: a ghost in the 3D view, dashed in the plots")
-                .on_disabled_hover_text("wait until the run is complete")
+                .add_enabled(done, egui::Button::new(tr("compare-pin")))
+                .on_hover_text(tr("compare-pin-hover"))
+                .on_disabled_hover_text(tr("compare-wait"))
                 .clicked()
             {
                 self.pin(s);
             }
             if ui
-                .add_enabled(self.pinned.is_some(), egui::Button::new("clear B"))
+                .add_enabled(
+                    self.pinned.is_some(),
+                    egui::Button::new(tr("compare-clear")),
+                )
                 .clicked()
             {
                 self.pinned = None;
             }
         });
         let Some(b) = &self.pinned else {
-            ui.label(RichText::new("Pin a run, change a value, and compare the two.").weak());
+            ui.label(RichText::new(tr("compare-hint")).weak());
             return;
         };
-        ui.label(format!("A (now): {}", settings_label(&s.preset)));
-        ui.label(format!("B (ghost, dashed): {}", b.label()));
+        ui.label(tr_args("compare-a", &[("run", settings_label(&s.preset))]));
+        ui.label(tr_args("compare-b", &[("run", b.label())]));
         match self.summary_lines(&s.preset, rows, done) {
             None => {
-                ui.label(RichText::new("simulating A…").weak());
+                ui.label(RichText::new(tr("compare-simulating")).weak());
             }
             Some(lines) => {
                 egui::Grid::new("ab summary")

@@ -1,6 +1,7 @@
 //! "export CSV": the run written to `acmlab-run.csv`, plain or for an English or German
 //! spreadsheet (with the scene's title line), and the style box.
 
+use crate::i18n::tr;
 use crate::io::Spreadsheet;
 use crate::model::scene::Scene;
 
@@ -16,26 +17,22 @@ pub fn csv_ui(
     run: &RunView,
 ) {
     // A label of its own: it names the box for assistive technology too.
-    egui::ComboBox::from_label(crate::i18n::tr("csv-style"))
+    egui::ComboBox::from_label(tr("csv-style"))
         .selected_text(match style {
-            Spreadsheet::Plain => "plain",
-            Spreadsheet::English => "spreadsheet (en)",
-            Spreadsheet::German => "Tabelle (de: ; und ,)",
+            Spreadsheet::Plain => tr("csv-plain"),
+            Spreadsheet::English => tr("csv-english"),
+            Spreadsheet::German => "Tabelle (de: ; und ,)".to_string(),
         })
         .show_ui(ui, |ui| {
-            ui.selectable_value(style, Spreadsheet::Plain, "plain (programs: , and .)");
-            ui.selectable_value(
-                style,
-                Spreadsheet::English,
-                "spreadsheet, English (, and ., scene line)",
-            );
+            ui.selectable_value(style, Spreadsheet::Plain, tr("csv-plain-long"));
+            ui.selectable_value(style, Spreadsheet::English, tr("csv-english-long"));
             ui.selectable_value(
                 style,
                 Spreadsheet::German,
                 "Tabelle, deutsch (; und Dezimalkomma, Szenenzeile)",
             );
         });
-    if ui.button(crate::i18n::tr("button-export-csv")).clicked() {
+    if ui.button(tr("button-export-csv")).clicked() {
         let title = Scene::of(&state.preset, lesson, None).title("run");
         state.message = Some(match &run.table {
             Some(t) => {
@@ -43,11 +40,11 @@ pub fn csv_ui(
                 match crate::io::AtomicFile::create(path)
                     .and_then(|f| t.save_csv_for(f, *style, &title))
                 {
-                    Ok(()) => ("run written to acmlab-run.csv".into(), false),
+                    Ok(()) => (tr("csv-written"), false),
                     Err(e) => (e.to_string(), true),
                 }
             }
-            None => ("the run is still being simulated".into(), true),
+            None => (tr("csv-still-simulating"), true),
         });
     }
 }

@@ -2,6 +2,7 @@
 //! time shift and zero error) to the imported measurement on a background thread with its
 //! progress and a Cancel, see the table, and "Apply" the fitted values to the current preset.
 
+use crate::i18n::{num, tr, tr_args};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::thread::JoinHandle;
@@ -15,12 +16,15 @@ use crate::study::StudyBase;
 
 /// The keys a user can free here: (preset key, what it is).
 pub const FIT_KEYS: [(&str, &str); 6] = [
-    ("actuator.passive_damping_grade", "CFC damping grade D_p"),
-    ("actuator.active_damping_grade", "MFC damping grade D_a"),
-    ("actuator.d33_m_per_v", "MFC d33"),
-    ("actuator.passive_youngs_modulus_pa", "CFC Young's modulus"),
-    ("flap.counterweight_mass_kg", "counterweight mass"),
-    ("flap.mass_kg", "flap plate mass"),
+    ("actuator.passive_damping_grade", "fit-key-passive-damping"),
+    ("actuator.active_damping_grade", "fit-key-active-damping"),
+    ("actuator.d33_m_per_v", "fit-key-d33"),
+    (
+        "actuator.passive_youngs_modulus_pa",
+        "fit-key-passive-modulus",
+    ),
+    ("flap.counterweight_mass_kg", "fit-key-counterweight"),
+    ("flap.mass_kg", "fit-key-flap-mass"),
 ];
 
 /// A fit running on its thread.
@@ -48,7 +52,7 @@ impl FitPanel {
 
     /// Starts fitting the ticked keys of `s.preset` to its measurement.
     pub fn start(&mut self, s: &LabState) -> Result<(), String> {
-        let (_, measured) = s.measured.as_ref().ok_or("import a measurement first")?;
+        let (_, measured) = s.measured.as_ref().ok_or(tr("fit-import-first"))?;
         let table: toml::Table = s
             .preset
             .to_toml_string()
@@ -66,7 +70,7 @@ impl FitPanel {
             })
             .collect();
         if keys.is_empty() {
-            return Err("tick at least one key to fit".into());
+            return Err(tr("fit-tick"));
         }
         let cancel = Arc::new(AtomicBool::new(false));
         let runs = Arc::new(AtomicUsize::new(0));
@@ -140,7 +144,8 @@ impl FitPanel {
                 } else {
                     s.measured_offset_s = -r.time_shift_s.value;
                     s.entries.clear();
-                    s.message = Some((format!("applied the fit (RMS {:.3}°)", r.rms_deg), false));
+                    s.message =
+                        Some((tr_args("fit-applied", &[("rms", num(r.rms_deg, 3))]), false));
                 }
             }
             Err(e) => s.message = Some((e.lines().join("; "), true)),
@@ -150,40 +155,41 @@ impl FitPanel {
     /// The section.
     pub fn ui(&mut self, ui: &mut Ui, s: &mut LabState) {
         self.poll();
-        ui.label(RichText::new("Fit… the model to the measurement").strong());
+        ui.label(RichText::new(tr("fit-title")).strong());
         ui.horizontal_wrapped(|ui| {
             for (i, (_, name)) in FIT_KEYS.iter().enumerate() {
-                ui.checkbox(&mut self.free[i], *name);
+                ui.checkbox(&mut self.free[i], tr(name));
             }
         });
         ui.horizontal(|ui| {
             if let Some(r) = &self.running {
                 ui.spinner();
-                ui.label(format!("{} model runs", r.runs.load(Ordering::Relaxed)));
-                if ui.button("Cancel").clicked() {
+                ui.label(tr_args(
+                    "fit-runs",
+                    &[("runs", r.runs.load(Ordering::Relaxed).to_string())],
+                ));
+                if ui.button(tr("sweep-cancel")).clicked() {
                     r.cancel.store(true, Ordering::Relaxed);
                 }
                 ui.ctx().request_repaint();
             } else if ui
-                .add_enabled(s.measured.is_some(), egui::Button::new("Fit"))
-                .on_disabled_hover_text("import a measurement first")
-                .on_hover_text(
-                    "least squares over the ticked keys, the time shift and the zero error",
-                )
+                .add_enabled(s.measured.is_some(), egui::Button::new(tr("fit-button")))
+                .on_disabled_hover_text(tr("fit-import-first"))
+                .on_hover_text(tr("fit-hover"))
                 .clicked()
                 && let Err(e) = self.start(s)
             {
                 s.message = Some((e, true));
             }
-            if matches!(self.result, Some(Ok(_))) && ui.button("Apply").clicked() {
+            if matches!(self.result, Some(Ok(_))) && ui.button(tr("fit-apply")).clicked() {
                 self.apply(s);
             }
         });
         match &self.result {
             Some(Ok(r)) => {
                 egui::Grid::new("fit table").striped(true).show(ui, |ui| {
-                    for t in ["parameter", "start", "fitted", "std"] {
-                        ui.label(RichText::new(t).strong());
+                    for t in ["fit-parameter", "fit-start", "fit-fitted", "fit-std"] {
+                        ui.label(RichText::new(tr(t)).strong());
                     }
                     ui.end_row();
                     for p in r
@@ -202,9 +208,14 @@ impl FitPanel {
                         ui.end_row();
                     }
                 });
-                ui.label(format!(
-                    "RMS {:.3}° (start {:.3}°), {} runs, {:.1} s",
-                    r.rms_deg, r.start_rms_deg, r.runs, r.wall_time_s
+                ui.label(tr_args(
+                    "fit-summary",
+                    &[
+                        ("rms", num(r.rms_deg, 3)),
+                        ("start", num(r.start_rms_deg, 3)),
+                        ("runs", r.runs.to_string()),
+                        ("seconds", num(r.wall_time_s, 1)),
+                    ],
                 ));
                 for w in &r.warnings {
                     ui.label(RichText::new(w).color(egui::Color32::from_rgb(200, 120, 0)));

@@ -1,6 +1,7 @@
 //! The "Piezo hysteresis" panel: the MFC's Prandtl–Ishlinskii hysteresis and creep on or off,
 //! the inverse compensation, their parameters, and the live loop voltage → free stroke.
 
+use crate::i18n::{num, tr, tr_args};
 use egui::{RichText, Ui};
 use egui_plot::{Line, PlotPoints, Points};
 
@@ -21,13 +22,7 @@ fn report(s: &mut LabState, result: Result<(), String>) {
 pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f64) {
     let h = s.preset.hysteresis.clone();
     let mut on = h.is_active();
-    if ui
-        .checkbox(
-            &mut on,
-            "MFC hysteresis (Prandtl–Ishlinskii, the paper's experiment)",
-        )
-        .changed()
-    {
+    if ui.checkbox(&mut on, tr("hysteresis-on")).changed() {
         let r = s.apply(|p| {
             p.hysteresis.model = if on {
                 HysteresisKind::PrandtlIshlinskii
@@ -38,25 +33,29 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
         report(s, r);
     }
     if !on {
-        ui.label(
-            RichText::new("off: the free stroke is d33·U·L/t (Eq. 12), the paper's simulation")
-                .small(),
-        );
+        ui.label(RichText::new(tr("hysteresis-off")).small());
         return;
     }
     let mut comp = h.compensate;
     if ui
-        .checkbox(
-            &mut comp,
-            "compensate (command pre-shaped by the inverse model)",
-        )
+        .checkbox(&mut comp, tr("hysteresis-compensate"))
         .changed()
     {
         let r = s.apply(|p| p.hysteresis.compensate = comp);
         report(s, r);
     }
     let mut width = h.loop_width_fraction * 100.0;
-    if keyed_slider(ui, &mut width, 0.0..=30.0, false, "loop width", " %", |s| s).changed() {
+    if keyed_slider(
+        ui,
+        &mut width,
+        0.0..=30.0,
+        false,
+        tr("hysteresis-loop-width"),
+        " %",
+        |s| s,
+    )
+    .changed()
+    {
         let r = s.apply(|p| p.hysteresis.loop_width_fraction = width / 100.0);
         report(s, r);
     }
@@ -66,7 +65,7 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
         &mut k0,
         0.55..=1.0,
         false,
-        "low/high-field d33",
+        tr("hysteresis-low-field"),
         "",
         |s| s,
     )
@@ -81,7 +80,7 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
         &mut creep,
         0.0..=5.0,
         false,
-        "creep",
+        tr("hysteresis-creep"),
         " %/decade",
         |s| s,
     )
@@ -95,8 +94,8 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
     let loop_points: Vec<[f64; 2]> = shown.iter().map(|r| [r.command_v, r.x3_free_um]).collect();
     let now = shown.last().map(|r| [r.command_v, r.x3_free_um]);
     lab_plot("hysteresis-loop", 170.0)
-        .x_axis_label("MFC voltage, V")
-        .y_axis_label("free stroke x3, µm")
+        .x_axis_label(tr("hysteresis-voltage-axis"))
+        .y_axis_label(tr("hysteresis-stroke-axis"))
         .show(ui, |p| {
             p.line(Line::new("loop", PlotPoints::from(loop_points)));
             if let Some(now) = now {
@@ -104,15 +103,20 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
             }
         });
     if let Some(r) = shown.last() {
-        ui.label(format!(
-            "now: {:.0} V applied{} → x3 = {:.2} µm",
-            r.command_v,
-            if h.compensate {
-                format!(" (signal {:.0} V)", r.voltage_v)
-            } else {
-                String::new()
-            },
-            r.x3_free_um
+        ui.label(tr_args(
+            "hysteresis-now",
+            &[
+                ("voltage", num(r.command_v, 0)),
+                (
+                    "signal",
+                    if h.compensate {
+                        tr_args("hysteresis-signal", &[("voltage", num(r.voltage_v, 0))])
+                    } else {
+                        String::new()
+                    },
+                ),
+                ("stroke", num(r.x3_free_um, 2)),
+            ],
         ));
     }
 }

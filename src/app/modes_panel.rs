@@ -2,6 +2,7 @@
 //! operating point, and the animation of a selected mode in the 3D view at a stated
 //! exaggeration and time scale.
 
+use crate::i18n::{num, tr, tr_args};
 use std::time::Instant;
 
 use egui::{RichText, Ui};
@@ -87,13 +88,13 @@ impl ModesPanel {
     /// The table of modes and the animation controls.
     pub fn ui(&mut self, ui: &mut Ui, preset: &Preset) {
         ui.horizontal(|ui| {
-            ui.label("linearised at");
-            ui.selectable_value(&mut self.at, OperatingPointChoice::Start, "start (0 V)");
+            ui.label(tr("modes-linearised-at"));
+            ui.selectable_value(&mut self.at, OperatingPointChoice::Start, tr("modes-start"));
             let mean = held_voltage(preset, OperatingPointChoice::Mean);
             ui.selectable_value(
                 &mut self.at,
                 OperatingPointChoice::Mean,
-                format!("operating point ({mean:.0} V)"),
+                tr_args("modes-operating", &[("voltage", num(mean, 0))]),
             );
         });
         let selected = self.selected;
@@ -103,11 +104,13 @@ impl ModesPanel {
                 ui.label(RichText::new(e).color(egui::Color32::YELLOW));
             }
             Ok(m) => {
-                ui.label(format!(
-                    "φ = {:.2}° at {:.0} V; {} DoF",
-                    m.equilibrium_flap_angle_rad().to_degrees(),
-                    m.linear.held_voltage_v,
-                    m.linear.degrees_of_freedom()
+                ui.label(tr_args(
+                    "modes-equilibrium",
+                    &[
+                        ("angle", num(m.equilibrium_flap_angle_rad().to_degrees(), 2)),
+                        ("voltage", num(m.linear.held_voltage_v, 0)),
+                        ("dof", m.linear.degrees_of_freedom().to_string()),
+                    ],
                 ));
                 egui::Grid::new("modes").striped(true).show(ui, |ui| {
                     for h in ["#", "f_n Hz", "f_d Hz", "ζ", "flap"] {
@@ -116,21 +119,21 @@ impl ModesPanel {
                     ui.end_row();
                     for (i, mode) in m.modes.iter().enumerate() {
                         let label = if i == m.flap_mode_index {
-                            format!("{} flap", i + 1)
+                            tr_args("modes-flap-row", &[("n", (i + 1).to_string())])
                         } else {
                             format!("{}", i + 1)
                         };
                         if ui.selectable_label(selected == Some(i), label).clicked() {
                             clicked = Some(i);
                         }
-                        ui.label(format!("{:.4}", mode.natural_frequency_hz));
+                        ui.label(num(mode.natural_frequency_hz, 4));
                         ui.label(if mode.damped_frequency_hz > 0.0 {
-                            format!("{:.4}", mode.damped_frequency_hz)
+                            num(mode.damped_frequency_hz, 4)
                         } else {
-                            "over-damped".into()
+                            tr("modes-over-damped")
                         });
-                        ui.label(format!("{:.3}", mode.damping_ratio));
-                        ui.label(format!("{:.3}", mode.flap_participation));
+                        ui.label(num(mode.damping_ratio, 3));
+                        ui.label(num(mode.flap_participation, 3));
                         ui.end_row();
                     }
                 });
@@ -145,7 +148,7 @@ impl ModesPanel {
             &mut self.amplitude_deg,
             0.5..=20.0,
             false,
-            "shown amplitude (largest joint)",
+            tr("modes-amplitude"),
             "°",
             |s| s,
         );
@@ -154,11 +157,11 @@ impl ModesPanel {
             &mut self.period_s,
             0.5..=10.0,
             false,
-            "shown period",
+            tr("modes-period"),
             " s",
             |s| s,
         );
-        if self.selected.is_some() && ui.button("stop the mode animation").clicked() {
+        if self.selected.is_some() && ui.button(tr("modes-stop")).clicked() {
             self.selected = None;
         }
     }
@@ -175,16 +178,23 @@ impl ModesPanel {
         let phase = std::f64::consts::TAU * t / period;
         let snap = m.snapshot(&m.animated(index, amplitude.to_radians(), phase));
         let slow = period * mode.natural_frequency_hz;
-        let text = format!(
-            "mode {}: {:.4} Hz, ζ {:.3} — shown ±{amplitude:.1}° on the largest joint (exaggerated), undamped, {} (one period in {period:.1} s)",
-            index + 1,
-            mode.natural_frequency_hz,
-            mode.damping_ratio,
-            if slow >= 1.0 {
-                format!("slowed {slow:.1}:1")
-            } else {
-                format!("sped up {:.1}:1", 1.0 / slow)
-            }
+        let text = tr_args(
+            "modes-animation",
+            &[
+                ("n", (index + 1).to_string()),
+                ("frequency", num(mode.natural_frequency_hz, 4)),
+                ("zeta", num(mode.damping_ratio, 3)),
+                ("amplitude", num(amplitude, 1)),
+                (
+                    "speed",
+                    if slow >= 1.0 {
+                        tr_args("modes-slowed", &[("factor", num(slow, 1))])
+                    } else {
+                        tr_args("modes-sped-up", &[("factor", num(1.0 / slow, 1))])
+                    },
+                ),
+                ("period", num(period, 1)),
+            ],
         );
         Some((snap, text))
     }

@@ -1,6 +1,7 @@
 //! Plots with linked time axes: flap angle with the analytic 1-DOF overlay, the input
 //! (voltage, x3, x4), and the energies; the playback time is marked.
 
+use crate::i18n::tr;
 use egui::Ui;
 use egui_plot::{Legend, Line, PlotUi, VLine};
 
@@ -137,27 +138,27 @@ pub fn plots_ui(
     let link = ui.scope_id().with("time axis");
     lab_plot("flap", height)
         .link_axis(link, [true, false])
-        .legend(Legend::default())
-        .y_axis_label("flap °")
+        .legend(Legend::default().text_style(egui::TextStyle::Small))
+        .y_axis_label(tr("plot-flap-axis"))
         .show(ui, |p| {
-            let phi = "simulated φ";
+            let phi = &tr("plot-simulated");
             p.line(line(p, phi, rows, |r| r.flap_deg).color(series_color(0)));
             if let Some(b) = pinned {
                 p.line(pinned_line(p, phi, b, series_color(0), |r| r.flap_deg));
             }
             p.line(
-                screen_line(p, "analytic 1-DOF", analytic)
+                screen_line(p, &tr("plot-analytic"), analytic)
                     .color(series_color(1))
                     .style(egui_plot::LineStyle::dashed_loose()),
             );
             if let Some(points) = measured {
-                p.line(screen_line(p, "measured", points).color(egui::Color32::BLACK));
+                p.line(screen_line(p, &tr("plot-measured"), points).color(egui::Color32::BLACK));
             }
             if let Some(parts) = parts {
                 let names = [
-                    "step part (mean opening)",
-                    "forced harmonic",
-                    "free oscillation",
+                    tr("plot-step-part"),
+                    tr("plot-forced-harmonic"),
+                    tr("plot-free-oscillation"),
                 ];
                 for (i, (name, points)) in names.iter().zip(parts).enumerate() {
                     p.line(screen_line(p, name, points).color(series_color(2 + i)));
@@ -167,21 +168,21 @@ pub fn plots_ui(
         });
     lab_plot("input", height)
         .link_axis(link, [true, false])
-        .legend(Legend::default())
+        .legend(Legend::default().text_style(egui::TextStyle::Small))
         .custom_y_axes(vec![
-            egui_plot::AxisHints::new_y().label("stroke, µm"),
+            egui_plot::AxisHints::new_y().label(tr("plot-stroke-axis")),
             egui_plot::AxisHints::new_y()
-                .label("voltage, V")
+                .label(tr("plot-voltage-axis"))
                 .placement(egui_plot::HPlacement::Right)
                 .formatter(move |mark, _| format!("{:.0}", mark.value / k)),
         ])
         .show(ui, |p| {
             p.line(
-                line(p, "voltage (right axis)", rows, |r| r.voltage_v * k)
+                line(p, &tr("plot-voltage"), rows, |r| r.voltage_v * k)
                     .color(series_color(0))
                     .style(egui_plot::LineStyle::dashed_dense()),
             );
-            let (x3, x4) = ("x3, the motor's stroke", "x4, the MFC layer's extension");
+            let (x3, x4) = (&tr("plot-x3"), &tr("plot-x4"));
             p.line(line(p, x3, rows, |r| r.x3_um).color(series_color(1)));
             p.line(line(p, x4, rows, |r| r.x4_um).color(series_color(2)));
             if let Some(b) = pinned {
@@ -192,16 +193,16 @@ pub fn plots_ui(
         });
     lab_plot("energy", height)
         .link_axis(link, [true, false])
-        .legend(Legend::default())
+        .legend(Legend::default().text_style(egui::TextStyle::Small))
         .y_axis_label("mJ")
-        .x_axis_label("t, s")
+        .x_axis_label(tr("plot-time-axis"))
         .show(ui, |p| {
             for (i, name) in [
-                "kinetic",
-                "elastic",
-                "gravitational",
-                "dissipated",
-                "exciter work",
+                tr("plot-kinetic"),
+                tr("plot-elastic"),
+                tr("plot-gravitational"),
+                tr("plot-dissipated"),
+                tr("plot-exciter-work"),
             ]
             .iter()
             .enumerate()

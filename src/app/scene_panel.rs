@@ -2,6 +2,7 @@
 //! from the default demonstrator, [`crate::model::scene`]), Copy to the clipboard, and Paste to
 //! apply a scene typed or pasted into the field.
 
+use crate::i18n::{tr, tr_args};
 use crate::render::{Camera, CameraPreset};
 
 use super::lessons_panel::LessonsPanel;
@@ -26,34 +27,36 @@ impl ScenePanel {
         let current = Scene::of(&state.preset, lessons.current, Some(camera)).to_text();
         ui.horizontal(|ui| {
             if ui
-                .button("Copy scene")
-                .on_hover_text("copy this scene as a short text (only what differs from the default demonstrator)")
+                .button(tr("scene-copy"))
+                .on_hover_text(tr("scene-copy-hover"))
                 .clicked()
             {
                 ui.ctx().copy_text(current.clone());
                 self.text = current.clone();
             }
             if ui
-                .button("Paste scene")
-                .on_hover_text("apply the scene typed or pasted in the field below")
+                .button(tr("scene-paste"))
+                .on_hover_text(tr("scene-paste-hover"))
                 .clicked()
             {
-                match Scene::parse(&self.text).map_err(|e| e.to_string()).and_then(|scene| {
-                    let preset = scene.preset().map_err(|e| e.to_string())?;
-                    state.apply(|p| *p = preset)?;
-                    match scene.lesson {
-                        Some(n) => lessons.show(n, state),
-                        None => lessons.current = None,
-                    }
-                    let preset_camera = if scene.camera.as_deref() == Some("perspective") {
-                        CameraPreset::Perspective
-                    } else {
-                        CameraPreset::Front
-                    };
-                    state.camera = Camera::preset(preset_camera);
-                    state.framing.request();
-                    Ok(())
-                }) {
+                match Scene::parse(&self.text)
+                    .map_err(|e| e.to_string())
+                    .and_then(|scene| {
+                        let preset = scene.preset().map_err(|e| e.to_string())?;
+                        state.apply(|p| *p = preset)?;
+                        match scene.lesson {
+                            Some(n) => lessons.show(n, state),
+                            None => lessons.current = None,
+                        }
+                        let preset_camera = if scene.camera.as_deref() == Some("perspective") {
+                            CameraPreset::Perspective
+                        } else {
+                            CameraPreset::Front
+                        };
+                        state.camera = Camera::preset(preset_camera);
+                        state.framing.request();
+                        Ok(())
+                    }) {
                     Ok(()) => self.error = None,
                     Err(e) => self.error = Some(e),
                 }
@@ -61,7 +64,7 @@ impl ScenePanel {
         });
         let field = ui.add(
             egui::TextEdit::singleline(&mut self.text)
-                .hint_text("paste a scene here, then Paste scene")
+                .hint_text(tr("scene-hint"))
                 .desired_width(f32::INFINITY),
         );
         field.on_hover_text(
@@ -69,9 +72,9 @@ impl ScenePanel {
         );
         ui.label(
             egui::RichText::new(if current.is_empty() {
-                "now: the default scene (an empty text)".to_string()
+                tr("scene-default")
             } else {
-                format!("now: {current}")
+                tr_args("scene-now", &[("scene", current.clone())])
             })
             .small()
             .weak(),

@@ -1,6 +1,7 @@
 //! The frequency-response panel: a sweep of the multibody model on a background thread, its
 //! points appearing as they are computed, beside the analytic 1-DOF amplitude.
 
+use crate::i18n::{tr, tr_args};
 use std::sync::{Arc, Mutex};
 
 use egui::Ui;
@@ -60,7 +61,7 @@ const TICKS_HZ: [f64; 13] = [
 
 /// A plot whose x axis is log10 f, labelled and gridded in Hz.
 fn hz_axis(plot: egui_plot::Plot<'static>) -> egui_plot::Plot<'static> {
-    plot.x_axis_label("frequency, Hz (logarithmic)")
+    plot.x_axis_label(tr("sweep-axis"))
         .x_grid_spacer(|input| {
             let (lo, hi) = input.bounds;
             TICKS_HZ
@@ -89,19 +90,19 @@ fn regions(p: &mut egui_plot::PlotUi<'_>, f0_hz: f64, current_hz: f64) {
     if f0_hz.is_finite() && f0_hz > 0.0 {
         let (f0, f1) = (f0_hz.log10(), (f0_hz * std::f64::consts::SQRT_2).log10());
         p.span(
-            egui_plot::Span::new("under-critical (r < 1)", -3.0..=f0)
+            egui_plot::Span::new(tr("sweep-under"), -3.0..=f0)
                 .fill(egui::Color32::from_rgba_unmultiplied(80, 160, 255, 18)),
         );
         p.span(
-            egui_plot::Span::new("1 ≤ r < √2: harmonic amplified", f0..=f1)
+            egui_plot::Span::new(tr("sweep-amplified-band"), f0..=f1)
                 .fill(egui::Color32::from_rgba_unmultiplied(255, 170, 60, 24)),
         );
-        p.vline(VLine::new("f0 (operating point)", f0));
+        p.vline(VLine::new(tr("sweep-f0"), f0));
         p.vline(VLine::new("√2·f0", f1));
     }
     if current_hz.is_finite() && current_hz > 0.0 {
         p.vline(
-            VLine::new("this run", current_hz.log10())
+            VLine::new(tr("sweep-this-run"), current_hz.log10())
                 .color(egui::Color32::WHITE)
                 .width(2.0),
         );
@@ -158,46 +159,48 @@ impl SweepPanel {
         height: f32,
     ) -> Option<f64> {
         let running = self.running.lock().map(|r| *r).unwrap_or(false);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.add(
                 egui::DragValue::new(&mut self.from_hz)
                     .range(0.05..=50.0)
                     .speed(0.01)
-                    .prefix("from ")
+                    .prefix(format!("{} ", tr("sweep-from")))
                     .suffix(" Hz"),
             );
             ui.add(
                 egui::DragValue::new(&mut self.to_hz)
                     .range(0.1..=100.0)
                     .speed(0.1)
-                    .prefix("to ")
+                    .prefix(format!("{} ", tr("sweep-to")))
                     .suffix(" Hz"),
             );
             ui.add(
                 egui::DragValue::new(&mut self.points)
                     .range(2..=60)
-                    .prefix("points "),
+                    .prefix(format!("{} ", tr("sweep-points"))),
             );
             if ui
                 .add_enabled(
                     !running && self.to_hz > self.from_hz,
-                    egui::Button::new("Run sweep"),
+                    egui::Button::new(tr("sweep-run")),
                 )
                 .clicked()
             {
                 self.start(preset, ui.ctx().clone());
             }
-            if running && ui.button("Cancel").clicked() {
+            if running && ui.button(tr("sweep-cancel")).clicked() {
                 self.cancel
                     .store(true, std::sync::atomic::Ordering::Relaxed);
             }
         });
         let results = self.results.lock().map(|r| r.clone()).unwrap_or_default();
         if running {
-            ui.label(format!(
-                "simulating… {} of {} frequencies",
-                results.len(),
-                self.points
+            ui.label(tr_args(
+                "sweep-progress",
+                &[
+                    ("done", results.len().to_string()),
+                    ("of", self.points.to_string()),
+                ],
             ));
         }
         let log = |f: f64| f.log10();
@@ -218,11 +221,11 @@ impl SweepPanel {
         let f0 = f0_hz;
         let shown = hz_axis(lab_plot("sweep", height))
             .legend(Legend::default())
-            .y_axis_label("±°")
+            .y_axis_label(tr("sweep-amplitude-axis"))
             .show(ui, |p| {
                 p.points(
                     Points::new(
-                        "simulated amplitude",
+                        tr("sweep-simulated-amplitude"),
                         PlotPoints::from(
                             results
                                 .iter()
@@ -233,7 +236,7 @@ impl SweepPanel {
                     .radius(3.0),
                 );
                 p.line(Line::new(
-                    "analytic 1-DOF",
+                    tr("plot-analytic"),
                     PlotPoints::from(
                         results
                             .iter()
@@ -242,7 +245,7 @@ impl SweepPanel {
                     ),
                 ));
                 p.line(Line::new(
-                    "mean opening",
+                    tr("sweep-mean-opening"),
                     PlotPoints::from(
                         results
                             .iter()
@@ -250,8 +253,8 @@ impl SweepPanel {
                             .collect::<Vec<_>>(),
                     ),
                 ));
-                p.line(bode_line("linear, operating point", &bode_op, 1));
-                p.line(bode_line("linear, start (0 V)", &bode_start, 1));
+                p.line(bode_line(&tr("sweep-linear-operating"), &bode_op, 1));
+                p.line(bode_line(&tr("sweep-linear-start"), &bode_start, 1));
                 regions(p, f0, current_hz);
             });
         self.drawn_points = results
@@ -274,19 +277,15 @@ impl SweepPanel {
                 .map(|(_, f)| f);
         }
         if !results.is_empty() {
-            ui.label(
-                egui::RichText::new("click a simulated point to run that frequency")
-                    .small()
-                    .weak(),
-            );
+            ui.label(egui::RichText::new(tr("sweep-click")).small().weak());
         }
         hz_axis(lab_plot("sweep-phase", 0.6 * height))
             .legend(Legend::default().position(egui_plot::Corner::RightBottom))
-            .y_axis_label("lag °")
+            .y_axis_label(tr("sweep-lag-axis"))
             .show(ui, |p| {
                 p.points(
                     Points::new(
-                        "simulated lag",
+                        tr("sweep-simulated-lag"),
                         PlotPoints::from(
                             results
                                 .iter()
@@ -296,8 +295,8 @@ impl SweepPanel {
                     )
                     .radius(3.0),
                 );
-                p.line(bode_line("linear, operating point", &bode_op, 2));
-                p.line(bode_line("linear, start (0 V)", &bode_start, 2));
+                p.line(bode_line(&tr("sweep-linear-operating"), &bode_op, 2));
+                p.line(bode_line(&tr("sweep-linear-start"), &bode_start, 2));
                 regions(p, f0, current_hz);
             });
         clicked

@@ -3,6 +3,7 @@
 
 use super::panels::slider_keys::keyed_slider;
 use super::{LabApp, recorder, theme};
+use crate::i18n::{num, tr, tr_args};
 use crate::render::{Camera, CameraPreset};
 use crate::view::LayerColoring;
 
@@ -10,47 +11,55 @@ impl LabApp {
     /// The *View* section's controls.
     pub(super) fn view_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
-            ui.label("Look");
+            ui.label(tr("view-look"));
             let before = self.settings.look;
-            ui.selectable_value(&mut self.settings.look, theme::Look::Standard, "standard");
-            ui.selectable_value(&mut self.settings.look, theme::Look::Projector, "projector")
-                .on_hover_text("high contrast, larger type, thicker lines: for a projector");
+            ui.selectable_value(
+                &mut self.settings.look,
+                theme::Look::Standard,
+                tr("view-look-standard"),
+            );
+            ui.selectable_value(
+                &mut self.settings.look,
+                theme::Look::Projector,
+                tr("view-look-projector"),
+            )
+            .on_hover_text(tr("view-look-projector-hover"));
             if self.settings.look != before {
                 theme::apply(ui.ctx(), self.settings.look);
                 self.save_settings();
             }
-            ui.label(format!(
-                "zoom {:.0} % (Ctrl +/−/0)",
-                100.0 * self.settings.zoom
+            ui.label(tr_args(
+                "view-zoom",
+                &[("percent", num(100.0 * f64::from(self.settings.zoom), 0))],
             ));
         });
         ui.horizontal(|ui| {
-            if ui.button("front").clicked() {
+            if ui.button(tr("view-front")).clicked() {
                 self.state.camera = Camera::preset(CameraPreset::Front);
                 self.state.framing.request();
             }
-            if ui.button("perspective").clicked() {
+            if ui.button(tr("view-perspective")).clicked() {
                 self.state.camera = Camera::preset(CameraPreset::Perspective);
                 self.state.framing.request();
             }
         });
         ui.horizontal(|ui| {
-            ui.label("Record");
+            ui.label(tr("view-record"));
             ui.selectable_value(
                 &mut self.clip_source,
                 recorder::ClipSource::View,
-                "3D view + HUD",
+                tr("view-record-view"),
             )
-            .on_hover_text("the 3D view with its HUD line, rendered for the clip");
+            .on_hover_text(tr("view-record-view-hover"));
             ui.selectable_value(
                 &mut self.clip_source,
                 recorder::ClipSource::Window,
-                "whole window",
+                tr("view-record-window"),
             )
-            .on_hover_text("the window as drawn: panels, plots and the 3D view");
+            .on_hover_text(tr("view-record-window-hover"));
         });
         ui.horizontal(|ui| {
-            ui.label("clip file");
+            ui.label(tr("view-clip-file"));
             ui.add(
                 egui::TextEdit::singleline(&mut self.clip_path)
                     .hint_text("acmlab-clip-….mp4 / .gif")
@@ -58,20 +67,32 @@ impl LabApp {
             );
         });
         let o = &mut self.state.overlays;
-        ui.checkbox(&mut o.springs, "springs (coloured by load)");
-        ui.checkbox(&mut o.trace, "flap trace");
+        ui.checkbox(&mut o.springs, tr("view-springs"));
+        ui.checkbox(&mut o.trace, tr("view-trace"));
         ui.horizontal(|ui| {
-            ui.label("MFC colour");
-            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Material, "material");
-            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Voltage, "voltage");
-            ui.selectable_value(&mut o.layer_coloring, LayerColoring::Strain, "strain");
+            ui.label(tr("view-mfc-colour"));
+            ui.selectable_value(
+                &mut o.layer_coloring,
+                LayerColoring::Material,
+                tr("view-colour-material"),
+            );
+            ui.selectable_value(
+                &mut o.layer_coloring,
+                LayerColoring::Voltage,
+                tr("view-colour-voltage"),
+            );
+            ui.selectable_value(
+                &mut o.layer_coloring,
+                LayerColoring::Strain,
+                tr("view-colour-strain"),
+            );
         });
         keyed_slider(
             ui,
             &mut o.exaggeration,
             1.0..=2000.0,
             true,
-            "x4 exaggeration",
+            tr("view-exaggeration"),
             "",
             |s| s,
         );
@@ -80,7 +101,7 @@ impl LabApp {
             &mut self.state.analytic_damping_share,
             0.0..=1.0,
             false,
-            "analytic: damping share σ",
+            tr("view-damping-share"),
             "",
             |s| s,
         );
@@ -91,7 +112,10 @@ impl LabApp {
         if let Some(path) = &self.settings_path
             && let Err(e) = self.settings.save(path)
         {
-            self.state.message = Some((format!("the window's settings: {e}"), true));
+            self.state.message = Some((
+                tr_args("view-settings-error", &[("reason", e.to_string())]),
+                true,
+            ));
         }
     }
 

@@ -2,7 +2,7 @@
 use egui::{RichText, Ui};
 
 use super::super::state::LabState;
-use super::params_table::advanced_params;
+use super::params_table::{advanced_params, group_label, param_label};
 use super::slider_keys::keyed_slider;
 use super::vector_params::vector_params_ui;
 use super::widgets::{number_field, report};
@@ -45,14 +45,15 @@ pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
         .default_open(s.advanced_open)
         .show(ui, |ui| {
             for (group, params) in advanced_params() {
-                ui.label(RichText::new(group).strong());
+                ui.label(RichText::new(group_label(group)).strong());
                 egui::Grid::new(group)
                     .num_columns(2)
                     .striped(true)
                     .show(ui, |ui| {
                         for p in params {
                             let v = (p.get)(&s.preset);
-                            ui.horizontal(|ui| number_field(ui, s, p.key, p.label, v, p.set));
+                            let label = param_label(&p);
+                            ui.horizontal(|ui| number_field(ui, s, p.key, &label, v, p.set));
                             ui.label(p.unit);
                             ui.end_row();
                         }

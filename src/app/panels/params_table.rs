@@ -77,3 +77,17 @@ pub fn advanced_params() -> Vec<(&'static str, Vec<Param>)> {
         ),
     ]
 }
+
+/// A parameter's label in the current language (`param-` and its key, dots and underscores as
+/// dashes, in `assets/i18n`).
+pub fn param_label(p: &Param) -> String {
+    crate::i18n::tr(&format!("param-{}", p.key.replace(['.', '_'], "-")))
+}
+
+/// A group's name in the current language.
+pub fn group_label(group: &str) -> String {
+    crate::i18n::tr(&format!(
+        "param-group-{}",
+        group.to_lowercase().replace(' ', "-")
+    ))
+}
