@@ -395,3 +395,52 @@ fit-std = Std.-Abw.
 fit-summary = RMS { $rms }° (Start { $start }°), { $runs } Läufe, { $seconds } s
 fit-applied = Anpassung übernommen (RMS { $rms }°)
 sweep-amplified-band = 1 ≤ r < √2: Harmonische verstärkt
+
+## Leistung und Meldungen
+perf-rate = { $fps } Bilder/s, ein Bild alle { $ms } ms
+perf-floor = leeres Fenster auf dieser Maschine, gleicher Lauf: { $floor } Bilder/s (das Labor: { $ratio } ×)
+perf-renders-on = rendert auf { $adapter }
+perf-software = Ein Software-Rasterisierer: die CPU schattiert jedes Pixel, daher wächst „rasterisieren + anzeigen“ mit der Fenstergröße und mit dem Gezeichneten (Diagramme, offene Abschnitte). Ein kleineres Fenster oder geschlossene Abschnitte machen es schneller; pausiert zeichnet das Fenster nichts.
+budget-simulation = Simulation lesen
+budget-panels = Bereiche
+budget-plots = Diagramme
+budget-egui = egui zeichnen
+budget-present = rasterisieren + anzeigen
+state-loaded = { $path } geladen
+state-no-file = keine Datei gewählt (falls kein Dialog erschien: den Pfad tippen oder die Datei hineinziehen)
+state-measurement = Messung { $path } ({ $samples } Werte)
+state-saved = { $path } gespeichert
+record-no-renderer = kein wgpu-Renderer zum Aufnehmen
+recording-to = Aufnahme nach { $path }
+screenshot-saved = Bildschirmfoto gespeichert in { $path }
+screenshot-failed = Bildschirmfoto fehlgeschlagen: { $reason }
+guide-wrote = { $path } geschrieben
+compare-no-run = keine Simulation läuft
+compare-wait-current = warten, bis der aktuelle Lauf fertig ist
+compare-too-short = der Lauf ist zu kurz für eine Zusammenfassung
+dialog-load-preset = Eine Voreinstellung laden
+dialog-save-preset = Die Voreinstellung speichern
+dialog-import = Einen gemessenen Klappenwinkel importieren
+dialog-unavailable = hier gibt es keine Dateiauswahl des Systems (kein Desktop-Portal auf einer D-Bus-Sitzung, kein zenity): den Pfad tippen oder die Datei auf das Fenster ziehen
+meter-measuring = ζ_num: wird gemessen …
+meter-error = ζ_num: { $reason }
+meter = numerische Dämpfung der Klappen-Eigenform: ζ_num { $numerical } von ζ { $zeta } ({ $share } %), { $method }
+meter-map = aus der Ein-Schritt-Abbildung des Verfahrens bei dt = { $dt } s ({ $at-step }) gegen den kontinuierlichen Pol ({ $reference }), linearisiert bei 0 V
+meter-decay = bestimmt aus einem freien Abklingen bei dt = { $dt } s ({ $at-step }) und bei dt = { $reference-dt } s ({ $reference })
+status-step-chosen = die Schrittweite ist für { $tolerance }° RMS des Klappenwinkels gewählt (simulation.tolerance_deg); die Schätzung vergleicht den Lauf mit einem Begleitlauf bei doppelter Schrittweite
+status-step-fixed = die Voreinstellung legt die Schrittweite fest (simulation.time_step_s); die Schätzung vergleicht den Lauf mit einem Begleitlauf bei doppelter Schrittweite
+hud-ghost = Schatten B: { $run }   φ = { $angle }°
+modes-flap-column = Klappe
+hysteresis-loop = Schleife
+hysteresis-point-now = jetzt
+
+## Die Vektoren des Abschnitts Erweitert
+vector-no-length = mindestens eine Elementlänge in mm angeben
+vector-elements = Aktorelemente, von der Einspannung bis zum Stift
+vector-lengths = Längen L_j (mm)
+vector-mfc-on = MFC auf Element
+vector-clamps = Einspannungen (Seitenansicht, Ursprung im Klappenlager B0)
+vector-a0-x = A0 x (mm)
+vector-a0-y = A0 y (mm)
+vector-b-x = B x auf der Klappe (mm)
+vector-b-y = B y auf der Klappe (mm)

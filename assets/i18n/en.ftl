@@ -394,3 +394,52 @@ fit-std = std
 fit-summary = RMS { $rms }° (start { $start }°), { $runs } runs, { $seconds } s
 fit-applied = applied the fit (RMS { $rms }°)
 sweep-amplified-band = 1 ≤ r < √2: harmonic amplified
+
+## Performance and messages
+perf-rate = { $fps } frames/s, a frame every { $ms } ms
+perf-floor = empty window on this machine, same run: { $floor } frames/s (the lab: { $ratio } ×)
+perf-renders-on = renders on { $adapter }
+perf-software = A software rasteriser: the CPU shades every pixel, so "rasterise + present" grows with the window's size and with what is drawn (plots, open sections). A smaller window or closed sections make it faster; paused, the window draws nothing.
+budget-simulation = simulation read
+budget-panels = panels
+budget-plots = plots
+budget-egui = egui paint
+budget-present = rasterise + present
+state-loaded = loaded { $path }
+state-no-file = no file chosen (if no dialog appeared, type the path or drop the file)
+state-measurement = measurement { $path } ({ $samples } samples)
+state-saved = saved { $path }
+record-no-renderer = no wgpu renderer to record
+recording-to = recording to { $path }
+screenshot-saved = screenshot saved to { $path }
+screenshot-failed = screenshot failed: { $reason }
+guide-wrote = wrote { $path }
+compare-no-run = no simulation is running
+compare-wait-current = wait until the current run is complete
+compare-too-short = the run is too short to summarise
+dialog-load-preset = Load a preset
+dialog-save-preset = Save the preset
+dialog-import = Import a measured flap angle
+dialog-unavailable = no native file dialog here (no desktop portal on a D-Bus session, no zenity): type the path or drop the file onto the window
+meter-measuring = ζ_num: measuring…
+meter-error = ζ_num: { $reason }
+meter = numerical damping of the flap mode: ζ_num { $numerical } of ζ { $zeta } ({ $share } %), { $method }
+meter-map = from the scheme's one-step map at dt = { $dt } s ({ $at-step }) against the continuous pole ({ $reference }), linearised at 0 V
+meter-decay = identified from a free decay at dt = { $dt } s ({ $at-step }) and at dt = { $reference-dt } s ({ $reference })
+status-step-chosen = the step is chosen for { $tolerance }° RMS of the flap angle (simulation.tolerance_deg); the estimate compares the run with a companion at twice the step
+status-step-fixed = the preset fixes the step (simulation.time_step_s); the estimate compares the run with a companion at twice the step
+hud-ghost = ghost B: { $run }   φ = { $angle }°
+modes-flap-column = flap
+hysteresis-loop = loop
+hysteresis-point-now = now
+
+## The Advanced section's vectors
+vector-no-length = give at least one element length in mm
+vector-elements = Actuator elements, from the clamp to the pin
+vector-lengths = lengths L_j (mm)
+vector-mfc-on = MFC on element
+vector-clamps = Clamps (side view, origin at the flap bearing B0)
+vector-a0-x = A0 x (mm)
+vector-a0-y = A0 y (mm)
+vector-b-x = B x on the flap (mm)
+vector-b-y = B y on the flap (mm)

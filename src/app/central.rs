@@ -7,7 +7,7 @@ use super::recorder::{ClipFormat, ClipSource, Recorder};
 use super::run_view::{RunView, nearest_snapshot};
 use super::worker::PlotRow;
 use super::{LabApp, MainView};
-use crate::i18n::{num, tr, tr_args};
+use crate::i18n::{num, signed_num, tr, tr_args};
 use crate::render::Scene;
 use crate::sim::Snapshot;
 use crate::view::{Overlays, build_scene, ghost};
@@ -42,10 +42,12 @@ impl LabApp {
                 ..self.state.overlays
             };
             let b_scene = build_scene(&b.preset, &b.layout, b_snap, &[], &plain);
-            scene.hud.push(format!(
-                "ghost B: {}   φ = {:+.2}°",
-                b.label(),
-                b_snap.flap_angle_rad.to_degrees()
+            scene.hud.push(tr_args(
+                "hud-ghost",
+                &[
+                    ("run", b.label()),
+                    ("angle", signed_num(b_snap.flap_angle_rad.to_degrees(), 2)),
+                ],
             ));
             scene.instances.extend(ghost(b_scene));
         }
@@ -181,7 +183,7 @@ impl LabApp {
     /// status bar says why not, if it cannot.
     pub(super) fn start_recording(&mut self, path: &std::path::Path) {
         let Some(v) = &self.viewport else {
-            self.state.message = Some(("no wgpu renderer to record".into(), true));
+            self.state.message = Some((tr("record-no-renderer"), true));
             return;
         };
         let px = match self.clip_source {
@@ -191,7 +193,10 @@ impl LabApp {
         let t = self.state.playback.time_s;
         match Recorder::start_of(self.clip_source, v.shared_gpu(), path, px, t) {
             Ok(rec) => {
-                self.state.message = Some((format!("recording to {}", path.display()), false));
+                self.state.message = Some((
+                    tr_args("recording-to", &[("path", path.display().to_string())]),
+                    false,
+                ));
                 self.recorder = Some(rec);
             }
             Err(e) => self.state.message = Some((e, true)),

@@ -30,13 +30,10 @@ pub struct PinnedRun {
 impl PinnedRun {
     /// The current run of `state`, once it is complete; else why it cannot be pinned yet.
     pub fn take(state: &LabState) -> Result<Self, String> {
-        let worker = state
-            .worker
-            .as_ref()
-            .ok_or("no simulation is running".to_string())?;
+        let worker = state.worker.as_ref().ok_or(tr("compare-no-run"))?;
         let record = worker.record.lock().unwrap_or_else(|p| p.into_inner());
         if record.preset.as_deref() != Some(&state.preset) || !record.done {
-            return Err("wait until the current run is complete".into());
+            return Err(tr("compare-wait-current"));
         }
         Ok(Self {
             preset: state.preset.clone(),
@@ -73,7 +70,7 @@ pub fn settings_label(p: &Preset) -> String {
 
 fn analyse(preset: &Preset, rows: &[PlotRow]) -> Result<LessonRun, String> {
     if rows.len() < 10 {
-        return Err("the run is too short to summarise".into());
+        return Err(tr("compare-too-short"));
     }
     let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
     let y: Vec<f64> = rows.iter().map(|r| r.flap_deg).collect();

@@ -3,6 +3,7 @@
 //! (no desktop session, as under Xvfb) the buttons say so, and the path field and
 //! drag-and-drop remain the way in.
 
+use crate::i18n::tr;
 use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
@@ -31,8 +32,10 @@ pub fn native_dialog_available() -> bool {
     session_bus || zenity
 }
 
-/// Why the dialog buttons are disabled, for their hover text.
-pub const UNAVAILABLE: &str = "no native file dialog here (no desktop portal on a D-Bus session, no zenity): type the path or drop the file onto the window";
+/// Why the dialog buttons are disabled, for their hover text (the current language).
+pub fn unavailable() -> String {
+    tr("dialog-unavailable")
+}
 
 impl FileDialogs {
     /// Whether a dialog is open.
@@ -67,16 +70,16 @@ impl FileDialogs {
             let dialog = rfd::FileDialog::new().set_directory(&folder);
             let chosen = match purpose {
                 DialogPurpose::LoadPreset => dialog
-                    .set_title("Load a preset")
+                    .set_title(tr("dialog-load-preset"))
                     .add_filter("acmlab preset", &["toml"])
                     .pick_file(),
                 DialogPurpose::SavePreset => dialog
-                    .set_title("Save the preset")
+                    .set_title(tr("dialog-save-preset"))
                     .add_filter("acmlab preset", &["toml"])
                     .set_file_name(name)
                     .save_file(),
                 DialogPurpose::ImportMeasured => dialog
-                    .set_title("Import a measured flap angle")
+                    .set_title(tr("dialog-import"))
                     .add_filter("CSV", &["csv", "txt"])
                     .pick_file(),
             };

@@ -45,15 +45,15 @@ impl FrameBudget {
         (self.frame_ms - self.ui_ms() - self.egui_paint_ms()).max(0.0)
     }
 
-    /// The parts as (name, ms), in frame order.
+    /// The parts as (message ID of the name, ms), in frame order.
     pub fn parts(&self) -> [(&'static str, f64); 6] {
         [
-            ("simulation read", self.simulation_ms),
-            ("panels", self.panels_ms),
-            ("plots", self.plots_ms),
-            ("3D view", self.view_ms),
-            ("egui paint", self.egui_paint_ms()),
-            ("rasterise + present", self.present_ms()),
+            ("budget-simulation", self.simulation_ms),
+            ("budget-panels", self.panels_ms),
+            ("budget-plots", self.plots_ms),
+            ("tab-3d-view", self.view_ms),
+            ("budget-egui", self.egui_paint_ms()),
+            ("budget-present", self.present_ms()),
         ]
     }
 
@@ -62,7 +62,7 @@ impl FrameBudget {
         let parts: Vec<String> = self
             .parts()
             .iter()
-            .map(|(name, ms)| format!("{name} {ms:.1}"))
+            .map(|(name, ms)| format!("{} {ms:.1}", crate::i18n::tr(name)))
             .collect();
         format!("frame {:.1} ms = {}", self.frame_ms, parts.join(" + "))
     }

@@ -3,6 +3,7 @@
 
 use super::screenshot::save_screenshot;
 use super::{ExitScreenshot, LabApp};
+use crate::i18n::tr_args;
 
 impl LabApp {
     /// Files dropped onto the window, the answer of a file dialog, finished screenshots, Ctrl+P.
@@ -47,8 +48,14 @@ impl LabApp {
                 continue;
             }
             self.state.message = Some(match save_screenshot(&shot, None) {
-                Ok(name) => (format!("screenshot saved to {name}"), false),
-                Err(e) => (format!("screenshot failed: {e}"), true),
+                Ok(name) => (
+                    tr_args("screenshot-saved", &[("path", name.to_string())]),
+                    false,
+                ),
+                Err(e) => (
+                    tr_args("screenshot-failed", &[("reason", e.to_string())]),
+                    true,
+                ),
             });
         }
         if ctrl_p {

@@ -97,9 +97,15 @@ pub fn hysteresis_ui(ui: &mut Ui, s: &mut LabState, rows: &[PlotRow], time_s: f6
         .x_axis_label(tr("hysteresis-voltage-axis"))
         .y_axis_label(tr("hysteresis-stroke-axis"))
         .show(ui, |p| {
-            p.line(Line::new("loop", PlotPoints::from(loop_points)));
+            p.line(Line::new(
+                tr("hysteresis-loop"),
+                PlotPoints::from(loop_points),
+            ));
             if let Some(now) = now {
-                p.points(Points::new("now", PlotPoints::from(vec![now])).radius(5.0));
+                p.points(
+                    Points::new(tr("hysteresis-point-now"), PlotPoints::from(vec![now]))
+                        .radius(5.0),
+                );
             }
         });
     if let Some(r) = shown.last() {

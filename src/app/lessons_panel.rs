@@ -190,7 +190,10 @@ impl LessonsPanel {
                                 .map_err(|e| e.to_string())?;
                             file.write_all_and_commit(text.as_bytes())
                                 .map_err(|e| e.to_string())?;
-                            Ok(format!("wrote {}", path.display()))
+                            Ok(tr_args(
+                                "guide-wrote",
+                                &[("path", path.display().to_string())],
+                            ))
                         });
                     let _ = tx.send(result);
                     repaint.request_repaint();

@@ -113,7 +113,7 @@ impl ModesPanel {
                     ],
                 ));
                 egui::Grid::new("modes").striped(true).show(ui, |ui| {
-                    for h in ["#", "f_n Hz", "f_d Hz", "ζ", "flap"] {
+                    for h in ["#", "f_n Hz", "f_d Hz", "ζ", &tr("modes-flap-column")] {
                         ui.label(RichText::new(h).strong());
                     }
                     ui.end_row();

@@ -1,6 +1,7 @@
 //! The lab's state behind the window, independent of drawing: the applied preset, typed-in
 //! values with their errors, playback, camera, overlays and the simulation worker.
 
+use crate::i18n::{tr, tr_args};
 use std::collections::BTreeMap;
 
 use super::file_dialog::{DialogPurpose, FileDialogs};
@@ -179,7 +180,10 @@ impl LabState {
                 self.preset = p;
                 self.entries.clear();
                 self.restart();
-                self.message = Some((format!("loaded {}", path.display()), false));
+                self.message = Some((
+                    tr_args("state-loaded", &[("path", path.display().to_string())]),
+                    false,
+                ));
             }
             Err(e) => self.message = Some((e.lines().join("; "), true)),
         }
@@ -191,10 +195,7 @@ impl LabState {
             return;
         };
         let Some(path) = path else {
-            self.message = Some((
-                "no file chosen (if no dialog appeared, type the path or drop the file)".into(),
-                false,
-            ));
+            self.message = Some((tr("state-no-file"), false));
             return;
         };
         match purpose {
@@ -218,7 +219,13 @@ impl LabState {
         match crate::analysis::measured::load_measured(path) {
             Ok(m) => {
                 self.message = Some((
-                    format!("measurement {} ({} samples)", path.display(), m.t_s.len()),
+                    tr_args(
+                        "state-measurement",
+                        &[
+                            ("path", path.display().to_string()),
+                            ("samples", m.t_s.len().to_string()),
+                        ],
+                    ),
                     false,
                 ));
                 self.measured = Some((path.display().to_string(), m));
@@ -232,7 +239,10 @@ impl LabState {
         let result = crate::io::AtomicFile::create(path)
             .and_then(|f| f.write_all_and_commit(self.preset.to_toml_string().as_bytes()));
         self.message = Some(match result {
-            Ok(()) => (format!("saved {}", path.display()), false),
+            Ok(()) => (
+                tr_args("state-saved", &[("path", path.display().to_string())]),
+                false,
+            ),
             Err(e) => (e.to_string(), true),
         });
     }

@@ -7,48 +7,49 @@ use super::LabApp;
 use super::run_view::RunView;
 use super::side_panels::clear_frame;
 use super::viewport::Viewport;
-use crate::i18n::{num, shortest, tr, tr_args};
+use crate::i18n::{num, shortest, signed_num, tr, tr_args};
 
 impl LabApp {
     /// The "Performance" section: where a frame's time goes, and why on a software rasteriser.
     pub(super) fn performance_ui(&self, ui: &mut egui::Ui) {
         let b = &self.budget;
-        ui.label(format!(
-            "{:.0} frames/s, a frame every {:.1} ms",
-            self.frame_rate.recent, b.frame_ms
+        ui.label(tr_args(
+            "perf-rate",
+            &[
+                ("fps", num(self.frame_rate.recent, 0)),
+                ("ms", num(b.frame_ms, 1)),
+            ],
         ));
         egui::Grid::new("frame budget")
             .num_columns(3)
             .show(ui, |ui| {
                 for (name, ms) in b.parts() {
-                    ui.label(name);
-                    ui.label(format!("{ms:.1} ms"));
-                    ui.label(format!("{:.0} %", 100.0 * ms / b.frame_ms.max(1e-9)));
+                    ui.label(tr(name));
+                    ui.label(format!("{} ms", num(ms, 1)));
+                    ui.label(format!("{} %", num(100.0 * ms / b.frame_ms.max(1e-9), 0)));
                     ui.end_row();
                 }
             });
         if let Some(floor) = self.frame_rate.floor_fps() {
-            ui.label(format!(
-                "empty window on this machine, same run: {floor:.0} frames/s (the lab: {:.2} ×)",
-                self.frame_rate.lab_mean_fps() / floor.max(1e-9)
+            ui.label(tr_args(
+                "perf-floor",
+                &[
+                    ("floor", num(floor, 0)),
+                    (
+                        "ratio",
+                        num(self.frame_rate.lab_mean_fps() / floor.max(1e-9), 2),
+                    ),
+                ],
             ));
         }
         let software = self.viewport.as_ref().is_some_and(Viewport::is_software);
         let adapter = self
             .viewport
             .as_ref()
-            .map_or("no GPU".to_string(), |v| v.adapter_name());
-        ui.label(format!("renders on {adapter}"));
+            .map_or(tr("no-gpu"), |v| v.adapter_name());
+        ui.label(tr_args("perf-renders-on", &[("adapter", adapter)]));
         if software {
-            ui.label(
-                RichText::new(
-                    "A software rasteriser: the CPU shades every pixel, so \"rasterise + present\" \
-                     grows with the window's size and with what is drawn (plots, open sections). A \
-                     smaller window or closed sections make it faster; paused, the window draws \
-                     nothing.",
-                )
-                .small(),
-            );
+            ui.label(RichText::new(tr("perf-software")).small());
         }
     }
 
@@ -57,91 +58,110 @@ impl LabApp {
         egui::Panel::bottom("status")
             .frame(clear_frame(ui.style()))
             .show(ui, |ui| {
-            super::side_panels::name_pane(ui, &tr("region-status"));
-            // Wrapped, not cut, in a narrow window.
-            ui.horizontal_wrapped(|ui| {
-                ui.label(tr_args(
-                    "status-time",
-                    &[
-                        ("time", num(self.state.playback.time_s, 3)),
-                        ("simulated", num(run.available_s, 2)),
-                    ],
-                ));
-                ui.separator();
-                ui.label(tr_args(
-                    "status-real-time",
-                    &[("factor", num(run.real_time_factor, 0))],
-                ));
-                ui.separator();
-                ui.label(tr_args(
-                    "status-frames",
-                    &[("fps", num(self.frame_rate.recent, 0))],
-                ));
-                ui.separator();
-                ui.label(tr_args(
-                    "status-restart",
-                    &[("ms", num(run.latency_s * 1e3, 0))],
-                ));
-                ui.separator();
-                match &self.viewport {
-                    Some(v) => {
-                        ui.label(v.adapter_short_name())
-                            .on_hover_text(v.adapter_name());
-                    }
-                    None => {
-                        ui.label(tr("no-gpu"));
-                    }
-                }
-                ui.separator();
-                // The step and the run's own error estimate; the numerical-damping meter of the
-                // flap mode is in its tooltip.
-                let meter = match self.damping_meter.reading(&self.state.preset, ctx) {
-                    None => "ζ_num: measuring…".to_string(),
-                    Some(Err(e)) => format!("ζ_num: {e}"),
-                    Some(Ok(m)) => format!(
-                        "numerical damping of the flap mode: ζ_num {:+.1e} of ζ {:.3} ({:+.1} %), {}",
-                        m.numerical(),
-                        m.zeta_reference,
-                        100.0 * m.share(),
-                        match m.method {
-                            crate::sim::numerical_damping::MeterMethod::DiscreteMap => format!(
-                                "from the scheme's one-step map at dt = {} s ({:.5}) against the continuous pole ({:.5}), linearised at 0 V",
-                                m.time_step_s, m.zeta_at_step, m.zeta_reference
-                            ),
-                            crate::sim::numerical_damping::MeterMethod::FreeDecay => format!(
-                                "identified from a free decay at dt = {} s ({:.5}) and at dt = {} s ({:.5})",
-                                m.time_step_s, m.zeta_at_step, m.reference_step_s, m.zeta_reference
-                            ),
+                super::side_panels::name_pane(ui, &tr("region-status"));
+                // Wrapped, not cut, in a narrow window.
+                ui.horizontal_wrapped(|ui| {
+                    ui.label(tr_args(
+                        "status-time",
+                        &[
+                            ("time", num(self.state.playback.time_s, 3)),
+                            ("simulated", num(run.available_s, 2)),
+                        ],
+                    ));
+                    ui.separator();
+                    ui.label(tr_args(
+                        "status-real-time",
+                        &[("factor", num(run.real_time_factor, 0))],
+                    ));
+                    ui.separator();
+                    ui.label(tr_args(
+                        "status-frames",
+                        &[("fps", num(self.frame_rate.recent, 0))],
+                    ));
+                    ui.separator();
+                    ui.label(tr_args(
+                        "status-restart",
+                        &[("ms", num(run.latency_s * 1e3, 0))],
+                    ));
+                    ui.separator();
+                    match &self.viewport {
+                        Some(v) => {
+                            ui.label(v.adapter_short_name())
+                                .on_hover_text(v.adapter_name());
                         }
-                    ),
-                };
-                let (text, over) = accuracy_text(run);
-                let hover = format!(
-                    "{}\n{meter}",
-                    match run.tolerance_deg {
-                        Some(t) => format!("the step is chosen for {t}° RMS of the flap angle (simulation.tolerance_deg); the estimate compares the run with a companion at twice the step"),
-                        None => "the preset fixes the step (simulation.time_step_s); the estimate compares the run with a companion at twice the step".to_string(),
+                        None => {
+                            ui.label(tr("no-gpu"));
+                        }
                     }
-                );
-                if over {
-                    ui.label(RichText::new(text).color(Color32::YELLOW)).on_hover_text(hover);
-                } else {
-                    ui.label(text).on_hover_text(hover);
-                }
-                if let Some(e) = &run.error {
                     ui.separator();
-                    ui.label(RichText::new(e).color(Color32::from_rgb(240, 90, 80)));
-                }
-                if let Some((m, is_err)) = &self.state.message {
-                    ui.separator();
-                    ui.label(RichText::new(m).color(if *is_err {
-                        Color32::from_rgb(240, 90, 80)
+                    // The step and the run's own error estimate; the numerical-damping meter of the
+                    // flap mode is in its tooltip.
+                    let meter = match self.damping_meter.reading(&self.state.preset, ctx) {
+                        None => tr("meter-measuring"),
+                        Some(Err(e)) => tr_args("meter-error", &[("reason", e.to_string())]),
+                        Some(Ok(m)) => tr_args(
+                            "meter",
+                            &[
+                                ("numerical", format!("{:+.1e}", m.numerical())),
+                                ("zeta", num(m.zeta_reference, 3)),
+                                ("share", signed_num(100.0 * m.share(), 1)),
+                                (
+                                    "method",
+                                    match m.method {
+                                        crate::sim::numerical_damping::MeterMethod::DiscreteMap => {
+                                            tr_args(
+                                                "meter-map",
+                                                &[
+                                                    ("dt", shortest(m.time_step_s)),
+                                                    ("at-step", num(m.zeta_at_step, 5)),
+                                                    ("reference", num(m.zeta_reference, 5)),
+                                                ],
+                                            )
+                                        }
+                                        crate::sim::numerical_damping::MeterMethod::FreeDecay => {
+                                            tr_args(
+                                                "meter-decay",
+                                                &[
+                                                    ("dt", shortest(m.time_step_s)),
+                                                    ("at-step", num(m.zeta_at_step, 5)),
+                                                    ("reference-dt", shortest(m.reference_step_s)),
+                                                    ("reference", num(m.zeta_reference, 5)),
+                                                ],
+                                            )
+                                        }
+                                    },
+                                ),
+                            ],
+                        ),
+                    };
+                    let (text, over) = accuracy_text(run);
+                    let hover = format!(
+                        "{}\n{meter}",
+                        match run.tolerance_deg {
+                            Some(t) => tr_args("status-step-chosen", &[("tolerance", shortest(t))]),
+                            None => tr("status-step-fixed"),
+                        }
+                    );
+                    if over {
+                        ui.label(RichText::new(text).color(Color32::YELLOW))
+                            .on_hover_text(hover);
                     } else {
-                        Color32::LIGHT_GREEN
-                    }));
-                }
+                        ui.label(text).on_hover_text(hover);
+                    }
+                    if let Some(e) = &run.error {
+                        ui.separator();
+                        ui.label(RichText::new(e).color(Color32::from_rgb(240, 90, 80)));
+                    }
+                    if let Some((m, is_err)) = &self.state.message {
+                        ui.separator();
+                        ui.label(RichText::new(m).color(if *is_err {
+                            Color32::from_rgb(240, 90, 80)
+                        } else {
+                            Color32::LIGHT_GREEN
+                        }));
+                    }
+                });
             });
-        });
     }
 }
 

@@ -160,20 +160,20 @@ impl SweepPanel {
     ) -> Option<f64> {
         let running = self.running.lock().map(|r| *r).unwrap_or(false);
         ui.horizontal_wrapped(|ui| {
-            ui.add(
+            ui.add(crate::app::panels::slider_keys::localized_drag(
                 egui::DragValue::new(&mut self.from_hz)
                     .range(0.05..=50.0)
                     .speed(0.01)
                     .prefix(format!("{} ", tr("sweep-from")))
                     .suffix(" Hz"),
-            );
-            ui.add(
+            ));
+            ui.add(crate::app::panels::slider_keys::localized_drag(
                 egui::DragValue::new(&mut self.to_hz)
                     .range(0.1..=100.0)
                     .speed(0.1)
                     .prefix(format!("{} ", tr("sweep-to")))
                     .suffix(" Hz"),
-            );
+            ));
             ui.add(
                 egui::DragValue::new(&mut self.points)
                     .range(2..=60)

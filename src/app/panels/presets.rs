@@ -1,7 +1,7 @@
 //! The presets panel: the paper's five cases and loading/saving a preset file.
 use egui::{RichText, Ui};
 
-use super::super::file_dialog::{DialogPurpose, UNAVAILABLE, native_dialog_available};
+use super::super::file_dialog::{DialogPurpose, native_dialog_available, unavailable};
 use super::super::state::{LabState, PAPER_FREQUENCIES_HZ};
 use crate::i18n::{shortest, tr};
 
@@ -13,7 +13,7 @@ pub fn dialog_button(ui: &mut Ui, s: &LabState, text: &str) -> egui::Response {
     if available {
         button.on_hover_text(tr("presets-native-dialog"))
     } else {
-        button.on_disabled_hover_text(UNAVAILABLE)
+        button.on_disabled_hover_text(unavailable())
     }
 }
 

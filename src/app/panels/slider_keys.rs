@@ -70,6 +70,17 @@ pub fn localized(slider: Slider<'_>) -> Slider<'_> {
         .custom_parser(|text| text.trim().replace(',', ".").parse().ok())
 }
 
+/// A number field showing and taking its number with the language's decimal mark.
+pub fn localized_drag(drag: egui::DragValue<'_>) -> egui::DragValue<'_> {
+    if !crate::i18n::language().decimal_comma() {
+        return drag;
+    }
+    drag.custom_formatter(|v, decimals| {
+        egui::emath::format_with_decimals_in_range(v, decimals).replace('.', ",")
+    })
+    .custom_parser(|text| text.trim().replace(',', ".").parse().ok())
+}
+
 /// The narrowest rail a slider keeps, points.
 pub const MIN_RAIL_PT: f32 = 40.0;
 

@@ -2,6 +2,7 @@
 //! an MFC layer, and the two clamp positions — validated with the whole preset like the
 //! scalars, the reason shown beside the field when a value is refused.
 
+use crate::i18n::tr;
 use egui::{Color32, RichText, Ui};
 
 use super::super::state::LabState;
@@ -33,7 +34,7 @@ pub fn parse_lengths_mm(text: &str) -> Result<Vec<f64>, String> {
         out.push(v * 1e-3);
     }
     if out.is_empty() {
-        return Err("give at least one element length in mm".into());
+        return Err(tr("vector-no-length"));
     }
     Ok(out)
 }
@@ -56,7 +57,7 @@ fn error_label(ui: &mut Ui, s: &LabState, key: &str) {
     }
 }
 
-/// A clamp coordinate: (preset key, label, value m, setter taking mm).
+/// A clamp coordinate: (preset key, message ID of its label, value m, setter taking mm).
 type ClampField = (
     &'static str,
     &'static str,
@@ -66,10 +67,10 @@ type ClampField = (
 
 /// The element lengths (mm, a list), the active flags (one checkbox per element) and the clamps.
 pub fn vector_params_ui(ui: &mut Ui, s: &mut LabState) {
-    ui.label(RichText::new("Actuator elements, from the clamp to the pin").strong());
+    ui.label(RichText::new(tr("vector-elements")).strong());
     let lengths = s.preset.actuator.element_lengths_m.clone();
     ui.horizontal(|ui| {
-        let label = ui.label("lengths L_j (mm)");
+        let label = ui.label(tr("vector-lengths"));
         let id = ui.scope_id().with(LENGTHS_KEY);
         let entry = s
             .entries
@@ -101,7 +102,7 @@ pub fn vector_params_ui(ui: &mut Ui, s: &mut LabState) {
     });
     error_label(ui, s, LENGTHS_KEY);
     ui.horizontal_wrapped(|ui| {
-        ui.label("MFC on element");
+        ui.label(tr("vector-mfc-on"));
         let active = s.preset.actuator.element_active.clone();
         for (j, &on) in active.iter().enumerate() {
             let mut flag = on;
@@ -112,37 +113,38 @@ pub fn vector_params_ui(ui: &mut Ui, s: &mut LabState) {
         }
     });
     error_label(ui, s, ACTIVE_KEY);
-    ui.label(RichText::new("Clamps (side view, origin at the flap bearing B0)").strong());
+    ui.label(RichText::new(tr("vector-clamps")).strong());
     egui::Grid::new("clamps").num_columns(2).show(ui, |ui| {
         let g = s.preset.geometry.clone();
         let fields: [ClampField; 4] = [
             (
                 "geometry.frame_clamp_m[0]",
-                "A0 x (mm)",
+                "vector-a0-x",
                 g.frame_clamp_m[0],
                 |p, v| p.geometry.frame_clamp_m[0] = v * 1e-3,
             ),
             (
                 "geometry.frame_clamp_m[1]",
-                "A0 y (mm)",
+                "vector-a0-y",
                 g.frame_clamp_m[1],
                 |p, v| p.geometry.frame_clamp_m[1] = v * 1e-3,
             ),
             (
                 "geometry.flap_clamp_m[0]",
-                "B x on the flap (mm)",
+                "vector-b-x",
                 g.flap_clamp_m[0],
                 |p, v| p.geometry.flap_clamp_m[0] = v * 1e-3,
             ),
             (
                 "geometry.flap_clamp_m[1]",
-                "B y on the flap (mm)",
+                "vector-b-y",
                 g.flap_clamp_m[1],
                 |p, v| p.geometry.flap_clamp_m[1] = v * 1e-3,
             ),
         ];
         for (key, label, value_m, set) in fields {
-            ui.horizontal(|ui| number_field(ui, s, key, label, value_m * 1e3, set));
+            let label = tr(label);
+            ui.horizontal(|ui| number_field(ui, s, key, &label, value_m * 1e3, set));
             ui.end_row();
         }
     });
