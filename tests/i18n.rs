@@ -227,3 +227,39 @@ fn every_parameter_of_advanced_has_its_label_in_both_languages() {
     }
     set_thread_language(None);
 }
+
+#[test]
+fn a_refused_value_is_explained_in_the_window_s_language() {
+    for (language, field, expected) in [
+        (
+            Language::German,
+            "CFK-Dicke H_p",
+            "actuator.passive_thickness_m = -1: muss > 0 m sein",
+        ),
+        (
+            Language::English,
+            "CFC thickness H_p",
+            "actuator.passive_thickness_m = -1: must be > 0 m",
+        ),
+    ] {
+        set_thread_language(Some(language));
+        let mut state = LabState::new(Preset::demonstrator(), false);
+        state.advanced_open = true;
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(520.0, 2400.0))
+            .build_ui_state(|ui, s: &mut LabState| controls_ui(ui, s), state);
+        h.run();
+        common::type_into(&mut h, field, "-1");
+        let shown: Vec<String> = h
+            .root()
+            .children_recursive()
+            .filter_map(|n| n.accesskit_node().value())
+            .filter(|v| v.contains("passive_thickness_m"))
+            .collect();
+        assert!(
+            shown.iter().any(|v| v == expected),
+            "{language:?}: {shown:?}"
+        );
+    }
+    set_thread_language(None);
+}

@@ -444,3 +444,9 @@ vector-a0-x = A0 x (mm)
 vector-a0-y = A0 y (mm)
 vector-b-x = B x auf der Klappe (mm)
 vector-b-y = B y auf der Klappe (mm)
+
+## Probleme einer Voreinstellung (model::Rule)
+problem-finite = muss eine endliche Zahl sein ({ $unit })
+problem-positive = muss > 0 { $unit } sein
+problem-non-negative = muss ≥ 0 { $unit } sein
+problem-within = muss zwischen { $low } und { $high } { $unit } liegen

@@ -443,3 +443,9 @@ vector-a0-x = A0 x (mm)
 vector-a0-y = A0 y (mm)
 vector-b-x = B x on the flap (mm)
 vector-b-y = B y on the flap (mm)
+
+## A preset's problems (model::Rule)
+problem-finite = must be a finite number ({ $unit })
+problem-positive = must be > 0 { $unit }
+problem-non-negative = must be ≥ 0 { $unit }
+problem-within = must be within { $low } … { $high } { $unit }

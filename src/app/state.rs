@@ -142,7 +142,7 @@ impl LabState {
             }
             Err(problems) => Err(problems
                 .iter()
-                .map(|p| p.to_string())
+                .map(problem_text)
                 .collect::<Vec<_>>()
                 .join("; ")),
         }
@@ -259,4 +259,31 @@ impl LabState {
             self.playback.time_s = t.min(available_s).min(duration_s);
         }
     }
+}
+
+/// A preset's problem in the current language: "field = value: what is allowed" (a rule of
+/// its own keeps its English wording).
+pub fn problem_text(p: &model::Problem) -> String {
+    use crate::i18n::shortest;
+    let allowed = match &p.rule {
+        model::Rule::Finite(unit) => tr_args("problem-finite", &[("unit", unit.clone())]),
+        model::Rule::Positive(unit) => tr_args("problem-positive", &[("unit", unit.clone())]),
+        model::Rule::NonNegative(unit) => {
+            tr_args("problem-non-negative", &[("unit", unit.clone())])
+        }
+        model::Rule::Within(lo, hi, unit) => tr_args(
+            "problem-within",
+            &[
+                ("low", shortest(*lo)),
+                ("high", shortest(*hi)),
+                ("unit", unit.clone()),
+            ],
+        ),
+        model::Rule::Other => p.allowed.clone(),
+    };
+    let value = p
+        .value
+        .parse::<f64>()
+        .map_or_else(|_| p.value.clone(), shortest);
+    format!("{} = {value}: {allowed}", p.field)
 }

@@ -14,4 +14,4 @@ pub use derived::{Derived, Element, Table2};
 pub use keys::KeyChange;
 pub use load::{ModelError, Override, load, load_file, load_with};
 pub use params::*;
-pub use validate::{MFC_VOLTAGE_RANGE_V, Problem, validate};
+pub use validate::{MFC_VOLTAGE_RANGE_V, Problem, Rule, validate};

@@ -26,6 +26,23 @@ pub struct Problem {
     pub value: String,
     /// What would be allowed, with its unit.
     pub allowed: String,
+    /// The rule it breaks, for a reader who words it in another language.
+    pub rule: Rule,
+}
+
+/// Which kind of rule a [`Problem`] breaks, with the numbers and unit of its range.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Rule {
+    /// Not a finite number (unit).
+    Finite(String),
+    /// Not > 0 (unit).
+    Positive(String),
+    /// Not ≥ 0 (unit).
+    NonNegative(String),
+    /// Outside lo … hi (unit).
+    Within(f64, f64, String),
+    /// A rule of its own, stated only in `allowed`.
+    Other,
 }
 
 impl std::fmt::Display for Problem {
@@ -42,10 +59,21 @@ struct Checker {
 
 impl Checker {
     fn push(&mut self, field: &str, value: impl std::fmt::Display, allowed: impl Into<String>) {
+        self.push_rule(field, value, allowed, Rule::Other);
+    }
+
+    fn push_rule(
+        &mut self,
+        field: &str,
+        value: impl std::fmt::Display,
+        allowed: impl Into<String>,
+        rule: Rule,
+    ) {
         self.problems.push(Problem {
             field: field.to_string(),
             value: value.to_string(),
             allowed: allowed.into(),
+            rule,
         });
     }
 
@@ -54,25 +82,45 @@ impl Checker {
         if v.is_finite() {
             return true;
         }
-        self.push(field, v, format!("must be a finite number ({unit})"));
+        self.push_rule(
+            field,
+            v,
+            format!("must be a finite number ({unit})"),
+            Rule::Finite(unit.into()),
+        );
         false
     }
 
     fn positive(&mut self, field: &str, v: f64, unit: &str) {
         if self.finite(field, v, unit) && v <= 0.0 {
-            self.push(field, v, format!("must be > 0 {unit}"));
+            self.push_rule(
+                field,
+                v,
+                format!("must be > 0 {unit}"),
+                Rule::Positive(unit.into()),
+            );
         }
     }
 
     fn non_negative(&mut self, field: &str, v: f64, unit: &str) {
         if self.finite(field, v, unit) && v < 0.0 {
-            self.push(field, v, format!("must be ≥ 0 {unit}"));
+            self.push_rule(
+                field,
+                v,
+                format!("must be ≥ 0 {unit}"),
+                Rule::NonNegative(unit.into()),
+            );
         }
     }
 
     fn within(&mut self, field: &str, v: f64, lo: f64, hi: f64, unit: &str) {
         if self.finite(field, v, unit) && !(lo..=hi).contains(&v) {
-            self.push(field, v, format!("must be within {lo} … {hi} {unit}"));
+            self.push_rule(
+                field,
+                v,
+                format!("must be within {lo} … {hi} {unit}"),
+                Rule::Within(lo, hi, unit.into()),
+            );
         }
     }
 }
@@ -109,6 +157,7 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
             field: "analytic.override_flap_mode".into(),
             value: "true".into(),
             allowed: "needs both analytic.natural_frequency_hz and analytic.damping_ratio".into(),
+            rule: Rule::Other,
         });
     }
     c.within(
