@@ -263,3 +263,25 @@ fn a_refused_value_is_explained_in_the_window_s_language() {
     }
     set_thread_language(None);
 }
+
+#[test]
+fn a_refused_frequency_and_voltage_are_explained_in_german() {
+    set_thread_language(Some(Language::German));
+    let mut h = controls(Language::German);
+    h.run();
+    common::type_into(&mut h, "Erregerfrequenz, getippt (Hz)", "0");
+    common::type_into(&mut h, "Spannung, getippt (V)", "2000");
+    let shown: Vec<String> = h
+        .root()
+        .children_recursive()
+        .filter_map(|n| n.accesskit_node().value())
+        .filter(|v| v.starts_with("excitation."))
+        .collect();
+    for expected in [
+        "excitation.frequency_hz = 0: muss > 0 und ≤ 200 Hz sein",
+        "excitation.voltage_amplitude_v = 2000: der MFC erlaubt -500 … 1500 V",
+    ] {
+        assert!(shown.iter().any(|v| v == expected), "{expected}: {shown:?}");
+    }
+    set_thread_language(None);
+}

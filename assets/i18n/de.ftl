@@ -450,3 +450,7 @@ problem-finite = muss eine endliche Zahl sein ({ $unit })
 problem-positive = muss > 0 { $unit } sein
 problem-non-negative = muss ≥ 0 { $unit } sein
 problem-within = muss zwischen { $low } und { $high } { $unit } liegen
+problem-positive-at-most = muss > 0 und ≤ { $high } { $unit } sein
+problem-cycles = muss zwischen 1 und { $high } Perioden liegen
+problem-sine-span = ein Sinussignal dieser Amplitude reicht von { $low } bis { $high } V;{" "}
+problem-mfc-voltage = { $reach }der MFC erlaubt { $low } … { $high } V

@@ -449,3 +449,7 @@ problem-finite = must be a finite number ({ $unit })
 problem-positive = must be > 0 { $unit }
 problem-non-negative = must be ≥ 0 { $unit }
 problem-within = must be within { $low } … { $high } { $unit }
+problem-positive-at-most = must be > 0 and ≤ { $high } { $unit }
+problem-cycles = must be within 1 … { $high } cycles
+problem-sine-span = a sine signal of this amplitude spans { $low } … { $high } V;{" "}
+problem-mfc-voltage = { $reach }the MFC allows { $low } … { $high } V

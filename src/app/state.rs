@@ -279,6 +279,27 @@ pub fn problem_text(p: &model::Problem) -> String {
                 ("unit", unit.clone()),
             ],
         ),
+        model::Rule::PositiveAtMost(hi, unit) => tr_args(
+            "problem-positive-at-most",
+            &[("high", shortest(*hi)), ("unit", unit.clone())],
+        ),
+        model::Rule::Cycles(hi) => tr_args("problem-cycles", &[("high", hi.to_string())]),
+        model::Rule::MfcVoltage(lo, hi, span) => {
+            let reach = span.map_or(String::new(), |(a, b)| {
+                tr_args(
+                    "problem-sine-span",
+                    &[("low", shortest(a)), ("high", shortest(b))],
+                )
+            });
+            tr_args(
+                "problem-mfc-voltage",
+                &[
+                    ("reach", reach),
+                    ("low", shortest(*lo)),
+                    ("high", shortest(*hi)),
+                ],
+            )
+        }
         model::Rule::Other => p.allowed.clone(),
     };
     let value = p

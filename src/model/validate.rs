@@ -41,6 +41,12 @@ pub enum Rule {
     NonNegative(String),
     /// Outside lo … hi (unit).
     Within(f64, f64, String),
+    /// Not > 0 and ≤ hi (unit).
+    PositiveAtMost(f64, String),
+    /// Not within 1 … hi cycles.
+    Cycles(i64),
+    /// The signal leaves the MFC's lo … hi V; a sine's own span lo … hi V given.
+    MfcVoltage(f64, f64, Option<(f64, f64)>),
     /// A rule of its own, stated only in `allowed`.
     Other,
 }
@@ -277,27 +283,34 @@ fn check_excitation(p: &Preset, c: &mut Checker) {
             } else {
                 String::new()
             };
-            c.push(
+            c.push_rule(
                 "excitation.voltage_amplitude_v",
                 e.voltage_amplitude_v,
                 format!("{reach}the MFC allows {lo} … {hi} V"),
+                Rule::MfcVoltage(
+                    lo,
+                    hi,
+                    (e.waveform == Waveform::Sine).then_some((u_lo, u_hi)),
+                ),
             );
         }
     }
     if c.finite("excitation.frequency_hz", e.frequency_hz, "Hz")
         && (e.frequency_hz <= 0.0 || e.frequency_hz > MAX_FREQUENCY_HZ)
     {
-        c.push(
+        c.push_rule(
             "excitation.frequency_hz",
             e.frequency_hz,
             format!("must be > 0 and ≤ {MAX_FREQUENCY_HZ} Hz"),
+            Rule::PositiveAtMost(MAX_FREQUENCY_HZ, "Hz".into()),
         );
     }
     if !(1..=MAX_CYCLES).contains(&e.cycles) {
-        c.push(
+        c.push_rule(
             "excitation.cycles",
             e.cycles,
             format!("must be within 1 … {MAX_CYCLES} cycles"),
+            Rule::Cycles(MAX_CYCLES),
         );
     }
     if e.waveform == Waveform::Chirp {
@@ -311,10 +324,11 @@ fn check_excitation(p: &Preset, c: &mut Checker) {
                 if c.finite("excitation.chirp_end_frequency_hz", f, "Hz")
                     && (f <= 0.0 || f > MAX_FREQUENCY_HZ)
                 {
-                    c.push(
+                    c.push_rule(
                         "excitation.chirp_end_frequency_hz",
                         f,
                         format!("must be > 0 and ≤ {MAX_FREQUENCY_HZ} Hz"),
+                        Rule::PositiveAtMost(MAX_FREQUENCY_HZ, "Hz".into()),
                     );
                 }
             }
