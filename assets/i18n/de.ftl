@@ -454,3 +454,4 @@ problem-positive-at-most = muss > 0 und ≤ { $high } { $unit } sein
 problem-cycles = muss zwischen 1 und { $high } Perioden liegen
 problem-sine-span = ein Sinussignal dieser Amplitude reicht von { $low } bis { $high } V;{" "}
 problem-mfc-voltage = { $reach }der MFC erlaubt { $low } … { $high } V
+record-done = { $frames } Bilder aufgenommen ({ $seconds } s bei { $rate } Bildern/s; Wiedergabe { $first } … { $last } s) nach { $path }

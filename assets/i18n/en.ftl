@@ -453,3 +453,4 @@ problem-positive-at-most = must be > 0 and ≤ { $high } { $unit }
 problem-cycles = must be within 1 … { $high } cycles
 problem-sine-span = a sine signal of this amplitude spans { $low } … { $high } V;{" "}
 problem-mfc-voltage = { $reach }the MFC allows { $low } … { $high } V
+record-done = recorded { $frames } frames ({ $seconds } s at { $rate } frames/s; playback { $first } … { $last } s) to { $path }

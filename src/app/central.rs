@@ -165,8 +165,9 @@ impl LabApp {
     /// Starts a clip, or stops the one being recorded.
     pub(super) fn toggle_recording(&mut self) {
         if let Some(rec) = self.recorder.take() {
+            let summary = rec.summary_text();
             self.state.message = Some(match rec.finish() {
-                Ok(line) => (line, false),
+                Ok(_) => (summary, false),
                 Err(e) => (e, true),
             });
             return;

@@ -242,6 +242,24 @@ impl Recorder {
         self.count as f64 / self.clock.rate_hz
     }
 
+    /// What [`Recorder::finish`] will say it wrote, in the window's language (the line
+    /// `finish` returns stays English: scripts read it from standard output).
+    pub fn summary_text(&self) -> String {
+        use crate::i18n::{num, shortest, tr_args};
+        let (first, last) = self.span_s.unwrap_or((0.0, 0.0));
+        tr_args(
+            "record-done",
+            &[
+                ("frames", self.count.to_string()),
+                ("seconds", num(self.duration_s(), 2)),
+                ("rate", shortest(self.clock.rate_hz)),
+                ("first", num(first, 3)),
+                ("last", num(last, 3)),
+                ("path", self.path.display().to_string()),
+            ],
+        )
+    }
+
     /// Closes the clip: waits for the encoder and moves the file into place. Returns the line
     /// that says what was written.
     pub fn finish(self) -> Result<String, String> {
