@@ -151,18 +151,7 @@ fn a_sweep_fills_the_frequency_response_and_clicking_a_point_runs_that_frequency
     let (pos, f) = drawn[1];
     assert_ne!(h.state().lab.preset.excitation.frequency_hz, f);
     let restarts = h.state().lab.restarts;
-    // A real click: the pointer moves there, presses and releases.
-    h.hover_at(pos);
-    h.run();
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run();
-    }
+    common::click_at(&mut h, pos, 1);
     assert_eq!(
         h.state().lab.preset.excitation.frequency_hz,
         f,
@@ -631,17 +620,7 @@ fn in_the_whole_window_the_response_tab_runs_a_sweep_and_a_click_on_a_point_runs
     let before = window(&h).state().preset.excitation.frequency_hz;
     assert_ne!(before, f);
     let restarts = window(&h).state().restarts;
-    h.hover_at(pos);
-    h.run_steps(2);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run_steps(2);
-    }
+    common::click_at(&mut h, pos, 2);
     let state = window(&h).state();
     assert_eq!(
         state.preset.excitation.frequency_hz, f,

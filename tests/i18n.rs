@@ -250,12 +250,7 @@ fn a_refused_value_is_explained_in_the_window_s_language() {
             .build_ui_state(|ui, s: &mut LabState| controls_ui(ui, s), state);
         h.run();
         common::type_into(&mut h, field, "-1");
-        let shown: Vec<String> = h
-            .root()
-            .children_recursive()
-            .filter_map(|n| n.accesskit_node().value())
-            .filter(|v| v.contains("passive_thickness_m"))
-            .collect();
+        let shown = values_with(&h, "passive_thickness_m");
         assert!(
             shown.iter().any(|v| v == expected),
             "{language:?}: {shown:?}"
@@ -271,12 +266,7 @@ fn a_refused_frequency_and_voltage_are_explained_in_german() {
     h.run();
     common::type_into(&mut h, "Erregerfrequenz, getippt (Hz)", "0");
     common::type_into(&mut h, "Spannung, getippt (V)", "2000");
-    let shown: Vec<String> = h
-        .root()
-        .children_recursive()
-        .filter_map(|n| n.accesskit_node().value())
-        .filter(|v| v.starts_with("excitation."))
-        .collect();
+    let shown = values_with(&h, "excitation.");
     for expected in [
         "excitation.frequency_hz = 0: muss > 0 und ≤ 200 Hz sein",
         "excitation.voltage_amplitude_v = 2000: der MFC erlaubt -500 … 1500 V",
@@ -284,4 +274,13 @@ fn a_refused_frequency_and_voltage_are_explained_in_german() {
         assert!(shown.iter().any(|v| v == expected), "{expected}: {shown:?}");
     }
     set_thread_language(None);
+}
+
+/// Every text the harness shows that contains `part`.
+fn values_with(h: &Harness<'static, LabState>, part: &str) -> Vec<String> {
+    h.root()
+        .children_recursive()
+        .filter_map(|n| n.accesskit_node().value())
+        .filter(|v| v.contains(part))
+        .collect()
 }

@@ -166,34 +166,28 @@ pub fn tr_args(id: &str, args: &[(&str, String)]) -> String {
     translate(id, Some(&fluent))
 }
 
-/// `value` with `decimals` digits after the language's decimal mark ("0.571" or "0,571").
-pub fn num(value: f64, decimals: usize) -> String {
-    let text = format!("{value:.decimals$}");
+/// `text` (a number written with a decimal point) with the language's decimal mark.
+pub fn decimal_mark(text: String) -> String {
     if language().decimal_comma() {
         text.replace('.', ",")
     } else {
         text
     }
+}
+
+/// `value` with `decimals` digits after the language's decimal mark ("0.571" or "0,571").
+pub fn num(value: f64, decimals: usize) -> String {
+    decimal_mark(format!("{value:.decimals$}"))
 }
 
 /// `value` in as few digits as it takes (like `{}`), with the language's decimal mark.
 pub fn shortest(value: f64) -> String {
-    let text = format!("{value}");
-    if language().decimal_comma() {
-        text.replace('.', ",")
-    } else {
-        text
-    }
+    decimal_mark(format!("{value}"))
 }
 
 /// `value` with a sign and `decimals` digits, like `{:+.2}`.
 pub fn signed_num(value: f64, decimals: usize) -> String {
-    let text = format!("{value:+.decimals$}");
-    if language().decimal_comma() {
-        text.replace('.', ",")
-    } else {
-        text
-    }
+    decimal_mark(format!("{value:+.decimals$}"))
 }
 
 /// A number as typed in the current language: in German "0,5" (and "0.5"), in English "0.5".

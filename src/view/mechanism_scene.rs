@@ -341,11 +341,7 @@ pub fn build_scene(
             0.0
         }),
     );
-    let numbers = if crate::i18n::language().decimal_comma() {
-        numbers.replace('.', ",")
-    } else {
-        numbers
-    };
+    let numbers = crate::i18n::decimal_mark(numbers);
     let mut hud = vec![format!(
         "{numbers}   {}",
         match snap.cycle {

@@ -78,6 +78,22 @@ pub fn type_into<S>(h: &mut egui_kittest::Harness<'_, S>, field: &str, text: &st
     h.run();
 }
 
+/// A real click at `pos`: the pointer moves there, presses and releases, `steps` frames after
+/// each (a window that keeps repainting is stepped, not run until it settles).
+pub fn click_at<S>(h: &mut egui_kittest::Harness<'_, S>, pos: egui::Pos2, steps: usize) {
+    h.hover_at(pos);
+    h.run_steps(steps);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run_steps(steps);
+    }
+}
+
 /// The acmlab binary of this build, as a command.
 pub fn acmlab_command() -> std::process::Command {
     std::process::Command::new(env!("CARGO_BIN_EXE_acmlab"))

@@ -64,10 +64,8 @@ pub fn localized(slider: Slider<'_>) -> Slider<'_> {
         return slider;
     }
     slider
-        .custom_formatter(|v, decimals| {
-            egui::emath::format_with_decimals_in_range(v, decimals).replace('.', ",")
-        })
-        .custom_parser(|text| text.trim().replace(',', ".").parse().ok())
+        .custom_formatter(comma_format)
+        .custom_parser(comma_parse)
 }
 
 /// A number field showing and taking its number with the language's decimal mark.
@@ -75,10 +73,18 @@ pub fn localized_drag(drag: egui::DragValue<'_>) -> egui::DragValue<'_> {
     if !crate::i18n::language().decimal_comma() {
         return drag;
     }
-    drag.custom_formatter(|v, decimals| {
-        egui::emath::format_with_decimals_in_range(v, decimals).replace('.', ",")
-    })
-    .custom_parser(|text| text.trim().replace(',', ".").parse().ok())
+    drag.custom_formatter(comma_format)
+        .custom_parser(comma_parse)
+}
+
+/// A number as egui writes it, with a decimal comma.
+fn comma_format(v: f64, decimals: RangeInclusive<usize>) -> String {
+    egui::emath::format_with_decimals_in_range(v, decimals).replace('.', ",")
+}
+
+/// A typed number with a decimal comma (or point).
+fn comma_parse(text: &str) -> Option<f64> {
+    crate::i18n::parse_number(text).ok()
 }
 
 /// The narrowest rail a slider keeps, points.

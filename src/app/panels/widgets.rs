@@ -14,11 +14,7 @@ pub fn fmt(v: f64) -> String {
     } else {
         format!("{v}")
     };
-    if crate::i18n::language().decimal_comma() {
-        text.replace('.', ",")
-    } else {
-        text
-    }
+    crate::i18n::decimal_mark(text)
 }
 
 /// A typed-in number for `key`: applied when Enter is pressed or the field loses focus, if the
