@@ -284,3 +284,125 @@ fn values_with(h: &Harness<'static, LabState>, part: &str) -> Vec<String> {
         .filter(|v| v.contains(part))
         .collect()
 }
+
+/// Broken presets that between them break every structural rule.
+fn structurally_broken_presets() -> Vec<Preset> {
+    let base = Preset::demonstrator();
+    let mut out = Vec::new();
+    let mut p = base.clone();
+    p.actuator.element_lengths_m.clear();
+    p.actuator.element_active.clear();
+    out.push(p);
+    let mut p = base.clone();
+    p.actuator.element_active.push(true);
+    out.push(p);
+    let mut p = base.clone();
+    p.actuator
+        .element_active
+        .iter_mut()
+        .for_each(|a| *a = false);
+    out.push(p);
+    let mut p = base.clone();
+    p.analytic.override_flap_mode = true;
+    p.analytic.natural_frequency_hz = None;
+    out.push(p);
+    let mut p = base.clone();
+    p.excitation.waveform = acmlab::model::Waveform::Chirp;
+    p.excitation.chirp_end_frequency_hz = None;
+    out.push(p);
+    for dt in [-1e-3, 0.02, 0.009] {
+        let mut p = base.clone();
+        p.excitation.frequency_hz = if dt == 0.009 { 10.0 } else { 1.0 };
+        p.simulation.time_step_s = Some(dt);
+        out.push(p);
+    }
+    let mut p = base.clone();
+    p.simulation.active_cells = Some(99);
+    out.push(p);
+    let mut p = base.clone();
+    p.hysteresis.operators = 0;
+    p.hysteresis.creep_decades = 9;
+    out.push(p);
+    let mut p = base;
+    p.actuator.element_active = vec![true; p.actuator.element_lengths_m.len()];
+    if let Some(first) = p.actuator.element_active.get_mut(1) {
+        *first = false;
+    }
+    p.simulation.active_cells = Some(3);
+    out.push(p);
+    out
+}
+
+#[test]
+fn every_structural_rule_is_worded_in_german_and_in_english_as_the_command_line_says_it() {
+    use acmlab::app::state::problem_text;
+    let mut rules = BTreeSet::new();
+    for preset in structurally_broken_presets() {
+        let problems = acmlab::model::validate(&preset).expect_err("a broken preset");
+        for problem in problems {
+            rules.insert(
+                format!("{:?}", problem.rule)
+                    .split('(')
+                    .next()
+                    .map(str::to_string),
+            );
+            set_thread_language(Some(Language::English));
+            let english = problem_text(&problem);
+            set_thread_language(Some(Language::German));
+            let german = problem_text(&problem);
+            set_thread_language(None);
+            assert_ne!(english, german, "{problem} is not translated");
+            if !matches!(problem.rule, acmlab::model::Rule::TooCoarse(..)) {
+                let allowed = english.split_once(": ").map(|(_, a)| a);
+                assert_eq!(allowed, Some(problem.allowed.as_str()), "{german}");
+            }
+            for english_word in [" must ", " needs ", " entries", "missing", "no active"] {
+                assert!(!german.contains(english_word), "{german}");
+            }
+        }
+    }
+    for rule in [
+        "NoElements",
+        "OnePerElement",
+        "NoActiveElement",
+        "FlapModeIncomplete",
+        "ChirpEndMissing",
+        "TooCoarse",
+        "AtMost",
+        "CountWithin",
+        "CellsWithin",
+        "ActiveRunNotContiguous",
+    ] {
+        assert!(
+            rules.contains(&Some(rule.to_string())),
+            "{rule} not broken: {rules:?}"
+        );
+    }
+}
+
+#[test]
+fn a_refused_scene_is_explained_in_german_and_in_english_as_the_command_line_says_it() {
+    use acmlab::app::scene_panel::scene_error_text;
+    use acmlab::model::scene::Scene;
+    let long = "x".repeat(acmlab::model::scene::MAX_SCENE_BYTES + 1);
+    for text in [
+        long.as_str(),
+        "lesson",
+        "lesson=2;lesson=3",
+        "lesson=9",
+        "camera=top",
+        "flap.counterweight_mass_kg=-1",
+    ] {
+        let error = Scene::parse(text).expect_err(text);
+        set_thread_language(Some(Language::English));
+        let english = scene_error_text(&error);
+        set_thread_language(Some(Language::German));
+        let german = scene_error_text(&error);
+        set_thread_language(None);
+        assert_eq!(english, error.to_string(), "{text}");
+        assert_ne!(english, german, "{text}");
+        for english_word in ["expected", "given twice", "allowed", "must", "more than"] {
+            assert!(!german.contains(english_word), "{german}");
+        }
+    }
+}

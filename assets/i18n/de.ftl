@@ -454,4 +454,28 @@ problem-positive-at-most = muss > 0 und ≤ { $high } { $unit } sein
 problem-cycles = muss zwischen 1 und { $high } Perioden liegen
 problem-sine-span = ein Sinussignal dieser Amplitude reicht von { $low } bis { $high } V;{" "}
 problem-mfc-voltage = { $reach }der MFC erlaubt { $low } … { $high } V
+problem-at-most = muss ≤ { $high } { $unit } sein
+problem-count-within = muss zwischen { $low } und { $high } liegen
+problem-cells-within = muss zwischen 1 und { $high } Zellen je Aktor liegen
+problem-no-elements = braucht mindestens ein Element
+problem-one-per-element = braucht einen Eintrag je Element ({ $elements } Elemente in actuator.element_lengths_m)
+problem-no-active-element = braucht mindestens ein Element mit MFC-Schicht (true), sonst treibt nichts die Klappe an
+problem-flap-mode-incomplete = braucht sowohl analytic.natural_frequency_hz als auch analytic.damping_ratio
+problem-chirp-end-missing = ein Chirp braucht eine Endfrequenz > 0 Hz
+problem-too-coarse = zu grob für { $frequency } Hz: mindestens { $steps } Schritte je Periode, also ≤ { $step } ms
+problem-active-run = die MFC-Zone neu zu teilen braucht genau einen zusammenhängenden Block aktiver Elemente in actuator.element_active
+problem-value-entries = { $count } Einträge
+problem-value-no-active = kein aktives Element
+problem-value-missing = (fehlt)
+not-a-number = „{ $text }“ ist keine Zahl
+lessons-cli-footer = (acmlab lessons --guide leitfaden.md schreibt den Leitfaden für Lehrkräfte mit den Antworten dieses Mechanismus)
+lessons-cli-progress = simuliere die Lektionen
+lessons-cli-wrote = Leitfaden für Lehrkräfte ({ $steps } Schritte) nach { $path } geschrieben
+scene-example-hover = z. B. { $example }
+scene-error-prefix = Szene
+scene-error-too-long = Szene: { $bytes } Bytes, mehr als eine Szene hat ({ $most })
+scene-error-not-key-value = Szene: „{ $what }“: erwartet Schlüssel=Wert
+scene-error-twice = Szene: { $what } ist doppelt angegeben
+scene-error-lesson = Szene: lesson={ $what }: erlaubt 1 … 5
+scene-error-camera = Szene: camera={ $what }: erlaubt front, perspective
 record-done = { $frames } Bilder aufgenommen ({ $seconds } s bei { $rate } Bildern/s; Wiedergabe { $first } … { $last } s) nach { $path }

@@ -453,4 +453,28 @@ problem-positive-at-most = must be > 0 and ≤ { $high } { $unit }
 problem-cycles = must be within 1 … { $high } cycles
 problem-sine-span = a sine signal of this amplitude spans { $low } … { $high } V;{" "}
 problem-mfc-voltage = { $reach }the MFC allows { $low } … { $high } V
+problem-at-most = must be ≤ { $high } { $unit }
+problem-count-within = must be within { $low } … { $high }
+problem-cells-within = must be within 1 … { $high } cells per actuator
+problem-no-elements = needs at least one element
+problem-one-per-element = needs one entry per element ({ $elements } elements in actuator.element_lengths_m)
+problem-no-active-element = needs at least one element with an MFC layer (true), or nothing drives the flap
+problem-flap-mode-incomplete = needs both analytic.natural_frequency_hz and analytic.damping_ratio
+problem-chirp-end-missing = a chirp needs an end frequency > 0 Hz
+problem-too-coarse = too coarse for { $frequency } Hz: needs ≥ { $steps } steps per period, i.e. ≤ { $step } ms
+problem-active-run = re-dividing the MFC region needs exactly one contiguous run of active elements in actuator.element_active
+problem-value-entries = { $count } entries
+problem-value-no-active = no active element
+problem-value-missing = (missing)
+not-a-number = '{ $text }' is not a number
+lessons-cli-footer = (acmlab lessons --guide guide.md writes the teacher's guide with this mechanism's answers)
+lessons-cli-progress = simulating the lessons
+lessons-cli-wrote = wrote the teacher's guide ({ $steps } steps) to { $path }
+scene-example-hover = e.g. { $example }
+scene-error-prefix = scene
+scene-error-too-long = scene: { $bytes } bytes, more than a scene has ({ $most })
+scene-error-not-key-value = scene: '{ $what }': expected key=value
+scene-error-twice = scene: { $what } is given twice
+scene-error-lesson = scene: lesson={ $what }: allowed 1 … 5
+scene-error-camera = scene: camera={ $what }: allowed front, perspective
 record-done = recorded { $frames } frames ({ $seconds } s at { $rate } frames/s; playback { $first } … { $last } s) to { $path }

@@ -261,8 +261,7 @@ impl LabState {
     }
 }
 
-/// A preset's problem in the current language: "field = value: what is allowed" (a rule of
-/// its own keeps its English wording).
+/// A preset's problem in the current language: "field = value: what is allowed".
 pub fn problem_text(p: &model::Problem) -> String {
     use crate::i18n::shortest;
     let allowed = match &p.rule {
@@ -300,11 +299,45 @@ pub fn problem_text(p: &model::Problem) -> String {
                 ],
             )
         }
-        model::Rule::Other => p.allowed.clone(),
+        model::Rule::AtMost(hi, unit) => tr_args(
+            "problem-at-most",
+            &[("high", shortest(*hi)), ("unit", unit.clone())],
+        ),
+        model::Rule::CountWithin(lo, hi) => tr_args(
+            "problem-count-within",
+            &[("low", lo.to_string()), ("high", hi.to_string())],
+        ),
+        model::Rule::CellsWithin(hi) => {
+            tr_args("problem-cells-within", &[("high", hi.to_string())])
+        }
+        model::Rule::NoElements => tr("problem-no-elements"),
+        model::Rule::OnePerElement(_, elements) => tr_args(
+            "problem-one-per-element",
+            &[("elements", elements.to_string())],
+        ),
+        model::Rule::NoActiveElement => tr("problem-no-active-element"),
+        model::Rule::FlapModeIncomplete => tr("problem-flap-mode-incomplete"),
+        model::Rule::ChirpEndMissing => tr("problem-chirp-end-missing"),
+        model::Rule::TooCoarse(f, steps, dt_max) => tr_args(
+            "problem-too-coarse",
+            &[
+                ("frequency", shortest(*f)),
+                ("steps", shortest(*steps)),
+                ("step", crate::i18n::num(*dt_max * 1e3, 3)),
+            ],
+        ),
+        model::Rule::ActiveRunNotContiguous => tr("problem-active-run"),
     };
-    let value = p
-        .value
-        .parse::<f64>()
-        .map_or_else(|_| p.value.clone(), shortest);
+    let value = match &p.rule {
+        model::Rule::OnePerElement(given, _) => {
+            tr_args("problem-value-entries", &[("count", given.to_string())])
+        }
+        model::Rule::NoActiveElement => tr("problem-value-no-active"),
+        model::Rule::ChirpEndMissing => tr("problem-value-missing"),
+        _ => p
+            .value
+            .parse::<f64>()
+            .map_or_else(|_| p.value.clone(), shortest),
+    };
     format!("{} = {value}: {allowed}", p.field)
 }

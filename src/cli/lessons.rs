@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use acmlab::i18n::{tr, tr_args};
 use acmlab::io::AtomicFile;
 use acmlab::lessons::{LESSON_COUNT, guide::guide_markdown, predict::question, setup, title};
 
@@ -37,20 +38,23 @@ pub fn run(args: LessonsArgs) -> anyhow::Result<()> {
                 println!("    {}. {c}", char::from(b'A' + i as u8));
             }
         }
-        println!(
-            "(acmlab lessons --guide guide.md writes the teacher's guide with this mechanism's answers)"
-        );
+        println!("{}", tr("lessons-cli-footer"));
         return Ok(());
     };
     let file = AtomicFile::create(&path)?;
-    let mut bar = LateProgress::new(LESSON_COUNT as u64, "simulating the lessons");
+    let mut bar = LateProgress::new(LESSON_COUNT as u64, &tr("lessons-cli-progress"));
     let text = guide_markdown(&preset, &mut |done, _| bar.set(done as u64))?;
     bar.finish();
     file.write_all_and_commit(text.as_bytes())?;
     println!(
-        "wrote the teacher's guide ({} steps) to {}",
-        LESSON_COUNT,
-        path.display()
+        "{}",
+        tr_args(
+            "lessons-cli-wrote",
+            &[
+                ("steps", LESSON_COUNT.to_string()),
+                ("path", path.display().to_string()),
+            ],
+        )
     );
     Ok(())
 }

@@ -33,16 +33,24 @@ pub struct Scene {
 /// Why a scene text cannot be read.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    /// The text is malformed or names something a scene does not have.
-    #[error("scene: {0}")]
-    Text(String),
+    /// Longer than a scene can be: (bytes given, most allowed).
+    #[error("scene: {0} bytes, more than a scene has ({1})")]
+    TooLong(usize, usize),
+    /// A part that is not `key=value`.
+    #[error("scene: '{0}': expected key=value")]
+    NotKeyValue(String),
+    /// A key given twice.
+    #[error("scene: {0} is given twice")]
+    Twice(String),
+    /// A lesson step outside 1 … 5 (as given).
+    #[error("scene: lesson={0}: allowed 1 … 5")]
+    Lesson(String),
+    /// A camera the scene does not know (as given).
+    #[error("scene: camera={0}: allowed front, perspective")]
+    Camera(String),
     /// Its preset keys do not make a valid preset.
     #[error("scene: {0}")]
     Preset(#[from] ModelError),
-}
-
-fn text(e: impl Into<String>) -> SceneError {
-    SceneError::Text(e.into())
 }
 
 /// A value as the scene text writes it: TOML's own text (numbers in their shortest
@@ -118,20 +126,17 @@ impl Scene {
     /// that do not make a valid preset are refused in one line.
     pub fn parse(text_in: &str) -> Result<Self, SceneError> {
         if text_in.len() > MAX_SCENE_BYTES {
-            return Err(text(format!(
-                "{} bytes, more than a scene has ({MAX_SCENE_BYTES})",
-                text_in.len()
-            )));
+            return Err(SceneError::TooLong(text_in.len(), MAX_SCENE_BYTES));
         }
         let mut scene = Scene::default();
         let mut seen = std::collections::BTreeSet::new();
         for part in text_in.split(';').map(str::trim).filter(|p| !p.is_empty()) {
             let (key, raw) = part
                 .split_once('=')
-                .ok_or_else(|| text(format!("'{part}': expected key=value")))?;
+                .ok_or_else(|| SceneError::NotKeyValue(part.to_string()))?;
             let (key, raw) = (key.trim(), raw.trim());
             if !seen.insert(key.to_string()) {
-                return Err(text(format!("{key} is given twice")));
+                return Err(SceneError::Twice(key.to_string()));
             }
             match key {
                 LESSON => {
@@ -139,15 +144,12 @@ impl Scene {
                         .parse::<usize>()
                         .ok()
                         .filter(|n| (1..=5).contains(n))
-                        .ok_or_else(|| text(format!("lesson={raw}: allowed 1 … 5")))?;
+                        .ok_or_else(|| SceneError::Lesson(raw.to_string()))?;
                     scene.lesson = Some(n);
                 }
                 CAMERA => {
                     if !CAMERAS.contains(&raw) {
-                        return Err(text(format!(
-                            "camera={raw}: allowed {}",
-                            CAMERAS.join(", ")
-                        )));
+                        return Err(SceneError::Camera(raw.to_string()));
                     }
                     scene.camera = (raw != CAMERAS[0]).then(|| raw.to_string());
                 }

@@ -47,8 +47,27 @@ pub enum Rule {
     Cycles(i64),
     /// The signal leaves the MFC's lo … hi V; a sine's own span lo … hi V given.
     MfcVoltage(f64, f64, Option<(f64, f64)>),
-    /// A rule of its own, stated only in `allowed`.
-    Other,
+    /// Not ≤ hi (unit).
+    AtMost(f64, String),
+    /// A whole number outside lo … hi.
+    CountWithin(i64, i64),
+    /// Active cells per actuator outside 1 … hi.
+    CellsWithin(i64),
+    /// The element list is empty.
+    NoElements,
+    /// The active flags do not match the elements: (flags given, elements).
+    OnePerElement(usize, usize),
+    /// No element carries an MFC layer.
+    NoActiveElement,
+    /// `override_flap_mode` without both the frequency and the damping ratio.
+    FlapModeIncomplete,
+    /// A chirp without its end frequency.
+    ChirpEndMissing,
+    /// A time step too coarse for the highest excitation frequency: (frequency Hz, fewest
+    /// steps per period, largest step s).
+    TooCoarse(f64, f64, f64),
+    /// Re-dividing the MFC region needs one contiguous run of active elements.
+    ActiveRunNotContiguous,
 }
 
 impl std::fmt::Display for Problem {
@@ -64,10 +83,6 @@ struct Checker {
 }
 
 impl Checker {
-    fn push(&mut self, field: &str, value: impl std::fmt::Display, allowed: impl Into<String>) {
-        self.push_rule(field, value, allowed, Rule::Other);
-    }
-
     fn push_rule(
         &mut self,
         field: &str,
@@ -163,7 +178,7 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
             field: "analytic.override_flap_mode".into(),
             value: "true".into(),
             allowed: "needs both analytic.natural_frequency_hz and analytic.damping_ratio".into(),
-            rule: Rule::Other,
+            rule: Rule::FlapModeIncomplete,
         });
     }
     c.within(
@@ -185,30 +200,33 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
 fn check_actuator(p: &Preset, c: &mut Checker) {
     let a = &p.actuator;
     if a.element_lengths_m.is_empty() {
-        c.push(
+        c.push_rule(
             "actuator.element_lengths_m",
             "[]",
             "needs at least one element",
+            Rule::NoElements,
         );
     }
     for (j, &l) in a.element_lengths_m.iter().enumerate() {
         c.positive(&format!("actuator.element_lengths_m[{j}]"), l, "m");
     }
     if a.element_active.len() != a.element_lengths_m.len() {
-        c.push(
+        c.push_rule(
             "actuator.element_active",
             format!("{} entries", a.element_active.len()),
             format!(
                 "needs one entry per element ({} elements in actuator.element_lengths_m)",
                 a.element_lengths_m.len()
             ),
+            Rule::OnePerElement(a.element_active.len(), a.element_lengths_m.len()),
         );
     }
     if !a.element_active.is_empty() && !a.element_active.contains(&true) {
-        c.push(
+        c.push_rule(
             "actuator.element_active",
             "no active element",
             "needs at least one element with an MFC layer (true), or nothing drives the flap",
+            Rule::NoActiveElement,
         );
     }
     for (field, v, unit) in [
@@ -315,10 +333,11 @@ fn check_excitation(p: &Preset, c: &mut Checker) {
     }
     if e.waveform == Waveform::Chirp {
         match e.chirp_end_frequency_hz {
-            None => c.push(
+            None => c.push_rule(
                 "excitation.chirp_end_frequency_hz",
                 "(missing)",
                 "a chirp needs an end frequency > 0 Hz",
+                Rule::ChirpEndMissing,
             ),
             Some(f) => {
                 if c.finite("excitation.chirp_end_frequency_hz", f, "Hz")
@@ -408,17 +427,28 @@ fn check_simulation(p: &Preset, c: &mut Checker) {
         };
         let dt_max = 1.0 / (MIN_STEPS_PER_PERIOD * f_max);
         if dt <= 0.0 {
-            c.push("simulation.time_step_s", dt, "must be > 0 s");
+            c.push_rule(
+                "simulation.time_step_s",
+                dt,
+                "must be > 0 s",
+                Rule::Positive("s".into()),
+            );
         } else if f_max.is_finite() && f_max > 0.0 && dt > dt_max {
-            c.push(
+            c.push_rule(
                     "simulation.time_step_s",
                     dt,
                     format!(
                         "too coarse for {f_max} Hz: needs ≥ {MIN_STEPS_PER_PERIOD} steps per period, i.e. ≤ {dt_max:.3e} s"
                     ),
+                    Rule::TooCoarse(f_max, MIN_STEPS_PER_PERIOD, dt_max),
                 );
         } else if dt > 0.01 {
-            c.push("simulation.time_step_s", dt, "must be ≤ 0.01 s");
+            c.push_rule(
+                "simulation.time_step_s",
+                dt,
+                "must be ≤ 0.01 s",
+                Rule::AtMost(0.01, "s".into()),
+            );
         }
     }
     if let Some(t) = s.tolerance_deg {
@@ -433,10 +463,11 @@ fn check_simulation(p: &Preset, c: &mut Checker) {
     );
     if let Some(n) = s.active_cells {
         if !(1..=MAX_ACTIVE_CELLS).contains(&n) {
-            c.push(
+            c.push_rule(
                 "simulation.active_cells",
                 n,
                 format!("must be within 1 … {MAX_ACTIVE_CELLS} cells per actuator"),
+                Rule::CellsWithin(MAX_ACTIVE_CELLS),
             );
         } else {
             let act = &p.actuator.element_active;
@@ -444,10 +475,11 @@ fn check_simulation(p: &Preset, c: &mut Checker) {
                 + usize::from(act.first() == Some(&true));
             let n_given = act.iter().filter(|&&a| a).count() as i64;
             if n != n_given && runs != 1 {
-                c.push(
+                c.push_rule(
                     "simulation.active_cells",
                     n,
                     "re-dividing the MFC region needs exactly one contiguous run of active elements in actuator.element_active",
+                    Rule::ActiveRunNotContiguous,
                 );
             }
         }
@@ -457,7 +489,12 @@ fn check_simulation(p: &Preset, c: &mut Checker) {
 fn check_hysteresis(p: &Preset, c: &mut Checker) {
     let h = &p.hysteresis;
     if !(1..=64).contains(&h.operators) {
-        c.push("hysteresis.operators", h.operators, "must be within 1 … 64");
+        c.push_rule(
+            "hysteresis.operators",
+            h.operators,
+            "must be within 1 … 64",
+            Rule::CountWithin(1, 64),
+        );
     }
     c.within(
         "hysteresis.loop_width_fraction",
@@ -495,10 +532,11 @@ fn check_hysteresis(p: &Preset, c: &mut Checker) {
         "s",
     );
     if !(1..=8).contains(&h.creep_decades) {
-        c.push(
+        c.push_rule(
             "hysteresis.creep_decades",
             h.creep_decades,
             "must be within 1 … 8",
+            Rule::CountWithin(1, 8),
         );
     }
 }

@@ -2,7 +2,7 @@
 //! an MFC layer, and the two clamp positions — validated with the whole preset like the
 //! scalars, the reason shown beside the field when a value is refused.
 
-use crate::i18n::tr;
+use crate::i18n::{tr, tr_args};
 use egui::{Color32, RichText, Ui};
 
 use super::super::state::LabState;
@@ -30,7 +30,7 @@ pub fn parse_lengths_mm(text: &str) -> Result<Vec<f64>, String> {
         let v: f64 = part
             .replace(',', ".")
             .parse()
-            .map_err(|_| format!("'{part}' is not a number"))?;
+            .map_err(|_| tr_args("not-a-number", &[("text", part.to_string())]))?;
         out.push(v * 1e-3);
     }
     if out.is_empty() {

@@ -4,6 +4,7 @@
 use egui::{Color32, RichText, Ui};
 
 use super::super::state::LabState;
+use crate::i18n::tr_args;
 use crate::model::Preset;
 
 /// `v` as a typed field shows it: shortest, an exponent outside 1e-3 … 1e6, the language's
@@ -47,7 +48,10 @@ pub fn number_field(
     if commit {
         let text = entry.0.trim().replace(',', ".");
         let outcome = match text.parse::<f64>() {
-            Err(_) => Err(format!("'{}' is not a number", entry.0.trim())),
+            Err(_) => Err(tr_args(
+                "not-a-number",
+                &[("text", entry.0.trim().to_string())],
+            )),
             Ok(v) => s.apply(|p| set(p, v)),
         };
         let entry = s.entries.entry(key.to_string()).or_default();
