@@ -36,20 +36,23 @@ fn cargo_lock_resolves_rapier_to_the_vendored_patched_copy() {
 }
 
 #[test]
-fn the_vendored_mass_matrix_skips_the_zero_jacobian_columns() {
+fn the_vendored_multibody_works_on_the_structurally_non_zero_columns_only() {
     let source = read("vendor/rapier3d-f64/src/dynamics/joint/multibody_joint/multibody.rs");
     assert!(
-        source.contains("fn nonzero_column_range"),
+        source.contains("fn structural_column_end"),
         "the helper is gone"
     );
-    assert_eq!(
-        source.matches("nonzero_column_range(").count(),
-        3,
-        "its three calls: the Jacobian's block, the Coriolis term's rows and columns"
+    assert!(
+        source.matches("structural_column_end(").count() >= 6,
+        "its calls: the Jacobians, the mass matrix's block, the Coriolis workspaces"
     );
     assert!(
         !source.contains(".quadform(1.0, &rb_mass_matrix_wo_gyro, body_jacobian, 1.0)"),
         "the whole-matrix quadform is back"
+    );
+    assert!(
+        !source.contains("link_j.copy_from(parent_j);"),
+        "the whole-Jacobian copy is back"
     );
     for file in ["PATCHES.md", "LICENSE-APACHE"] {
         assert!(
@@ -60,4 +63,77 @@ fn the_vendored_mass_matrix_skips_the_zero_jacobian_columns() {
             "{file}"
         );
     }
+}
+
+/// A swinging chain of four links with springs, dampers and a branch, stepped `n` times; the
+/// links' poses after each step.
+fn chain_poses(n: usize, unchanged_kinematics: bool) -> Vec<[f64; 7]> {
+    use rapier3d_f64::prelude::*;
+    let mut world = PhysicsWorld::new();
+    world.integration_parameters.dt = 1e-3;
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    let mut parent = ground;
+    let mut links = Vec::new();
+    let mut joints = Vec::new();
+    for i in 0..5 {
+        let body = world.insert_body(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(0.1 * (i as f64 + 1.0), 0.0, 0.0))
+                .additional_mass_properties(MassProperties::new(
+                    Vector::ZERO,
+                    0.01,
+                    Vector::new(1e-5, 1e-5, 1e-5),
+                )),
+        );
+        let joint = RevoluteJointBuilder::new(Vector::Z)
+            .local_anchor1(Vector::new(if i == 0 { 0.0 } else { 0.1 }, 0.0, 0.0))
+            .local_anchor2(Vector::ZERO);
+        // The fifth link branches off the second.
+        let from = if i == 4 { links[1] } else { parent };
+        let handle = world
+            .insert_multibody_joint(from, body, joint)
+            .expect("a tree");
+        joints.push(handle);
+        links.push(body);
+        parent = body;
+    }
+    let mut poses = Vec::new();
+    for step in 0..n {
+        // What acmlab's drive does between steps: springs and dampers change, no coordinate.
+        for (i, &h) in joints.iter().enumerate() {
+            if let Some((mb, link_id)) = world.multibody_joints.get_mut(h) {
+                let rest = 0.2 * ((step as f64) * 0.01 + i as f64).sin();
+                if let Some(link) = mb.link_mut(link_id) {
+                    link.joint.set_spring(5, 0.05, rest);
+                }
+            }
+        }
+        if unchanged_kinematics && step > 0 {
+            world.step_with_unchanged_kinematics();
+        } else {
+            world.step();
+        }
+        for &b in &links {
+            let p = world.bodies[b].position();
+            let (t, r) = (p.translation, p.rotation);
+            poses.push([t.x, t.y, t.z, r.x, r.y, r.z, r.w]);
+        }
+    }
+    poses
+}
+
+#[test]
+fn stepping_with_unchanged_kinematics_is_bit_identical_to_a_plain_step() {
+    let plain = chain_poses(400, false);
+    let skipped = chain_poses(400, true);
+    assert!(plain.iter().flatten().all(|x| x.is_finite()));
+    assert!(
+        plain.first() != plain.last(),
+        "the chain must move for the test to mean anything"
+    );
+    let first_difference = plain
+        .iter()
+        .zip(&skipped)
+        .position(|(a, b)| a.iter().zip(b).any(|(x, y)| x.to_bits() != y.to_bits()));
+    assert_eq!(first_difference, None, "poses differ from this row on");
 }

@@ -49,11 +49,25 @@ pub struct PeerRun {
     pub rms_deg: Option<f64>,
 }
 
+/// The peer's real-time factor from what it printed: from its wall time (three decimals) rather
+/// than its rounded factor, whose rounding alone moved the factor by 3 % at 1/8 ms.
+fn peer_real_time_factor(text: &str) -> Option<f64> {
+    match number_after(text, " s in ") {
+        Some(wall) if wall > 0.0 => Some(PEER_DURATION_S / wall),
+        _ => number_after(text, "real-time factor"),
+    }
+}
+
+/// Simulated time of the peer's runs (the 28-s experiment), s.
+const PEER_DURATION_S: f64 = 28.0;
+
 /// Runs the peer once on `csv`; `Err` carries why it could not run (printed, not fatal).
 fn run_peer(script: &Path, csv: &Path, dt_s: f64) -> Result<PeerRun, String> {
     let out = Command::new("python3")
         .arg(script)
-        .args(["--duration", "28", "--dt"])
+        .arg("--duration")
+        .arg(format!("{PEER_DURATION_S}"))
+        .arg("--dt")
         .arg(format!("{dt_s}"))
         .arg("--compare")
         .arg(csv)
@@ -67,7 +81,7 @@ fn run_peer(script: &Path, csv: &Path, dt_s: f64) -> Result<PeerRun, String> {
             .to_string());
     }
     let text = String::from_utf8_lossy(&out.stdout);
-    let real_time_factor = number_after(&text, "real-time factor")
+    let real_time_factor = peer_real_time_factor(&text)
         .ok_or_else(|| format!("the peer printed no real-time factor: {text}"))?;
     let rms_deg = text
         .split("RMS flap-angle difference")
@@ -355,7 +369,17 @@ pub fn rtf_at_error(points: &[(f64, f64, f64)], error: f64) -> Option<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::rtf_at_error;
+    use super::{peer_real_time_factor, rtf_at_error};
+
+    #[test]
+    fn the_peer_speed_is_its_wall_time_not_its_rounded_factor() {
+        let text = "MuJoCo 3.3.0, Euler dt 0.125 ms: 28 s in 1.750 s, real-time factor 16";
+        assert_eq!(peer_real_time_factor(text), Some(16.0));
+        let text = "MuJoCo 3.3.0, Euler dt 0.125 ms: 28 s in 1.700 s, real-time factor 16";
+        let rtf = peer_real_time_factor(text).expect("a factor");
+        assert!((rtf - 28.0 / 1.7).abs() < 1e-12, "{rtf}");
+        assert_eq!(peer_real_time_factor("real-time factor 141"), Some(141.0));
+    }
 
     #[test]
     fn the_peer_speed_at_an_error_is_interpolated_between_the_steps_around_it() {

@@ -40,6 +40,10 @@ pub struct Simulation {
     dofs: Vec<DofState>,
     recorder: Recorder,
     record_every: u64,
+    /// The multibodies' links are where the last `step` left them: nothing here moves a joint
+    /// coordinate between steps (the drive changes only springs and dampers), so the next step
+    /// may skip rapier's forward kinematics at its start (bit-identical, ~10 % of a step).
+    kinematics_current: bool,
 }
 
 impl Simulation {
@@ -93,6 +97,7 @@ impl Simulation {
             dofs: Vec::new(),
             recorder: Recorder::default(),
             record_every,
+            kinematics_current: false,
         };
         sim.configure_passive_springs()?;
         if relax {
@@ -209,7 +214,12 @@ impl Simulation {
         for s in self.mech.springs.iter().filter(|s| s.traction.is_some()) {
             integrator.drive(&mut self.mech.world, s, &self.drive, t)?;
         }
-        self.mech.world.step();
+        if self.kinematics_current {
+            self.mech.world.step_with_unchanged_kinematics();
+        } else {
+            self.mech.world.step();
+            self.kinematics_current = true;
+        }
         self.time_s = t + dt;
         self.steps += 1;
         let before = std::mem::take(&mut self.dofs);
