@@ -42,8 +42,11 @@ fn the_vendored_multibody_works_on_the_structurally_non_zero_columns_only() {
         source.contains("fn structural_column_end"),
         "the helper is gone"
     );
-    assert!(
-        source.matches("structural_column_end(").count() >= 6,
+    // The definition and its four calls: a link's and its parent's end in the Jacobians, and
+    // in the mass matrix (its block and the Coriolis workspaces share one).
+    assert_eq!(
+        source.matches("structural_column_end(").count(),
+        5,
         "its calls: the Jacobians, the mass matrix's block, the Coriolis workspaces"
     );
     assert!(

@@ -477,5 +477,5 @@ scene-error-too-long = Szene: { $bytes } Bytes, mehr als eine Szene hat ({ $most
 scene-error-not-key-value = Szene: „{ $what }“: erwartet Schlüssel=Wert
 scene-error-twice = Szene: { $what } ist doppelt angegeben
 scene-error-lesson = Szene: lesson={ $what }: erlaubt 1 … 5
-scene-error-camera = Szene: camera={ $what }: erlaubt front, perspective
+scene-error-camera = Szene: camera={ $what }: erlaubt { $allowed }
 record-done = { $frames } Bilder aufgenommen ({ $seconds } s bei { $rate } Bildern/s; Wiedergabe { $first } … { $last } s) nach { $path }

@@ -476,5 +476,5 @@ scene-error-too-long = scene: { $bytes } bytes, more than a scene has ({ $most }
 scene-error-not-key-value = scene: '{ $what }': expected key=value
 scene-error-twice = scene: { $what } is given twice
 scene-error-lesson = scene: lesson={ $what }: allowed 1 … 5
-scene-error-camera = scene: camera={ $what }: allowed front, perspective
+scene-error-camera = scene: camera={ $what }: allowed { $allowed }
 record-done = recorded { $frames } frames ({ $seconds } s at { $rate } frames/s; playback { $first } … { $last } s) to { $path }

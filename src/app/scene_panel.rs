@@ -108,7 +108,13 @@ pub fn scene_error_text(e: &SceneError) -> String {
         SceneError::NotKeyValue(part) => one("scene-error-not-key-value", part),
         SceneError::Twice(key) => one("scene-error-twice", key),
         SceneError::Lesson(raw) => one("scene-error-lesson", raw),
-        SceneError::Camera(raw) => one("scene-error-camera", raw),
+        SceneError::Camera(raw) => tr_args(
+            "scene-error-camera",
+            &[
+                ("what", raw.clone()),
+                ("allowed", crate::model::scene::CAMERAS.join(", ")),
+            ],
+        ),
         SceneError::Preset(ModelError::Invalid(problems)) => {
             let texts: Vec<String> = problems.iter().map(problem_text).collect();
             format!("{}: {}", tr("scene-error-prefix"), texts.join("; "))

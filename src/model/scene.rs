@@ -46,7 +46,7 @@ pub enum SceneError {
     #[error("scene: lesson={0}: allowed 1 … 5")]
     Lesson(String),
     /// A camera the scene does not know (as given).
-    #[error("scene: camera={0}: allowed front, perspective")]
+    #[error("scene: camera={0}: allowed {cameras}", cameras = CAMERAS.join(", "))]
     Camera(String),
     /// Its preset keys do not make a valid preset.
     #[error("scene: {0}")]
