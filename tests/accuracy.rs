@@ -6,6 +6,7 @@ mod common;
 
 use acmlab::bench::family::{Member, measure_over};
 use acmlab::model::{self, Override};
+use acmlab::sim::{SimOptions, Simulation};
 
 fn member(label: &str, hysteresis: bool, typed: &[Override]) -> Member {
     let text = if hysteresis {
@@ -50,13 +51,16 @@ fn a_condensed_run_estimates_its_error_and_meets_its_tolerance() {
 
 #[test]
 fn a_full_cell_run_estimates_its_error_and_meets_its_tolerance() {
-    let mut typed = burst(1.0, 1);
+    let mut typed = burst(2.0, 1);
     typed.push(Override::text("simulation.cells", "full"));
-    let m = member("full cell, 1 Hz × 1", false, &typed);
-    // (At 0.1° the first run at 4 ms is accepted, and its companion at 8 ms overestimates the
-    // full cell's error 2.08 × — just outside ×2; at 0.05° the chosen step is finer.)
-    let e = measure_over(&m, Some(0.05), 1.0).expect("runs");
+    let m = member("full cell, 2 Hz × 1", false, &typed);
+    // The first run at 4 ms is accepted; its companion at 8 ms is first order since the MFC's
+    // traction spring keeps its stiffness explicit there (Integrator::compensation): the
+    // estimate 0.0178° for a measured 0.0165° (1.08 ×; 2.64 × while that spring's damper was
+    // held at zero).
+    let e = measure_over(&m, Some(0.05), 0.5).expect("runs");
     assert_honest_and_within(&e, 0.05);
+    assert_eq!(e.dt_s, 0.004, "{e:?}: the first run at 4 ms meets 0.05°");
 }
 
 #[test]
@@ -116,4 +120,40 @@ fn the_extrapolated_result_is_closer_than_the_plain_run_at_its_step() {
         extrapolated.rms_deg < 0.5 * plain.rms_deg,
         "extrapolated {extrapolated:?} against plain {plain:?}"
     );
+}
+
+/// The full cell converges as its step shrinks: each halving from 1 ms to 1/8 ms brings the flap
+/// angle at least 1.5 × closer to the next run's (2.04 ×, 1.90 × in a release build). With the
+/// dampers of its nearly massless links centred the differences grew instead (0.64 ×, 0.55 ×):
+/// those links' modes rang at the step rate and the runs converged to no answer.
+#[test]
+fn the_full_cell_converges_as_the_step_shrinks() {
+    let mut typed = burst(4.0, 1);
+    typed.push(Override::text("simulation.cells", "full"));
+    let m = member("full cell, 4 Hz × 1", false, &typed);
+    let flap = |dt: f64| {
+        let mut p = m.preset.clone();
+        p.simulation.time_step_s = Some(dt);
+        let mut sim = Simulation::with_options(&p, SimOptions::from_preset(&p)).expect("builds");
+        sim.run_until(0.3).expect("runs");
+        sim.recorder().series("flap_deg").expect("flap angle")
+    };
+    let runs: Vec<Vec<f64>> = [1e-3, 5e-4, 2.5e-4, 1.25e-4]
+        .into_iter()
+        .map(flap)
+        .collect();
+    let apart: Vec<f64> = runs
+        .windows(2)
+        .map(|w| {
+            assert_eq!(w[0].len(), w[1].len(), "the runs share the output grid");
+            let sq: f64 = w[0].iter().zip(&w[1]).map(|(a, b)| (a - b).powi(2)).sum();
+            (sq / w[0].len() as f64).sqrt()
+        })
+        .collect();
+    for pair in apart.windows(2) {
+        assert!(
+            pair[0] >= 1.5 * pair[1],
+            "differences between successive halvings {apart:?}°: not converging"
+        );
+    }
 }

@@ -13,7 +13,7 @@
 
 use super::error_estimate::ErrorEstimate;
 use crate::io::Table;
-use crate::model::{CellFidelity, Preset};
+use crate::model::Preset;
 use crate::sim::SimOptions;
 
 /// Divisor of the extrapolated result's estimate. Two differences bound its error from
@@ -35,15 +35,15 @@ pub const EXTRAPOLATED_ORDER: f64 = 2.0;
 /// Largest step h a run is extrapolated at, s (its third run then steps 4·h = 4 ms).
 pub const LARGEST_STEP_S: f64 = 1e-3;
 
-/// Whether a run of `preset` at `options` is extrapolated when its error is estimated: the
-/// condensed cells without the MFC's hysteresis (whose play operators put kinks into the
-/// stroke that no power series in h describes; the full cell's loop closures leave an error
-/// floor of their own), at a step no coarser than [`LARGEST_STEP_S`] whose double keeps the
-/// output grid (so the two tables share every row).
+/// Whether a run of `preset` at `options` is extrapolated when its error is estimated: without
+/// the MFC's hysteresis (whose play operators put kinks into the stroke that no power series
+/// in h describes), at a step no coarser than [`LARGEST_STEP_S`] whose double keeps the output
+/// grid (so the two tables share every row). Condensed and full cells alike: the full cell is
+/// first order since its dampers are not centred (`SpringDof::centred`; on the default 2-Hz
+/// run 0.0082°, 0.0038°, 0.0016° at 1, 1/2, 1/4 ms against 1/16 ms, R(1 ms, 2 ms) 0.0010°).
 pub fn applies(preset: &Preset, options: &SimOptions) -> bool {
     let h = options.time_step_s;
-    options.fidelity == CellFidelity::Condensed
-        && !preset.hysteresis.is_active()
+    !preset.hysteresis.is_active()
         && h <= LARGEST_STEP_S * (1.0 + 1e-9)
         && shares_rows(h, preset.simulation.output_interval_s)
 }

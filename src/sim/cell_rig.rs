@@ -79,6 +79,7 @@ impl CellRig {
             element: 0,
             // As in the mechanism: no inertia assumed in the centring limit.
             effective_inertia: 0.0,
+            centred: true,
         };
         let mut rig = Self {
             world,

@@ -64,6 +64,7 @@ pub fn build_chain(
             actuator,
             element: k,
             effective_inertia: 0.0,
+            centred: true,
         });
         m.links.push(Link {
             body,

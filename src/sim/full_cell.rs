@@ -198,6 +198,7 @@ pub fn build_chain(
             actuator,
             element: j,
             effective_inertia: 0.0,
+            centred: false,
         });
         let end_top_local = end.to_local(top1);
         let slider_end = DVec2::new(0.5 * la, 0.0);
@@ -220,6 +221,7 @@ pub fn build_chain(
     last_rocker
 }
 
+/// A rocker's torsion spring-damper, its damper not centred (see [`SpringDof::centred`]).
 fn torsion(
     joint: MultibodyJointHandle,
     rest: f64,
@@ -238,5 +240,6 @@ fn torsion(
         actuator,
         element,
         effective_inertia: 0.0,
+        centred: false,
     }
 }

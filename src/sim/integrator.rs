@@ -8,6 +8,13 @@ use super::mechanism::SpringDof;
 use super::piezo_drive::PiezoDrive;
 use super::rapier_util::set_spring_damper;
 
+/// Margin of the explicit stiffness' stability bound in [`Integrator::compensation`]: the
+/// bound for an inertia-free DoF divided by this (every real inertia adds to it). At 1.5 the
+/// full cell's MFC traction spring (K·dt/C = 1.34 at 8 ms) keeps 99.75 % of its stiffness
+/// explicit in the 8-ms companion of a 4-ms run, which made that companion first order (its
+/// error 1.97 × the 4-ms run's; 3.6 × while the damper was held at zero, β_j = 0.75).
+pub const STIFFNESS_STABILITY_MARGIN: f64 = 1.5;
+
 /// How rapier's multibody integrator is used for the spring-dampers (all in one step of dt).
 ///
 /// rapier integrates a joint spring K and damper d implicitly: M·Δv/dt = f − K·(q + dt·v⁺ − r) − d·v⁺,
@@ -28,8 +35,12 @@ pub struct Integrator {
 
 impl Integrator {
     /// Centring γ_j actually used on a spring-damper: the global γ, limited so that explicit
-    /// stiffness stays stable (per DoF: dt²·K < 2·M + (1 − γ)·C·dt, with a safety factor 2).
+    /// stiffness stays stable (per DoF: dt²·K < 2·M + (1 − γ)·C·dt, with a safety factor 2);
+    /// 0 on a spring that is not [`SpringDof::centred`].
     pub fn centering(&self, s: &SpringDof) -> f64 {
+        if !s.centred {
+            return 0.0;
+        }
         self.centering_of(s.stiffness(), s.damping(), s.effective_inertia)
     }
 
@@ -45,9 +56,14 @@ impl Integrator {
     }
 
     /// Compensation β_j actually used on a spring-damper: the global β, limited so that the
-    /// damper rapier integrates, C − β_j·K·dt, never goes negative. A joint whose own damping
-    /// cannot absorb the explicit stiffness (an undamped CFC, `passive_damping_grade = 0`)
-    /// keeps that share of rapier's implicit spring: stable, with some numerical damping.
+    /// explicit share of the stiffness stays stable with a margin. On a DoF of inertia M with
+    /// the damper uncentred (γ_j = 0) the step is stable while (2β_j − 1)·dt²·K < 4·M + 2·C·dt;
+    /// with M = 0 (the bound that holds for every inertia) and the margin
+    /// [`STIFFNESS_STABILITY_MARGIN`]: β_j ≤ ½ + C/(margin·K·dt). The damper rapier then
+    /// integrates, C − β_j·K·dt, may be negative: what it adds to the mass matrix,
+    /// dt·C + (1 − β_j)·dt²·K, is not. A joint without damping (an undamped CFC,
+    /// `passive_damping_grade = 0`) keeps rapier's implicit spring: stable, with some
+    /// numerical damping.
     pub fn compensation(&self, s: &SpringDof) -> f64 {
         self.compensation_of(s.stiffness(), s.damping())
     }
@@ -57,7 +73,14 @@ impl Integrator {
         if k <= 0.0 {
             return self.beta;
         }
-        self.beta.min(c / (k * self.dt_s)).max(0.0)
+        if c <= 0.0 {
+            return 0.0;
+        }
+        // C/(K·dt) itself (the damper at zero) is below the stability bound wherever that
+        // bound is below 1; the larger of the two keeps the choice monotone in the damping.
+        let ratio = c / (k * self.dt_s);
+        let bound = ratio.max(0.5 + ratio / STIFFNESS_STABILITY_MARGIN);
+        self.beta.min(bound).max(0.0)
     }
 
     /// When in the step [t, t+dt] to evaluate the exciter for the spring and for the damper term
@@ -111,7 +134,7 @@ impl Integrator {
         } else {
             s.rest
         };
-        let damping = (c - self.compensation(s) * k * self.dt_s).max(0.0);
+        let damping = c - self.compensation(s) * k * self.dt_s;
         let armature = -0.5 * gamma * c * self.dt_s;
         set_spring_damper(
             world,
@@ -123,5 +146,51 @@ impl Integrator {
             armature,
         )
         .ok_or_else(|| SimError::Internal("stale joint handle".into()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The factor by which one step of an inertia-free spring-damper (γ_j = 0) multiplies its
+    /// deflection: rapier's C − β·K·dt on v⁺, its K·dt² on the mass-matrix diagonal.
+    fn inertia_free_factor(k: f64, c: f64, dt: f64, beta: f64) -> f64 {
+        1.0 - dt * k / (c + (1.0 - beta) * k * dt)
+    }
+
+    #[test]
+    fn the_explicit_share_keeps_an_inertia_free_joint_stable_with_its_margin() {
+        let i = Integrator {
+            dt_s: 4e-3,
+            beta: 1.0,
+            gamma: 1.0,
+        };
+        for ratio in [0.01, 0.3, 0.7, 1.0, 1.2, 1.3, 1.34, 2.0, 5.0, 40.0] {
+            // K·dt/C = ratio.
+            let c = 0.1;
+            let k = ratio * c / i.dt_s;
+            let beta = i.compensation_of(k, c);
+            assert!((0.0..=1.0).contains(&beta), "{ratio}: β_j = {beta}");
+            let factor = inertia_free_factor(k, c, i.dt_s, beta);
+            // Stable with the margin: (2β − 1)·K·dt ≤ 2·C / margin.
+            assert!(
+                (2.0 * beta - 1.0) * k * i.dt_s <= 2.0 * c / STIFFNESS_STABILITY_MARGIN + 1e-12,
+                "{ratio}: β_j = {beta}, factor {factor}"
+            );
+            assert!(factor.abs() < 1.0, "{ratio}: β_j = {beta}, factor {factor}");
+            // The whole stiffness explicit wherever the margin allows it (the damper rapier
+            // integrates is then negative, what it adds to the mass matrix is not); the MFC
+            // traction spring at 8 ms, K·dt/C = 1.34, keeps β_j = 0.9975.
+            if ratio <= 2.0 / STIFFNESS_STABILITY_MARGIN {
+                assert_eq!(beta, 1.0, "{ratio}");
+            }
+        }
+        // Beyond the bound the explicit stiffness is unstable: the limit is needed.
+        let (c, ratio) = (0.1, 5.0);
+        let k = ratio * c / i.dt_s;
+        assert!(inertia_free_factor(k, c, i.dt_s, 1.0).abs() > 1.0);
+        // No damping: rapier's implicit spring, as before.
+        assert_eq!(i.compensation_of(1.0, 0.0), 0.0);
     }
 }

@@ -78,6 +78,16 @@ pub struct SpringDof {
     /// Apparent inertia of the coordinate with all others free (1/diag(M⁻¹)), kg·m² or kg;
     /// limits the damper centring (see `Integrator::centering`). 0 until measured.
     pub effective_inertia: f64,
+    /// Whether the damper may be centred (`Integrator::centering`): not on a joint whose links
+    /// carry modes of their own with an inertia far below the armature −γ·C·dt/2 the centring
+    /// adds — the full cell's, where every link between two springs is a rocker of 0.4–3 g, an
+    /// interface link of 1e-5 kg or an MFC half-layer (1e-8 of what the traction damper's
+    /// centring would add). The armature gives such a mode a negative inertia: it rings at the
+    /// step rate, decaying over C/(4·K) whatever the step, and the run does not converge (the
+    /// default full cell's runs 1/8 and 1/16 ms apart by more than 1/4 and 1/8 ms were; uncentred
+    /// they halve with the step). The condensed cells' joints carry the traction spring in
+    /// parallel (C/(4·K) ≈ 6 ms), and their runs converge.
+    pub centred: bool,
 }
 
 impl SpringDof {

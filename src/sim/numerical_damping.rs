@@ -140,7 +140,7 @@ pub fn one_step_map(
             };
             let beta = integrator.compensation_of(k, c);
             let gamma = integrator.centering_of(k, c, 0.0);
-            let d = (c - beta * k * dt).max(0.0);
+            let d = c - beta * k * dt;
             implicit[(index, index)] = dt * d + dt * dt * k;
             inertia[(index, index)] -= 0.5 * gamma * c * dt;
             index += 1;
