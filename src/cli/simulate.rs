@@ -239,15 +239,23 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     let options = run.options;
     let energies = run.energies;
     let residual = run.energy_residual_j();
+    let centring = match options.fidelity {
+        CellFidelity::Full => {
+            "0 on every joint: the full cell's dampers are not centred".to_string()
+        }
+        CellFidelity::Condensed => format!(
+            "per joint {}, limited for stability",
+            range(run.gamma_per_joint)
+        ),
+    };
     println!(
-        "rapier3d multibody, {} cells ({} DoF), dt = {} s, β = {} (per joint {}), γ = {} (per joint {}, limited for stability)",
+        "rapier3d multibody, {} cells ({} DoF), dt = {} s, β = {} (per joint {}), γ = {} ({centring})",
         options.fidelity,
         run.degrees_of_freedom,
         options.time_step_s,
         options.damping_compensation,
         range(run.beta_per_joint),
         options.damping_centering,
-        range(run.gamma_per_joint),
     );
     println!(
         "input: {} {} V at {} Hz, {} cycles; {duration} s simulated; start (0-V equilibrium) φ = {:.3}°",

@@ -40,7 +40,8 @@ pub const LARGEST_STEP_S: f64 = 1e-3;
 /// in h describes), at a step no coarser than [`LARGEST_STEP_S`] whose double keeps the output
 /// grid (so the two tables share every row). Condensed and full cells alike: the full cell is
 /// first order since its dampers are not centred (`SpringDof::centred`; on the default 2-Hz
-/// run 0.0082°, 0.0038°, 0.0016° at 1, 1/2, 1/4 ms against 1/16 ms, R(1 ms, 2 ms) 0.0010°).
+/// run 0.0082°, 0.0038°, 0.0016° at 1, 1/2, 1/4 ms against 1/16 ms, R(1 ms, 2 ms) 0.0010°;
+/// soft, lightly damped full cells still drift apart below 0.5 ms, README).
 pub fn applies(preset: &Preset, options: &SimOptions) -> bool {
     let h = options.time_step_s;
     !preset.hysteresis.is_active()
