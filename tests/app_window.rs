@@ -449,6 +449,24 @@ fn a_screen_reader_finds_the_controls_with_their_names_and_values_through_at_spi
             .expect("at-spi-bus-launcher"),
     );
     std::thread::sleep(Duration::from_secs(2));
+    // What a screen reader does when it starts: it tells the session that assistive technology
+    // is on (the launcher starts with it off, and an application that finds it off does not
+    // publish its tree).
+    let enabled = Command::new("dbus-send")
+        .args([
+            "--session",
+            "--print-reply",
+            "--dest=org.a11y.Bus",
+            "/org/a11y/bus",
+            "org.freedesktop.DBus.Properties.Set",
+            "string:org.a11y.Status",
+            "string:IsEnabled",
+            "variant:boolean:true",
+        ])
+        .env("DBUS_SESSION_BUS_ADDRESS", &address)
+        .output()
+        .expect("dbus-send (apt-get install dbus-bin)");
+    assert!(enabled.status.success(), "{enabled:?}");
     let _app = KillOnDrop(
         Command::new(env!("CARGO_BIN_EXE_acmlab"))
             .args(["gui", "--paused", "--exit-after", "90"])
