@@ -35,8 +35,8 @@ fn rms(a: &[f64], b: &[f64]) -> f64 {
 /// Compares a run with a golden CSV (every 40th row of the columns the paper's model had; the
 /// condensed one recorded before the hysteresis model existed, the full-cell one re-recorded
 /// when the pre-roll got a rest threshold relative to the flap mode's energy — the flap moved by
-/// 4e-6° — and when the dampers on its nearly massless links stopped being centred, a change of
-/// the scheme, 0.0009° at 4 s): every golden column must match bit for bit.
+/// 4e-6° — and when its dampers stopped being centred and its Coriolis forces became explicit,
+/// changes of the scheme, 0.0006° at 4 s): every golden column must match bit for bit.
 fn assert_matches_golden(golden: &str, p: &Preset, duration_s: f64) {
     let sim = run(p, duration_s);
     let table = sim.recorder().table();

@@ -70,10 +70,11 @@ fn the_vendored_multibody_works_on_the_structurally_non_zero_columns_only() {
 
 /// A swinging chain of four links with springs, dampers and a branch, stepped `n` times; the
 /// links' poses after each step.
-fn chain_poses(n: usize, unchanged_kinematics: bool) -> Vec<[f64; 7]> {
+fn chain_poses(n: usize, unchanged_kinematics: bool, implicit_coriolis: bool) -> Vec<[f64; 7]> {
     use rapier3d_f64::prelude::*;
     let mut world = PhysicsWorld::new();
     world.integration_parameters.dt = 1e-3;
+    world.integration_parameters.implicit_coriolis = implicit_coriolis;
     let ground = world.insert_body(RigidBodyBuilder::fixed());
     let mut parent = ground;
     let mut links = Vec::new();
@@ -127,8 +128,8 @@ fn chain_poses(n: usize, unchanged_kinematics: bool) -> Vec<[f64; 7]> {
 
 #[test]
 fn stepping_with_unchanged_kinematics_is_bit_identical_to_a_plain_step() {
-    let plain = chain_poses(400, false);
-    let skipped = chain_poses(400, true);
+    let plain = chain_poses(400, false, true);
+    let skipped = chain_poses(400, true, true);
     assert!(plain.iter().flatten().all(|x| x.is_finite()));
     assert!(
         plain.first() != plain.last(),
@@ -139,4 +140,32 @@ fn stepping_with_unchanged_kinematics_is_bit_identical_to_a_plain_step() {
         .zip(&skipped)
         .position(|(a, b)| a.iter().zip(b).any(|(x, y)| x.to_bits() != y.to_bits()));
     assert_eq!(first_difference, None, "poses differ from this row on");
+}
+
+/// Change 3: the Coriolis forces' linearisation in a multibody's acceleration matrix is an
+/// option, on by default (rapier's behaviour), and turning it off changes a swinging chain's
+/// motion only slightly (the same dynamics, integrated differently).
+#[test]
+fn the_coriolis_linearisation_is_optional_and_on_by_default() {
+    assert!(
+        rapier3d_f64::prelude::IntegrationParameters::default().implicit_coriolis,
+        "rapier's behaviour by default"
+    );
+    let helpers = read("vendor/rapier3d-f64/src/dynamics/solver/staged_island_solver/helpers.rs");
+    assert_eq!(
+        helpers
+            .matches("update_mass_matrix_with(params.dt, params.implicit_coriolis, bodies)")
+            .count(),
+        2,
+        "both mass-matrix updates of a step follow the option"
+    );
+    let with = chain_poses(400, false, true);
+    let without = chain_poses(400, false, false);
+    let apart = with
+        .iter()
+        .zip(&without)
+        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+        .fold(0.0, f64::max);
+    assert!(apart > 0.0, "the option is wired to the step");
+    assert!(apart < 1e-3, "poses {apart} apart");
 }

@@ -37,6 +37,11 @@ pub fn build(
     settings: WorldSettings,
 ) -> Option<Mechanism> {
     let mut world = new_world(layout, settings);
+    // The full cell's Coriolis forces stay explicit: linearised into its acceleration matrix
+    // (rapier's default), they kept its runs from converging as the step shrinks — on a soft,
+    // lightly damped cell held open by a 728-V step 0.0029°, 0.0031°, 0.0049° between the runs
+    // at 1/2 … 1/16 ms, explicit 0.0024°, 0.0012°, 0.0006° (vendor/rapier3d-f64/PATCHES.md).
+    world.integration_parameters.implicit_coriolis = fidelity == CellFidelity::Condensed;
     let ground = world.insert_body(RigidBodyBuilder::fixed());
     let bracket = world.insert_body(RigidBodyBuilder::fixed());
     let flap_pose = planar_pose(DVec2::ZERO, config.flap_angle_rad);

@@ -524,3 +524,24 @@ impl Simulation {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The full cell's Coriolis forces stay explicit (`build`), the condensed cells' are
+    /// linearised as rapier does by default.
+    #[test]
+    fn only_the_full_cell_keeps_its_coriolis_forces_explicit() {
+        for (cells, implicit) in [("condensed", true), ("full", false)] {
+            let preset = crate::model::load(None, &[format!("simulation.cells=\"{cells}\"")])
+                .expect("the demonstrator");
+            let sim = Simulation::with_options(&preset, SimOptions::from_preset(&preset))
+                .expect("builds");
+            assert_eq!(
+                sim.mech.world.integration_parameters.implicit_coriolis, implicit,
+                "{cells}"
+            );
+        }
+    }
+}
