@@ -56,11 +56,25 @@ fn a_full_cell_run_estimates_its_error_and_meets_its_tolerance() {
     let m = member("full cell, 2 Hz × 1", false, &typed);
     // The first run at 4 ms is accepted; its companion at 8 ms is first order since the MFC's
     // traction spring keeps its stiffness explicit there (Integrator::compensation): the
-    // estimate 0.0178° for a measured 0.0165° (1.08 ×; 2.64 × while that spring's damper was
+    // estimate 0.0149° for a measured 0.0144° (1.03 ×; 2.64 × while that spring's damper was
     // held at zero).
     let e = measure_over(&m, Some(0.05), 0.5).expect("runs");
     assert_honest_and_within(&e, 0.05);
     assert_eq!(e.dt_s, 0.004, "{e:?}: the first run at 4 ms meets 0.05°");
+}
+
+/// At 0.01° the full cell is extrapolated at 2 ms — the output interval itself, so its 4-ms
+/// companion has every other row and the correction is interpolated between them — within the
+/// tolerance and with an honest estimate.
+#[test]
+fn a_full_cell_run_is_extrapolated_at_the_output_interval() {
+    let mut typed = burst(2.0, 1);
+    typed.push(Override::text("simulation.cells", "full"));
+    let m = member("full cell, 2 Hz × 1", false, &typed);
+    let e = measure_over(&m, Some(0.01), 0.3).expect("runs");
+    assert_honest_and_within(&e, 0.01);
+    assert_eq!(e.dt_s, 0.002, "{e:?}");
+    assert!(e.estimate.is_some_and(|x| x.extrapolated), "{e:?}");
 }
 
 #[test]
@@ -123,7 +137,7 @@ fn the_extrapolated_result_is_closer_than_the_plain_run_at_its_step() {
 }
 
 /// The full cell converges as its step shrinks: each halving from 1 ms to 1/8 ms brings the flap
-/// angle at least 1.5 × closer to the next run's (2.04 ×, 1.90 × in a release build). With the
+/// angle at least 1.5 × closer to the next run's (1.98 ×, 2.01 × in a release build). With the
 /// dampers of its nearly massless links centred the differences grew instead (0.64 ×, 0.55 ×):
 /// those links' modes rang at the step rate and the runs converged to no answer.
 #[test]

@@ -96,14 +96,22 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
             let next = next_step(step, &e, tolerance, interval_s)?;
             // Into the range where the run is extrapolated: its largest step there first.
             let finer = SimOptions {
-                time_step_s: extrapolate::extrapolation_step(next, interval_s),
+                time_step_s: extrapolate::extrapolation_step(
+                    next,
+                    interval_s,
+                    extrapolate::largest_step_s(options.fidelity),
+                ),
                 ..options
             };
             Some(if extrapolate::applies(preset, &finer) {
                 if e.extrapolated {
                     finer.time_step_s
                 } else {
-                    extrapolate::extrapolation_step(extrapolate::LARGEST_STEP_S, interval_s)
+                    extrapolate::extrapolation_step(
+                        extrapolate::largest_step_s(options.fidelity),
+                        interval_s,
+                        extrapolate::largest_step_s(options.fidelity),
+                    )
                 }
             } else {
                 next
@@ -132,7 +140,8 @@ const MAX_ATTEMPTS: usize = 4;
 
 /// Tolerances from this one up are tried first with a plain run at the default step, °:
 /// over the accuracy family a plain run at its default step (4–7 ms) is 0.011–0.05° off, so
-/// a tighter tolerance starts where the run is extrapolated (1 ms on a 2-ms output grid).
+/// a tighter tolerance starts where the run is extrapolated (on a 2-ms output grid 1 ms, the
+/// full cell 2 ms).
 pub const PLAIN_FIRST_FROM_DEG: f64 = 0.03;
 
 /// The step of a tolerance's first attempt: the largest extrapolated step for a tolerance
@@ -142,6 +151,7 @@ fn first_step(preset: &crate::model::Preset, options: &SimOptions, tolerance_deg
         time_step_s: extrapolate::extrapolation_step(
             options.time_step_s,
             preset.simulation.output_interval_s,
+            extrapolate::largest_step_s(options.fidelity),
         ),
         ..*options
     };
@@ -263,6 +273,7 @@ fn extrapolated_run(
     progress: &mut Option<super::request::Progress<'_>>,
 ) -> Result<RunOutput, RunError> {
     let h = plan.options.time_step_s;
+    let plan_fidelity = plan.options.fidelity;
     let coarser = |factor: f64| {
         plan.at(SimOptions {
             time_step_s: factor * h,
@@ -294,7 +305,13 @@ fn extrapolated_run(
         })?;
         if let Some(extrapolated) = extrapolate::extrapolate_table(&out.table, &table) {
             out.table = extrapolated;
-            out.error_estimate = extrapolate::estimate(&flap_deg, &twice, &four, h);
+            out.error_estimate = extrapolate::estimate(
+                &flap_deg,
+                &twice,
+                &four,
+                h,
+                extrapolate::extrapolated_divisor(plan_fidelity),
+            );
         }
         Ok(out)
     })

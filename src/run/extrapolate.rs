@@ -7,13 +7,15 @@
 //! experiment at 1 ms 0.0022° instead of 0.0077°, at the cost of the companion the plain run's
 //! estimate already needed. Its own error is estimated from the next pair, R(2h, 4h): with a
 //! remainder of order p, |R(h, 2h) − R(2h, 4h)| / (2^p − 1) ([`EXTRAPOLATED_DIVISOR`]). Above
-//! [`LARGEST_STEP_S`] the pair is out of its asymptotic range (the 80–97 Hz internal modes of
-//! the cell chain are not resolved at 4 ms and the γ each joint may take shrinks): the
-//! extrapolation is then not used.
+//! [`LARGEST_STEP_S`] a condensed pair is out of its asymptotic range (the 80–97 Hz internal
+//! modes of the cell chain are not resolved at 4 ms and the γ each joint may take shrinks): the
+//! extrapolation is then not used. The full cell, whose dampers are not centred, is extrapolated
+//! up to [`LARGEST_FULL_STEP_S`], where the step is the 2-ms output interval itself and the
+//! companion's correction is interpolated on the rows it does not have.
 
 use super::error_estimate::ErrorEstimate;
 use crate::io::Table;
-use crate::model::Preset;
+use crate::model::{CellFidelity, Preset};
 use crate::sim::SimOptions;
 
 /// Divisor of the extrapolated result's estimate. Two differences bound its error from
@@ -24,6 +26,20 @@ use crate::sim::SimOptions;
 /// 10 Hz; each against the extrapolated run at h/16) the smaller of the two was 1.3 … 5.2 ×
 /// the error: divided by 2.6 it lies within ×2 of it for all seven (a remainder of order 1.85).
 pub const EXTRAPOLATED_DIVISOR: f64 = 2.6;
+/// [`EXTRAPOLATED_DIVISOR`] of the full cell, whose remainder falls more slowly with the step:
+/// on the family's one full-cell member whose extrapolated error lies above the estimate's
+/// floor (77 GPa, grade 12 652, 993 V at 3 Hz) R fell 2.8 × from 2 ms to 1 ms and 1.3 × from
+/// 1 ms to 1/2 ms, and at 2 ms the smaller bound was 1.0 × its error (0.0036°); divided by 1.5
+/// it is 0.67 × that. The other three lie at the floor either way.
+pub const EXTRAPOLATED_DIVISOR_FULL: f64 = 1.5;
+
+/// The divisor of the extrapolated estimate of a run of `fidelity`.
+pub fn extrapolated_divisor(fidelity: CellFidelity) -> f64 {
+    match fidelity {
+        CellFidelity::Condensed => EXTRAPOLATED_DIVISOR,
+        CellFidelity::Full => EXTRAPOLATED_DIVISOR_FULL,
+    }
+}
 /// The least RMS error an extrapolated run's estimate states, °: the extrapolation converges
 /// to within about this and no further (R(1/4 ms, 1/2 ms) lay 0.0004 … 0.0022° from
 /// R(1/16 ms, 1/8 ms) over the seven mechanisms; on a 304-V sine at 2.66 Hz the two bounds
@@ -32,74 +48,141 @@ pub const ESTIMATE_FLOOR_DEG: f64 = 1e-3;
 /// The order the next step of a tolerance assumes for an extrapolated run (its error fell
 /// 2 … 6 × from 1 ms to 0.5 ms over those mechanisms).
 pub const EXTRAPOLATED_ORDER: f64 = 2.0;
-/// Largest step h a run is extrapolated at, s (its third run then steps 4·h = 4 ms).
+/// Largest step h a condensed run is extrapolated at, s (its third run then steps 4·h = 4 ms).
 pub const LARGEST_STEP_S: f64 = 1e-3;
+/// Largest step h a full-cell run is extrapolated at, s (its third run then steps 8 ms): its
+/// error is first order up to 8 ms (0.0258°, 0.0128°, 0.0063° at 4, 2, 1 ms on the default
+/// 2-Hz run against 1/16 ms) and R(2 ms, 4 ms) lies 0.0002° from that run.
+pub const LARGEST_FULL_STEP_S: f64 = 2e-3;
+
+/// Largest step h a run of `fidelity` is extrapolated at, s.
+pub fn largest_step_s(fidelity: CellFidelity) -> f64 {
+    match fidelity {
+        CellFidelity::Condensed => LARGEST_STEP_S,
+        CellFidelity::Full => LARGEST_FULL_STEP_S,
+    }
+}
 
 /// Whether a run of `preset` at `options` is extrapolated when its error is estimated: without
 /// the MFC's hysteresis (whose play operators put kinks into the stroke that no power series
-/// in h describes), at a step no coarser than [`LARGEST_STEP_S`] whose double keeps the output
-/// grid (so the two tables share every row). Condensed and full cells alike: the full cell is
-/// first order since its dampers are not centred (`SpringDof::centred`; on the default 2-Hz
-/// run 0.0082°, 0.0038°, 0.0016° at 1, 1/2, 1/4 ms against 1/16 ms, R(1 ms, 2 ms) 0.0010°;
-/// soft, lightly damped full cells still drift apart below 0.5 ms, README).
+/// in h describes), at a step no coarser than [`largest_step_s`] whose companion at 2·h records
+/// on the run's output grid (every row, or every other one: [`shares_rows`]). Condensed and
+/// full cells alike: the full cell is first order since its dampers are not centred
+/// (`SpringDof::centred`) and its Coriolis forces explicit (`src/sim/build.rs`).
 pub fn applies(preset: &Preset, options: &SimOptions) -> bool {
     let h = options.time_step_s;
     !preset.hysteresis.is_active()
-        && h <= LARGEST_STEP_S * (1.0 + 1e-9)
+        && h <= largest_step_s(options.fidelity) * (1.0 + 1e-9)
         && shares_rows(h, preset.simulation.output_interval_s)
 }
 
-/// Whether a run at `step_s` and one at twice the step record at the same instants for an
-/// output interval `interval_s`: the interval a whole multiple of 2·`step_s`.
+/// Whether a run at `step_s` and one at twice the step record on the same grid for an output
+/// interval `interval_s`: the interval a whole multiple of 2·`step_s` (they share every row),
+/// or equal to `step_s` (the companion has every other row; [`extrapolate_table`]
+/// interpolates its correction between them).
 fn shares_rows(step_s: f64, interval_s: f64) -> bool {
     let n = interval_s / (2.0 * step_s);
-    n >= 1.0 - 1e-9 && (n - n.round()).abs() < 1e-6
+    (n >= 1.0 - 1e-9 && (n - n.round()).abs() < 1e-6)
+        || (step_s - interval_s).abs() < 1e-9 * interval_s
 }
 
-/// The largest step not above `step_s` that [`applies`] may extrapolate at for an output
-/// interval `interval_s`: interval / (2·m).
-pub fn extrapolation_step(step_s: f64, interval_s: f64) -> f64 {
-    let step = step_s.min(LARGEST_STEP_S);
+/// The largest step not above `step_s` nor `largest_s` that [`applies`] may extrapolate at for
+/// an output interval `interval_s`: the interval itself, or interval / (2·m).
+pub fn extrapolation_step(step_s: f64, interval_s: f64, largest_s: f64) -> f64 {
+    let step = step_s.min(largest_s);
     if !(interval_s.is_finite() && interval_s > 0.0) {
         return step;
+    }
+    if step >= interval_s * (1.0 - 1e-9) {
+        return interval_s;
     }
     interval_s / (2.0 * (interval_s / (2.0 * step) - 1e-9).ceil().max(1.0))
 }
 
-/// The table 2·`fine` − `coarse`, row by row, for every column but the time (`t_s`); None if
-/// the two do not share their columns and instants.
+/// The table 2·`fine` − `coarse`, row by row, for every column but the time (`t_s`): on the
+/// rows the two share; on a row of `fine` between two shared ones, `fine` plus the correction
+/// fine − coarse interpolated linearly in time between them (held after the last). None if the
+/// two do not share their columns, or a row of `coarse` is not one of `fine`'s.
 pub fn extrapolate_table(fine: &Table, coarse: &Table) -> Option<Table> {
     if fine.columns != coarse.columns {
         return None;
     }
     let t = fine.column_index("t_s")?;
-    let rows = fine.rows.len().min(coarse.rows.len());
+    let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
     let mut out = Table::new(fine.columns.clone());
-    out.rows.reserve(rows);
-    for (a, b) in fine.rows.iter().zip(&coarse.rows).take(rows) {
-        if (a[t] - b[t]).abs() > 1e-9 * a[t].abs().max(1.0) {
-            return None;
+    out.rows.reserve(fine.rows.len());
+    // The last shared row's time and correction, and the fine rows since it.
+    let mut last: Option<(f64, Vec<f64>)> = None;
+    let mut pending: Vec<&Vec<f64>> = Vec::new();
+    let mut next_coarse = coarse.rows.iter().peekable();
+    for a in &fine.rows {
+        let Some(b) = next_coarse.peek() else {
+            // After the companion's last row: the last correction held.
+            let (_, c) = last.as_ref()?;
+            out.rows.push(corrected(a, c, t));
+            continue;
+        };
+        if b[t] < a[t] && !same(a[t], b[t]) {
+            return None; // a companion row between two of the run's
         }
+        if !same(a[t], b[t]) {
+            pending.push(a);
+            continue;
+        }
+        let correction: Vec<f64> = a.iter().zip(b.iter()).map(|(&x, &y)| x - y).collect();
+        if !pending.is_empty() {
+            let (t0, c0) = last.as_ref()?;
+            for p in pending.drain(..) {
+                let w = (p[t] - t0) / (a[t] - t0);
+                let c: Vec<f64> = c0
+                    .iter()
+                    .zip(&correction)
+                    .map(|(u, v)| u + w * (v - u))
+                    .collect();
+                out.rows.push(corrected(p, &c, t));
+            }
+        }
+        // 2·x − y, not x + (x − y): the same bits as before the odd rows were interpolated.
         out.rows.push(
             a.iter()
-                .zip(b)
+                .zip(b.iter())
                 .enumerate()
                 .map(|(k, (&x, &y))| if k == t { x } else { 2.0 * x - y })
                 .collect(),
         );
+        last = Some((a[t], correction));
+        next_coarse.next();
+    }
+    // The run's last rows before a companion row beyond its end: the last correction held.
+    if !pending.is_empty() {
+        let (_, c) = last.as_ref()?;
+        for p in pending {
+            out.rows.push(corrected(p, c, t));
+        }
     }
     Some(out)
 }
 
+/// `row` plus `correction`, column by column, its time (column `t`) kept.
+fn corrected(row: &[f64], correction: &[f64], t: usize) -> Vec<f64> {
+    row.iter()
+        .zip(correction)
+        .enumerate()
+        .map(|(k, (&x, &c))| if k == t { x } else { x + c })
+        .collect()
+}
+
 /// The extrapolated result's error estimate from the flap angle at every step of the run at
 /// h (`run_deg`), of its companion at 2·h and of the third run at 4·h, °: the smaller of the
-/// two bounds of [`EXTRAPOLATED_DIVISOR`], RMS and max each, never under
-/// [`ESTIMATE_FLOOR_DEG`] (None if the three share fewer than two instants).
+/// two bounds of [`EXTRAPOLATED_DIVISOR`] divided by `divisor` ([`extrapolated_divisor`]),
+/// RMS and max each, never under [`ESTIMATE_FLOOR_DEG`] (None if the three share fewer than
+/// two instants).
 pub fn estimate(
     run_deg: &[f64],
     companion_deg: &[f64],
     third_deg: &[f64],
     step_s: f64,
+    divisor: f64,
 ) -> Option<ErrorEstimate> {
     // At the instants of the third run (every 4th step of the run): the correction
     // y(h) − y(2h) and the change R(h, 2h) − R(2h, 4h).
@@ -118,10 +201,8 @@ pub fn estimate(
     let rms = |v: &[f64]| (v.iter().map(|d| d * d).sum::<f64>() / v.len() as f64).sqrt();
     let max = |v: &[f64]| v.iter().fold(0.0f64, |m, d| m.max(d.abs()));
     Some(ErrorEstimate {
-        rms_deg: (rms(&corrections).min(rms(&changes)) / EXTRAPOLATED_DIVISOR)
-            .max(ESTIMATE_FLOOR_DEG),
-        max_deg: (max(&corrections).min(max(&changes)) / EXTRAPOLATED_DIVISOR)
-            .max(3.0 * ESTIMATE_FLOOR_DEG),
+        rms_deg: (rms(&corrections).min(rms(&changes)) / divisor).max(ESTIMATE_FLOOR_DEG),
+        max_deg: (max(&corrections).min(max(&changes)) / divisor).max(3.0 * ESTIMATE_FLOOR_DEG),
         companion_step_s: 2.0 * step_s,
         extrapolated: true,
     })
@@ -153,7 +234,7 @@ mod tests {
                 curve(2.0 * h, p, n / 2),
                 curve(4.0 * h, p, n / 4),
             );
-            let e = estimate(&run, &companion, &third, h).expect("estimate");
+            let e = estimate(&run, &companion, &third, h, EXTRAPOLATED_DIVISOR).expect("estimate");
             // The truth at the instants the estimate sees: R(h, 2h) against the exact curve.
             let exact = |k: usize| {
                 let t = k as f64 * h;
@@ -176,7 +257,8 @@ mod tests {
     fn the_estimate_never_claims_less_than_the_extrapolations_floor() {
         let exact: Vec<f64> = (0..400).map(|k| (k as f64 * 0.01).sin()).collect();
         let every = |n: usize| exact.iter().step_by(n).copied().collect::<Vec<_>>();
-        let e = estimate(&exact, &every(2), &every(4), 1e-3).expect("estimate");
+        let e =
+            estimate(&exact, &every(2), &every(4), 1e-3, EXTRAPOLATED_DIVISOR).expect("estimate");
         assert_eq!(e.rms_deg, ESTIMATE_FLOOR_DEG);
         assert_eq!(e.max_deg, 3.0 * ESTIMATE_FLOOR_DEG);
         assert!(e.extrapolated && e.companion_step_s == 2e-3);
@@ -190,16 +272,43 @@ mod tests {
         coarse.rows[1][1] = 2.5;
         let r = extrapolate_table(&fine, &coarse).expect("same instants");
         assert_eq!(r.rows[1], vec![0.002, 1.5, 6.0]);
-        coarse.rows[1][0] = 0.004;
-        assert!(extrapolate_table(&fine, &coarse).is_none());
+        coarse.rows[1][0] = 0.001;
+        assert!(
+            extrapolate_table(&fine, &coarse).is_none(),
+            "a companion row between two of the run's"
+        );
+    }
+
+    #[test]
+    fn a_companion_on_every_other_row_has_its_correction_interpolated_between_them() {
+        let mut fine = Table::new(["t_s", "flap_deg"]);
+        fine.rows = (0..6).map(|k| vec![0.002 * k as f64, k as f64]).collect();
+        let mut coarse = Table::new(["t_s", "flap_deg"]);
+        // At 0, 4, 8 ms, corrections fine − coarse of 0, 0.2, 0.6.
+        coarse.rows = vec![vec![0.0, 0.0], vec![0.004, 1.8], vec![0.008, 3.4]];
+        let r = extrapolate_table(&fine, &coarse).expect("every other row shared");
+        let flap: Vec<f64> = r.rows.iter().map(|row| row[1]).collect();
+        let expected = [0.0, 1.1, 2.2, 3.4, 4.6, 5.6];
+        for (got, want) in flap.iter().zip(expected) {
+            assert!((got - want).abs() < 1e-12, "{flap:?}");
+        }
+        assert_eq!(
+            r.rows.len(),
+            6,
+            "the last row with the last correction held"
+        );
+        assert_eq!(r.rows[5][0], 0.010, "times kept");
     }
 
     #[test]
     fn the_step_keeps_both_tables_on_the_output_grid() {
-        assert_eq!(extrapolation_step(7e-3, 2e-3), 1e-3);
-        assert!((extrapolation_step(0.9e-3, 2e-3) - 0.5e-3).abs() < 1e-15);
-        assert!((extrapolation_step(0.4e-3, 2e-3) - 2e-3 / 6.0).abs() < 1e-15);
-        assert!(shares_rows(1e-3, 2e-3) && !shares_rows(2e-3, 2e-3));
+        assert_eq!(extrapolation_step(7e-3, 2e-3, LARGEST_STEP_S), 1e-3);
+        assert_eq!(extrapolation_step(4e-3, 2e-3, LARGEST_FULL_STEP_S), 2e-3);
+        assert_eq!(extrapolation_step(1.5e-3, 2e-3, LARGEST_FULL_STEP_S), 1e-3);
+        assert!((extrapolation_step(0.9e-3, 2e-3, LARGEST_STEP_S) - 0.5e-3).abs() < 1e-15);
+        assert!((extrapolation_step(0.4e-3, 2e-3, LARGEST_STEP_S) - 2e-3 / 6.0).abs() < 1e-15);
+        assert_eq!(extrapolation_step(4e-3, 5e-3, LARGEST_FULL_STEP_S), 1.25e-3);
+        assert!(shares_rows(1e-3, 2e-3) && shares_rows(2e-3, 2e-3) && !shares_rows(1.5e-3, 2e-3));
         assert!(shares_rows(2e-3 / 6.0, 2e-3) && !shares_rows(2e-3 / 5.0, 2e-3));
     }
 }
