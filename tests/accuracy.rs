@@ -28,6 +28,17 @@ fn burst(frequency_hz: f64, cycles: i64) -> Vec<Override> {
     ]
 }
 
+/// The full cell (without hysteresis) under a 750-V burst.
+fn full_cell_burst(frequency_hz: f64, cycles: i64) -> Member {
+    let mut typed = burst(frequency_hz, cycles);
+    typed.push(Override::text("simulation.cells", "full"));
+    member(
+        &format!("full cell, {frequency_hz} Hz × {cycles}"),
+        false,
+        &typed,
+    )
+}
+
 /// The estimate within ×2 of the error measured against dt/16 (an error under 0.001° may be
 /// estimated up to 0.002°), and that error within the tolerance.
 fn assert_honest_and_within(m: &acmlab::bench::family::MemberError, tolerance: f64) {
@@ -51,9 +62,7 @@ fn a_condensed_run_estimates_its_error_and_meets_its_tolerance() {
 
 #[test]
 fn a_full_cell_run_estimates_its_error_and_meets_its_tolerance() {
-    let mut typed = burst(2.0, 1);
-    typed.push(Override::text("simulation.cells", "full"));
-    let m = member("full cell, 2 Hz × 1", false, &typed);
+    let m = full_cell_burst(2.0, 1);
     // The first run at 4 ms is accepted; its companion at 8 ms is first order since the MFC's
     // traction spring keeps its stiffness explicit there (Integrator::compensation): the
     // estimate 0.0149° for a measured 0.0144° (1.03 ×; 2.64 × while that spring's damper was
@@ -68,9 +77,7 @@ fn a_full_cell_run_estimates_its_error_and_meets_its_tolerance() {
 /// tolerance and with an honest estimate.
 #[test]
 fn a_full_cell_run_is_extrapolated_at_the_output_interval() {
-    let mut typed = burst(2.0, 1);
-    typed.push(Override::text("simulation.cells", "full"));
-    let m = member("full cell, 2 Hz × 1", false, &typed);
+    let m = full_cell_burst(2.0, 1);
     let e = measure_over(&m, Some(0.01), 0.3).expect("runs");
     assert_honest_and_within(&e, 0.01);
     assert_eq!(e.dt_s, 0.002, "{e:?}");
@@ -142,9 +149,7 @@ fn the_extrapolated_result_is_closer_than_the_plain_run_at_its_step() {
 /// those links' modes rang at the step rate and the runs converged to no answer.
 #[test]
 fn the_full_cell_converges_as_the_step_shrinks() {
-    let mut typed = burst(4.0, 1);
-    typed.push(Override::text("simulation.cells", "full"));
-    let m = member("full cell, 4 Hz × 1", false, &typed);
+    let m = full_cell_burst(4.0, 1);
     let flap = |dt: f64| {
         let mut p = m.preset.clone();
         p.simulation.time_step_s = Some(dt);
