@@ -61,6 +61,16 @@ impl Excitation {
         f64::from(self.cycles) * log_ratio_factor(ratio) / self.frequency_hz
     }
 
+    /// The highest frequency the signal has, Hz: its frequency, a chirp's larger end, 0 for
+    /// the step.
+    pub fn highest_frequency_hz(&self) -> f64 {
+        match self.waveform {
+            Waveform::Step => 0.0,
+            Waveform::Pulsating | Waveform::Sine => self.frequency_hz,
+            Waveform::Chirp => self.frequency_hz.max(self.chirp_end_frequency_hz),
+        }
+    }
+
     /// Instantaneous frequency at `t_s`, Hz (0 outside the burst; the step has none).
     pub fn frequency_at_hz(&self, t_s: f64) -> f64 {
         if !self.is_on(t_s) {

@@ -176,3 +176,48 @@ fn the_full_cell_converges_as_the_step_shrinks() {
         );
     }
 }
+
+/// The family's member whose plain error falls only 1.5 × from 2 ms to 1 ms (CFC 99 GPa, grade
+/// 32 424, 48.4 g, 885 V at 1.08 Hz): R(1 ms, 2 ms) cancels half of it, and the change to the
+/// next pair is about the correction. With one divisor of 2.6 for both bounds its estimate was
+/// 0.43 × its error; the correction's own divisor (1.8) keeps it honest.
+#[test]
+fn a_slowly_converging_member_is_not_estimated_below_half_its_error() {
+    let m = member(
+        "condensed, E 99 GPa, grade 32424, 885 V at 1.08 Hz × 7",
+        false,
+        &[
+            Override::float("actuator.passive_youngs_modulus_pa", 98.54e9),
+            Override::float("actuator.passive_damping_grade", 32_424.0),
+            Override::float("flap.counterweight_mass_kg", 0.048_415),
+            Override::float("excitation.voltage_amplitude_v", 884.63),
+            Override::float("excitation.frequency_hz", 1.081_36),
+            Override::integer("excitation.cycles", 7),
+        ],
+    );
+    let e = measure_over(&m, Some(0.01), 2.0).expect("runs");
+    assert_eq!(e.dt_s, 0.001, "{e:?}");
+    assert_honest_and_within(&e, 0.01);
+}
+
+/// With hysteresis the run at half the step is not half as far off: on the family's 380-V sine
+/// at 5 Hz the runs at 2 ms and 1 ms lay equally far from the run at 1/8 ms, and the
+/// first-order factor 2 put the estimate at 2.5 × the error.
+#[test]
+fn with_hysteresis_a_finer_companion_is_not_taken_for_half_the_error() {
+    let m = member(
+        "condensed, hysteresis, E 142 GPa, grade 21828, 380 V sine at 4.98 Hz × 7",
+        true,
+        &[
+            Override::float("actuator.passive_youngs_modulus_pa", 142.25e9),
+            Override::float("actuator.passive_damping_grade", 21_828.0),
+            Override::float("flap.counterweight_mass_kg", 0.046_146),
+            Override::float("excitation.voltage_amplitude_v", 380.18),
+            Override::float("excitation.frequency_hz", 4.983_79),
+            Override::integer("excitation.cycles", 7),
+            Override::text("excitation.waveform", "sine"),
+        ],
+    );
+    let e = measure_over(&m, Some(0.01), 3.0).expect("runs");
+    assert_honest_and_within(&e, 0.01);
+}

@@ -38,6 +38,10 @@ pub struct BenchArgs {
     /// default step, with its estimate).
     #[arg(long, value_name = "DEG")]
     tolerance: Option<f64>,
+    /// With --accuracy: only member K of the table (1 … 5 + --members), with the scene that
+    /// reproduces it in `simulate --scene`.
+    #[arg(long, value_name = "K")]
+    member: Option<usize>,
     /// Instead: acmlab's whole process and stepping against the MuJoCo peer, side by side.
     #[arg(long)]
     peer: bool,
@@ -66,7 +70,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         if let Some(t) = args.tolerance {
             check_range("--tolerance", t, 1e-4, 1.0, "°")?;
         }
-        return bench_family(args.members, args.seed, args.tolerance);
+        return bench_family(args.members, args.seed, args.tolerance, args.member);
     }
     if args.peer {
         let script = args
@@ -118,9 +122,23 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn bench_family(members: usize, seed: u64, tolerance: Option<f64>) -> anyhow::Result<()> {
+fn bench_family(
+    members: usize,
+    seed: u64,
+    tolerance: Option<f64>,
+    only: Option<usize>,
+) -> anyhow::Result<()> {
     use acmlab::bench::family::{TABLE_HEADER, family, measure};
     let family = family(members, seed)?;
+    if let Some(k) = only
+        && !(1..=family.len()).contains(&k)
+    {
+        return Err(super::InputError(anyhow::anyhow!(
+            "--member {k}: allowed 1 … {} (the paper's five cases and --members {members})",
+            family.len()
+        ))
+        .into());
+    }
     println!(
         "family: the paper's five cases and {members} members drawn with seed {seed}; each run ({}) against its run at dt/16, flap angle sampled every 10 ms",
         tolerance.map_or("default step".to_string(), |t| format!("--tolerance {t}°"))
@@ -128,12 +146,19 @@ fn bench_family(members: usize, seed: u64, tolerance: Option<f64>) -> anyhow::Re
     println!("{TABLE_HEADER}");
     let mut worst: Option<acmlab::bench::family::MemberError> = None;
     let (mut within, mut honest) = (0, 0);
+    let mut off = Vec::new();
     for (i, member) in family.iter().enumerate() {
+        if only.is_some_and(|k| k != i + 1) {
+            continue;
+        }
         match measure(member, tolerance) {
             Ok(m) => {
                 println!("{}", m.markdown(i + 1));
                 within += usize::from(m.within_target());
                 honest += usize::from(m.estimate_is_honest());
+                if !m.estimate_is_honest() || !m.within_target() || only.is_some() {
+                    off.push(i);
+                }
                 if worst.as_ref().is_none_or(|w| m.rms_deg > w.rms_deg) {
                     worst = Some(m);
                 }
@@ -145,11 +170,17 @@ fn bench_family(members: usize, seed: u64, tolerance: Option<f64>) -> anyhow::Re
             ),
         }
     }
+    let measured = if only.is_some() { 1 } else { family.len() };
     println!(
-        "within 0.01° RMS and 0.03° max: {within} of {}; estimate within ×2 of the measured error: {honest} of {}",
-        family.len(),
-        family.len()
+        "within 0.01° RMS and 0.03° max: {within} of {measured}; estimate within ×2 of the measured error: {honest} of {measured}"
     );
+    for i in off {
+        println!(
+            "member {}: acmlab simulate --scene '{}'",
+            i + 1,
+            acmlab::model::scene::Scene::of(&family[i].preset, None, None).to_text()
+        );
+    }
     if let Some(w) = worst {
         println!(
             "worst: {} at {} ms, {:.4}° RMS, {:.4}° max",

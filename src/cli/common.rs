@@ -201,3 +201,8 @@ pub fn run_error(e: acmlab::run::RunError) -> anyhow::Error {
 pub fn scene_title(preset: &Preset, what: &str) -> String {
     acmlab::model::scene::Scene::of(preset, None, None).title(what)
 }
+
+/// A time step in seconds as printed: to the nanosecond, so 1/3 ms reads 0.000333333.
+pub fn step_text(s: f64) -> String {
+    format!("{}", (s * 1e9).round() / 1e9)
+}

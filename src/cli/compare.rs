@@ -8,7 +8,7 @@ use acmlab::analysis::measured::{load_measured, rms_difference};
 use acmlab::run::RunRequest;
 
 use super::InputError;
-use super::common::{ExcitationArgs, PresetArgs};
+use super::common::{ExcitationArgs, PresetArgs, step_text};
 use super::simulate::NumericsArgs;
 
 #[derive(clap::Args, Debug)]
@@ -47,7 +47,9 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
     if let Some(e) = run.error_estimate {
         println!(
             "the simulation's own error estimate: {:.4}° RMS, {:.4}° max (dt = {} s)",
-            e.rms_deg, e.max_deg, run.options.time_step_s
+            e.rms_deg,
+            e.max_deg,
+            step_text(run.options.time_step_s)
         );
     }
     if let Some(c) = compare_burst(&measured, args.offset, &t, &y, &run.excitation) {

@@ -12,7 +12,9 @@ use acmlab::sim::SimOptions;
 use acmlab::sim::numerical_damping::MeterMethod;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use super::common::{ExcitationArgs, PresetArgs, check_range, load_preset, print_summary};
+use super::common::{
+    ExcitationArgs, PresetArgs, check_range, load_preset, print_summary, step_text,
+};
 
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
@@ -252,7 +254,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         "rapier3d multibody, {} cells ({} DoF), dt = {} s, β = {} (per joint {}), γ = {} ({centring})",
         options.fidelity,
         run.degrees_of_freedom,
-        options.time_step_s,
+        step_text(options.time_step_s),
         options.damping_compensation,
         range(run.beta_per_joint),
         options.damping_centering,
@@ -328,11 +330,12 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     match &run.meter {
         Some(Ok(m)) => println!(
             "numerical damping of the flap mode: ζ(dt = {} s) − ζ({}) = {:+.2e} ({:+.2} % of ζ = {:.4}){}",
-            m.time_step_s,
+            step_text(m.time_step_s),
             match m.method {
                 MeterMethod::DiscreteMap =>
                     "continuous, from the scheme's one-step map".to_string(),
-                MeterMethod::FreeDecay => format!("dt = {} s, free decays", m.reference_step_s),
+                MeterMethod::FreeDecay =>
+                    format!("dt = {} s, free decays", step_text(m.reference_step_s)),
             },
             m.numerical(),
             100.0 * m.share(),
@@ -349,11 +352,11 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         ),
     }
     if let Some(t) = &run.tolerance {
-        let tried: Vec<String> = t.steps_tried_s.iter().map(|s| format!("{s}")).collect();
+        let tried: Vec<String> = t.steps_tried_s.iter().map(|&s| step_text(s)).collect();
         println!(
             "step chosen for {}° RMS: {} s ({}; runs at {} s)",
             t.tolerance_deg,
-            options.time_step_s,
+            step_text(options.time_step_s),
             if t.met {
                 "met"
             } else {
@@ -367,12 +370,14 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (the result extrapolated with companion runs at dt = {} s and {} s)",
             e.rms_deg,
             e.max_deg,
-            e.companion_step_s,
-            2.0 * e.companion_step_s
+            step_text(e.companion_step_s),
+            step_text(2.0 * e.companion_step_s)
         ),
         Some(e) => println!(
             "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (against a companion run at dt = {} s)",
-            e.rms_deg, e.max_deg, e.companion_step_s
+            e.rms_deg,
+            e.max_deg,
+            step_text(e.companion_step_s)
         ),
         None if args.no_estimate => {}
         None => println!("error estimate of the flap angle: none (the run is too short)"),

@@ -9,7 +9,7 @@ use acmlab::sweep::{log_frequencies, response_figure, sweep, to_table};
 use anyhow::anyhow;
 
 use super::InputError;
-use super::common::{PresetArgs, check_range, load_preset};
+use super::common::{PresetArgs, check_range, load_preset, step_text};
 use super::simulate::{LateProgress, NumericsArgs};
 
 #[derive(clap::Args, Debug)]
@@ -107,7 +107,7 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     }
     println!(
         "numerical damping of the flap mode at dt = {} s: ζ(dt) − ζ(reference) = {:+.2e} vs ζ = {:.4}{}",
-        meter.time_step_s,
+        step_text(meter.time_step_s),
         meter.numerical(),
         meter.zeta_reference,
         if meter.share().abs() > 0.1 {

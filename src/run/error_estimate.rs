@@ -66,6 +66,26 @@ pub fn companion_ratio(preset: &crate::model::Preset, options: &SimOptions) -> u
     }
 }
 
+/// How many times |Δ| a run's error is with a companion at half its step and the MFC's
+/// hysteresis: its play operators switch at instants the steps meet at random, so the run at
+/// h/2 is not half as far off as the run at h but off by an error of either sign of its own.
+/// Over the accuracy family's condensed members with hysteresis at 1, 2 and 4 ms (each against
+/// its run at h/16) the error was 0.80 … 2.85 × |Δ| — between the first order's 2 and about 1
+/// for two uncorrelated errors; 1.4 puts all of them within ×2 (2 gave 2.5 × on a 380-V sine
+/// at 5 Hz whose runs at 2 and 1 ms were equally far off).
+pub const HYSTERESIS_HALF_STEP_FACTOR: f64 = 1.4;
+
+/// How many times the difference |Δ| between a run of `preset` and its companion at `ratio`
+/// (2: twice the step, 1: half) its error is: 1/|r^p − 1| with p = [`EFFECTIVE_ORDER`], or
+/// [`HYSTERESIS_HALF_STEP_FACTOR`] with hysteresis and a finer companion.
+pub fn error_factor(preset: &crate::model::Preset, ratio: u32) -> f64 {
+    if ratio == 1 && preset.hysteresis.is_active() {
+        return HYSTERESIS_HALF_STEP_FACTOR;
+    }
+    let r: f64 = if ratio == 2 { 2.0 } else { 0.5 };
+    1.0 / (r.powf(EFFECTIVE_ORDER) - 1.0).abs()
+}
+
 /// The companion's options: the run's with the step `ratio`·dt (`ratio` 2) or dt/2 (1).
 pub fn companion_options(options: &SimOptions, ratio: u32) -> SimOptions {
     let time_step_s = if ratio == 2 {
@@ -80,13 +100,15 @@ pub fn companion_options(options: &SimOptions, ratio: u32) -> SimOptions {
 }
 
 /// The estimate from the run's flap angle at every step (`run_deg`, from t = 0) and the
-/// companion's (`companion_deg`) at its step r·dt, r = 2 (`ratio` 2) or ½ (1); None if they
-/// share no instant beyond t = 0.
+/// companion's (`companion_deg`) at its step r·dt, r = 2 (`ratio` 2) or ½ (1): `factor`
+/// ([`error_factor`]) × the difference between the two; None if they share no instant beyond
+/// t = 0.
 pub fn estimate(
     run_deg: &[f64],
     companion_deg: &[f64],
     ratio: u32,
     companion_step_s: f64,
+    factor: f64,
 ) -> Option<ErrorEstimate> {
     // Pairs at the same instants: every 2nd run step against every companion step (r = 2), or
     // every run step against every 2nd companion step (r = ½).
@@ -107,8 +129,6 @@ pub fn estimate(
     if pairs.len() < 2 {
         return None;
     }
-    let r: f64 = if ratio == 2 { 2.0 } else { 0.5 };
-    let divisor = (r.powf(EFFECTIVE_ORDER) - 1.0).abs();
     let (mut sq, mut max) = (0.0, 0.0f64);
     for (a, b) in &pairs {
         let d = (a - b).abs();
@@ -116,8 +136,8 @@ pub fn estimate(
         max = max.max(d);
     }
     Some(ErrorEstimate {
-        rms_deg: (sq / pairs.len() as f64).sqrt() / divisor,
-        max_deg: max / divisor,
+        rms_deg: factor * (sq / pairs.len() as f64).sqrt(),
+        max_deg: factor * max,
         companion_step_s,
         extrapolated: false,
     })
@@ -144,7 +164,7 @@ mod tests {
             let exact: Vec<f64> = curve(h, 30.0, 2000); // h^30: no error
             let run = curve(h, p, 2000);
             let companion = curve(2.0 * h, p, 1000);
-            let e = estimate(&run, &companion, 2, 2.0 * h).expect("estimate");
+            let e = estimate(&run, &companion, 2, 2.0 * h, 1.0).expect("estimate");
             let truth = (run
                 .iter()
                 .zip(&exact)
@@ -162,11 +182,22 @@ mod tests {
     }
 
     #[test]
+    fn a_finer_companion_with_hysteresis_is_not_taken_for_half_the_error() {
+        let plain = crate::model::Preset::demonstrator();
+        let mut kinked = plain.clone();
+        kinked.hysteresis.model = crate::model::HysteresisKind::PrandtlIshlinskii;
+        assert!(kinked.hysteresis.is_active());
+        assert_eq!(error_factor(&plain, 2), 1.0);
+        assert_eq!(error_factor(&plain, 1), 2.0);
+        assert_eq!(error_factor(&kinked, 1), HYSTERESIS_HALF_STEP_FACTOR);
+    }
+
+    #[test]
     fn a_finer_companion_pairs_every_second_of_its_steps() {
         let h = 0.008;
         let run = curve(h, 1.0, 500);
         let companion = curve(0.5 * h, 1.0, 1000);
-        let e = estimate(&run, &companion, 1, 0.5 * h).expect("estimate");
+        let e = estimate(&run, &companion, 1, 0.5 * h, 2.0).expect("estimate");
         let exact = curve(h, 30.0, 500);
         let truth = run
             .iter()
@@ -175,6 +206,6 @@ mod tests {
             .fold(0.0, f64::max);
         let ratio = e.max_deg / truth;
         assert!((0.5..=2.0).contains(&ratio), "{ratio}");
-        assert!(estimate(&run[..1], &companion, 1, 0.004).is_none());
+        assert!(estimate(&run[..1], &companion, 1, 0.004, 2.0).is_none());
     }
 }

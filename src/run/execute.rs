@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use super::error_estimate::{
     ACCEPT_SHARE, EFFECTIVE_ORDER, ErrorEstimate, MAX_OVER_RMS, MIN_STEP_S, TOLERANCE_MARGIN,
-    ToleranceOutcome, companion_options, companion_ratio, estimate,
+    ToleranceOutcome, companion_options, companion_ratio, error_factor, estimate,
 };
 use super::extrapolate;
 use super::request::{AnalogueSource, Meter, RunRequest, steps_for};
@@ -99,7 +99,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
                 time_step_s: extrapolate::extrapolation_step(
                     next,
                     interval_s,
-                    extrapolate::largest_step_s(options.fidelity),
+                    extrapolate::largest_step_s(preset, options.fidelity),
                 ),
                 ..options
             };
@@ -108,9 +108,9 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
                     finer.time_step_s
                 } else {
                     extrapolate::extrapolation_step(
-                        extrapolate::largest_step_s(options.fidelity),
+                        extrapolate::largest_step_s(preset, options.fidelity),
                         interval_s,
-                        extrapolate::largest_step_s(options.fidelity),
+                        extrapolate::largest_step_s(preset, options.fidelity),
                     )
                 }
             } else {
@@ -151,7 +151,7 @@ fn first_step(preset: &crate::model::Preset, options: &SimOptions, tolerance_deg
         time_step_s: extrapolate::extrapolation_step(
             options.time_step_s,
             preset.simulation.output_interval_s,
-            extrapolate::largest_step_s(options.fidelity),
+            extrapolate::largest_step_s(preset, options.fidelity),
         ),
         ..*options
     };
@@ -228,7 +228,8 @@ fn estimated_run(
         return extrapolated_run(plan, observer, progress);
     }
     let error_estimate = estimate_kind.is_some();
-    let ratio = companion_ratio(plan.preset, &options);
+    let preset = plan.preset;
+    let ratio = companion_ratio(preset, &options);
     let companion_plan = plan.at(companion_options(&options, ratio));
     let half_plan = plan.at(companion_options(&options, 1));
     std::thread::scope(|scope| {
@@ -258,6 +259,7 @@ fn estimated_run(
                 &companion_deg,
                 ratio,
                 companion_options(&options, ratio).time_step_s,
+                error_factor(preset, ratio),
             );
         }
         Ok(out)
@@ -310,7 +312,7 @@ fn extrapolated_run(
                 &twice,
                 &four,
                 h,
-                extrapolate::extrapolated_divisor(plan_fidelity),
+                extrapolate::extrapolated_divisors(plan_fidelity),
             );
         }
         Ok(out)

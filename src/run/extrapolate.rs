@@ -6,38 +6,60 @@
 //! the extrapolated 1/16-ms run), so 2·y(h) − y(2h) cancels the leading term: on the default
 //! experiment at 1 ms 0.0022° instead of 0.0077°, at the cost of the companion the plain run's
 //! estimate already needed. Its own error is estimated from the next pair, R(2h, 4h): with a
-//! remainder of order p, |R(h, 2h) − R(2h, 4h)| / (2^p − 1) ([`EXTRAPOLATED_DIVISOR`]). Above
+//! remainder of order p, |R(h, 2h) − R(2h, 4h)| / (2^p − 1) ([`Divisors`]). Above
 //! [`LARGEST_STEP_S`] a condensed pair is out of its asymptotic range (the 80–97 Hz internal
-//! modes of the cell chain are not resolved at 4 ms and the γ each joint may take shrinks): the
-//! extrapolation is then not used. The full cell, whose dampers are not centred, is extrapolated
+//! modes of the cell chain are not resolved at 4 ms and the γ each joint may take shrinks), and
+//! so is it where its third run steps the excitation's period fewer than
+//! [`THIRD_RUN_STEPS_PER_PERIOD`] times: the extrapolation is then used at a smaller step. The full cell, whose dampers are not centred, is extrapolated
 //! up to [`LARGEST_FULL_STEP_S`], where the step is the 2-ms output interval itself and the
 //! companion's correction is interpolated on the rows it does not have.
 
 use super::error_estimate::ErrorEstimate;
+use crate::excitation::Excitation;
 use crate::io::Table;
 use crate::model::{CellFidelity, Preset};
 use crate::sim::SimOptions;
 
-/// Divisor of the extrapolated result's estimate. Two differences bound its error from
-/// above: the extrapolation's own correction |y(h) − y(2h)| (the plain run's error: R is no
-/// worse than y(h)) and the change of R from the next pair, |R(h, 2h) − R(2h, 4h)| (= (2^p − 1)
-/// × R's error for a remainder of order p). Over seven mechanisms at h = 1 ms (the default,
-/// a 600-V step on a soft CFC, 44 g at 3 Hz, CFC 90 GPa, grade 10 000, grade 40 000 at 0.2 Hz,
-/// 10 Hz; each against the extrapolated run at h/16) the smaller of the two was 1.3 … 5.2 ×
-/// the error: divided by 2.6 it lies within ×2 of it for all seven (a remainder of order 1.85).
-pub const EXTRAPOLATED_DIVISOR: f64 = 2.6;
-/// [`EXTRAPOLATED_DIVISOR`] of the full cell, whose remainder falls more slowly with the step:
-/// on the family's one full-cell member whose extrapolated error lies above the estimate's
-/// floor (77 GPa, grade 12 652, 993 V at 3 Hz) R fell 2.8 × from 2 ms to 1 ms and 1.3 × from
-/// 1 ms to 1/2 ms, and at 2 ms the smaller bound was 1.0 × its error (0.0036°); divided by 1.5
-/// it is 0.67 × that. The other three lie at the floor either way.
-pub const EXTRAPOLATED_DIVISOR_FULL: f64 = 1.5;
+/// What the two bounds of an extrapolated result's error are divided by. Each bounds that
+/// error from above: the extrapolation's own correction |y(h) − y(2h)| (the plain run's
+/// error: R is no worse than y(h)) and the change of R from the next pair,
+/// |R(h, 2h) − R(2h, 4h)| (= (2^p − 1) × R's error for a remainder of order p). The estimate
+/// is the smaller of the two, each divided by its own divisor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Divisors {
+    /// What the correction |y(h) − y(2h)| is divided by.
+    pub correction: f64,
+    /// What the change |R(h, 2h) − R(2h, 4h)| is divided by.
+    pub change: f64,
+}
 
-/// The divisor of the extrapolated estimate of a run of `fidelity`.
-pub fn extrapolated_divisor(fidelity: CellFidelity) -> f64 {
+/// The condensed cells' [`Divisors`]. Over the accuracy family's 24 condensed members without
+/// hysteresis (seed 1, each against the extrapolated run at h/16, at 1 ms or the step
+/// [`largest_step_s`] gives): where the change was the smaller bound, R's error was 0.26 …
+/// 0.76 × it (2.4: a remainder of order 1.8, within 0.55 … 1.6 ×); where the correction was
+/// the smaller (the change 1.0 … 1.3 × it: R converged slowly from 2·h to h), R's error was
+/// 0.35 … 0.89 × the correction (1.8: within 0.62 … 1.6 ×). One divisor of 2.6 for both, as
+/// calibrated on seven mechanisms before, put an 885-V, 1.08-Hz member at 0.43 ×: its plain
+/// error fell only 1.5 × from 2 ms to 1 ms, so R(1 ms, 2 ms) cancelled half of it.
+pub const CONDENSED_DIVISORS: Divisors = Divisors {
+    correction: 1.8,
+    change: 2.4,
+};
+/// The full cell's [`Divisors`], whose remainder falls more slowly with the step: on the
+/// family's one full-cell member whose extrapolated error lies above the estimate's floor
+/// (77 GPa, grade 12 652, 993 V at 3 Hz) R fell 2.8 × from 2 ms to 1 ms and 1.3 × from 1 ms
+/// to 1/2 ms, and at 2 ms the smaller bound was 1.0 × its error (0.0036°); divided by 1.5 it
+/// is 0.67 × that. The other three lie at the floor either way.
+pub const FULL_DIVISORS: Divisors = Divisors {
+    correction: 1.5,
+    change: 1.5,
+};
+
+/// The divisors of the extrapolated estimate of a run of `fidelity`.
+pub fn extrapolated_divisors(fidelity: CellFidelity) -> Divisors {
     match fidelity {
-        CellFidelity::Condensed => EXTRAPOLATED_DIVISOR,
-        CellFidelity::Full => EXTRAPOLATED_DIVISOR_FULL,
+        CellFidelity::Condensed => CONDENSED_DIVISORS,
+        CellFidelity::Full => FULL_DIVISORS,
     }
 }
 /// The least RMS error an extrapolated run's estimate states, °: the extrapolation converges
@@ -50,15 +72,32 @@ pub const ESTIMATE_FLOOR_DEG: f64 = 1e-3;
 pub const EXTRAPOLATED_ORDER: f64 = 2.0;
 /// Largest step h a condensed run is extrapolated at, s (its third run then steps 4·h = 4 ms).
 pub const LARGEST_STEP_S: f64 = 1e-3;
+/// Least steps per period of the excitation's highest frequency the third run of a condensed
+/// extrapolation (at 4·h) takes. At 10 Hz and 5 Hz a 4-ms third run (25 and 50 steps a period)
+/// lay outside the asymptotic range (at 10 Hz its plain error no larger than the 2-ms run's),
+/// R(2h, 4h) changed 2.6 and 1.6 × as much as the correction and the estimate came out 2.4
+/// and 2.0 × the error of R(1 ms, 2 ms); at 0.5 ms (100 and 200 steps) both were honest, and so
+/// were the members at 1.65 … 3.06 Hz at 1 ms (82 … 150 steps).
+pub const THIRD_RUN_STEPS_PER_PERIOD: f64 = 75.0;
 /// Largest step h a full-cell run is extrapolated at, s (its third run then steps 8 ms): its
 /// error is first order up to 8 ms (0.0258°, 0.0128°, 0.0063° at 4, 2, 1 ms on the default
 /// 2-Hz run against 1/16 ms) and R(2 ms, 4 ms) lies 0.0002° from that run.
 pub const LARGEST_FULL_STEP_S: f64 = 2e-3;
 
-/// Largest step h a run of `fidelity` is extrapolated at, s.
-pub fn largest_step_s(fidelity: CellFidelity) -> f64 {
+/// Largest step h a run of `preset` with cells of `fidelity` is extrapolated at, s: condensed
+/// [`LARGEST_STEP_S`], or less where its third run would step the excitation's highest
+/// frequency fewer than [`THIRD_RUN_STEPS_PER_PERIOD`] times a period; full cells
+/// [`LARGEST_FULL_STEP_S`].
+pub fn largest_step_s(preset: &Preset, fidelity: CellFidelity) -> f64 {
     match fidelity {
-        CellFidelity::Condensed => LARGEST_STEP_S,
+        CellFidelity::Condensed => {
+            let f = Excitation::from_params(&preset.excitation).highest_frequency_hz();
+            if f > 0.0 {
+                LARGEST_STEP_S.min(1.0 / (4.0 * THIRD_RUN_STEPS_PER_PERIOD * f))
+            } else {
+                LARGEST_STEP_S
+            }
+        }
         CellFidelity::Full => LARGEST_FULL_STEP_S,
     }
 }
@@ -72,7 +111,7 @@ pub fn largest_step_s(fidelity: CellFidelity) -> f64 {
 pub fn applies(preset: &Preset, options: &SimOptions) -> bool {
     let h = options.time_step_s;
     !preset.hysteresis.is_active()
-        && h <= largest_step_s(options.fidelity) * (1.0 + 1e-9)
+        && h <= largest_step_s(preset, options.fidelity) * (1.0 + 1e-9)
         && shares_rows(h, preset.simulation.output_interval_s)
 }
 
@@ -174,7 +213,7 @@ fn corrected(row: &[f64], correction: &[f64], t: usize) -> Vec<f64> {
 
 /// The extrapolated result's error estimate from the flap angle at every step of the run at
 /// h (`run_deg`), of its companion at 2·h and of the third run at 4·h, °: the smaller of the
-/// two bounds of [`EXTRAPOLATED_DIVISOR`] divided by `divisor` ([`extrapolated_divisor`]),
+/// two bounds of [`Divisors`], each divided by its own of `divisors` ([`extrapolated_divisors`]),
 /// RMS and max each, never under [`ESTIMATE_FLOOR_DEG`] (None if the three share fewer than
 /// two instants).
 pub fn estimate(
@@ -182,7 +221,7 @@ pub fn estimate(
     companion_deg: &[f64],
     third_deg: &[f64],
     step_s: f64,
-    divisor: f64,
+    divisors: Divisors,
 ) -> Option<ErrorEstimate> {
     // At the instants of the third run (every 4th step of the run): the correction
     // y(h) − y(2h) and the change R(h, 2h) − R(2h, 4h).
@@ -201,8 +240,12 @@ pub fn estimate(
     let rms = |v: &[f64]| (v.iter().map(|d| d * d).sum::<f64>() / v.len() as f64).sqrt();
     let max = |v: &[f64]| v.iter().fold(0.0f64, |m, d| m.max(d.abs()));
     Some(ErrorEstimate {
-        rms_deg: (rms(&corrections).min(rms(&changes)) / divisor).max(ESTIMATE_FLOOR_DEG),
-        max_deg: (max(&corrections).min(max(&changes)) / divisor).max(3.0 * ESTIMATE_FLOOR_DEG),
+        rms_deg: (rms(&corrections) / divisors.correction)
+            .min(rms(&changes) / divisors.change)
+            .max(ESTIMATE_FLOOR_DEG),
+        max_deg: (max(&corrections) / divisors.correction)
+            .min(max(&changes) / divisors.change)
+            .max(3.0 * ESTIMATE_FLOOR_DEG),
         companion_step_s: 2.0 * step_s,
         extrapolated: true,
     })
@@ -234,7 +277,7 @@ mod tests {
                 curve(2.0 * h, p, n / 2),
                 curve(4.0 * h, p, n / 4),
             );
-            let e = estimate(&run, &companion, &third, h, EXTRAPOLATED_DIVISOR).expect("estimate");
+            let e = estimate(&run, &companion, &third, h, CONDENSED_DIVISORS).expect("estimate");
             // The truth at the instants the estimate sees: R(h, 2h) against the exact curve.
             let exact = |k: usize| {
                 let t = k as f64 * h;
@@ -257,8 +300,7 @@ mod tests {
     fn the_estimate_never_claims_less_than_the_extrapolations_floor() {
         let exact: Vec<f64> = (0..400).map(|k| (k as f64 * 0.01).sin()).collect();
         let every = |n: usize| exact.iter().step_by(n).copied().collect::<Vec<_>>();
-        let e =
-            estimate(&exact, &every(2), &every(4), 1e-3, EXTRAPOLATED_DIVISOR).expect("estimate");
+        let e = estimate(&exact, &every(2), &every(4), 1e-3, CONDENSED_DIVISORS).expect("estimate");
         assert_eq!(e.rms_deg, ESTIMATE_FLOOR_DEG);
         assert_eq!(e.max_deg, 3.0 * ESTIMATE_FLOOR_DEG);
         assert!(e.extrapolated && e.companion_step_s == 2e-3);
@@ -298,6 +340,34 @@ mod tests {
             "the last row with the last correction held"
         );
         assert_eq!(r.rows[5][0], 0.010, "times kept");
+    }
+
+    #[test]
+    fn a_fast_excitation_lowers_the_condensed_cells_largest_step() {
+        let mut p = Preset::demonstrator();
+        let at = |p: &Preset, f: f64, waveform| {
+            let mut p = p.clone();
+            p.excitation.frequency_hz = f;
+            p.excitation.waveform = waveform;
+            largest_step_s(&p, CellFidelity::Condensed)
+        };
+        use crate::model::Waveform;
+        assert_eq!(at(&p, 2.0, Waveform::Pulsating), LARGEST_STEP_S);
+        assert_eq!(
+            at(&p, 10.0, Waveform::Step),
+            LARGEST_STEP_S,
+            "a step has no period"
+        );
+        let f = 10.0;
+        let h = at(&p, f, Waveform::Sine);
+        assert!(
+            (4.0 * h * THIRD_RUN_STEPS_PER_PERIOD * f - 1.0).abs() < 1e-12,
+            "{h}"
+        );
+        p.excitation.chirp_end_frequency_hz = Some(10.0);
+        assert_eq!(at(&p, 1.0, Waveform::Chirp), h, "a chirp's upper end");
+        p.excitation.frequency_hz = 10.0;
+        assert_eq!(largest_step_s(&p, CellFidelity::Full), LARGEST_FULL_STEP_S);
     }
 
     #[test]
