@@ -168,7 +168,8 @@ impl LabApp {
 /// The status bar's accuracy label: the step and the run's error estimate, and whether the
 /// estimate exceeds the tolerance (or, with a fixed step, the shipped 0.01°).
 fn accuracy_text(run: &super::run_view::RunView) -> (String, bool) {
-    let ms = shortest(run.time_step_s * 1e3);
+    // To the nanosecond: 1/3 ms reads 0.333333.
+    let ms = shortest((run.time_step_s * 1e9).round() / 1e6);
     let dt = match run.error_estimate {
         Some(e) if e.extrapolated => tr_args("status-dt-extrapolated", &[("ms", ms)]),
         _ => tr_args("status-dt", &[("ms", ms)]),
@@ -192,5 +193,28 @@ fn accuracy_text(run: &super::run_view::RunView) -> (String, bool) {
         }
         None if run.done => (tr_args("status-no-estimate", &[("dt", dt)]), false),
         None => (tr_args("status-estimating", &[("dt", dt)]), false),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_step_of_a_third_of_a_millisecond_reads_to_the_nanosecond() {
+        let run = super::super::run_view::RunView {
+            time_step_s: 1.0 / 3000.0,
+            error_estimate: Some(crate::run::ErrorEstimate {
+                rms_deg: 0.001,
+                max_deg: 0.003,
+                companion_step_s: 2.0 / 3000.0,
+                extrapolated: true,
+            }),
+            ..Default::default()
+        };
+        let (text, over) = accuracy_text(&run);
+        assert!(text.contains("0.333333 ms"), "{text}");
+        assert!(!text.contains("0.3333333"), "{text}");
+        assert!(!over, "{text}");
     }
 }

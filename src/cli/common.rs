@@ -206,3 +206,13 @@ pub fn scene_title(preset: &Preset, what: &str) -> String {
 pub fn step_text(s: f64) -> String {
     format!("{}", (s * 1e9).round() / 1e9)
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_step_is_printed_to_the_nanosecond() {
+        assert_eq!(super::step_text(1.0 / 3000.0), "0.000333333");
+        assert_eq!(super::step_text(0.001), "0.001");
+        assert_eq!(super::step_text(6.25e-5), "0.0000625");
+    }
+}
