@@ -473,3 +473,30 @@ fn bench_compares_a_step_that_does_not_divide_its_sample_interval_at_the_same_in
         .unwrap_or_else(|| panic!("no RMS in {row}"));
     assert!(rms < 0.05, "{row}");
 }
+
+/// The scheme line says what the run's joints took: the full cell's dampers are not centred,
+/// the condensed cells' centring is limited per joint, and `--gamma 0` asks for none.
+#[test]
+fn simulate_says_how_far_each_run_centred_its_dampers() {
+    let line = |args: &[&str]| -> String {
+        let out = acmlab()
+            .args(["simulate", "--duration=0.1", "--no-estimate"])
+            .args(args)
+            .output()
+            .expect("runs");
+        assert!(out.status.success(), "{out:?}");
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        text.lines()
+            .find(|l| l.starts_with("rapier3d multibody"))
+            .unwrap_or_else(|| panic!("no scheme line in {text}"))
+            .to_string()
+    };
+    assert!(
+        line(&["--cells=full"]).contains("0 on every joint: its dampers are not centred"),
+        "{}",
+        line(&["--cells=full"])
+    );
+    let condensed = line(&[]);
+    assert!(condensed.contains("limited for stability"), "{condensed}");
+    assert!(line(&["--gamma=0"]).contains("γ = 0 (none asked)"));
+}

@@ -241,14 +241,16 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     let options = run.options;
     let energies = run.energies;
     let residual = run.energy_residual_j();
-    let centring = match options.fidelity {
-        CellFidelity::Full => {
-            "0 on every joint: the full cell's dampers are not centred".to_string()
-        }
-        CellFidelity::Condensed => format!(
+    // What the run's joints took, not what its cell model is expected to take.
+    let centring = if options.damping_centering == 0.0 {
+        "none asked".to_string()
+    } else if run.gamma_per_joint.1 == 0.0 {
+        "0 on every joint: its dampers are not centred".to_string()
+    } else {
+        format!(
             "per joint {}, limited for stability",
             range(run.gamma_per_joint)
-        ),
+        )
     };
     println!(
         "rapier3d multibody, {} cells ({} DoF), dt = {} s, β = {} (per joint {}), γ = {} ({centring})",
