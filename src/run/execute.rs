@@ -79,6 +79,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
     let mut tried = Vec::new();
     let interval_s = preset.simulation.output_interval_s;
     let mut step = first_step(preset, &options, tolerance);
+    let largest = extrapolate::largest_step_s(preset, options.fidelity);
     let mut wall_s = 0.0;
     loop {
         let mut out = estimated_run(
@@ -96,22 +97,14 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
             let next = next_step(step, &e, tolerance, interval_s)?;
             // Into the range where the run is extrapolated: its largest step there first.
             let finer = SimOptions {
-                time_step_s: extrapolate::extrapolation_step(
-                    next,
-                    interval_s,
-                    extrapolate::largest_step_s(preset, options.fidelity),
-                ),
+                time_step_s: extrapolate::extrapolation_step(next, interval_s, largest),
                 ..options
             };
             Some(if extrapolate::applies(preset, &finer) {
                 if e.extrapolated {
                     finer.time_step_s
                 } else {
-                    extrapolate::extrapolation_step(
-                        extrapolate::largest_step_s(preset, options.fidelity),
-                        interval_s,
-                        extrapolate::largest_step_s(preset, options.fidelity),
-                    )
+                    extrapolate::extrapolation_step(largest, interval_s, largest)
                 }
             } else {
                 next
