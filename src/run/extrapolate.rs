@@ -10,9 +10,10 @@
 //! [`LARGEST_STEP_S`] a condensed pair is out of its asymptotic range (the 80–97 Hz internal
 //! modes of the cell chain are not resolved at 4 ms and the γ each joint may take shrinks), and
 //! so is it where its third run steps the excitation's period fewer than
-//! [`THIRD_RUN_STEPS_PER_PERIOD`] times: the extrapolation is then used at a smaller step. The full cell, whose dampers are not centred, is extrapolated
-//! up to [`LARGEST_FULL_STEP_S`], where the step is the 2-ms output interval itself and the
-//! companion's correction is interpolated on the rows it does not have.
+//! [`THIRD_RUN_STEPS_PER_PERIOD`] times: the extrapolation is then used at a smaller step. The
+//! full cell, whose dampers are not centred, is extrapolated up to [`LARGEST_FULL_STEP_S`],
+//! where the step is the 2-ms output interval itself and the companion's correction is
+//! interpolated on the rows it does not have.
 
 use super::error_estimate::ErrorEstimate;
 use crate::excitation::Excitation;
