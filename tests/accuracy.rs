@@ -221,3 +221,27 @@ fn with_hysteresis_a_finer_companion_is_not_taken_for_half_the_error() {
     let e = measure_over(&m, Some(0.01), 3.0).expect("runs");
     assert_honest_and_within(&e, 0.01);
 }
+
+/// Seed 2's member still outside the asymptotic range at 1 ms (CFC 102 GPa, grade 38 626,
+/// 46.6 g, 685 V at 0.83 Hz × 3): its plain error falls only 1.2 … 1.5 × per halving there, so
+/// R(1 ms, 2 ms) is about as far off as the correction and the change to the next pair says
+/// little. Two bounds of fixed divisors put the estimate at 0.37 × its error; the rate R's
+/// error falls at, measured at h/2 over the run's start, keeps it honest.
+#[test]
+fn a_member_outside_the_asymptotic_range_is_not_estimated_below_half_its_error() {
+    let m = member(
+        "condensed, E 102 GPa, grade 38626, 685 V at 0.83 Hz × 3",
+        false,
+        &[
+            Override::float("actuator.passive_youngs_modulus_pa", 102.34e9),
+            Override::float("actuator.passive_damping_grade", 38_626.0),
+            Override::float("flap.counterweight_mass_kg", 0.046_581),
+            Override::float("excitation.voltage_amplitude_v", 685.15),
+            Override::float("excitation.frequency_hz", 0.832_76),
+            Override::integer("excitation.cycles", 3),
+        ],
+    );
+    let e = measure_over(&m, Some(0.01), 4.0).expect("runs");
+    assert_eq!(e.dt_s, 0.001, "{e:?}");
+    assert_honest_and_within(&e, 0.01);
+}

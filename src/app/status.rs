@@ -209,6 +209,7 @@ mod tests {
                 max_deg: 0.003,
                 companion_step_s: 2.0 / 3000.0,
                 extrapolated: true,
+                rate_per_halving: None,
             }),
             ..Default::default()
         };

@@ -369,11 +369,15 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     }
     match &run.error_estimate {
         Some(e) if e.extrapolated => println!(
-            "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (the result extrapolated with companion runs at dt = {} s and {} s)",
+            "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (the result extrapolated with companion runs at dt = {} s and {} s; its error taken to fall {:.2} × per halving of the step, measured at dt = {} s over the first {:.2} s)",
             e.rms_deg,
             e.max_deg,
             step_text(e.companion_step_s),
-            step_text(2.0 * e.companion_step_s)
+            step_text(2.0 * e.companion_step_s),
+            e.rate_per_halving
+                .unwrap_or(acmlab::run::extrapolate::LEAST_RATE),
+            step_text(0.25 * e.companion_step_s),
+            acmlab::run::extrapolate::ORDER_WINDOW_SHARE * run.duration_s
         ),
         Some(e) => println!(
             "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (against a companion run at dt = {} s)",

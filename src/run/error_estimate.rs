@@ -52,6 +52,9 @@ pub struct ErrorEstimate {
     /// Whether the result is the Richardson extrapolation 2·y(h) − y(2h) of the run and its
     /// companion (and the estimate that of the extrapolated result, [`super::extrapolate`]).
     pub extrapolated: bool,
+    /// Of an extrapolated result: the rate per halving of the step its error was taken to fall
+    /// at (measured at h/2 over the run's start, within first and second order's 2 … 4).
+    pub rate_per_halving: Option<f64>,
 }
 
 /// The step ratio r of the companion of a run of `preset` at `options`: twice the step where
@@ -140,6 +143,7 @@ pub fn estimate(
         max_deg: factor * max,
         companion_step_s,
         extrapolated: false,
+        rate_per_halving: None,
     })
 }
 

@@ -259,16 +259,16 @@ fn estimated_run(
     })
 }
 
-/// The run at h extrapolated with its companion at 2·h (its whole table) and the third run at
-/// 4·h (the flap angle only), both stepped one after the other on another thread while the
-/// run steps; the table the extrapolation, the estimate that of [`extrapolate::estimate`].
+/// The run at h extrapolated with its companion at 2·h (its whole table), the third run at
+/// 4·h and the fourth at h/2 over the run's first [`extrapolate::ORDER_WINDOW_SHARE`] (the
+/// flap angle only), stepped one after the other on another thread while the run steps; the
+/// table the extrapolation, the estimate that of [`extrapolate::estimate`].
 fn extrapolated_run(
     plan: StepPlan<'_>,
     observer: &mut Option<super::request::Observer<'_>>,
     progress: &mut Option<super::request::Progress<'_>>,
 ) -> Result<RunOutput, RunError> {
     let h = plan.options.time_step_s;
-    let plan_fidelity = plan.options.fidelity;
     let coarser = |factor: f64| {
         plan.at(SimOptions {
             time_step_s: factor * h,
@@ -276,11 +276,16 @@ fn extrapolated_run(
         })
     };
     let (twice_plan, four_plan) = (coarser(2.0), coarser(4.0));
+    let half_plan = StepPlan {
+        duration_s: extrapolate::ORDER_WINDOW_SHARE * plan.duration_s,
+        ..coarser(0.5)
+    };
     std::thread::scope(|scope| {
         let companions = scope.spawn(move || {
             let (twice, table) = flap_run(twice_plan)?;
             let (four, _) = flap_run(four_plan)?;
-            Ok::<_, RunError>((table, twice, four))
+            let (half, _) = flap_run(half_plan)?;
+            Ok::<_, RunError>((table, twice, four, half))
         });
         let mut flap_deg = Vec::new();
         let mut out = step_through(
@@ -293,20 +298,14 @@ fn extrapolated_run(
             },
             progress,
         )?;
-        let (table, twice, four) = companions.join().unwrap_or_else(|_| {
+        let (table, twice, four, half) = companions.join().unwrap_or_else(|_| {
             Err(RunError::Sim(crate::sim::SimError::Internal(
                 "the companion run panicked".into(),
             )))
         })?;
         if let Some(extrapolated) = extrapolate::extrapolate_table(&out.table, &table) {
             out.table = extrapolated;
-            out.error_estimate = extrapolate::estimate(
-                &flap_deg,
-                &twice,
-                &four,
-                h,
-                extrapolate::extrapolated_divisors(plan_fidelity),
-            );
+            out.error_estimate = extrapolate::estimate(&flap_deg, &twice, &four, &half, h);
         }
         Ok(out)
     })

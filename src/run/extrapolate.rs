@@ -1,12 +1,13 @@
 //! Richardson extrapolation of a run with its companions: the result 2·y(h) − y(2h) and the
-//! estimate of its own error from a third run at 4·h.
+//! estimate of its own error from a third run at 4·h and a fourth at h/2 over the run's start.
 //!
 //! The shipped scheme is first order at the steps a tolerance chooses (its error halves with
 //! the step: 0.00049°, 0.00098°, 0.00203° at 1/16, 1/8, 1/4 ms on the default experiment, against
 //! the extrapolated 1/16-ms run), so 2·y(h) − y(2h) cancels the leading term: on the default
 //! experiment at 1 ms 0.0022° instead of 0.0077°, at the cost of the companion the plain run's
 //! estimate already needed. Its own error is estimated from the next pair, R(2h, 4h): with a
-//! remainder of order p, |R(h, 2h) − R(2h, 4h)| / (2^p − 1) ([`Divisors`]). Above
+//! remainder falling s × per halving of the step, |R(h, 2h) − R(2h, 4h)| / (s − 1), s measured
+//! on the run's first [`ORDER_WINDOW_SHARE`] from R(h/2, h) ([`estimate`]). Above
 //! [`LARGEST_STEP_S`] a condensed pair is out of its asymptotic range (the 80–97 Hz internal
 //! modes of the cell chain are not resolved at 4 ms and the γ each joint may take shrinks), and
 //! so is it where its third run steps the excitation's period fewer than
@@ -21,48 +22,32 @@ use crate::io::Table;
 use crate::model::{CellFidelity, Preset};
 use crate::sim::SimOptions;
 
-/// What the two bounds of an extrapolated result's error are divided by. Each bounds that
-/// error from above: the extrapolation's own correction |y(h) − y(2h)| (the plain run's
-/// error: R is no worse than y(h)) and the change of R from the next pair,
-/// |R(h, 2h) − R(2h, 4h)| (= (2^p − 1) × R's error for a remainder of order p). The estimate
-/// is the smaller of the two, each divided by its own divisor.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Divisors {
-    /// What the correction |y(h) − y(2h)| is divided by.
-    pub correction: f64,
-    /// What the change |R(h, 2h) − R(2h, 4h)| is divided by.
-    pub change: f64,
-}
-
-/// The condensed cells' [`Divisors`]. Over the accuracy family's 24 condensed members without
-/// hysteresis (seed 1, each against the extrapolated run at h/16, at 1 ms or the step
-/// [`largest_step_s`] gives): where the change was the smaller bound, R's error was 0.26 …
-/// 0.76 × it (2.4: a remainder of order 1.8, within 0.55 … 1.6 ×); where the correction was
-/// the smaller (the change 1.0 … 1.3 × it: R converged slowly from 2·h to h), R's error was
-/// 0.35 … 0.89 × the correction (1.8: within 0.62 … 1.6 ×). One divisor of 2.6 for both, as
-/// calibrated on seven mechanisms before, put an 885-V, 1.08-Hz member at 0.43 ×: its plain
-/// error fell only 1.5 × from 2 ms to 1 ms, so R(1 ms, 2 ms) cancelled half of it.
-pub const CONDENSED_DIVISORS: Divisors = Divisors {
-    correction: 1.8,
-    change: 2.4,
-};
-/// The full cell's [`Divisors`], whose remainder falls more slowly with the step: on the
-/// family's one full-cell member whose extrapolated error lies above the estimate's floor
-/// (77 GPa, grade 12 652, 993 V at 3 Hz) R fell 2.8 × from 2 ms to 1 ms and 1.3 × from 1 ms
-/// to 1/2 ms, and at 2 ms the smaller bound was 1.0 × its error (0.0036°); divided by 1.5 it
-/// is 0.67 × that. The other three lie at the floor either way.
-pub const FULL_DIVISORS: Divisors = Divisors {
-    correction: 1.5,
-    change: 1.5,
-};
-
-/// The divisors of the extrapolated estimate of a run of `fidelity`.
-pub fn extrapolated_divisors(fidelity: CellFidelity) -> Divisors {
-    match fidelity {
-        CellFidelity::Condensed => CONDENSED_DIVISORS,
-        CellFidelity::Full => FULL_DIVISORS,
-    }
-}
+/// Share of the run's duration the fourth run, at h/2, steps (from t = 0): on it R(h/2, h)
+/// gives the rate R's error falls at per halving of the step, the one number the other
+/// three runs cannot tell (see [`estimate`]). Its 2 × the steps per simulated second over an
+/// eighth of the run take a quarter of the run's own steps, so the companion thread (2·h,
+/// 4·h, then this) is no longer than the run. Over the accuracy family's condensed members
+/// without hysteresis at 1 ms and 0.5 ms (seed 1's 24, and seed 2's two whose estimate had been
+/// under half the error; each against R at h/16, from plain ladders down to 1/16 ms) a
+/// sixteenth of the run put the estimate at 0.38 … 2.0 × the error, an eighth at 0.60 … 1.80 ×,
+/// a quarter at 0.71 … 1.86 ×.
+pub const ORDER_WINDOW_SHARE: f64 = 0.125;
+/// The least rate s per halving of the step the estimate takes R's error to fall at (R
+/// cancels the first-order term, so no rate under first order's 2 is trusted): a rate measured
+/// under it (R pre-asymptotic at h, or its start too quiet to tell) is taken for it. On the
+/// full cell's 77-GPa, 993-V member at 2 ms the start measured 0.69 (R(1 ms) was 9 × closer to
+/// the converged answer than R(2 ms) over the whole run, but not over its start); taken for
+/// 1.5 the estimate was 2.1 × the error, for 2 1.06 ×. The condensed members above are the
+/// same either way.
+pub const LEAST_RATE: f64 = 2.0;
+/// The fastest rate per halving the estimate takes R's error to fall at: second order's 4, the
+/// best the remainder of a first-order scheme's extrapolation does unless its second-order
+/// term vanishes. A faster measured rate is R(h/2, h) lying near R(h, 2h) by chance: on two
+/// step responses of the family's seed 2 (807 V and 754 V, at 1/3 ms) R's error stood at
+/// 0.0036° and 0.0037°, 0.0033° and 0.0038° at h and h/2 before it fell to 0.0020° at h/4; the
+/// start measured 20 and 12, and the estimate was 0.28 and 0.31 × the error (0.79 and 0.88 ×
+/// taken for 4).
+pub const FASTEST_RATE: f64 = 4.0;
 /// The least RMS error an extrapolated run's estimate states, °: the extrapolation converges
 /// to within about this and no further (R(1/4 ms, 1/2 ms) lay 0.0004 … 0.0022° from
 /// R(1/16 ms, 1/8 ms) over the seven mechanisms; on a 304-V sine at 2.66 Hz the two bounds
@@ -213,42 +198,67 @@ fn corrected(row: &[f64], correction: &[f64], t: usize) -> Vec<f64> {
 }
 
 /// The extrapolated result's error estimate from the flap angle at every step of the run at
-/// h (`run_deg`), of its companion at 2·h and of the third run at 4·h, °: the smaller of the
-/// two bounds of [`Divisors`], each divided by its own of `divisors` ([`extrapolated_divisors`]),
-/// RMS and max each, never under [`ESTIMATE_FLOOR_DEG`] (None if the three share fewer than
-/// two instants).
+/// h (`run_deg`), of its companion at 2·h, of the third run at 4·h and of the fourth at h/2
+/// (`half_deg`, over the run's first [`ORDER_WINDOW_SHARE`]), °, RMS and max each: the change
+/// |R(h, 2h) − R(2h, 4h)| divided by s − 1, where s = |R(h, 2h) − R(2h, 4h)| /
+/// |R(h/2, h) − R(h, 2h)| (RMS over the fourth run's span) is the rate R's error falls at per
+/// halving of the step ([`LEAST_RATE`] … [`FASTEST_RATE`]); never more than the
+/// extrapolation's own correction |y(h) − y(2h)| (R is no worse than the plain run) nor less
+/// than [`ESTIMATE_FLOOR_DEG`]. None if the three whole runs share fewer than two instants.
+///
+/// Why the measured rate: with two bounds of fixed divisors (the correction / 1.8, the change /
+/// 2.4, calibrated on seed 1) the family's unseen seeds 2 and 3 had 7 of 70 estimates off by
+/// more than × 2 — members whose plain error fell 1.6 … 1.8 × per halving down to 1/64 ms, or
+/// that were still pre-asymptotic at 1 … 2 ms, share the bounds' values with members that
+/// converge cleanly; only a finer run tells them apart.
 pub fn estimate(
     run_deg: &[f64],
     companion_deg: &[f64],
     third_deg: &[f64],
+    half_deg: &[f64],
     step_s: f64,
-    divisors: Divisors,
 ) -> Option<ErrorEstimate> {
     // At the instants of the third run (every 4th step of the run): the correction
-    // y(h) − y(2h) and the change R(h, 2h) − R(2h, 4h).
-    let (corrections, changes): (Vec<f64>, Vec<f64>) = third_deg
-        .iter()
-        .enumerate()
-        .filter_map(|(k, &c)| {
-            let a = *run_deg.get(4 * k)?;
-            let b = *companion_deg.get(2 * k)?;
-            Some((a - b, (2.0 * a - b) - (2.0 * b - c)))
-        })
-        .unzip();
+    // y(h) − y(2h), the change R(h, 2h) − R(2h, 4h) and, where the fourth run reaches, the
+    // finer change R(h/2, h) − R(h, 2h).
+    let mut corrections = Vec::with_capacity(third_deg.len());
+    let mut changes = Vec::with_capacity(third_deg.len());
+    let (mut window_sq, mut finer_sq) = (0.0, 0.0);
+    for (k, &c) in third_deg.iter().enumerate() {
+        let (Some(&a), Some(&b)) = (run_deg.get(4 * k), companion_deg.get(2 * k)) else {
+            break;
+        };
+        let change = (2.0 * a - b) - (2.0 * b - c);
+        if let Some(&d) = half_deg.get(8 * k) {
+            window_sq += change * change;
+            finer_sq += ((2.0 * d - a) - (2.0 * a - b)).powi(2);
+        }
+        corrections.push(a - b);
+        changes.push(change);
+    }
     if changes.len() < 2 {
         return None;
     }
+    // 0/0 (no finer run, or a window without any change) leaves the rate at its least.
+    let rate = (window_sq / finer_sq).sqrt();
+    let rate = if rate.is_nan() {
+        LEAST_RATE
+    } else {
+        rate.clamp(LEAST_RATE, FASTEST_RATE)
+    };
+    let divisor = rate - 1.0;
     let rms = |v: &[f64]| (v.iter().map(|d| d * d).sum::<f64>() / v.len() as f64).sqrt();
     let max = |v: &[f64]| v.iter().fold(0.0f64, |m, d| m.max(d.abs()));
     Some(ErrorEstimate {
-        rms_deg: (rms(&corrections) / divisors.correction)
-            .min(rms(&changes) / divisors.change)
+        rms_deg: (rms(&changes) / divisor)
+            .min(rms(&corrections))
             .max(ESTIMATE_FLOOR_DEG),
-        max_deg: (max(&corrections) / divisors.correction)
-            .min(max(&changes) / divisors.change)
+        max_deg: (max(&changes) / divisor)
+            .min(max(&corrections))
             .max(3.0 * ESTIMATE_FLOOR_DEG),
         companion_step_s: 2.0 * step_s,
         extrapolated: true,
+        rate_per_halving: Some(rate),
     })
 }
 
@@ -256,29 +266,35 @@ pub fn estimate(
 mod tests {
     use super::*;
 
-    /// A decaying oscillation (amplitude 100°) computed with an error c1·h + c2·h^p, the
-    /// first-order term the larger.
+    /// A decaying oscillation (amplitude 100°) computed with an error c1·h + c2·h^p: 10 % and
+    /// 0.1 % of it at h = 1 ms.
     fn curve(h: f64, p: f64, n: usize) -> Vec<f64> {
+        let at_ms = h / 1e-3;
         (0..n)
             .map(|k| {
                 let t = k as f64 * h;
-                100.0 * (-0.3 * t).exp() * (5.0 * t).sin() * (1.0 + 3e3 * h + 4e4 * h.powf(p))
+                100.0
+                    * (-0.3 * t).exp()
+                    * (5.0 * t).sin()
+                    * (1.0 + 0.1 * at_ms + 1e-3 * at_ms.powf(p))
             })
             .collect()
     }
 
     #[test]
-    fn the_extrapolated_estimate_is_within_a_factor_two_for_remainders_of_order_one_and_a_half_to_two_and_a_half()
+    fn the_extrapolated_estimate_is_within_a_factor_two_for_remainders_of_order_one_and_a_tenth_to_two_and_a_half()
      {
         let h = 0.001;
-        for p in [1.5, 2.0, 2.5] {
+        for p in [1.1, 1.5, 2.0, 2.5] {
             let n = 8000;
-            let (run, companion, third) = (
+            let window = (ORDER_WINDOW_SHARE * 2.0 * n as f64) as usize;
+            let (run, companion, third, half) = (
                 curve(h, p, n),
                 curve(2.0 * h, p, n / 2),
                 curve(4.0 * h, p, n / 4),
+                curve(0.5 * h, p, window),
             );
-            let e = estimate(&run, &companion, &third, h, CONDENSED_DIVISORS).expect("estimate");
+            let e = estimate(&run, &companion, &third, &half, h).expect("estimate");
             // The truth at the instants the estimate sees: R(h, 2h) against the exact curve.
             let exact = |k: usize| {
                 let t = k as f64 * h;
@@ -298,10 +314,30 @@ mod tests {
     }
 
     #[test]
+    fn the_measured_rate_is_taken_within_first_and_second_orders() {
+        let h = 0.001;
+        let n = 4000;
+        let (run, companion, third) = (
+            curve(h, 3.0, n),
+            curve(2.0 * h, 3.0, n / 2),
+            curve(4.0 * h, 3.0, n / 4),
+        );
+        let without = estimate(&run, &companion, &third, &[], h).expect("estimate");
+        let with =
+            estimate(&run, &companion, &third, &curve(0.5 * h, 3.0, n), h).expect("estimate");
+        // A remainder of order 3 falls 8 × per halving, taken for the fastest rate 4 (divided by
+        // 3); without the finer run for the least rate 2 (divided by 1).
+        assert!(
+            (without.rms_deg / with.rms_deg - 3.0).abs() < 1e-9,
+            "{without:?} {with:?}"
+        );
+    }
+
+    #[test]
     fn the_estimate_never_claims_less_than_the_extrapolations_floor() {
-        let exact: Vec<f64> = (0..400).map(|k| (k as f64 * 0.01).sin()).collect();
+        let exact: Vec<f64> = (0..800).map(|k| (k as f64 * 0.005).sin()).collect();
         let every = |n: usize| exact.iter().step_by(n).copied().collect::<Vec<_>>();
-        let e = estimate(&exact, &every(2), &every(4), 1e-3, CONDENSED_DIVISORS).expect("estimate");
+        let e = estimate(&every(2), &every(4), &every(8), &exact[..100], 1e-3).expect("estimate");
         assert_eq!(e.rms_deg, ESTIMATE_FLOOR_DEG);
         assert_eq!(e.max_deg, 3.0 * ESTIMATE_FLOOR_DEG);
         assert!(e.extrapolated && e.companion_step_s == 2e-3);

@@ -108,6 +108,7 @@ impl RunOutput {
             "error_estimate_rms_deg": self.error_estimate.map(|e| e.rms_deg),
             "error_estimate_max_deg": self.error_estimate.map(|e| e.max_deg),
             "error_estimate_companion_step_s": self.error_estimate.map(|e| e.companion_step_s),
+            "error_estimate_rate_per_halving": self.error_estimate.and_then(|e| e.rate_per_halving),
             "extrapolated": self.error_estimate.is_some_and(|e| e.extrapolated),
             "tolerance_deg": self.tolerance.as_ref().map(|t| t.tolerance_deg),
             "tolerance_met": self.tolerance.as_ref().map(|t| t.met),
