@@ -158,8 +158,12 @@ impl MemberError {
         let (est_rms, est_max) = self
             .estimate
             .map_or((f64::NAN, f64::NAN), |e| (e.rms_deg, e.max_deg));
+        let rate = self
+            .estimate
+            .and_then(|e| e.rate_per_halving)
+            .map_or("—".to_string(), |r| format!("{r:.2}"));
         format!(
-            "| {index} | {} | {:.3} ({}) | {est_rms:.4} | {est_max:.4} | {:.4} | {:.4} | {:.2} | {:.3} | {} |",
+            "| {index} | {} | {:.3} ({}) | {est_rms:.4} | {est_max:.4} | {rate} | {:.4} | {:.4} | {:.2} | {:.3} | {} |",
             self.label,
             self.dt_s * 1e3,
             self.attempts,
@@ -172,8 +176,9 @@ impl MemberError {
     }
 }
 
-/// The family table's header lines.
-pub const TABLE_HEADER: &str = "| # | member | step (ms) (runs) | estimate RMS (°) | estimate max (°) | RMS vs dt/16 (°) | max vs dt/16 (°) | estimate / measured | wall (s) | within 0.01° / 0.03° |\n|---|---|---|---|---|---|---|---|---|---|";
+/// The family table's header lines (the rate per halving: what an extrapolated run's estimate
+/// took R's error to fall at, [`crate::run::extrapolate::estimate`]; "—" for a plain run).
+pub const TABLE_HEADER: &str = "| # | member | step (ms) (runs) | estimate RMS (°) | estimate max (°) | rate per halving | RMS vs dt/16 (°) | max vs dt/16 (°) | estimate / measured | wall (s) | within 0.01° / 0.03° |\n|---|---|---|---|---|---|---|---|---|---|---|";
 
 /// Measures one member: its run (at the default step with its estimate, or at the step a
 /// `tolerance` chooses) against the same model at a sixteenth of that step, sampled every 10 ms.
@@ -230,6 +235,41 @@ pub fn measure_over(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_row_shows_the_rate_an_extrapolated_estimate_took() {
+        let estimate = |rate: Option<f64>| crate::run::ErrorEstimate {
+            rms_deg: 0.002,
+            max_deg: 0.006,
+            companion_step_s: 0.002,
+            extrapolated: rate.is_some(),
+            rate_per_halving: rate,
+        };
+        let mut m = MemberError {
+            label: "m".into(),
+            dt_s: 0.001,
+            attempts: 1,
+            duration_s: 1.0,
+            rms_deg: 0.002,
+            max_deg: 0.006,
+            wall_s: 0.1,
+            estimate: Some(estimate(Some(2.734))),
+        };
+        let cells = |row: String| {
+            row.split('|')
+                .map(|c| c.trim().to_string())
+                .collect::<Vec<_>>()
+        };
+        let header = cells(TABLE_HEADER.lines().next().expect("header").to_string());
+        let column = header
+            .iter()
+            .position(|c| c == "rate per halving")
+            .expect("column");
+        assert_eq!(cells(m.markdown(1))[column], "2.73");
+        m.estimate = Some(estimate(None));
+        assert_eq!(cells(m.markdown(1))[column], "—");
+        assert_eq!(cells(m.markdown(1)).len(), header.len());
+    }
 
     #[test]
     fn the_family_is_the_same_for_a_seed_and_spans_its_ranges() {
