@@ -165,6 +165,7 @@ class Run:
             ("time_step_s", "time step, s"),
             ("error_estimate_rms_deg", "error estimate (RMS), °"),
             ("error_estimate_max_deg", "error estimate (max), °"),
+            ("error_estimate_rate_per_halving", "its error's fall per halving of the step"),
             ("wall_time_s", "wall time, s"),
         ]:
             v = self.summary.get(key)
