@@ -500,3 +500,31 @@ fn simulate_says_how_far_each_run_centred_its_dampers() {
     assert!(condensed.contains("limited for stability"), "{condensed}");
     assert!(line(&["--gamma=0"]).contains("γ = 0 (none asked)"));
 }
+
+#[test]
+fn simulate_says_how_fast_its_error_was_taken_to_fall_or_that_the_run_was_too_short() {
+    let line = |duration: &str| -> String {
+        let out = acmlab()
+            .args(["simulate", "--duration", duration])
+            .output()
+            .expect("runs");
+        assert!(out.status.success(), "{out:?}");
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        text.lines()
+            .find(|l| l.starts_with("error estimate of the flap angle"))
+            .unwrap_or_else(|| panic!("no estimate line in {text}"))
+            .to_string()
+    };
+    let measured = line("0.5");
+    assert!(
+        measured.contains(
+            "× per halving of the step, measured at dt = 0.0005 s over the first 0.062 s"
+        ),
+        "{measured}"
+    );
+    let short = line("0.004");
+    assert!(
+        short.contains("too short to measure how fast its error falls: taken for 2 ×"),
+        "{short}"
+    );
+}

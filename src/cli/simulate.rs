@@ -369,15 +369,22 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     }
     match &run.error_estimate {
         Some(e) if e.extrapolated => println!(
-            "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (the result extrapolated with companion runs at dt = {} s and {} s; its error taken to fall {:.2} × per halving of the step, measured at dt = {} s over the first {:.2} s)",
+            "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (the result extrapolated with companion runs at dt = {} s and {} s; {})",
             e.rms_deg,
             e.max_deg,
             step_text(e.companion_step_s),
             step_text(2.0 * e.companion_step_s),
-            e.rate_per_halving
-                .unwrap_or(acmlab::run::extrapolate::LEAST_RATE),
-            step_text(0.25 * e.companion_step_s),
-            acmlab::run::extrapolate::ORDER_WINDOW_SHARE * run.duration_s
+            match e.rate_per_halving {
+                Some(rate) => format!(
+                    "its error taken to fall {rate:.2} × per halving of the step, measured at dt = {} s over the first {:.3} s",
+                    step_text(0.25 * e.companion_step_s),
+                    acmlab::run::extrapolate::ORDER_WINDOW_SHARE * run.duration_s
+                ),
+                None => format!(
+                    "the run too short to measure how fast its error falls: taken for {} × per halving of the step",
+                    acmlab::run::extrapolate::LEAST_RATE
+                ),
+            }
         ),
         Some(e) => println!(
             "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (against a companion run at dt = {} s)",

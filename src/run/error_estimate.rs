@@ -53,7 +53,8 @@ pub struct ErrorEstimate {
     /// companion (and the estimate that of the extrapolated result, [`super::extrapolate`]).
     pub extrapolated: bool,
     /// Of an extrapolated result: the rate per halving of the step its error was taken to fall
-    /// at (measured at h/2 over the run's start, within first and second order's 2 … 4).
+    /// at (measured at h/2 over the run's start, within first and second order's 2 … 4; None
+    /// where the run was too short to measure it: then taken for 2).
     pub rate_per_halving: Option<f64>,
 }
 

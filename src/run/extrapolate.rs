@@ -239,14 +239,11 @@ pub fn estimate(
     if changes.len() < 2 {
         return None;
     }
-    // 0/0 (no finer run, or a window without any change) leaves the rate at its least.
-    let rate = (window_sq / finer_sq).sqrt();
-    let rate = if rate.is_nan() {
-        LEAST_RATE
-    } else {
-        rate.clamp(LEAST_RATE, FASTEST_RATE)
-    };
-    let divisor = rate - 1.0;
+    // 0/0 (no finer run, or a window without any change) leaves the rate unmeasured, taken
+    // for the least.
+    let measured = (window_sq / finer_sq).sqrt();
+    let rate = (!measured.is_nan()).then(|| measured.clamp(LEAST_RATE, FASTEST_RATE));
+    let divisor = rate.unwrap_or(LEAST_RATE) - 1.0;
     let rms = |v: &[f64]| (v.iter().map(|d| d * d).sum::<f64>() / v.len() as f64).sqrt();
     let max = |v: &[f64]| v.iter().fold(0.0f64, |m, d| m.max(d.abs()));
     Some(ErrorEstimate {
@@ -258,7 +255,7 @@ pub fn estimate(
             .max(3.0 * ESTIMATE_FLOOR_DEG),
         companion_step_s: 2.0 * step_s,
         extrapolated: true,
-        rate_per_halving: Some(rate),
+        rate_per_halving: rate,
     })
 }
 
@@ -331,6 +328,8 @@ mod tests {
             (without.rms_deg / with.rms_deg - 3.0).abs() < 1e-9,
             "{without:?} {with:?}"
         );
+        assert_eq!(with.rate_per_halving, Some(FASTEST_RATE));
+        assert_eq!(without.rate_per_halving, None, "not measured");
     }
 
     #[test]
