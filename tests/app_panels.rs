@@ -607,11 +607,14 @@ fn in_the_whole_window_the_response_tab_runs_a_sweep_and_a_click_on_a_point_runs
     h.get_by_label("Run sweep").click();
     h.run_steps(2);
     let deadline = Instant::now() + Duration::from_secs(300);
-    while window(&h).response_points().len() < 2 {
+    // The sweep ends a moment after its last point arrives; only then its progress row goes
+    // and the plot moves: the point's position is read once the window has drawn that.
+    while window(&h).response_points().len() < 2 || window(&h).sweep_running() {
         assert!(Instant::now() < deadline, "the sweep did not finish");
         std::thread::sleep(Duration::from_millis(100));
         h.run_steps(2);
     }
+    h.run_steps(2);
     let (pos, f) = window(&h).response_points()[1];
     assert!(
         (f - 3.0).abs() < 1e-9,

@@ -175,6 +175,11 @@ impl LabApp {
         self.sweep.drawn_points()
     }
 
+    /// Whether the frequency-response sweep is still running (its progress row shown).
+    pub fn sweep_running(&self) -> bool {
+        self.sweep.is_running()
+    }
+
     fn request_screenshot(&self, ctx: &egui::Context) {
         let tx = self.screenshots.0.clone();
         let repaint = ctx.clone();
