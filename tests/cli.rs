@@ -479,17 +479,9 @@ fn bench_compares_a_step_that_does_not_divide_its_sample_interval_at_the_same_in
 #[test]
 fn simulate_says_how_far_each_run_centred_its_dampers() {
     let line = |args: &[&str]| -> String {
-        let out = acmlab()
-            .args(["simulate", "--duration=0.1", "--no-estimate"])
-            .args(args)
-            .output()
-            .expect("runs");
-        assert!(out.status.success(), "{out:?}");
-        let text = String::from_utf8_lossy(&out.stdout).to_string();
-        text.lines()
-            .find(|l| l.starts_with("rapier3d multibody"))
-            .unwrap_or_else(|| panic!("no scheme line in {text}"))
-            .to_string()
+        let mut all = vec!["--duration=0.1", "--no-estimate"];
+        all.extend_from_slice(args);
+        simulate_line(&all, "rapier3d multibody")
     };
     assert!(
         line(&["--cells=full"]).contains("0 on every joint: its dampers are not centred"),
@@ -503,17 +495,11 @@ fn simulate_says_how_far_each_run_centred_its_dampers() {
 
 #[test]
 fn simulate_says_how_fast_its_error_was_taken_to_fall_or_that_the_run_was_too_short() {
-    let line = |duration: &str| -> String {
-        let out = acmlab()
-            .args(["simulate", "--duration", duration])
-            .output()
-            .expect("runs");
-        assert!(out.status.success(), "{out:?}");
-        let text = String::from_utf8_lossy(&out.stdout).to_string();
-        text.lines()
-            .find(|l| l.starts_with("error estimate of the flap angle"))
-            .unwrap_or_else(|| panic!("no estimate line in {text}"))
-            .to_string()
+    let line = |duration: &str| {
+        simulate_line(
+            &["--duration", duration],
+            "error estimate of the flap angle",
+        )
     };
     let measured = line("0.5");
     assert!(
@@ -527,4 +513,15 @@ fn simulate_says_how_fast_its_error_was_taken_to_fall_or_that_the_run_was_too_sh
         short.contains("too short to measure how fast its error falls: taken for 2 ×"),
         "{short}"
     );
+}
+
+/// The line of `acmlab simulate ARGS`'s output that starts with `prefix` (the run must succeed).
+fn simulate_line(args: &[&str], prefix: &str) -> String {
+    let out = acmlab().arg("simulate").args(args).output().expect("runs");
+    assert!(out.status.success(), "{out:?}");
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    text.lines()
+        .find(|l| l.starts_with(prefix))
+        .unwrap_or_else(|| panic!("no line starting with {prefix:?} in {text}"))
+        .to_string()
 }

@@ -375,11 +375,14 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             step_text(e.companion_step_s),
             step_text(2.0 * e.companion_step_s),
             match e.rate_per_halving {
-                Some(rate) => format!(
-                    "its error taken to fall {rate:.2} × per halving of the step, measured at dt = {} s over the first {:.3} s",
-                    step_text(0.25 * e.companion_step_s),
-                    acmlab::run::extrapolate::ORDER_WINDOW_SHARE * run.duration_s
-                ),
+                Some(rate) => {
+                    let (step_s, span_s) =
+                        acmlab::run::extrapolate::order_run(options.time_step_s, run.duration_s);
+                    format!(
+                        "its error taken to fall {rate:.2} × per halving of the step, measured at dt = {} s over the first {span_s:.3} s",
+                        step_text(step_s)
+                    )
+                }
                 None => format!(
                     "the run too short to measure how fast its error falls: taken for {} × per halving of the step",
                     acmlab::run::extrapolate::LEAST_RATE

@@ -276,9 +276,10 @@ fn extrapolated_run(
         })
     };
     let (twice_plan, four_plan) = (coarser(2.0), coarser(4.0));
+    let (half_step_s, half_duration_s) = extrapolate::order_run(h, plan.duration_s);
     let half_plan = StepPlan {
-        duration_s: extrapolate::ORDER_WINDOW_SHARE * plan.duration_s,
-        ..coarser(0.5)
+        duration_s: half_duration_s,
+        ..coarser(half_step_s / h)
     };
     std::thread::scope(|scope| {
         let companions = scope.spawn(move || {

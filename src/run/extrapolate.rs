@@ -32,6 +32,12 @@ use crate::sim::SimOptions;
 /// sixteenth of the run put the estimate at 0.38 … 2.0 × the error, an eighth at 0.60 … 1.80 ×,
 /// a quarter at 0.71 … 1.86 ×.
 pub const ORDER_WINDOW_SHARE: f64 = 0.125;
+
+/// The fourth run of an extrapolation at `step_s` over `duration_s`: its step (h/2) and how
+/// long it runs from t = 0 ([`ORDER_WINDOW_SHARE`] of the run), s.
+pub fn order_run(step_s: f64, duration_s: f64) -> (f64, f64) {
+    (0.5 * step_s, ORDER_WINDOW_SHARE * duration_s)
+}
 /// The least rate s per halving of the step the estimate takes R's error to fall at (R
 /// cancels the first-order term, so no rate under first order's 2 is trusted): a rate measured
 /// under it (R pre-asymptotic at h, or its start too quiet to tell) is taken for it. On the
