@@ -525,3 +525,37 @@ fn simulate_line(args: &[&str], prefix: &str) -> String {
         .unwrap_or_else(|| panic!("no line starting with {prefix:?} in {text}"))
         .to_string()
 }
+
+#[test]
+fn bench_accuracy_runs_one_member_and_names_its_step_in_milliseconds() {
+    // The paper's 10-Hz case: extrapolated at 1/3 ms (its third run keeps 75 steps a period).
+    let out = acmlab()
+        .args([
+            "bench",
+            "--accuracy",
+            "--member",
+            "5",
+            "--tolerance",
+            "0.01",
+        ])
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{out:?}");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("| 5 | paper: 750 V pulsating, 10 Hz | 0.333 (1) |"),
+        "{text}"
+    );
+    assert!(
+        text.contains("within 0.01° RMS and 0.03° max: 1 of 1"),
+        "{text}"
+    );
+    let worst = text
+        .lines()
+        .find(|l| l.starts_with("worst: "))
+        .unwrap_or_else(|| panic!("no worst line in {text}"));
+    assert!(
+        worst.starts_with("worst: paper: 750 V pulsating, 10 Hz at 0.333 ms, "),
+        "{worst}"
+    );
+}

@@ -183,7 +183,7 @@ fn bench_family(
     }
     if let Some(w) = worst {
         println!(
-            "worst: {} at {} ms, {:.4}° RMS, {:.4}° max",
+            "worst: {} at {:.3} ms, {:.4}° RMS, {:.4}° max",
             w.label,
             w.dt_s * 1e3,
             w.rms_deg,
