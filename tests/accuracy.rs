@@ -124,15 +124,44 @@ fn a_coarse_forced_step_reports_a_larger_estimate() {
     assert!(coarse > 3.0 * fine, "8 ms: {coarse}°, 1 ms: {fine}°");
 }
 
+/// Seed 4's member 27: a 928-V step on a soft, lightly damped CFC (58 GPa, grade 10 676,
+/// 52.2 g). The flap swings between about 8° and 45°.
+fn soft_step() -> Member {
+    member(
+        "condensed, E 58 GPa, grade 10676, 52.2 g, 928 V step",
+        false,
+        &[
+            Override::float("actuator.passive_youngs_modulus_pa", 57.72e9),
+            Override::float("actuator.passive_damping_grade", 10_675.5),
+            Override::float("flap.counterweight_mass_kg", 0.052_218),
+            Override::float("excitation.voltage_amplitude_v", 927.77),
+            Override::text("excitation.waveform", "step"),
+        ],
+    )
+}
+
+/// With the Coriolis forces linearised into rapier's acceleration matrix, the soft step's runs
+/// carried an error no difference of runs showed: at 1, 1/2, 1/4 ms its extrapolation stalled
+/// at 0.019°, 0.022°, 0.022° over 10 s (against 1/64 ms) while its estimate said 0.0024°;
+/// over these 4 s the tolerance loop went to 1/3 ms, 0.0127° off (beyond the tolerance) with
+/// an estimate of 0.0025° (0.19 ×). Explicit (`src/sim/build.rs`), it meets 0.01° at 1 ms with
+/// an honest estimate.
+#[test]
+fn a_step_on_a_soft_lightly_damped_cell_meets_its_tolerance_at_the_first_step() {
+    let e = measure_over(&soft_step(), Some(0.01), 4.0).expect("runs");
+    assert_eq!(e.dt_s, 0.001, "{e:?}");
+    assert_honest_and_within(&e, 0.01);
+}
+
 #[test]
 fn the_extrapolated_result_is_closer_than_the_plain_run_at_its_step() {
-    let m = member("condensed, 2 Hz × 2", false, &burst(2.0, 2));
-    let extrapolated = measure_over(&m, Some(0.01), 2.5).expect("runs");
+    let m = soft_step();
+    let extrapolated = measure_over(&m, Some(0.01), 4.0).expect("runs");
     let estimate = extrapolated.estimate.expect("an estimate");
     assert!(estimate.extrapolated, "{extrapolated:?}");
     let mut plain = m.clone();
     plain.preset.simulation.time_step_s = Some(extrapolated.dt_s);
-    let plain = measure_over(&plain, None, 2.5).expect("runs");
+    let plain = measure_over(&plain, None, 4.0).expect("runs");
     assert!(
         !plain.estimate.expect("an estimate").extrapolated,
         "--dt gives the plain run"

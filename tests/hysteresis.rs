@@ -33,10 +33,14 @@ fn rms(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Compares a run with a golden CSV (every 40th row of the columns the paper's model had; the
-/// condensed one recorded before the hysteresis model existed, the full-cell one re-recorded
-/// when the pre-roll got a rest threshold relative to the flap mode's energy — the flap moved by
-/// 4e-6° — and when its dampers stopped being centred and its Coriolis forces became explicit,
-/// changes of the scheme, 0.0006° at 4 s): every golden column must match bit for bit.
+/// condensed one recorded before the hysteresis model existed and re-recorded when its Coriolis
+/// forces became explicit — a change of the scheme, 0.027° RMS / 0.054° max at 2 ms, the
+/// implicit Coriolis forces' error —, the full-cell one re-recorded when the pre-roll got a
+/// rest threshold relative to the flap mode's energy — the flap moved by 4e-6° — and when its
+/// dampers stopped being centred and its Coriolis forces became explicit, changes of the
+/// scheme, 0.0006° at 4 s): every golden column must match bit for bit.
+/// `UPDATE_GOLDEN=1 cargo test --test hysteresis` rewrites them (after a change of the scheme,
+/// named in this comment).
 fn assert_matches_golden(golden: &str, p: &Preset, duration_s: f64) {
     let sim = run(p, duration_s);
     let table = sim.recorder().table();
@@ -50,6 +54,10 @@ fn assert_matches_golden(golden: &str, p: &Preset, duration_s: f64) {
         .iter()
         .map(str::to_string)
         .collect();
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        rewrite_golden(&path, &header, table);
+        return;
+    }
     let mut compared = 0;
     for (k, record) in reader.records().enumerate() {
         let record = record.expect("row");
@@ -69,6 +77,23 @@ fn assert_matches_golden(golden: &str, p: &Preset, duration_s: f64) {
         }
     }
     assert!(compared > 1000, "only {compared} values compared");
+}
+
+/// Writes every 40th row of `table`'s columns named in `header` to `path` (as the CSV writer
+/// writes numbers: shortest round-trip decimals, so the comparison stays bit for bit).
+fn rewrite_golden(path: &Path, header: &[String], table: &acmlab::io::Table) {
+    let mut writer = csv::Writer::from_path(path).expect("writable golden");
+    writer.write_record(header).expect("header");
+    let columns: Vec<usize> = header
+        .iter()
+        .map(|n| table.column_index(n).expect("column"))
+        .collect();
+    for row in table.rows.iter().step_by(40) {
+        writer
+            .write_record(columns.iter().map(|&i| acmlab::io::format_number(row[i])))
+            .expect("row");
+    }
+    writer.flush().expect("flush");
 }
 
 #[test]

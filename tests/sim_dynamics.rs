@@ -175,12 +175,13 @@ fn exciter_work_balances_energy_change_and_dissipation() {
     );
 }
 
-#[test]
-fn a_free_decay_loses_the_work_its_dampers_dissipate() {
-    // Independent of the ledger: after a one-cycle burst (it ends at 0 V with zero rate) the
-    // mechanical energy from the recorded states against the dissipation integrated from the
-    // recorded bend rates and the element dampers of Eq. 3 and 6.
-    let p = preset(750.0, 1.0, 1);
+/// A free decay after a one-cycle burst (it ends at 0 V with zero rate) run at `dt_s`: the
+/// mechanical energy lost from 1 s on (from the recorded states) and the dissipation integrated
+/// from the recorded bend rates and the element dampers of Eq. 3 and 6, J.
+fn free_decay_energies(dt_s: f64) -> (f64, f64) {
+    let mut p = preset(750.0, 1.0, 1);
+    p.simulation.time_step_s = Some(dt_s);
+    p.simulation.output_interval_s = dt_s;
     let sim = run(&p, 5.0);
     let r = sim.recorder();
     let col = |n: &str| r.series(n).expect(n);
@@ -202,11 +203,22 @@ fn a_free_decay_loses_the_work_its_dampers_dissipate() {
         }
     }
     let lost = (ke[start] + el[start] + gr[start]) - (ke[last] + el[last] + gr[last]);
-    assert!(lost > 1e-3, "lost {lost} J");
-    assert!(
-        (dissipated / lost - 1.0).abs() <= 0.005,
-        "mechanical energy lost {lost:.6e} J vs dissipated {dissipated:.6e} J"
-    );
+    (lost, dissipated)
+}
+
+#[test]
+fn a_free_decay_loses_the_work_its_dampers_dissipate() {
+    // Independent of the ledger. The explicit Coriolis forces (`src/sim/build.rs`) do a little
+    // work at a coarse step, first order in it: the mismatch falls with the step.
+    let mismatch = |dt_s: f64| {
+        let (lost, dissipated) = free_decay_energies(dt_s);
+        assert!(lost > 1e-3, "lost {lost} J");
+        (dissipated / lost - 1.0).abs()
+    };
+    let (coarse, fine) = (mismatch(4e-3), mismatch(1e-3));
+    assert!(coarse <= 0.01, "4 ms: {:.3} % off", 100.0 * coarse);
+    assert!(fine <= 0.002, "1 ms: {:.3} % off", 100.0 * fine);
+    assert!(fine <= 0.4 * coarse, "1 ms {fine:.2e} vs 4 ms {coarse:.2e}");
 }
 
 #[test]

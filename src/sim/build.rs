@@ -37,11 +37,15 @@ pub fn build(
     settings: WorldSettings,
 ) -> Option<Mechanism> {
     let mut world = new_world(layout, settings);
-    // The full cell's Coriolis forces stay explicit: linearised into its acceleration matrix
-    // (rapier's default), they kept its runs from converging as the step shrinks — on a soft,
-    // lightly damped cell held open by a 728-V step 0.0029°, 0.0031°, 0.0049° between the runs
-    // at 1/2 … 1/16 ms, explicit 0.0024°, 0.0012°, 0.0006° (vendor/rapier3d-f64/PATCHES.md).
-    world.integration_parameters.implicit_coriolis = fidelity == CellFidelity::Condensed;
+    // The Coriolis forces stay explicit in both cell models: linearised into the acceleration
+    // matrix (rapier's default) they kept the runs from converging as the step shrinks. The
+    // full cell: a soft, lightly damped cell held open by a 728-V step 0.0029°, 0.0031°,
+    // 0.0049° between the runs at 1/2 … 1/16 ms, explicit 0.0024°, 0.0012°, 0.0006°. The
+    // condensed cells: a 928-V step on CFC 58 GPa (grade 10 676) was 0.27°, 0.12°, 0.050° off
+    // at 1, 1/2, 1/4 ms and its extrapolation stalled at 0.022° (a step-independent error no
+    // difference of runs shows); explicit 0.020°, 0.010°, 0.005° and 0.0017°, 0.0004°,
+    // 0.0001° (vendor/rapier3d-f64/PATCHES.md).
+    world.integration_parameters.implicit_coriolis = false;
     let ground = world.insert_body(RigidBodyBuilder::fixed());
     let bracket = world.insert_body(RigidBodyBuilder::fixed());
     let flap_pose = planar_pose(DVec2::ZERO, config.flap_angle_rad);

@@ -529,17 +529,17 @@ impl Simulation {
 mod tests {
     use super::*;
 
-    /// The full cell's Coriolis forces stay explicit (`build`), the condensed cells' are
-    /// linearised as rapier does by default.
+    /// Both cell models keep their Coriolis forces explicit (`build`), not linearised into the
+    /// acceleration matrix as rapier does by default.
     #[test]
-    fn only_the_full_cell_keeps_its_coriolis_forces_explicit() {
-        for (cells, implicit) in [("condensed", true), ("full", false)] {
+    fn both_cell_models_keep_their_coriolis_forces_explicit() {
+        for cells in ["condensed", "full"] {
             let preset = crate::model::load(None, &[format!("simulation.cells=\"{cells}\"")])
                 .expect("the demonstrator");
             let sim = Simulation::with_options(&preset, SimOptions::from_preset(&preset))
                 .expect("builds");
-            assert_eq!(
-                sim.mech.world.integration_parameters.implicit_coriolis, implicit,
+            assert!(
+                !sim.mech.world.integration_parameters.implicit_coriolis,
                 "{cells}"
             );
         }
