@@ -515,6 +515,30 @@ fn simulate_says_how_fast_its_error_was_taken_to_fall_or_that_the_run_was_too_sh
     );
 }
 
+#[test]
+fn a_plain_run_says_how_fast_its_own_error_was_taken_to_fall_and_a_half_step_companion_does_not() {
+    let line = |dt: &str| {
+        simulate_line(
+            &["--duration", "2", "--dt", dt],
+            "error estimate of the flap angle",
+        )
+    };
+    let doubled = line("0.004");
+    assert!(
+        doubled.contains("(against a companion run at dt = 0.008 s; its error taken to fall ")
+            && doubled.contains(
+                "× per halving of the step, measured at dt = 0.002 s over the first 0.250 s)"
+            ),
+        "{doubled}"
+    );
+    // At 7 ms the companion is at 3.5 ms (14 ms is beyond the largest step): no rate measured.
+    let halved = line("0.007");
+    assert!(
+        halved.ends_with("(against a companion run at dt = 0.0035 s)"),
+        "{halved}"
+    );
+}
+
 /// The line of `acmlab simulate ARGS`'s output that starts with `prefix` (the run must succeed).
 fn simulate_line(args: &[&str], prefix: &str) -> String {
     let out = acmlab().arg("simulate").args(args).output().expect("runs");

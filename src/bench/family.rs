@@ -177,7 +177,9 @@ impl MemberError {
 }
 
 /// The family table's header lines (the rate per halving: what an extrapolated run's estimate
-/// took R's error to fall at, [`crate::run::extrapolate::estimate`]; "—" for a plain run).
+/// took R's error to fall at, [`crate::run::extrapolate::estimate`], or a plain run's its own,
+/// [`crate::run::error_estimate::plain_rate`]; "—" where it was not measured: a companion at
+/// half the step, as with hysteresis).
 pub const TABLE_HEADER: &str = "| # | member | step (ms) (runs) | estimate RMS (°) | estimate max (°) | rate per halving | RMS vs dt/16 (°) | max vs dt/16 (°) | estimate / measured | wall (s) | within 0.01° / 0.03° |\n|---|---|---|---|---|---|---|---|---|---|---|";
 
 /// Measures one member: its run (at the default step with its estimate, or at the step a
@@ -206,7 +208,8 @@ pub fn measure_over(
         ..options
     };
     // An extrapolated run is measured against the extrapolated run at h/16: a plain one there
-    // is itself about as far off (0.0005° on the default experiment, against 0.0022° at 1 ms).
+    // was itself about as far off (0.0005° on the default experiment, against 0.0022° at 1 ms,
+    // while the condensed cells' Coriolis forces were implicit).
     let reference_accuracy = if run.estimate.is_some_and(|e| e.extrapolated) {
         Accuracy::Extrapolated
     } else {

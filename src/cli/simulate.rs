@@ -375,25 +375,22 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             step_text(e.companion_step_s),
             step_text(2.0 * e.companion_step_s),
             match e.rate_per_halving {
-                Some(rate) => {
-                    let (step_s, span_s) =
-                        acmlab::run::extrapolate::order_run(options.time_step_s, run.duration_s);
-                    format!(
-                        "its error taken to fall {rate:.2} × per halving of the step, measured at dt = {} s over the first {span_s:.3} s",
-                        step_text(step_s)
-                    )
-                }
+                Some(rate) => rate_text(rate, options.time_step_s, run.duration_s),
                 None => format!(
                     "the run too short to measure how fast its error falls: taken for {} × per halving of the step",
-                    acmlab::run::extrapolate::LEAST_RATE
+                    acmlab::run::halving_rate::LEAST_RATE
                 ),
             }
         ),
         Some(e) => println!(
-            "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (against a companion run at dt = {} s)",
+            "error estimate of the flap angle: {:.4}° RMS, {:.4}° max (against a companion run at dt = {} s{})",
             e.rms_deg,
             e.max_deg,
-            step_text(e.companion_step_s)
+            step_text(e.companion_step_s),
+            match e.rate_per_halving {
+                Some(rate) => format!("; {}", rate_text(rate, options.time_step_s, run.duration_s)),
+                None => String::new(),
+            }
         ),
         None if args.no_estimate => {}
         None => println!("error estimate of the flap angle: none (the run is too short)"),
@@ -418,4 +415,15 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         println!("wrote {path}");
     }
     Ok(())
+}
+
+/// "its error taken to fall 2.73 × per halving of the step, measured at dt = 0.0005 s over the
+/// first 1.062 s": the rate an estimate measured at h/2 over the run's start (a run at
+/// `step_s` over `duration_s`).
+fn rate_text(rate: f64, step_s: f64, duration_s: f64) -> String {
+    let (half_step_s, span_s) = acmlab::run::halving_rate::order_run(step_s, duration_s);
+    format!(
+        "its error taken to fall {rate:.2} × per halving of the step, measured at dt = {} s over the first {span_s:.3} s",
+        step_text(half_step_s)
+    )
 }

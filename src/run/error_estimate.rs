@@ -1,23 +1,26 @@
 //! How far a run's flap angle is from the converged answer, estimated from a companion run
 //! of the same model at another step.
 //!
-//! With an error e(h) ≈ C·h^p of a scheme of order p, a companion at r·h differs from the run
-//! by Δ ≈ C·h^p·(r^p − 1), so e(h) = |Δ| / |r^p − 1|. The shipped scheme is neither first nor
-//! second order (γ limited per joint, explicit gravity, velocity-level closures), and the γ a
-//! joint may take depends on the step: p = 1 ([`EFFECTIVE_ORDER`]) is what the accuracy family
-//! measures. A run whose error were cleanly second order would be estimated 3 × too high. Where the step does not resolve the internal modes (80–97 Hz, excited by a
-//! step input; ω·dt > 1) neither run is in that asymptotic range: `acmlab bench --accuracy`
-//! measures how honest the estimate is there.
+//! With an error e(h) ≈ C·h^p of a scheme of order p, a companion at r·h differs from the run by Δ
+//! ≈ C·h^p·(r^p − 1), so e(h) = |Δ| / |r^p − 1|. The shipped scheme is neither first nor second
+//! order (γ limited per joint, explicit gravity and Coriolis forces, velocity-level closures): with
+//! the companion at 2·h the rate 2^p its error falls at per halving is measured from a run at h/2
+//! over the run's start ([`super::halving_rate::plain_rate`]); where it is not (a companion at h/2:
+//! hysteresis, or a step over 5 ms) p = 1 ([`EFFECTIVE_ORDER`]) is assumed, the cautious end. Where
+//! the step does not resolve the internal modes (80–97 Hz, excited by a step input; ω·dt > 1)
+//! neither run is in that asymptotic range: `acmlab bench --accuracy` measures how honest the
+//! estimate is there.
 
 use crate::sim::SimOptions;
 
 /// Largest step a companion may take, s (the options' own bound).
 const MAX_STEP_S: f64 = 1e-2;
 
-/// The order the estimate assumes: over the accuracy family (`acmlab bench --accuracy
-/// --tolerance 0.01`) the estimate with p = 1.2 came out 0.7 × the measured error (median of
-/// 12 members at their chosen steps), with p = 1 0.94 ×: the γ each joint may take grows as
-/// the step shrinks, so a coarser companion is worse than a clean order would make it.
+/// The order the estimate assumes where it is not measured ([`super::halving_rate::plain_rate`]):
+/// while the condensed cells' Coriolis forces were implicit, the estimate over the accuracy family
+/// (`acmlab bench --accuracy --tolerance 0.01`) with p = 1.2 came out 0.7 × the measured error
+/// (median of 12 members at their chosen steps), with p = 1 0.94 ×; p = 1 is the cautious end (an
+/// error falling faster is over-estimated, never hidden).
 pub const EFFECTIVE_ORDER: f64 = 1.0;
 /// The largest error a tolerance allows, as a multiple of its RMS.
 pub const MAX_OVER_RMS: f64 = 3.0;
@@ -52,9 +55,12 @@ pub struct ErrorEstimate {
     /// Whether the result is the Richardson extrapolation 2·y(h) − y(2h) of the run and its
     /// companion (and the estimate that of the extrapolated result, [`super::extrapolate`]).
     pub extrapolated: bool,
-    /// Of an extrapolated result: the rate per halving of the step its error was taken to fall
-    /// at (measured at h/2 over the run's start, within first and second order's 2 … 4; None
-    /// where the run was too short to measure it: then taken for 2).
+    /// The rate per halving of the step the result's error was taken to fall at (measured at h/2
+    /// over the run's start, within first and second order's 2 … 4): of an extrapolated result its
+    /// remainder's, of a plain run with a companion at twice its step its own
+    /// ([`super::halving_rate::plain_rate`]). None where it was not measured — the run too short
+    /// (then taken for 2), or a plain run with a companion at half its step (hysteresis, or a step
+    /// over 5 ms).
     pub rate_per_halving: Option<f64>,
 }
 
@@ -88,6 +94,12 @@ pub fn error_factor(preset: &crate::model::Preset, ratio: u32) -> f64 {
     }
     let r: f64 = if ratio == 2 { 2.0 } else { 0.5 };
     1.0 / (r.powf(EFFECTIVE_ORDER) - 1.0).abs()
+}
+
+/// How many times |Δ| a plain run's error is with a companion at twice its step whose error
+/// falls `rate` × per halving ([`super::halving_rate::plain_rate`]): 1 / (rate − 1).
+pub fn factor_at_rate(rate: f64) -> f64 {
+    1.0 / (rate - 1.0)
 }
 
 /// The companion's options: the run's with the step `ratio`·dt (`ratio` 2) or dt/2 (1).
@@ -151,6 +163,7 @@ pub fn estimate(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::run::halving_rate::plain_rate;
 
     /// A decaying oscillation computed with an error c·h^p.
     fn curve(h: f64, p: f64, n: usize) -> Vec<f64> {
@@ -184,6 +197,44 @@ mod tests {
                 e.rms_deg
             );
         }
+    }
+
+    #[test]
+    fn a_measured_rate_keeps_the_estimate_within_a_quarter_from_first_to_second_order() {
+        let h = 0.004;
+        for p in [1.0, 1.5, 2.0] {
+            let exact: Vec<f64> = curve(h, 30.0, 2000);
+            let run = curve(h, p, 2000);
+            let companion = curve(2.0 * h, p, 1000);
+            // Over the first eighth, as the run layer steps it.
+            let half = curve(0.5 * h, p, 500);
+            let rate = plain_rate(&run, &companion, &half).expect("a rate");
+            assert!(
+                (rate.log2() - p).abs() < 0.05,
+                "p = {p}: measured rate {rate}"
+            );
+            let e = estimate(&run, &companion, 2, 2.0 * h, factor_at_rate(rate)).expect("estimate");
+            let truth = (run
+                .iter()
+                .zip(&exact)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                / run.len() as f64)
+                .sqrt();
+            let ratio = e.rms_deg / truth;
+            assert!(
+                (0.8..=1.25).contains(&ratio),
+                "p = {p}: estimate {} against {truth}",
+                e.rms_deg
+            );
+        }
+        // Faster than second order is taken for it; nothing to compare, no rate.
+        let (run, companion) = (curve(h, 3.0, 2000), curve(2.0 * h, 3.0, 1000));
+        let rate = plain_rate(&run, &companion, &curve(0.5 * h, 3.0, 500));
+        assert_eq!(rate, Some(4.0));
+        assert_eq!(plain_rate(&run, &companion, &[]), None);
+        let same: Vec<f64> = run.iter().step_by(2).copied().collect();
+        assert_eq!(plain_rate(&run, &same, &run), None, "no difference");
     }
 
     #[test]

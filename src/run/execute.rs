@@ -5,9 +5,10 @@ use std::time::Instant;
 
 use super::error_estimate::{
     ACCEPT_SHARE, EFFECTIVE_ORDER, ErrorEstimate, MAX_OVER_RMS, MIN_STEP_S, TOLERANCE_MARGIN,
-    ToleranceOutcome, companion_options, companion_ratio, error_factor, estimate,
+    ToleranceOutcome, companion_options, companion_ratio, error_factor, estimate, factor_at_rate,
 };
 use super::extrapolate;
+use super::halving_rate::{order_run, plain_rate};
 use super::request::{AnalogueSource, Meter, RunRequest, steps_for};
 use super::{RunError, RunOutput};
 use crate::analysis::summarize;
@@ -165,7 +166,8 @@ fn meets(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
 }
 
 /// The step of the next attempt, or None if `estimate` meets the tolerance (or the step is
-/// at its floor): the error scales with dt^[`EFFECTIVE_ORDER`], aimed at [`TOLERANCE_MARGIN`]
+/// at its floor): the error scales with dt^p (p from a plain run's measured rate, else
+/// [`EFFECTIVE_ORDER`]; 2 when extrapolated), aimed at [`TOLERANCE_MARGIN`]
 /// of the tolerance, never less than a sixteenth of the step, put on the output grid.
 fn next_step(step_s: f64, e: &ErrorEstimate, tolerance_deg: f64, interval_s: f64) -> Option<f64> {
     if accepted(e, tolerance_deg) || step_s <= MIN_STEP_S {
@@ -173,10 +175,12 @@ fn next_step(step_s: f64, e: &ErrorEstimate, tolerance_deg: f64, interval_s: f64
     }
     let shortfall = (tolerance_deg / e.rms_deg.max(1e-300))
         .min(MAX_OVER_RMS * tolerance_deg / e.max_deg.max(1e-300));
+    // A plain run's measured rate per halving gives its order; an extrapolated run's remainder
+    // is taken for second order (its measured rate is the estimate's, often capped at 4).
     let order = if e.extrapolated {
         extrapolate::EXTRAPOLATED_ORDER
     } else {
-        EFFECTIVE_ORDER
+        e.rate_per_halving.map_or(EFFECTIVE_ORDER, f64::log2)
     };
     let factor = (TOLERANCE_MARGIN * shortfall)
         .powf(1.0 / order)
@@ -225,9 +229,27 @@ fn estimated_run(
     let ratio = companion_ratio(preset, &options);
     let companion_plan = plan.at(companion_options(&options, ratio));
     let half_plan = plan.at(companion_options(&options, 1));
+    let (window_step_s, window_s) = order_run(options.time_step_s, plan.duration_s);
+    let window_plan = StepPlan {
+        duration_s: window_s,
+        ..plan.at(SimOptions {
+            time_step_s: window_step_s,
+            ..options
+        })
+    };
     std::thread::scope(|scope| {
-        let companion = error_estimate
-            .then(|| scope.spawn(move || companion_run(companion_plan, half_plan, ratio)));
+        let companion = error_estimate.then(|| {
+            scope.spawn(move || {
+                let (companion, ratio) = companion_run(companion_plan, half_plan, ratio)?;
+                // The order from a run at h/2 over the start, where the companion is at 2·h.
+                let window = if ratio == 2 {
+                    flap_run(window_plan).ok().map(|(flap, _)| flap)
+                } else {
+                    None
+                };
+                Ok::<_, RunError>((companion, ratio, window))
+            })
+        });
         let mut flap_deg = Vec::new();
         let mut out = step_through(
             plan,
@@ -242,25 +264,30 @@ fn estimated_run(
             progress,
         )?;
         if let Some(handle) = companion {
-            let (companion_deg, ratio) = handle.join().unwrap_or_else(|_| {
+            let (companion_deg, ratio, window_deg) = handle.join().unwrap_or_else(|_| {
                 Err(RunError::Sim(crate::sim::SimError::Internal(
                     "the companion run panicked".into(),
                 )))
             })?;
+            let rate = window_deg.and_then(|w| plain_rate(&flap_deg, &companion_deg, &w));
             out.error_estimate = estimate(
                 &flap_deg,
                 &companion_deg,
                 ratio,
                 companion_options(&options, ratio).time_step_s,
-                error_factor(preset, ratio),
-            );
+                rate.map_or(error_factor(preset, ratio), factor_at_rate),
+            )
+            .map(|e| ErrorEstimate {
+                rate_per_halving: rate,
+                ..e
+            });
         }
         Ok(out)
     })
 }
 
 /// The run at h extrapolated with its companion at 2·h (its whole table), the third run at
-/// 4·h and the fourth at h/2 over the run's first [`extrapolate::ORDER_WINDOW_SHARE`] (the
+/// 4·h and the fourth at h/2 over the run's first [`super::halving_rate::ORDER_WINDOW_SHARE`] (the
 /// flap angle only), stepped one after the other on another thread while the run steps; the
 /// table the extrapolation, the estimate that of [`extrapolate::estimate`].
 fn extrapolated_run(
@@ -276,7 +303,7 @@ fn extrapolated_run(
         })
     };
     let (twice_plan, four_plan) = (coarser(2.0), coarser(4.0));
-    let (half_step_s, half_duration_s) = extrapolate::order_run(h, plan.duration_s);
+    let (half_step_s, half_duration_s) = order_run(h, plan.duration_s);
     let half_plan = StepPlan {
         duration_s: half_duration_s,
         ..coarser(half_step_s / h)

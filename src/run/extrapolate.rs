@@ -1,59 +1,28 @@
 //! Richardson extrapolation of a run with its companions: the result 2·y(h) − y(2h) and the
 //! estimate of its own error from a third run at 4·h and a fourth at h/2 over the run's start.
 //!
-//! The shipped scheme is first order at the steps a tolerance chooses (its error halves with
-//! the step: 0.00049°, 0.00098°, 0.00203° at 1/16, 1/8, 1/4 ms on the default experiment, against
-//! the extrapolated 1/16-ms run), so 2·y(h) − y(2h) cancels the leading term: on the default
-//! experiment at 1 ms 0.0022° instead of 0.0077°, at the cost of the companion the plain run's
-//! estimate already needed. Its own error is estimated from the next pair, R(2h, 4h): with a
-//! remainder falling s × per halving of the step, |R(h, 2h) − R(2h, 4h)| / (s − 1), s measured
-//! on the run's first [`ORDER_WINDOW_SHARE`] from R(h/2, h) ([`estimate`]). Above
-//! [`LARGEST_STEP_S`] a condensed pair is out of its asymptotic range (the 80–97 Hz internal
-//! modes of the cell chain are not resolved at 4 ms and the γ each joint may take shrinks), and
-//! so is it where its third run steps the excitation's period fewer than
-//! [`THIRD_RUN_STEPS_PER_PERIOD`] times: the extrapolation is then used at a smaller step. The
-//! full cell, whose dampers are not centred, is extrapolated up to [`LARGEST_FULL_STEP_S`],
-//! where the step is the 2-ms output interval itself and the companion's correction is
-//! interpolated on the rows it does not have.
+//! The shipped scheme has a first-order term at the steps a tolerance chooses (its error falls 2.6
+//! × per halving from 1 ms on the default experiment, against the extrapolated 1/16-ms run), so
+//! 2·y(h) − y(2h) cancels it: on the default experiment at 1 ms 0.0005° instead of 0.00067°
+//! (0.0022° instead of 0.0077° while the condensed cells' Coriolis forces were implicit), at the
+//! cost of the companion the plain run's estimate already needed. Its own error is estimated from
+//! the next pair, R(2h, 4h): with a remainder falling s × per halving of the step, |R(h, 2h) −
+//! R(2h, 4h)| / (s − 1), s measured on the run's first [`super::halving_rate::ORDER_WINDOW_SHARE`]
+//! from R(h/2, h) ([`estimate`]). Above [`LARGEST_STEP_S`] a condensed pair is out of its
+//! asymptotic range (the 80–97 Hz internal modes of the cell chain are not resolved at 4 ms and the
+//! γ each joint may take shrinks), and so is it where its third run steps the excitation's period
+//! fewer than [`THIRD_RUN_STEPS_PER_PERIOD`] times: the extrapolation is then used at a smaller
+//! step. The full cell, whose dampers are not centred, is extrapolated up to
+//! [`LARGEST_FULL_STEP_S`], where the step is the 2-ms output interval itself and the companion's
+//! correction is interpolated on the rows it does not have.
 
 use super::error_estimate::ErrorEstimate;
+use super::halving_rate::{FASTEST_RATE, LEAST_RATE};
 use crate::excitation::Excitation;
 use crate::io::Table;
 use crate::model::{CellFidelity, Preset};
 use crate::sim::SimOptions;
 
-/// Share of the run's duration the fourth run, at h/2, steps (from t = 0): on it R(h/2, h)
-/// gives the rate R's error falls at per halving of the step, the one number the other
-/// three runs cannot tell (see [`estimate`]). Its 2 × the steps per simulated second over an
-/// eighth of the run take a quarter of the run's own steps, so the companion thread (2·h,
-/// 4·h, then this) is no longer than the run. Over the accuracy family's condensed members
-/// without hysteresis at 1 ms and 0.5 ms (seed 1's 24, and seed 2's two whose estimate had been
-/// under half the error; each against R at h/16, from plain ladders down to 1/16 ms) a
-/// sixteenth of the run put the estimate at 0.38 … 2.0 × the error, an eighth at 0.60 … 1.80 ×,
-/// a quarter at 0.71 … 1.86 ×.
-pub const ORDER_WINDOW_SHARE: f64 = 0.125;
-
-/// The fourth run of an extrapolation at `step_s` over `duration_s`: its step (h/2) and how
-/// long it runs from t = 0 ([`ORDER_WINDOW_SHARE`] of the run), s.
-pub fn order_run(step_s: f64, duration_s: f64) -> (f64, f64) {
-    (0.5 * step_s, ORDER_WINDOW_SHARE * duration_s)
-}
-/// The least rate s per halving of the step the estimate takes R's error to fall at (R
-/// cancels the first-order term, so no rate under first order's 2 is trusted): a rate measured
-/// under it (R pre-asymptotic at h, or its start too quiet to tell) is taken for it. On the
-/// full cell's 77-GPa, 993-V member at 2 ms the start measured 0.69 (R(1 ms) was 9 × closer to
-/// the converged answer than R(2 ms) over the whole run, but not over its start); taken for
-/// 1.5 the estimate was 2.1 × the error, for 2 1.06 ×. The condensed members above are the
-/// same either way.
-pub const LEAST_RATE: f64 = 2.0;
-/// The fastest rate per halving the estimate takes R's error to fall at: second order's 4, the
-/// best the remainder of a first-order scheme's extrapolation does unless its second-order
-/// term vanishes. A faster measured rate is R(h/2, h) lying near R(h, 2h) by chance: on two
-/// step responses of the family's seed 2 (807 V and 754 V, at 1/3 ms) R's error stood at
-/// 0.0036° and 0.0037°, 0.0033° and 0.0038° at h and h/2 before it fell to 0.0020° at h/4; the
-/// start measured 20 and 12, and the estimate was 0.28 and 0.31 × the error (0.79 and 0.88 ×
-/// taken for 4).
-pub const FASTEST_RATE: f64 = 4.0;
 /// The least RMS error an extrapolated run's estimate states, °: the extrapolation converges
 /// to within about this and no further (R(1/4 ms, 1/2 ms) lay 0.0004 … 0.0022° from
 /// R(1/16 ms, 1/8 ms) over the seven mechanisms; on a 304-V sine at 2.66 Hz the two bounds
@@ -203,14 +172,14 @@ fn corrected(row: &[f64], correction: &[f64], t: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The extrapolated result's error estimate from the flap angle at every step of the run at
-/// h (`run_deg`), of its companion at 2·h, of the third run at 4·h and of the fourth at h/2
-/// (`half_deg`, over the run's first [`ORDER_WINDOW_SHARE`]), °, RMS and max each: the change
-/// |R(h, 2h) − R(2h, 4h)| divided by s − 1, where s = |R(h, 2h) − R(2h, 4h)| /
+/// The extrapolated result's error estimate from the flap angle at every step of the run at h
+/// (`run_deg`), of its companion at 2·h, of the third run at 4·h and of the fourth at h/2
+/// (`half_deg`, over the run's first [`super::halving_rate::ORDER_WINDOW_SHARE`]), °, RMS and max
+/// each: the change |R(h, 2h) − R(2h, 4h)| divided by s − 1, where s = |R(h, 2h) − R(2h, 4h)| /
 /// |R(h/2, h) − R(h, 2h)| (RMS over the fourth run's span) is the rate R's error falls at per
-/// halving of the step ([`LEAST_RATE`] … [`FASTEST_RATE`]); never more than the
-/// extrapolation's own correction |y(h) − y(2h)| (R is no worse than the plain run) nor less
-/// than [`ESTIMATE_FLOOR_DEG`]. None if the three whole runs share fewer than two instants.
+/// halving of the step ([`LEAST_RATE`] … [`FASTEST_RATE`]); never more than the extrapolation's own
+/// correction |y(h) − y(2h)| (R is no worse than the plain run) nor less than
+/// [`ESTIMATE_FLOOR_DEG`]. None if the three whole runs share fewer than two instants.
 ///
 /// Why the measured rate: with two bounds of fixed divisors (the correction / 1.8, the change /
 /// 2.4, calibrated on seed 1) the family's unseen seeds 2 and 3 had 7 of 70 estimates off by
@@ -268,6 +237,7 @@ pub fn estimate(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::run::halving_rate::ORDER_WINDOW_SHARE;
 
     /// A decaying oscillation (amplitude 100°) computed with an error c1·h + c2·h^p: 10 % and
     /// 0.1 % of it at h = 1 ms.

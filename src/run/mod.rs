@@ -16,6 +16,7 @@ pub mod error;
 pub mod error_estimate;
 mod execute;
 pub mod extrapolate;
+pub mod halving_rate;
 pub mod modes;
 pub mod output;
 pub mod request;
