@@ -551,21 +551,16 @@ fn simulate_line(args: &[&str], prefix: &str) -> String {
 }
 
 #[test]
-fn bench_accuracy_runs_one_member_and_names_its_step_in_milliseconds() {
-    // The paper's 10-Hz case: extrapolated at 1/3 ms (its third run keeps 75 steps a period).
+fn bench_accuracy_runs_one_member_at_its_own_tolerance_and_names_its_step_in_milliseconds() {
+    // The paper's 10-Hz case: extrapolated at 1/3 ms (its third run keeps 75 steps a period),
+    // as a default simulate runs it.
     let out = acmlab()
-        .args([
-            "bench",
-            "--accuracy",
-            "--member",
-            "5",
-            "--tolerance",
-            "0.01",
-        ])
+        .args(["bench", "--accuracy", "--member", "5"])
         .output()
         .expect("runs");
     assert!(out.status.success(), "{out:?}");
     let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("each run (its own tolerance)"), "{text}");
     assert!(
         text.contains("| 5 | paper: 750 V pulsating, 10 Hz | 0.333 (1) |"),
         "{text}"
@@ -581,5 +576,25 @@ fn bench_accuracy_runs_one_member_and_names_its_step_in_milliseconds() {
     assert!(
         worst.starts_with("worst: paper: 750 V pulsating, 10 Hz at 0.333 ms, "),
         "{worst}"
+    );
+}
+
+#[test]
+fn bench_accuracy_takes_a_tolerance_or_the_default_step_not_both() {
+    let out = acmlab()
+        .args([
+            "bench",
+            "--accuracy",
+            "--default-step",
+            "--tolerance",
+            "0.01",
+        ])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--default-step") && err.contains("--tolerance"),
+        "{err}"
     );
 }

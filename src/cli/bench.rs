@@ -34,10 +34,14 @@ pub struct BenchArgs {
     /// Seed of the --accuracy family.
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
-    /// With --accuracy: each member's step chosen for this RMS error, ° (default: its
-    /// default step, with its estimate).
+    /// With --accuracy: each member's step chosen for this RMS error, ° (default: the member's
+    /// own tolerance, 0.01°, as a default `simulate` chooses it).
     #[arg(long, value_name = "DEG")]
     tolerance: Option<f64>,
+    /// With --accuracy: each member as a plain run at its default step (4–7 ms condensed, 4 ms
+    /// full cell, 2 ms with hysteresis), with its estimate, instead of a tolerance's step.
+    #[arg(long, conflicts_with = "tolerance")]
+    default_step: bool,
     /// With --accuracy: only member K of the table (1 … 5 + --members), with the scene that
     /// reproduces it in `simulate --scene`.
     #[arg(long, value_name = "K")]
@@ -70,7 +74,12 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         if let Some(t) = args.tolerance {
             check_range("--tolerance", t, 1e-4, 1.0, "°")?;
         }
-        return bench_family(args.members, args.seed, args.tolerance, args.member);
+        let accuracy = if args.default_step {
+            FamilyAccuracy::DefaultStep
+        } else {
+            FamilyAccuracy::Tolerance(args.tolerance)
+        };
+        return bench_family(args.members, args.seed, accuracy, args.member);
     }
     if args.peer {
         let script = args
@@ -122,10 +131,19 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// How `bench --accuracy` runs each member.
+#[derive(Clone, Copy, Debug)]
+enum FamilyAccuracy {
+    /// The step chosen for this tolerance, ° (None: the member's own, as `simulate` does).
+    Tolerance(Option<f64>),
+    /// A plain run at the member's default step, with its estimate.
+    DefaultStep,
+}
+
 fn bench_family(
     members: usize,
     seed: u64,
-    tolerance: Option<f64>,
+    accuracy: FamilyAccuracy,
     only: Option<usize>,
 ) -> anyhow::Result<()> {
     use acmlab::bench::family::{TABLE_HEADER, family, measure};
@@ -141,7 +159,11 @@ fn bench_family(
     }
     println!(
         "family: the paper's five cases and {members} members drawn with seed {seed}; each run ({}) against its run at dt/16, flap angle sampled every 10 ms",
-        tolerance.map_or("default step".to_string(), |t| format!("--tolerance {t}°"))
+        match accuracy {
+            FamilyAccuracy::DefaultStep => "default step, plain".to_string(),
+            FamilyAccuracy::Tolerance(Some(t)) => format!("--tolerance {t}°"),
+            FamilyAccuracy::Tolerance(None) => "its own tolerance".to_string(),
+        }
     );
     println!("{TABLE_HEADER}");
     let mut worst: Option<acmlab::bench::family::MemberError> = None;
@@ -151,6 +173,12 @@ fn bench_family(
         if only.is_some_and(|k| k != i + 1) {
             continue;
         }
+        let tolerance = match accuracy {
+            FamilyAccuracy::DefaultStep => None,
+            FamilyAccuracy::Tolerance(t) => {
+                t.or_else(|| member.preset.simulation.step_tolerance_deg())
+            }
+        };
         match measure(member, tolerance) {
             Ok(m) => {
                 println!("{}", m.markdown(i + 1));
