@@ -209,7 +209,9 @@ fn the_full_cell_converges_as_the_step_shrinks() {
 /// The family's member whose plain error falls only 1.5 × from 2 ms to 1 ms (CFC 99 GPa, grade
 /// 32 424, 48.4 g, 885 V at 1.08 Hz): R(1 ms, 2 ms) cancels half of it, and the change to the
 /// next pair is about the correction. With one divisor of 2.6 for both bounds its estimate was
-/// 0.43 × its error; the correction's own divisor (1.8) keeps it honest.
+/// 0.43 × its error; the correction's own divisor (1.8) keeps it honest. (All measured while the
+/// condensed cells' Coriolis forces were implicit; explicit, over the family's run it is 0.0007°
+/// off at 1 ms and estimated at the 0.001° floor.)
 #[test]
 fn a_slowly_converging_member_is_not_estimated_below_half_its_error() {
     let m = member(
@@ -255,7 +257,9 @@ fn with_hysteresis_a_finer_companion_is_not_taken_for_half_the_error() {
 /// 46.6 g, 685 V at 0.83 Hz × 3): its plain error falls only 1.2 … 1.5 × per halving there, so
 /// R(1 ms, 2 ms) is about as far off as the correction and the change to the next pair says
 /// little. Two bounds of fixed divisors put the estimate at 0.37 × its error; the rate R's
-/// error falls at, measured at h/2 over the run's start, keeps it honest.
+/// error falls at, measured at h/2 over the run's start, keeps it honest. (Measured while the
+/// Coriolis forces were implicit; explicit, it is 0.0011° off at 1 ms over the family's run,
+/// estimated 1.06 ×.)
 #[test]
 fn a_member_outside_the_asymptotic_range_is_not_estimated_below_half_its_error() {
     let m = member(
