@@ -175,6 +175,12 @@ mod tests {
             .collect()
     }
 
+    /// RMS of `run` − `exact`.
+    fn rms_error(run: &[f64], exact: &[f64]) -> f64 {
+        let sq: f64 = run.iter().zip(exact).map(|(a, b)| (a - b).powi(2)).sum();
+        (sq / run.len() as f64).sqrt()
+    }
+
     #[test]
     fn the_estimate_is_within_a_factor_two_for_orders_one_to_one_and_a_half() {
         let h = 0.004;
@@ -183,13 +189,7 @@ mod tests {
             let run = curve(h, p, 2000);
             let companion = curve(2.0 * h, p, 1000);
             let e = estimate(&run, &companion, 2, 2.0 * h, 1.0).expect("estimate");
-            let truth = (run
-                .iter()
-                .zip(&exact)
-                .map(|(a, b)| (a - b).powi(2))
-                .sum::<f64>()
-                / run.len() as f64)
-                .sqrt();
+            let truth = rms_error(&run, &exact);
             let ratio = e.rms_deg / truth;
             assert!(
                 (0.5..=2.0).contains(&ratio),
@@ -214,13 +214,7 @@ mod tests {
                 "p = {p}: measured rate {rate}"
             );
             let e = estimate(&run, &companion, 2, 2.0 * h, factor_at_rate(rate)).expect("estimate");
-            let truth = (run
-                .iter()
-                .zip(&exact)
-                .map(|(a, b)| (a - b).powi(2))
-                .sum::<f64>()
-                / run.len() as f64)
-                .sqrt();
+            let truth = rms_error(&run, &exact);
             let ratio = e.rms_deg / truth;
             assert!(
                 (0.8..=1.25).contains(&ratio),
