@@ -159,6 +159,11 @@ fn the_coriolis_linearisation_is_optional_and_on_by_default() {
         2,
         "both mass-matrix updates of a step follow the option"
     );
+    let multibody = read("vendor/rapier3d-f64/src/dynamics/joint/multibody_joint/multibody.rs");
+    assert!(
+        multibody.contains("if !implicit_coriolis {\n                continue;\n            }"),
+        "change 4: the Coriolis workspaces are skipped without their linearisation"
+    );
     let with = chain_poses(400, false, true);
     let without = chain_poses(400, false, false);
     let apart = with
