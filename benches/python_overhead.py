@@ -3,8 +3,8 @@
 
 1. overhead: `acmlab.simulate(...)` against `acmlab simulate ... --json` (the whole process)
    for the same run, alternated, median of N pairs (target: ≤ 5 % more);
-2. the GIL: two threads simulating at once against the same two runs one after the other
-   (target on 2 cores: ≥ 1.8× faster);
+2. the GIL and the cores: two threads simulating at once against the same two runs one after
+   the other, at the defaults and without the estimate (target on 2 cores: ≥ 1.6× faster);
 3. Ctrl-C: seconds from SIGINT to the KeyboardInterrupt for a simulate, a study, a fit and a sweep,
    each in its own process (target: ≤ 0.5 s).
 
@@ -75,30 +75,36 @@ def overhead(binary: str, pairs: int) -> None:
 
 
 def threads(reps: int = 3) -> None:
-    # One run without its error estimate is one thread (with it, a run already keeps both
-    # cores busy: its companion runs beside it).
-    def one() -> None:
-        acmlab.simulate(frequency=0.5, cycles=30, voltage=750.0, estimate=False, dt=0.002)
+    # Two runs one after the other against the same two on two threads at once, twice: at the
+    # defaults (the tolerance and the error estimate: a lone run steps its companions on the
+    # other core, two runs at once share the process's two cores, src/run/cores.rs), and one
+    # thread each (no estimate).
+    for label, kwargs in [
+        ("at the defaults (tolerance 0.01°, estimate)", {}),
+        ("no estimate, dt = 2 ms", {"estimate": False, "dt": 0.002}),
+    ]:
+        def one() -> None:
+            acmlab.simulate(frequency=0.5, cycles=30, voltage=750.0, **kwargs)
 
-    one()  # warm-up
-    ratios = []
-    for _ in range(reps):
-        t0 = time.perf_counter()
-        one()
-        one()
-        serial = time.perf_counter() - t0
-        workers = [threading.Thread(target=one) for _ in range(2)]
-        t0 = time.perf_counter()
-        for w in workers:
-            w.start()
-        for w in workers:
-            w.join()
-        parallel = time.perf_counter() - t0
-        ratios.append((serial / parallel, serial, parallel))
-    ratio, serial, parallel = statistics.median(ratios)
-    print(f"two runs (0.5 Hz × 30, no estimate) one after the other {serial:.3f} s, on two threads "
-          f"at once {parallel:.3f} s: {ratio:.2f}× (median of {reps}; target ≥ 1.8× on 2 cores; "
-          f"{os.cpu_count()} CPUs here)")
+        one()  # warm-up
+        ratios = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            one()
+            one()
+            serial = time.perf_counter() - t0
+            workers = [threading.Thread(target=one) for _ in range(2)]
+            t0 = time.perf_counter()
+            for w in workers:
+                w.start()
+            for w in workers:
+                w.join()
+            parallel = time.perf_counter() - t0
+            ratios.append((serial / parallel, serial, parallel))
+        ratio, serial, parallel = statistics.median(ratios)
+        print(f"two runs (0.5 Hz × 30, {label}) one after the other {serial:.3f} s, on two "
+              f"threads at once {parallel:.3f} s: {ratio:.2f}× (median of {reps}; target ≥ 1.6× "
+              f"on 2 cores; {os.cpu_count()} CPUs here)")
 
 
 def interrupts() -> None:

@@ -99,21 +99,26 @@ pub fn sweep_cancellable(
     let done = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<Result<SweepPoint, SimError>>>> =
         Mutex::new(vec![None; frequencies.len()]);
+    // `threads` in all, the runs' companions included (`crate::run::cores`).
+    let budget = crate::run::cores::CoreBudget::new(threads);
     std::thread::scope(|scope| {
         for _ in 0..threads.max(1) {
             scope.spawn(|| {
-                loop {
-                    if cancel.load(Ordering::Relaxed) {
-                        break;
+                crate::run::cores::within(&budget, || {
+                    loop {
+                        if cancel.load(Ordering::Relaxed) {
+                            break;
+                        }
+                        let i = next.fetch_add(1, Ordering::SeqCst);
+                        let Some(&f) = frequencies.get(i) else { break };
+                        let point =
+                            run_one(preset, f, decay_s, gain, stroke, &osc, &linear, cancel);
+                        if let Ok(mut r) = results.lock() {
+                            r[i] = Some(point);
+                        }
+                        progress(done.fetch_add(1, Ordering::SeqCst) + 1);
                     }
-                    let i = next.fetch_add(1, Ordering::SeqCst);
-                    let Some(&f) = frequencies.get(i) else { break };
-                    let point = run_one(preset, f, decay_s, gain, stroke, &osc, &linear, cancel);
-                    if let Ok(mut r) = results.lock() {
-                        r[i] = Some(point);
-                    }
-                    progress(done.fetch_add(1, Ordering::SeqCst) + 1);
-                }
+                });
             });
         }
     });

@@ -227,7 +227,10 @@ fn a_slowly_converging_member_is_not_estimated_below_half_its_error() {
         ],
     );
     let e = measure_over(&m, Some(0.01), 2.0).expect("runs");
-    assert_eq!(e.dt_s, 0.001, "{e:?}");
+    // The cost model's first attempt (`run::step_choice`): plain at 2 ms, 0.0037° off,
+    // estimated 0.0029° (its measured rate 3.74 per halving), accepted at once.
+    assert_eq!((e.dt_s, e.attempts), (0.002, 1), "{e:?}");
+    assert!(e.estimate.is_some_and(|x| !x.extrapolated), "{e:?}");
     assert_honest_and_within(&e, 0.01);
 }
 
@@ -275,6 +278,8 @@ fn a_member_outside_the_asymptotic_range_is_not_estimated_below_half_its_error()
         ],
     );
     let e = measure_over(&m, Some(0.01), 4.0).expect("runs");
-    assert_eq!(e.dt_s, 0.001, "{e:?}");
+    // The cost model's first attempt: plain at 2 ms, 0.0041° off, estimated 0.0039°.
+    assert_eq!((e.dt_s, e.attempts), (0.002, 1), "{e:?}");
+    assert!(e.estimate.is_some_and(|x| !x.extrapolated), "{e:?}");
     assert_honest_and_within(&e, 0.01);
 }

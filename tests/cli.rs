@@ -495,9 +495,10 @@ fn simulate_says_how_far_each_run_centred_its_dampers() {
 
 #[test]
 fn simulate_says_how_fast_its_error_was_taken_to_fall_or_that_the_run_was_too_short() {
+    // 0.002° on the 2-Hz default: the cost model's first step is 1 ms, extrapolated.
     let line = |duration: &str| {
         simulate_line(
-            &["--duration", duration],
+            &["--duration", duration, "--tolerance", "0.002"],
             "error estimate of the flap angle",
         )
     };
@@ -531,10 +532,27 @@ fn a_plain_run_says_how_fast_its_own_error_was_taken_to_fall_and_a_half_step_com
             ),
         "{doubled}"
     );
-    // At 7 ms the companion is at 3.5 ms (14 ms is beyond the largest step): no rate measured.
-    let halved = line("0.007");
+    // At 7 ms the companion is at 14 ms, the largest a companion takes.
+    let coarsest = line("0.007");
     assert!(
-        halved.ends_with("(against a companion run at dt = 0.0035 s)"),
+        coarsest.contains("(against a companion run at dt = 0.014 s; its error taken to fall ")
+            && coarsest.contains("measured at dt = 0.0035 s over the first 0.250 s)"),
+        "{coarsest}"
+    );
+    // With hysteresis the companion is at half the step: no rate measured.
+    let halved = simulate_line(
+        &[
+            "--duration",
+            "2",
+            "--dt",
+            "0.002",
+            "--preset",
+            "assets/demonstrator-hysteresis.toml",
+        ],
+        "error estimate of the flap angle",
+    );
+    assert!(
+        halved.ends_with("(against a companion run at dt = 0.001 s)"),
         "{halved}"
     );
 }
@@ -552,8 +570,8 @@ fn simulate_line(args: &[&str], prefix: &str) -> String {
 
 #[test]
 fn bench_accuracy_runs_one_member_at_its_own_tolerance_and_names_its_step_in_milliseconds() {
-    // The paper's 10-Hz case: extrapolated at 1/3 ms (its third run keeps 75 steps a period),
-    // as a default simulate runs it.
+    // The paper's 10-Hz case: plain at 2 ms, the cost model's first step (driven far over its
+    // mode the flap moves no faster than at 1 Hz), as a default simulate runs it.
     let out = acmlab()
         .args(["bench", "--accuracy", "--member", "5"])
         .output()
@@ -562,7 +580,7 @@ fn bench_accuracy_runs_one_member_at_its_own_tolerance_and_names_its_step_in_mil
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("each run (its own tolerance)"), "{text}");
     assert!(
-        text.contains("| 5 | paper: 750 V pulsating, 10 Hz | 0.333 (1) |"),
+        text.contains("| 5 | paper: 750 V pulsating, 10 Hz | 2.000 (1) |"),
         "{text}"
     );
     assert!(
@@ -574,7 +592,7 @@ fn bench_accuracy_runs_one_member_at_its_own_tolerance_and_names_its_step_in_mil
         .find(|l| l.starts_with("worst: "))
         .unwrap_or_else(|| panic!("no worst line in {text}"));
     assert!(
-        worst.starts_with("worst: paper: 750 V pulsating, 10 Hz at 0.333 ms, "),
+        worst.starts_with("worst: paper: 750 V pulsating, 10 Hz at 2.000 ms, "),
         "{worst}"
     );
 }

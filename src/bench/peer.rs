@@ -63,16 +63,29 @@ const PEER_DURATION_S: f64 = 28.0;
 
 /// Runs the peer once on `csv`; `Err` carries why it could not run (printed, not fatal).
 fn run_peer(script: &Path, csv: &Path, dt_s: f64) -> Result<PeerRun, String> {
-    let out = Command::new("python3")
+    run_peer_writing(script, csv, dt_s, None)
+}
+
+/// As [`run_peer`], the peer's own curve written to `curve_csv` (`t_s,flap_deg`) if given.
+fn run_peer_writing(
+    script: &Path,
+    csv: &Path,
+    dt_s: f64,
+    curve_csv: Option<&Path>,
+) -> Result<PeerRun, String> {
+    let mut command = Command::new("python3");
+    command
         .arg(script)
         .arg("--duration")
         .arg(format!("{PEER_DURATION_S}"))
         .arg("--dt")
         .arg(format!("{dt_s}"))
         .arg("--compare")
-        .arg(csv)
-        .output()
-        .map_err(|e| format!("python3: {e}"))?;
+        .arg(csv);
+    if let Some(curve) = curve_csv {
+        command.arg("--csv").arg(curve);
+    }
+    let out = command.output().map_err(|e| format!("python3: {e}"))?;
     if !out.status.success() {
         return Err(String::from_utf8_lossy(&out.stderr)
             .lines()
@@ -140,6 +153,40 @@ impl PeerBench {
             ),
         ];
         if let Some(q) = &self.equal {
+            let same = &q.same_tolerance;
+            let acmlab_rtf = DURATION_S / self.acmlab_whole_s;
+            out.push(format!(
+                "asked for the same accuracy, {}° RMS, each against its own converged run (acmlab extrapolated at {} ms, the peer at {} ms; the two {:.4}° apart): acmlab's default run {:.4}° at {acmlab_rtf:.1}× (whole process; against the peer's converged run {:.4}°)",
+                same.tolerance_deg,
+                REFERENCE_STEP_S * 1e3,
+                PEER_REFERENCE_STEP_S * 1e3,
+                same.references_apart_deg,
+                q.acmlab_error_deg,
+                same.acmlab_vs_peer_reference_deg
+            ));
+            for (dt, rtf, e) in &same.peer_own {
+                out.push(format!(
+                    "  MuJoCo peer, Euler {} ms: {e:.4}° against its own converged run, {rtf:.1}× real time",
+                    dt * 1e3
+                ));
+            }
+            out.push(match same.peer_at_tolerance() {
+                Some((dt, rtf, e)) => format!(
+                    "  the peer's largest step within {}°: {} ms ({e:.4}°, {rtf:.1}×); acmlab's whole process / the peer's stepping: ratio {:.2} (target ≥ 3){}",
+                    same.tolerance_deg,
+                    dt * 1e3,
+                    acmlab_rtf / rtf,
+                    if q.acmlab_error_deg <= same.tolerance_deg {
+                        ""
+                    } else {
+                        "; acmlab's error is above the tolerance"
+                    }
+                ),
+                None => format!(
+                    "  no step of the peer tried meets {}°: no same-tolerance ratio",
+                    same.tolerance_deg
+                ),
+            });
             out.push(format!(
                 "at equal accuracy, both against acmlab extrapolated at {} ms: acmlab's tolerance chose {} ms, error {:.4}° RMS (its estimate {:.4}°)",
                 REFERENCE_STEP_S * 1e3,
@@ -260,7 +307,10 @@ pub fn bench_peer(exe: &Path, script: &Path) -> Result<PeerBench, BenchError> {
 /// about the error of acmlab's default run now).
 pub const REFERENCE_STEP_S: f64 = 6.25e-5;
 /// The peer's steps tried, s.
-const PEER_STEPS_S: [f64; 7] = [2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5, 3.125e-5];
+const PEER_STEPS_S: [f64; 8] = [2e-3, 1e-3, 5e-4, 4e-4, 2.5e-4, 1.25e-4, 6.25e-5, 3.125e-5];
+/// Step of the peer's own converged run, s (1/64 ms): each system's error at the same tolerance
+/// is taken against its own converged run.
+pub const PEER_REFERENCE_STEP_S: f64 = 1.5625e-5;
 
 /// acmlab at its default tolerance and the peer at several steps, each against acmlab
 /// extrapolated at [`REFERENCE_STEP_S`]; the peer's speed where its error equals acmlab's
@@ -278,6 +328,36 @@ pub struct EqualAccuracy {
     pub peer: Vec<(f64, f64, f64)>,
     /// The peer's real-time factor at acmlab's error (None if no two steps bracket it).
     pub peer_rtf_at_equal_error: Option<f64>,
+    /// Both asked for the same accuracy, each against its own converged run.
+    pub same_tolerance: SameTolerance,
+}
+
+/// acmlab's default run and the peer asked for the same error, each measured against its own
+/// converged run (acmlab extrapolated at [`REFERENCE_STEP_S`], the peer at
+/// [`PEER_REFERENCE_STEP_S`]), and each against the other's (the model form between them).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SameTolerance {
+    /// The tolerance both are asked for (acmlab's default), ° RMS.
+    pub tolerance_deg: f64,
+    /// The peer at each of its steps against its own converged run: (dt s, real-time factor,
+    /// RMS error °).
+    pub peer_own: Vec<(f64, f64, f64)>,
+    /// acmlab's default run against the peer's converged run, ° RMS.
+    pub acmlab_vs_peer_reference_deg: f64,
+    /// The two converged runs apart, ° RMS.
+    pub references_apart_deg: f64,
+}
+
+impl SameTolerance {
+    /// The peer's largest step whose error against its own converged run meets the tolerance:
+    /// (dt s, real-time factor, error °).
+    pub fn peer_at_tolerance(&self) -> Option<(f64, f64, f64)> {
+        self.peer_own
+            .iter()
+            .filter(|(_, _, e)| *e <= self.tolerance_deg)
+            .copied()
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+    }
 }
 
 fn experiment() -> crate::model::Preset {
@@ -322,13 +402,26 @@ fn equal_accuracy(script: &Path, dir: &Path) -> Result<EqualAccuracy, BenchError
     std::fs::write(&reference_csv, text)?;
     let sampled_reference = super::accuracy::sample_curve(&t, &flap, SAMPLE_INTERVAL_S);
     let (_, acmlab_error_deg) = errors(&run.flap_deg, &sampled_reference);
+    // The peer's own converged run.
+    let peer_reference_csv = dir.join("peer_reference.csv");
+    run_peer_writing(
+        script,
+        &reference_csv,
+        PEER_REFERENCE_STEP_S,
+        Some(&peer_reference_csv),
+    )
+    .map_err(BenchError::Command)?;
+    let peer_reference = read_sampled_curve(&peer_reference_csv)?;
     let mut peer = Vec::new();
+    let mut peer_own = Vec::new();
+    let curve_csv = dir.join("peer.csv");
     // Each step's best of [`ROUNDS`] runs: one run's real-time factor moves by ±20 % (the
     // peer prints it from one timing).
     for dt in PEER_STEPS_S {
         let mut best: Option<PeerRun> = None;
         for _ in 0..ROUNDS {
-            let p = run_peer(script, &reference_csv, dt).map_err(BenchError::Command)?;
+            let p = run_peer_writing(script, &reference_csv, dt, Some(&curve_csv))
+                .map_err(BenchError::Command)?;
             if best
                 .as_ref()
                 .is_none_or(|b| p.real_time_factor > b.real_time_factor)
@@ -336,21 +429,49 @@ fn equal_accuracy(script: &Path, dir: &Path) -> Result<EqualAccuracy, BenchError
                 best = Some(p);
             }
         }
+        let (_, own) = errors(&read_sampled_curve(&curve_csv)?, &peer_reference);
         if let Some(PeerRun {
             real_time_factor,
             rms_deg: Some(e),
         }) = best
         {
             peer.push((dt, real_time_factor, e));
+            peer_own.push((dt, real_time_factor, own));
         }
     }
+    let (_, acmlab_vs_peer_reference_deg) = errors(&run.flap_deg, &peer_reference);
+    let (_, references_apart_deg) = errors(&sampled_reference, &peer_reference);
     Ok(EqualAccuracy {
         acmlab_step_s: run.step_s,
         acmlab_error_deg,
         acmlab_estimate_deg: run.estimate.map_or(f64::NAN, |e| e.rms_deg),
         peer_rtf_at_equal_error: rtf_at_error(&peer, acmlab_error_deg),
         peer,
+        same_tolerance: SameTolerance {
+            tolerance_deg: tolerance,
+            peer_own,
+            acmlab_vs_peer_reference_deg,
+            references_apart_deg,
+        },
     })
+}
+
+/// The peer's curve as its `--csv` writes it (`t_s,flap_deg`), sampled as the accuracy
+/// benchmark samples acmlab's (every [`super::accuracy::SAMPLE_INTERVAL_S`]).
+fn read_sampled_curve(path: &Path) -> Result<Vec<f64>, BenchError> {
+    let mut reader = csv::Reader::from_path(path)
+        .map_err(|e| BenchError::Command(format!("{}: {e}", path.display())))?;
+    let (mut t, mut y) = (Vec::new(), Vec::new());
+    for row in reader.deserialize::<(f64, f64)>() {
+        let (ti, yi) = row.map_err(|e| BenchError::Command(format!("{}: {e}", path.display())))?;
+        t.push(ti);
+        y.push(yi);
+    }
+    Ok(super::accuracy::sample_curve(
+        &t,
+        &y,
+        super::accuracy::SAMPLE_INTERVAL_S,
+    ))
 }
 
 /// The real-time factor at `error` from (dt, rtf, error) points, interpolated in log–log
@@ -369,7 +490,29 @@ pub fn rtf_at_error(points: &[(f64, f64, f64)], error: f64) -> Option<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::{peer_real_time_factor, rtf_at_error};
+    use super::{SameTolerance, peer_real_time_factor, rtf_at_error};
+
+    #[test]
+    fn the_peer_at_a_tolerance_is_its_largest_step_within_it() {
+        // The figures: Euler 1 / 0.5 / 0.4 / 0.25 ms 0.022 / 0.011 / 0.0087 / 0.0053°.
+        let same = SameTolerance {
+            tolerance_deg: 0.01,
+            peer_own: vec![
+                (1e-3, 185.0, 0.022),
+                (5e-4, 69.0, 0.011),
+                (4e-4, 57.0, 0.0087),
+                (2.5e-4, 48.0, 0.0053),
+            ],
+            acmlab_vs_peer_reference_deg: 0.0,
+            references_apart_deg: 0.00046,
+        };
+        assert_eq!(same.peer_at_tolerance(), Some((4e-4, 57.0, 0.0087)));
+        let none = SameTolerance {
+            tolerance_deg: 0.001,
+            ..same
+        };
+        assert_eq!(none.peer_at_tolerance(), None);
+    }
 
     #[test]
     fn the_peer_speed_is_its_wall_time_not_its_rounded_factor() {

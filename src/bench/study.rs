@@ -101,16 +101,19 @@ fn step_point(f: f64, m: f64) -> Result<(), BenchError> {
 fn stepping_alone(points: &[(f64, f64)], threads: usize) -> Result<f64, BenchError> {
     let next = std::sync::atomic::AtomicUsize::new(0);
     let t = Instant::now();
+    let budget = crate::run::cores::CoreBudget::new(threads);
     std::thread::scope(|scope| {
         let workers: Vec<_> = (0..threads)
             .map(|_| {
                 scope.spawn(|| -> Result<(), BenchError> {
-                    while let Some(&(f, m)) =
-                        points.get(next.fetch_add(1, std::sync::atomic::Ordering::SeqCst))
-                    {
-                        step_point(f, m)?;
-                    }
-                    Ok(())
+                    crate::run::cores::within(&budget, || {
+                        while let Some(&(f, m)) =
+                            points.get(next.fetch_add(1, std::sync::atomic::Ordering::SeqCst))
+                        {
+                            step_point(f, m)?;
+                        }
+                        Ok(())
+                    })
                 })
             })
             .collect();

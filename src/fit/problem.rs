@@ -146,16 +146,21 @@ impl<'a> Problem<'a> {
         }
         let spec = self.spec;
         let jobs = spec.jobs.max(1);
+        // `jobs` threads in all, the runs' companions included (`crate::run::cores`).
+        let budget = crate::run::cores::CoreBudget::new(jobs);
+        let budget = &budget;
         let results: Vec<_> = std::thread::scope(|s| {
             let handles: Vec<_> = (0..jobs)
                 .map(|j| {
                     let chunk: Vec<(usize, &Vec<f64>)> =
                         todo.iter().skip(j).step_by(jobs).copied().collect();
                     s.spawn(move || {
-                        chunk
-                            .into_iter()
-                            .map(|(r, k)| ((r, bits(k)), run(spec, r, k, durations[r])))
-                            .collect::<Vec<_>>()
+                        crate::run::cores::within(budget, || {
+                            chunk
+                                .into_iter()
+                                .map(|(r, k)| ((r, bits(k)), run(spec, r, k, durations[r])))
+                                .collect::<Vec<_>>()
+                        })
                     })
                 })
                 .collect();

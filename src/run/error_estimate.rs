@@ -6,15 +6,15 @@
 //! order (γ limited per joint, explicit gravity and Coriolis forces, velocity-level closures): with
 //! the companion at 2·h the rate 2^p its error falls at per halving is measured from a run at h/2
 //! over the run's start ([`super::halving_rate::plain_rate`]); where it is not (a companion at h/2:
-//! hysteresis, or a step over 5 ms) p = 1 ([`EFFECTIVE_ORDER`]) is assumed, the cautious end. Where
+//! hysteresis, or a step over 7 ms) p = 1 ([`EFFECTIVE_ORDER`]) is assumed, the cautious end. Where
 //! the step does not resolve the internal modes (80–97 Hz, excited by a step input; ω·dt > 1)
 //! neither run is in that asymptotic range: `acmlab bench --accuracy` measures how honest the
 //! estimate is there.
 
 use crate::sim::SimOptions;
 
-/// Largest step a companion may take, s (the options' own bound).
-const MAX_STEP_S: f64 = 1e-2;
+/// Largest step a companion may take, s.
+const MAX_STEP_S: f64 = crate::sim::options::MAX_COMPANION_STEP_S;
 
 /// The order the estimate assumes where it is not measured ([`super::halving_rate::plain_rate`]):
 /// while the condensed cells' Coriolis forces were implicit, the estimate over the accuracy family
@@ -60,7 +60,7 @@ pub struct ErrorEstimate {
     /// remainder's, of a plain run with a companion at twice its step its own
     /// ([`super::halving_rate::plain_rate`]). None where it was not measured — the run too short
     /// (then taken for 2), or a plain run with a companion at half its step (hysteresis, or a step
-    /// over 5 ms).
+    /// over 7 ms).
     pub rate_per_halving: Option<f64>,
 }
 

@@ -4,12 +4,13 @@ use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use super::error_estimate::{
-    ACCEPT_SHARE, EFFECTIVE_ORDER, ErrorEstimate, MAX_OVER_RMS, MIN_STEP_S, TOLERANCE_MARGIN,
-    ToleranceOutcome, companion_options, companion_ratio, error_factor, estimate, factor_at_rate,
+    ErrorEstimate, ToleranceOutcome, companion_options, companion_ratio, error_factor, estimate,
+    factor_at_rate,
 };
 use super::extrapolate;
 use super::halving_rate::{order_run, plain_rate};
 use super::request::{AnalogueSource, Meter, RunRequest, steps_for};
+use super::step_choice;
 use super::{RunError, RunOutput};
 use crate::analysis::summarize;
 use crate::model::CellFidelity;
@@ -44,6 +45,8 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         mut progress,
         cancel,
     } = req;
+    // The run's own thread counts in the budget it runs under.
+    let (cores, _running) = super::cores::for_run();
     let plan = |options| StepPlan {
         preset,
         options,
@@ -51,6 +54,8 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         settle: &settle,
         snapshot_times_s: snapshot_times_s.clone(),
         cancel,
+        companion: false,
+        cores: &cores,
     };
     let asked = Analyses {
         summary,
@@ -58,11 +63,18 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         meter,
     };
     let Some(tolerance) = tolerance_deg else {
-        // The free-decay meter runs on the other core while the run steps.
-        let free_decay = (meter == Meter::FreeDecay).then(|| {
-            let p = preset.clone();
-            std::thread::spawn(move || measure_free_decay(&p, options))
-        });
+        // The free-decay meter runs on the other core while the run steps, if one is free
+        // (else after the run, in `analyse`).
+        let free_decay = (meter == Meter::FreeDecay)
+            .then(|| cores.try_extra())
+            .flatten()
+            .map(|claim| {
+                let p = preset.clone();
+                std::thread::spawn(move || {
+                    let _claim = claim;
+                    measure_free_decay(&p, options)
+                })
+            });
         // A fixed step is the plain scheme at that step (with its own estimate if asked),
         // unless the caller asks for the extrapolation.
         let estimate = match (error_estimate, extrapolate_asked) {
@@ -78,9 +90,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
     // with the scheme's effective order, on the output grid. The analyses asked for are made
     // once, of the last attempt.
     let mut tried = Vec::new();
-    let interval_s = preset.simulation.output_interval_s;
-    let mut step = first_step(preset, &options, tolerance);
-    let largest = extrapolate::largest_step_s(preset, options.fidelity);
+    let mut step = step_choice::first_step(preset, &options, tolerance);
     let mut wall_s = 0.0;
     loop {
         let mut out = estimated_run(
@@ -94,27 +104,15 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         )?;
         tried.push(step);
         wall_s += out.wall_s + out.build_s;
-        let next = out.error_estimate.and_then(|e| {
-            let next = next_step(step, &e, tolerance, interval_s)?;
-            // Into the range where the run is extrapolated: its largest step there first.
-            let finer = SimOptions {
-                time_step_s: extrapolate::extrapolation_step(next, interval_s, largest),
-                ..options
-            };
-            Some(if extrapolate::applies(preset, &finer) {
-                if e.extrapolated {
-                    finer.time_step_s
-                } else {
-                    extrapolate::extrapolation_step(largest, interval_s, largest)
-                }
-            } else {
-                next
-            })
-        });
+        let next = out
+            .error_estimate
+            .and_then(|e| step_choice::next_attempt(preset, &options, step, &e, tolerance));
         match next {
-            Some(s) if tried.len() < MAX_ATTEMPTS => step = s,
+            Some(s) if tried.len() < step_choice::MAX_ATTEMPTS => step = s,
             _ => {
-                let met = out.error_estimate.is_some_and(|e| meets(&e, tolerance));
+                let met = out
+                    .error_estimate
+                    .is_some_and(|e| step_choice::meets(&e, tolerance));
                 // What the choice cost counts in the run's wall time.
                 out.wall_s = wall_s - out.build_s;
                 out.tolerance = Some(ToleranceOutcome {
@@ -126,78 +124,6 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
                 return Ok(out);
             }
         }
-    }
-}
-
-/// Most runs a tolerance may take (the first at the asked step).
-const MAX_ATTEMPTS: usize = 4;
-
-/// Tolerances from this one up are tried first with a plain run at the default step, °:
-/// over the accuracy family a plain run at its default step (4–7 ms) is 0.011–0.05° off, so
-/// a tighter tolerance starts where the run is extrapolated (on a 2-ms output grid 1 ms, the
-/// full cell 2 ms).
-pub const PLAIN_FIRST_FROM_DEG: f64 = 0.03;
-
-/// The step of a tolerance's first attempt: the largest extrapolated step for a tolerance
-/// under [`PLAIN_FIRST_FROM_DEG`] where extrapolation applies, else the default step.
-fn first_step(preset: &crate::model::Preset, options: &SimOptions, tolerance_deg: f64) -> f64 {
-    let extrapolated = SimOptions {
-        time_step_s: extrapolate::extrapolation_step(
-            options.time_step_s,
-            preset.simulation.output_interval_s,
-            extrapolate::largest_step_s(preset, options.fidelity),
-        ),
-        ..*options
-    };
-    if tolerance_deg < PLAIN_FIRST_FROM_DEG && extrapolate::applies(preset, &extrapolated) {
-        extrapolated.time_step_s
-    } else {
-        options.time_step_s
-    }
-}
-
-/// Whether an estimate is accepted for a tolerance (with the estimate's spread as margin).
-fn accepted(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
-    meets(e, ACCEPT_SHARE * tolerance_deg)
-}
-
-fn meets(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
-    e.rms_deg <= tolerance_deg && e.max_deg <= MAX_OVER_RMS * tolerance_deg
-}
-
-/// The step of the next attempt, or None if `estimate` meets the tolerance (or the step is
-/// at its floor): the error scales with dt^p (p from a plain run's measured rate, else
-/// [`EFFECTIVE_ORDER`]; 2 when extrapolated), aimed at [`TOLERANCE_MARGIN`]
-/// of the tolerance, never less than a sixteenth of the step, put on the output grid.
-fn next_step(step_s: f64, e: &ErrorEstimate, tolerance_deg: f64, interval_s: f64) -> Option<f64> {
-    if accepted(e, tolerance_deg) || step_s <= MIN_STEP_S {
-        return None;
-    }
-    let shortfall = (tolerance_deg / e.rms_deg.max(1e-300))
-        .min(MAX_OVER_RMS * tolerance_deg / e.max_deg.max(1e-300));
-    // A plain run's measured rate per halving gives its order; an extrapolated run's remainder
-    // is taken for second order (its measured rate is the estimate's, often capped at 4).
-    let order = if e.extrapolated {
-        extrapolate::EXTRAPOLATED_ORDER
-    } else {
-        e.rate_per_halving.map_or(EFFECTIVE_ORDER, f64::log2)
-    };
-    let factor = (TOLERANCE_MARGIN * shortfall)
-        .powf(1.0 / order)
-        .clamp(1.0 / 16.0, 0.9);
-    Some(on_output_grid(step_s * factor, interval_s).max(MIN_STEP_S))
-}
-
-/// The largest step not above `step_s` that keeps the output grid: a whole fraction of the
-/// output interval, or a whole multiple of it.
-pub fn on_output_grid(step_s: f64, interval_s: f64) -> f64 {
-    if interval_s.is_nan() || interval_s <= 0.0 {
-        return step_s;
-    }
-    if step_s < interval_s {
-        interval_s / (interval_s / step_s).ceil()
-    } else {
-        interval_s * (step_s / interval_s).floor()
     }
 }
 
@@ -237,19 +163,19 @@ fn estimated_run(
             ..options
         })
     };
+    let cores = plan.cores;
+    let companions = error_estimate.then_some(move || {
+        let (companion, ratio) = companion_run(companion_plan, half_plan, ratio)?;
+        // The order from a run at h/2 over the start, where the companion is at 2·h.
+        let window = if ratio == 2 {
+            flap_run(window_plan).ok().map(|(flap, _)| flap)
+        } else {
+            None
+        };
+        Ok::<_, RunError>((companion, ratio, window))
+    });
     std::thread::scope(|scope| {
-        let companion = error_estimate.then(|| {
-            scope.spawn(move || {
-                let (companion, ratio) = companion_run(companion_plan, half_plan, ratio)?;
-                // The order from a run at h/2 over the start, where the companion is at 2·h.
-                let window = if ratio == 2 {
-                    flap_run(window_plan).ok().map(|(flap, _)| flap)
-                } else {
-                    None
-                };
-                Ok::<_, RunError>((companion, ratio, window))
-            })
-        });
+        let companions = beside_or_after(scope, cores, companions);
         let mut flap_deg = Vec::new();
         let mut out = step_through(
             plan,
@@ -263,12 +189,8 @@ fn estimated_run(
             },
             progress,
         )?;
-        if let Some(handle) = companion {
-            let (companion_deg, ratio, window_deg) = handle.join().unwrap_or_else(|_| {
-                Err(RunError::Sim(crate::sim::SimError::Internal(
-                    "the companion run panicked".into(),
-                )))
-            })?;
+        if let Some(companions) = companions {
+            let (companion_deg, ratio, window_deg) = companions.finish()?;
             let rate = window_deg.and_then(|w| plain_rate(&flap_deg, &companion_deg, &w));
             out.error_estimate = estimate(
                 &flap_deg,
@@ -283,6 +205,43 @@ fn estimated_run(
             });
         }
         Ok(out)
+    })
+}
+
+/// An estimate's companion runs: on a thread of their own while the run steps if the budget
+/// has a core for it, else on the run's thread after it.
+enum Companions<'scope, T> {
+    Beside(std::thread::ScopedJoinHandle<'scope, Result<T, RunError>>),
+    After(Box<dyn FnOnce() -> Result<T, RunError> + Send + 'scope>),
+}
+
+impl<T> Companions<'_, T> {
+    /// Their result (stepping them now if they were left for after the run).
+    fn finish(self) -> Result<T, RunError> {
+        match self {
+            Companions::Beside(handle) => handle.join().unwrap_or_else(|_| {
+                Err(RunError::Sim(crate::sim::SimError::Internal(
+                    "the companion run panicked".into(),
+                )))
+            }),
+            Companions::After(work) => work(),
+        }
+    }
+}
+
+/// Starts `work` on a thread of `scope` if `cores` grants one, else keeps it for after the run.
+fn beside_or_after<'scope, T: Send + 'scope>(
+    scope: &'scope std::thread::Scope<'scope, '_>,
+    cores: &std::sync::Arc<super::cores::CoreBudget>,
+    work: Option<impl FnOnce() -> Result<T, RunError> + Send + 'scope>,
+) -> Option<Companions<'scope, T>> {
+    let work = work?;
+    Some(match cores.try_extra() {
+        Some(claim) => Companions::Beside(scope.spawn(move || {
+            let _claim = claim;
+            work()
+        })),
+        None => Companions::After(Box::new(work)),
     })
 }
 
@@ -308,13 +267,15 @@ fn extrapolated_run(
         duration_s: half_duration_s,
         ..coarser(half_step_s / h)
     };
+    let cores = plan.cores;
+    let companions = Some(move || {
+        let (twice, table) = flap_run(twice_plan)?;
+        let (four, _) = flap_run(four_plan)?;
+        let (half, _) = flap_run(half_plan)?;
+        Ok::<_, RunError>((table, twice, four, half))
+    });
     std::thread::scope(|scope| {
-        let companions = scope.spawn(move || {
-            let (twice, table) = flap_run(twice_plan)?;
-            let (four, _) = flap_run(four_plan)?;
-            let (half, _) = flap_run(half_plan)?;
-            Ok::<_, RunError>((table, twice, four, half))
-        });
+        let companions = beside_or_after(scope, cores, companions);
         let mut flap_deg = Vec::new();
         let mut out = step_through(
             plan,
@@ -326,11 +287,10 @@ fn extrapolated_run(
             },
             progress,
         )?;
-        let (table, twice, four, half) = companions.join().unwrap_or_else(|_| {
-            Err(RunError::Sim(crate::sim::SimError::Internal(
-                "the companion run panicked".into(),
-            )))
-        })?;
+        let Some(companions) = companions else {
+            return Ok(out);
+        };
+        let (table, twice, four, half) = companions.finish()?;
         if let Some(extrapolated) = extrapolate::extrapolate_table(&out.table, &table) {
             out.table = extrapolated;
             out.error_estimate = extrapolate::estimate(&flap_deg, &twice, &four, &half, h);
@@ -347,6 +307,11 @@ struct StepPlan<'a> {
     settle: &'a Option<super::Settle>,
     snapshot_times_s: Vec<f64>,
     cancel: Option<&'a std::sync::atomic::AtomicBool>,
+    /// An estimate's companion, whose step may reach
+    /// [`crate::sim::options::MAX_COMPANION_STEP_S`].
+    companion: bool,
+    /// The budget the run's companions ask for a thread of their own.
+    cores: &'a std::sync::Arc<super::cores::CoreBudget>,
 }
 
 impl<'a> StepPlan<'a> {
@@ -360,6 +325,8 @@ impl<'a> StepPlan<'a> {
             settle: self.settle,
             snapshot_times_s: Vec::new(),
             cancel: self.cancel,
+            companion: true,
+            cores: self.cores,
         }
     }
 }
@@ -434,9 +401,16 @@ fn step_through(
         settle,
         snapshot_times_s,
         cancel,
+        companion,
+        cores: _,
     } = plan;
     let built = Instant::now();
-    let mut sim = Simulation::with_options(preset, options).map_err(RunError::Start)?;
+    let mut sim = if companion {
+        Simulation::companion_with_options(preset, options)
+    } else {
+        Simulation::with_options(preset, options)
+    }
+    .map_err(RunError::Start)?;
     let settled_flap_rad = match settle {
         Some(s) => {
             let phi = sim.settle_at(s.held_voltage_v).map_err(RunError::Start)?;

@@ -12,6 +12,7 @@
 //! through here, so one rule fixes the number of steps: [`steps_for`].
 
 pub mod analogue_cache;
+pub mod cores;
 pub mod error;
 pub mod error_estimate;
 mod execute;
@@ -20,6 +21,7 @@ pub mod halving_rate;
 pub mod modes;
 pub mod output;
 pub mod request;
+pub mod step_choice;
 
 pub use analogue_cache::AnalogueCache;
 pub use error::RunError;

@@ -25,11 +25,37 @@ pub const DEFAULT_DT_HYSTERESIS_S: f64 = 2.0e-3;
 /// limits itself per joint); the energy ledger's residual is 0.38 % of the exciter's work
 /// (0.18 % at 2 ms), the price of running 2× faster.
 pub const DEFAULT_DT_FULL_S: f64 = 4.0e-3;
+/// Largest time step a run may ask for, s.
+pub const MAX_TIME_STEP_S: f64 = 1e-2;
+/// Largest step an error estimate's companion (at twice the run's step) may take, s: twice the
+/// coarsest default step, so that a run at 7 ms keeps its companion at 2·h. The condensed cells
+/// stay stable far beyond it (the 28-s default experiment's plain runs at 14, 16, 28 and 32 ms
+/// are 0.049°, 0.062°, 0.17° and 0.23° off its 1/16-ms run, against 0.013° at 7 ms).
+pub const MAX_COMPANION_STEP_S: f64 = 1.4e-2;
 /// Shipped damping compensation β: the dampers are set to C − β·K·dt, so that with β = 1 the
 /// stiffness acts explicitly (no numerical damping) while the damping stays implicit.
 pub const DEFAULT_DAMPING_COMPENSATION: f64 = 1.0;
 /// Shipped damper centring γ (see [`Integrator`]).
 pub const DEFAULT_DAMPING_CENTERING: f64 = 1.0;
+
+/// The highest frequency of a preset's excitation, Hz (a chirp's end may be above its start).
+pub fn highest_frequency_hz(preset: &Preset) -> f64 {
+    let e = &preset.excitation;
+    match (e.waveform, e.chirp_end_frequency_hz) {
+        (crate::model::Waveform::Chirp, Some(f1)) => e.frequency_hz.max(f1),
+        _ => e.frequency_hz,
+    }
+}
+
+/// The condensed default step before its 7-ms cap and the 20 steps per period, s: the step of
+/// [`ACCURATE_STEPS_PER_PERIOD`] at a preset's highest excitation frequency, at least
+/// [`DEFAULT_DT_CONDENSED_S`] (above 1 Hz the flap, driven over its mode, moves no faster); None
+/// without a positive frequency.
+pub fn accurate_step_s(preset: &Preset) -> Option<f64> {
+    let f = highest_frequency_hz(preset);
+    (f.is_finite() && f > 0.0)
+        .then(|| (1.0 / (ACCURATE_STEPS_PER_PERIOD * f)).max(DEFAULT_DT_CONDENSED_S))
+}
 
 /// Numerical options of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,9 +76,21 @@ impl SimOptions {
     /// Checks the numbers a caller may have set by hand: a finite time step within
     /// 1e-6 … 0.01 s, β and γ within 0 … 1, 1 … 256 PGS iterations.
     pub fn validate(&self) -> Result<(), String> {
+        self.validate_up_to(MAX_TIME_STEP_S)
+    }
+
+    /// As [`SimOptions::validate`] for an error estimate's companion, whose step may reach
+    /// [`MAX_COMPANION_STEP_S`].
+    pub fn validate_companion(&self) -> Result<(), String> {
+        self.validate_up_to(MAX_COMPANION_STEP_S)
+    }
+
+    fn validate_up_to(&self, largest_s: f64) -> Result<(), String> {
         let dt = self.time_step_s;
-        if !(dt.is_finite() && (1e-6..=1e-2).contains(&dt)) {
-            return Err(format!("time step = {dt} s: must be within 1e-6 … 0.01 s"));
+        if !(dt.is_finite() && (1e-6..=largest_s).contains(&dt)) {
+            return Err(format!(
+                "time step = {dt} s: must be within 1e-6 … {largest_s} s"
+            ));
         }
         for (name, v) in [
             ("damping compensation β", self.damping_compensation),
@@ -74,12 +112,7 @@ impl SimOptions {
     /// The options a preset's `[simulation]` table asks for, with the shipped defaults.
     pub fn from_preset(preset: &Preset) -> Self {
         let fidelity = preset.simulation.cells;
-        // The highest excitation frequency (a chirp's end may be above its start).
-        let e = &preset.excitation;
-        let f_max = match (e.waveform, e.chirp_end_frequency_hz) {
-            (crate::model::Waveform::Chirp, Some(f1)) => e.frequency_hz.max(f1),
-            _ => e.frequency_hz,
-        };
+        let f_max = highest_frequency_hz(preset);
         let default_dt = match fidelity {
             _ if preset.hysteresis.is_active() => DEFAULT_DT_HYSTERESIS_S,
             CellFidelity::Condensed => (1.0 / (ACCURATE_STEPS_PER_PERIOD * f_max))

@@ -56,6 +56,19 @@ impl Simulation {
     /// As [`Simulation::new`] with explicit numerical options.
     pub fn with_options(preset: &Preset, options: SimOptions) -> Result<Self, SimError> {
         options.validate().map_err(SimError::InvalidOptions)?;
+        Self::build(preset, options)
+    }
+
+    /// As [`Simulation::with_options`] for an error estimate's companion, whose step may
+    /// reach [`crate::sim::options::MAX_COMPANION_STEP_S`].
+    pub fn companion_with_options(preset: &Preset, options: SimOptions) -> Result<Self, SimError> {
+        options
+            .validate_companion()
+            .map_err(SimError::InvalidOptions)?;
+        Self::build(preset, options)
+    }
+
+    fn build(preset: &Preset, options: SimOptions) -> Result<Self, SimError> {
         let layout = Layout::new(preset);
         let gap = layout.rest_gap_m();
         if gap.is_nan() || gap >= 5e-4 {

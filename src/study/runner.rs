@@ -1,5 +1,6 @@
-//! Runs the points of a study on `jobs` threads of one pool (no nesting: a run is single
-//! threaded) and hands the outcomes on in point order, as soon as each is next in line — so an
+//! Runs the points of a study on `jobs` threads of one pool, under a budget of `jobs` threads in
+//! all (a run's estimate steps its companions on a thread of its own only where the budget has
+//! one free, [`crate::run::cores`]), and hands the outcomes on in point order, as soon as each is next in line — so an
 //! output written from them is a growing, complete prefix however the threads finish.
 
 use std::collections::BTreeMap;
@@ -33,21 +34,24 @@ pub fn run_points<E>(
     let stop = std::sync::atomic::AtomicBool::new(false);
     let total = indices.len();
     let (tx, rx) = mpsc::channel::<(usize, PointOutcome)>();
+    let budget = crate::run::cores::CoreBudget::new(jobs);
     std::thread::scope(|scope| {
         for _ in 0..jobs.clamp(1, total.max(1)) {
             let tx = tx.clone();
-            let (next, stop) = (&next, &stop);
+            let (next, stop, budget) = (&next, &stop, &budget);
             scope.spawn(move || {
-                while !stop.load(Ordering::Relaxed) && !cancelled() {
-                    let position = next.fetch_add(1, Ordering::SeqCst);
-                    let Some(&i) = indices.get(position) else {
-                        break;
-                    };
-                    let outcome = base.run(i, factors, &plan.levels[i]);
-                    if tx.send((position, outcome)).is_err() {
-                        break;
+                crate::run::cores::within(budget, || {
+                    while !stop.load(Ordering::Relaxed) && !cancelled() {
+                        let position = next.fetch_add(1, Ordering::SeqCst);
+                        let Some(&i) = indices.get(position) else {
+                            break;
+                        };
+                        let outcome = base.run(i, factors, &plan.levels[i]);
+                        if tx.send((position, outcome)).is_err() {
+                            break;
+                        }
                     }
-                }
+                });
             });
         }
         drop(tx);

@@ -1,0 +1,268 @@
+//! Which step a tolerance tries first and which next: the cheapest run expected to meet it.
+//!
+//! The first attempt follows a cost model known before the run: a plain condensed run's error
+//! grows with f·h (f the excitation's highest frequency, taken for 1 Hz above it: driven over
+//! its mode the flap moves no faster) at the measured order [`PRIOR_ORDER`], and at the step of
+//! `ACCURATE_STEPS_PER_PERIOD` (`crate::sim::options::accurate_step_s`) it is about
+//! [`PRIOR_TOLERANCE_DEG`]; so the step that meets a tolerance τ is that step ×
+//! (τ / [`PRIOR_TOLERANCE_DEG`])^(1/[`PRIOR_ORDER`]), put on the output grid, never above the
+//! default step, extrapolated where that step is within the extrapolation's range (the same cost
+//! as the plain run, its error of second order). An attempt whose estimate misses
+//! [`ACCEPT_SHARE`] of the tolerance is followed by a finer one, aimed from the estimate with
+//! the order the run measured ([`next_step`]); every attempt's time counts in the run's.
+
+use super::error_estimate::{
+    ACCEPT_SHARE, EFFECTIVE_ORDER, ErrorEstimate, MAX_OVER_RMS, MIN_STEP_S, TOLERANCE_MARGIN,
+};
+use super::extrapolate;
+use crate::model::{CellFidelity, Preset};
+use crate::sim::SimOptions;
+use crate::sim::options::accurate_step_s;
+
+/// Most runs a tolerance may take (the first at the asked step).
+pub const MAX_ATTEMPTS: usize = 4;
+
+/// Where the cost model does not apply (the full cell, the MFC's hysteresis), tolerances from
+/// this one up are tried first with a plain run at the default step, °; a tighter one starts
+/// where the run is extrapolated (the full cell at 2 ms). Over the accuracy family a plain run
+/// at its default step (4–7 ms) was 0.011–0.05° off.
+pub const PLAIN_FIRST_FROM_DEG: f64 = 0.03;
+
+/// The RMS error the cost model takes a plain condensed run without hysteresis to have at the
+/// step of `ACCURATE_STEPS_PER_PERIOD` (1/(250·f)), °: on the 28-s default experiment (0.5 Hz,
+/// 8 ms) the plain run is 0.0133° off at 7 ms and 0.0048° at 4 ms against its 1/16-ms run, 0.017°
+/// and 0.029° at 8 ms on the formula (order [`PRIOR_ORDER`]); the shipped 7-ms default was set to
+/// stay within 0.03° of a 0.4-ms run. A member whose error is larger pays a second attempt, one
+/// whose error is smaller runs finer than it needs: the estimate, not this number, decides what is
+/// accepted.
+pub const PRIOR_TOLERANCE_DEG: f64 = 0.03;
+/// The order the cost model takes a plain run's error to fall with as the step shrinks: on the
+/// default experiment the error falls 2.9 × from 4 to 2 ms and 2.8 × from 7 to 4 ms (orders 1.5
+/// and 1.8, with the Coriolis forces explicit); the larger one, for the larger steps a tolerance
+/// picks from the cost model.
+pub const PRIOR_ORDER: f64 = 1.8;
+
+/// The step of a tolerance's first attempt, s: the cost model's (the module's header) for a
+/// condensed run without hysteresis; else the largest extrapolated step for a tolerance under
+/// [`PLAIN_FIRST_FROM_DEG`] where extrapolation applies, else the default step.
+pub fn first_step(preset: &Preset, options: &SimOptions, tolerance_deg: f64) -> f64 {
+    let interval_s = preset.simulation.output_interval_s;
+    let largest = extrapolate::largest_step_s(preset, options.fidelity);
+    let extrapolated_at = |step_s: f64| SimOptions {
+        time_step_s: extrapolate::extrapolation_step(step_s, interval_s, largest),
+        ..*options
+    };
+    let default_s = options.time_step_s;
+    let modelled = options.fidelity == CellFidelity::Condensed && !preset.hysteresis.is_active();
+    let Some(accurate_s) = accurate_step_s(preset).filter(|_| modelled) else {
+        let extrapolated = extrapolated_at(default_s);
+        return if tolerance_deg < PLAIN_FIRST_FROM_DEG
+            && extrapolate::applies(preset, &extrapolated)
+        {
+            extrapolated.time_step_s
+        } else {
+            default_s
+        };
+    };
+    let aimed = accurate_s * (tolerance_deg / PRIOR_TOLERANCE_DEG).powf(1.0 / PRIOR_ORDER);
+    if aimed >= default_s {
+        return default_s;
+    }
+    let mut step = nearest_on_output_grid(aimed, interval_s);
+    if step > default_s {
+        step = on_output_grid(default_s, interval_s);
+    }
+    let extrapolated = extrapolated_at(step);
+    if step <= largest * (1.0 + 1e-9) && extrapolate::applies(preset, &extrapolated) {
+        extrapolated.time_step_s
+    } else {
+        step
+    }
+}
+
+/// The step of the attempt after one at `step_s` with the estimate `e`, or None if `e` is
+/// accepted (or the step at its floor): [`next_step`]; where that is within the extrapolation's
+/// range the extrapolated run (at the largest extrapolated step after a plain attempt).
+pub fn next_attempt(
+    preset: &Preset,
+    options: &SimOptions,
+    step_s: f64,
+    e: &ErrorEstimate,
+    tolerance_deg: f64,
+) -> Option<f64> {
+    let interval_s = preset.simulation.output_interval_s;
+    let next = next_step(step_s, e, tolerance_deg, interval_s)?;
+    let largest = extrapolate::largest_step_s(preset, options.fidelity);
+    if next > largest * (1.0 + 1e-9) {
+        return Some(next);
+    }
+    let finer = SimOptions {
+        time_step_s: extrapolate::extrapolation_step(
+            if e.extrapolated { next } else { largest },
+            interval_s,
+            largest,
+        ),
+        ..*options
+    };
+    Some(if extrapolate::applies(preset, &finer) {
+        finer.time_step_s
+    } else {
+        next
+    })
+}
+
+/// Whether an estimate is accepted for a tolerance (with the estimate's spread as margin).
+pub fn accepted(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
+    meets(e, ACCEPT_SHARE * tolerance_deg)
+}
+
+/// Whether an estimate meets a tolerance: RMS within it, the largest error within
+/// [`MAX_OVER_RMS`] × it.
+pub fn meets(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
+    e.rms_deg <= tolerance_deg && e.max_deg <= MAX_OVER_RMS * tolerance_deg
+}
+
+/// The step of the next attempt, or None if `estimate` meets the tolerance (or the step is
+/// at its floor): the error scales with dt^p (p from a plain run's measured rate, else
+/// [`EFFECTIVE_ORDER`]; 2 when extrapolated), aimed at [`TOLERANCE_MARGIN`]
+/// of the tolerance, never less than a sixteenth of the step, put on the output grid.
+pub fn next_step(
+    step_s: f64,
+    e: &ErrorEstimate,
+    tolerance_deg: f64,
+    interval_s: f64,
+) -> Option<f64> {
+    if accepted(e, tolerance_deg) || step_s <= MIN_STEP_S {
+        return None;
+    }
+    let shortfall = (tolerance_deg / e.rms_deg.max(1e-300))
+        .min(MAX_OVER_RMS * tolerance_deg / e.max_deg.max(1e-300));
+    // A plain run's measured rate per halving gives its order; an extrapolated run's remainder
+    // is taken for second order (its measured rate is the estimate's, often capped at 4).
+    let order = if e.extrapolated {
+        extrapolate::EXTRAPOLATED_ORDER
+    } else {
+        e.rate_per_halving.map_or(EFFECTIVE_ORDER, f64::log2)
+    };
+    let factor = (TOLERANCE_MARGIN * shortfall)
+        .powf(1.0 / order)
+        .clamp(1.0 / 16.0, 0.9);
+    Some(on_output_grid(step_s * factor, interval_s).max(MIN_STEP_S))
+}
+
+/// The largest step not above `step_s` that keeps the output grid: a whole fraction of the
+/// output interval, or a whole multiple of it.
+pub fn on_output_grid(step_s: f64, interval_s: f64) -> f64 {
+    if interval_s.is_nan() || interval_s <= 0.0 {
+        return step_s;
+    }
+    if step_s < interval_s {
+        interval_s / (interval_s / step_s).ceil()
+    } else {
+        interval_s * (step_s / interval_s).floor()
+    }
+}
+
+/// The step on the output grid (a whole fraction or multiple of the interval) nearest to
+/// `step_s` in ratio terms of the interval: the cost model's aim is no sharper than that.
+pub fn nearest_on_output_grid(step_s: f64, interval_s: f64) -> f64 {
+    if interval_s.is_nan() || interval_s <= 0.0 {
+        return step_s;
+    }
+    if step_s < interval_s {
+        interval_s / (interval_s / step_s).round().max(1.0)
+    } else {
+        interval_s * (step_s / interval_s).round().max(1.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn estimate(rms_deg: f64, rate: Option<f64>) -> ErrorEstimate {
+        ErrorEstimate {
+            rms_deg,
+            max_deg: 2.0 * rms_deg,
+            companion_step_s: 0.008,
+            extrapolated: false,
+            rate_per_halving: rate,
+        }
+    }
+
+    fn default_experiment() -> (Preset, SimOptions) {
+        let mut p = Preset::demonstrator();
+        p.excitation.frequency_hz = 0.5;
+        p.excitation.cycles = 10;
+        p.excitation.voltage_amplitude_v = 750.0;
+        let o = SimOptions::from_preset(&p);
+        (p, o)
+    }
+
+    #[test]
+    fn the_cost_model_picks_seven_four_and_two_ms_and_the_extrapolation_below() {
+        let (p, o) = default_experiment();
+        assert_eq!(o.time_step_s, 7e-3);
+        let first = |tol| first_step(&p, &o, tol);
+        assert_eq!(first(0.1), 7e-3);
+        assert_eq!(first(0.03), 7e-3);
+        assert!((first(0.01) - 4e-3).abs() < 1e-12, "{}", first(0.01));
+        assert!((first(0.003) - 2e-3).abs() < 1e-12, "{}", first(0.003));
+        let tight = SimOptions {
+            time_step_s: first(0.001),
+            ..o
+        };
+        assert!((tight.time_step_s - 1e-3).abs() < 1e-12);
+        assert!(extrapolate::applies(&p, &tight), "extrapolated at 1 ms");
+    }
+
+    #[test]
+    fn without_the_cost_model_a_tight_tolerance_starts_extrapolated() {
+        let (mut p, _) = default_experiment();
+        p.simulation.cells = CellFidelity::Full;
+        let o = SimOptions::from_preset(&p);
+        assert_eq!(first_step(&p, &o, 0.03), o.time_step_s);
+        assert!((first_step(&p, &o, 0.01) - 2e-3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_missed_plain_attempt_refines_with_its_measured_order() {
+        let (p, o) = default_experiment();
+        // 0.008° at 4 ms falling 3.5 × per halving: 2 ms plain, not the 1-ms extrapolation.
+        let next = next_attempt(&p, &o, 4e-3, &estimate(0.008, Some(3.5)), 0.01);
+        assert!((next.expect("finer") - 2e-3).abs() < 1e-12, "{next:?}");
+        // Far off: into the extrapolation's range, at its largest step.
+        let next = next_attempt(&p, &o, 4e-3, &estimate(0.1, Some(3.5)), 0.01);
+        assert!((next.expect("finer") - 1e-3).abs() < 1e-12, "{next:?}");
+        assert_eq!(
+            next_attempt(&p, &o, 4e-3, &estimate(0.005, None), 0.01),
+            None
+        );
+    }
+
+    #[test]
+    fn acceptance_keeps_its_margin() {
+        // An estimate at 0.59 × the tolerance passes, at 0.61 × not: a looser ACCEPT_SHARE
+        // fails here.
+        assert!(accepted(&estimate(0.0059, None), 0.01));
+        assert!(!accepted(&estimate(0.0061, None), 0.01));
+        let e = ErrorEstimate {
+            max_deg: 0.0181,
+            ..estimate(0.001, None)
+        };
+        assert!(
+            !accepted(&e, 0.01),
+            "the largest error within 3 × the accepted RMS"
+        );
+    }
+
+    #[test]
+    fn steps_stay_on_the_output_grid() {
+        assert_eq!(on_output_grid(7e-3, 2e-3), 6e-3);
+        assert!((on_output_grid(1.5e-3, 2e-3) - 1e-3).abs() < 1e-15);
+        assert_eq!(nearest_on_output_grid(4.35e-3, 2e-3), 4e-3);
+        assert_eq!(nearest_on_output_grid(2.23e-3, 2e-3), 2e-3);
+        assert!((nearest_on_output_grid(1.2e-3, 2e-3) - 1e-3).abs() < 1e-15);
+        assert!((nearest_on_output_grid(0.6e-3, 2e-3) - 2e-3 / 3.0).abs() < 1e-15);
+    }
+}
