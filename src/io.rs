@@ -174,26 +174,24 @@ impl Table {
         let mut out = w
             .into_inner()
             .map_err(|e| csv::Error::from(e.into_error()))?;
-        let mut line = Vec::with_capacity(32 * self.columns.len());
-        let mut ryu = ryu::Buffer::new();
-        for row in &self.rows {
-            line.clear();
-            for (i, &v) in row.iter().enumerate() {
-                if i > 0 {
-                    line.push(delimiter);
-                }
-                let start = line.len();
-                push_number(&mut line, &mut ryu, v);
-                if decimal_comma {
-                    for c in &mut line[start..] {
-                        if *c == b'.' {
-                            *c = b',';
-                        }
-                    }
-                }
-            }
-            line.push(b'\n');
-            out.write_all(&line)?;
+        // A long table's second half is formatted on another thread meanwhile (the numbers are
+        // most of the time a default run's CSV takes); the bytes are the same.
+        let rows = &self.rows[..];
+        if rows.len() >= PARALLEL_ROWS {
+            let (first, second) = rows.split_at(rows.len() / 2);
+            let second_text = std::thread::scope(|scope| {
+                let later = scope.spawn(|| format_rows(second, delimiter, decimal_comma));
+                let first_text = format_rows(first, delimiter, decimal_comma);
+                out.write_all(&first_text)?;
+                Ok::<_, std::io::Error>(
+                    later
+                        .join()
+                        .unwrap_or_else(|_| format_rows(second, delimiter, decimal_comma)),
+                )
+            })?;
+            out.write_all(&second_text)?;
+        } else {
+            out.write_all(&format_rows(rows, delimiter, decimal_comma))?;
         }
         out.flush()?;
         Ok(())
@@ -270,6 +268,35 @@ pub fn format_number(v: f64) -> String {
     } else {
         format!("{v:e}")
     }
+}
+
+/// Rows from which [`Table::write_delimited`] formats the table's halves on two threads.
+const PARALLEL_ROWS: usize = 4096;
+
+/// The text of `rows`, each number [`push_number`]'s (a decimal comma if asked), fields
+/// separated by `delimiter`, each row ended by a newline.
+fn format_rows(rows: &[Vec<f64>], delimiter: u8, decimal_comma: bool) -> Vec<u8> {
+    let width = rows.first().map_or(0, Vec::len);
+    let mut text = Vec::with_capacity(rows.len() * (16 * width + 1));
+    let mut ryu = ryu::Buffer::new();
+    for row in rows {
+        for (i, &v) in row.iter().enumerate() {
+            if i > 0 {
+                text.push(delimiter);
+            }
+            let start = text.len();
+            push_number(&mut text, &mut ryu, v);
+            if decimal_comma {
+                for c in &mut text[start..] {
+                    if *c == b'.' {
+                        *c = b',';
+                    }
+                }
+            }
+        }
+        text.push(b'\n');
+    }
+    text
 }
 
 /// Appends [`format_number`]'s text of `v` to `out`, from `ryu`'s shortest digits (the same

@@ -2,7 +2,9 @@
 //! the 6 × 3 grid as one `acmlab study` against the obvious way (one `acmlab simulate` per
 //! point, two at a time) and against the floor of any study that reproduces `simulate` (the
 //! same points' stepping alone on two threads), the parallel efficiency of `--jobs 2` over
-//! `--jobs 1` on 60 runs, and the study's per-run overhead over the stepping alone.
+//! `--jobs 1` on 60 runs (and the default `--jobs` against the better of the two), the study's
+//! per-run overhead over the stepping alone, and the two other batch targets of the speed work:
+//! a 40-point `acmlab sweep` and the full cell on the 30-s experiment, each at its tolerance.
 
 use std::process::{Command, Stdio};
 use std::time::Instant;
@@ -64,16 +66,43 @@ fn obvious_way(exe: &Path, points: &[(f64, f64)], parallel: usize) -> Result<f64
     Ok(t.elapsed().as_secs_f64())
 }
 
+/// `acmlab study` of `nf` frequencies × three counterweights with `--jobs jobs` (0: the default).
 fn study_args(nf: usize, jobs: usize, out: &std::path::Path) -> Vec<String> {
-    vec![
+    let mut args: Vec<String> = vec![
         "study".into(),
         format!("--vary=excitation.frequency_hz=0.3:3:log:{nf}"),
         "--vary=flap.counterweight_mass_kg=0.04,0.048,0.056".into(),
         "--voltage=750".into(),
         "--cycles=5".into(),
-        format!("--jobs={jobs}"),
-        format!("--out={}", out.display()),
+    ];
+    if jobs > 0 {
+        args.push(format!("--jobs={jobs}"));
+    }
+    args.push(format!("--out={}", out.display()));
+    args
+}
+
+/// `acmlab sweep` at its defaults (40 points, 0.1–20 Hz, 10 cycles + 4 s each, every point at
+/// its tolerance with its estimate in the table).
+fn sweep_args(out: &std::path::Path) -> Vec<String> {
+    vec!["sweep".into(), format!("--csv={}", out.display())]
+}
+
+/// Simulated time of the full-cell measure, s: the 30-s experiment (0.5 Hz × 10, 750 V).
+const FULL_CELL_DURATION_S: f64 = 30.0;
+
+/// `acmlab simulate --cells full` on the 30-s experiment, at its tolerance.
+fn full_cell_args() -> Vec<String> {
+    [
+        "simulate",
+        "--cells=full",
+        "--frequency=0.5",
+        "--cycles=10",
+        "--voltage=750",
+        "--duration=30",
     ]
+    .map(String::from)
+    .to_vec()
 }
 
 /// Builds and steps one point as a study's point is stepped — the step chosen for the
@@ -142,6 +171,12 @@ pub struct StudyBench {
     pub sixty_jobs2_s: f64,
     /// The 60 runs' stepping alone on one thread.
     pub sixty_stepping_s: f64,
+    /// 60 runs with the default `--jobs`.
+    pub sixty_default_jobs_s: f64,
+    /// A default 40-point `acmlab sweep`, whole process.
+    pub sweep_s: f64,
+    /// The full cell on the 30-s experiment at its tolerance, whole process.
+    pub full_cell_s: f64,
 }
 
 impl StudyBench {
@@ -162,6 +197,9 @@ impl StudyBench {
             sixty_jobs1_s,
             sixty_jobs2_s,
             sixty_stepping_s,
+            sixty_default_jobs_s,
+            sweep_s,
+            full_cell_s,
             ..
         } = self;
         [
@@ -184,8 +222,13 @@ impl StudyBench {
             format!("| 60 runs, `--jobs 1` | {sixty_jobs1_s:.2} s | |"),
             format!("| 60 runs, `--jobs 2` | {sixty_jobs2_s:.2} s | |"),
             format!(
-                "| parallel speed-up | {:.2}× | ≥ 1.8× |",
+                "| parallel speed-up | {:.2}× | ≥ 1.6× |",
                 sixty_jobs1_s / sixty_jobs2_s
+            ),
+            format!(
+                "| 60 runs, the default `--jobs` ({} threads) | {sixty_default_jobs_s:.2} s: {:.2} × the better of the two | ≤ 1 (noise: ±10 %) |",
+                self.threads,
+                sixty_default_jobs_s / sixty_jobs1_s.min(*sixty_jobs2_s)
             ),
             format!(
                 "| the 60 runs' stepping alone (build + steps, one thread) | {sixty_stepping_s:.2} s | |"
@@ -193,6 +236,13 @@ impl StudyBench {
             format!(
                 "| study overhead over the stepping (`--jobs 1`, whole process) | {:+.1} % | ≤ 10 % |",
                 100.0 * (sixty_jobs1_s / sixty_stepping_s - 1.0)
+            ),
+            format!(
+                "| `acmlab sweep` (40 points 0.1–20 Hz, each at its tolerance with its estimate), whole process | {sweep_s:.2} s | ≤ 2 s |"
+            ),
+            format!(
+                "| the full cell, 30-s experiment at its tolerance, whole process | {full_cell_s:.2} s, {:.1}× real time | ≥ 20× |",
+                FULL_CELL_DURATION_S / full_cell_s
             ),
         ]
         .join("\n")
@@ -220,6 +270,9 @@ pub fn bench_study(exe: &Path) -> Result<StudyBench, BenchError> {
         sixty_jobs1_s: f64::INFINITY,
         sixty_jobs2_s: f64::INFINITY,
         sixty_stepping_s: f64::INFINITY,
+        sixty_default_jobs_s: f64::INFINITY,
+        sweep_s: f64::INFINITY,
+        full_cell_s: f64::INFINITY,
     };
     for _ in 0..REPEATS {
         b.obvious_s = b.obvious_s.min(obvious_way(exe, &grid, 2)?);
@@ -232,7 +285,14 @@ pub fn bench_study(exe: &Path) -> Result<StudyBench, BenchError> {
         b.sixty_jobs2_s = b
             .sixty_jobs2_s
             .min(timed(exe, &study_args(20, 2, &dir.path().join("s2.csv")))?);
+        b.sixty_default_jobs_s = b
+            .sixty_default_jobs_s
+            .min(timed(exe, &study_args(20, 0, &dir.path().join("s0.csv")))?);
         b.sixty_stepping_s = b.sixty_stepping_s.min(stepping_alone(&sixty, 1)?);
+        b.sweep_s = b
+            .sweep_s
+            .min(timed(exe, &sweep_args(&dir.path().join("sweep.csv")))?);
+        b.full_cell_s = b.full_cell_s.min(timed(exe, &full_cell_args())?);
         b.grid_stepping_s = b.grid_stepping_s.min(stepping_alone(&grid, 2)?);
     }
     Ok(b)

@@ -21,7 +21,7 @@ pub struct BenchArgs {
     /// Instead: frames per second of the frame-sequence path (1280×720, MSAA 4, HUD).
     #[arg(long)]
     render: bool,
-    /// Instead: the study's targets (study vs one simulate per point, --jobs 2 vs 1, overhead).
+    /// Instead: the batch targets (study vs one simulate per point, --jobs 2 vs 1 and the default, overhead; a 40-point sweep; the full cell at its tolerance).
     #[arg(long)]
     study: bool,
     /// Instead: the family of mechanisms (the paper's five cases and --members seeded random

@@ -162,10 +162,11 @@ impl<'a> RunRequest<'a> {
 
     /// Chooses the step for an error target: RMS of the flap angle's estimated error at most
     /// `deg`, its largest at most 3 × `deg`, the result extrapolated where that is sound
-    /// ([`RunRequest::extrapolate`]). The first run takes the options' step (the largest
-    /// extrapolated one for a tolerance under 0.03°); while its
-    /// estimate misses, the run is repeated at a finer step on the output grid (up to four
-    /// runs; [`super::RunOutput::tolerance`] says what was tried and whether it was met).
+    /// ([`RunRequest::extrapolate`]). The first run takes the step the cost model of
+    /// [`super::step_choice`] expects to meet it at the least cost (never above the options'
+    /// step); while its estimate misses, the run is repeated at a finer step on the output grid
+    /// (up to four runs; [`super::RunOutput::tolerance`] says what was tried and whether it was
+    /// met).
     /// Callbacks see every attempt from its first step. Implies [`RunRequest::estimate_error`].
     pub fn tolerance(mut self, deg: f64) -> Self {
         self.tolerance_deg = Some(deg);
