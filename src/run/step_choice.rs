@@ -7,7 +7,8 @@
 //! [`PRIOR_TOLERANCE_DEG`]; so the step that meets a tolerance τ is that step ×
 //! (τ / [`PRIOR_TOLERANCE_DEG`])^(1/[`PRIOR_ORDER`]), put on the output grid, never above the
 //! default step, extrapolated where that step is within the extrapolation's range (the same cost
-//! as the plain run, its error of second order). An attempt whose estimate misses
+//! as the plain run, its error of second order). A voltage step, which excites the cells'
+//! internal modes, is taken to be [`STEP_PRIOR_TOLERANCE_DEG`] off at 4 ms, first order. An attempt whose estimate misses
 //! [`ACCEPT_SHARE`] of the tolerance is followed by a finer one, aimed from the estimate with
 //! the order the run measured ([`next_step`]); every attempt's time counts in the run's.
 
@@ -15,7 +16,7 @@ use super::error_estimate::{
     ACCEPT_SHARE, EFFECTIVE_ORDER, ErrorEstimate, MAX_OVER_RMS, MIN_STEP_S, TOLERANCE_MARGIN,
 };
 use super::extrapolate;
-use crate::model::{CellFidelity, Preset};
+use crate::model::{CellFidelity, Preset, Waveform};
 use crate::sim::SimOptions;
 use crate::sim::options::accurate_step_s;
 
@@ -41,6 +42,18 @@ pub const PRIOR_TOLERANCE_DEG: f64 = 0.03;
 /// and 1.8, with the Coriolis forces explicit); the larger one, for the larger steps a tolerance
 /// picks from the cost model.
 pub const PRIOR_ORDER: f64 = 1.8;
+/// The RMS error the cost model takes a plain condensed run under a voltage step to have at 4 ms,
+/// °, falling at first order ([`STEP_PRIOR_ORDER`]): a step excites the cells' internal modes
+/// (80–97 Hz), which 2–4 ms do not resolve; over the accuracy family at the default steps the step
+/// inputs were 0.03–0.05° off at 4 ms, first order, and on all 32 condensed step members of seeds
+/// 1–4 (`acmlab bench --accuracy`) a first attempt at 2 ms missed 0.01° and the tolerance went
+/// on to 1 ms, extrapolated — where the model now starts them.
+pub const STEP_PRIOR_TOLERANCE_DEG: f64 = 0.05;
+/// The order of a plain run's error under a voltage step (first: see
+/// [`STEP_PRIOR_TOLERANCE_DEG`]).
+pub const STEP_PRIOR_ORDER: f64 = 1.0;
+/// The step [`STEP_PRIOR_TOLERANCE_DEG`] is measured at, s.
+const STEP_PRIOR_STEP_S: f64 = 4e-3;
 
 /// The step of a tolerance's first attempt, s: the cost model's (the module's header) for a
 /// condensed run without hysteresis; else the largest extrapolated step for a tolerance under
@@ -48,14 +61,13 @@ pub const PRIOR_ORDER: f64 = 1.8;
 pub fn first_step(preset: &Preset, options: &SimOptions, tolerance_deg: f64) -> f64 {
     let interval_s = preset.simulation.output_interval_s;
     let largest = extrapolate::largest_step_s(preset, options.fidelity);
-    let extrapolated_at = |step_s: f64| SimOptions {
-        time_step_s: extrapolate::extrapolation_step(step_s, interval_s, largest),
-        ..*options
-    };
     let default_s = options.time_step_s;
     let modelled = options.fidelity == CellFidelity::Condensed && !preset.hysteresis.is_active();
     let Some(accurate_s) = accurate_step_s(preset).filter(|_| modelled) else {
-        let extrapolated = extrapolated_at(default_s);
+        let extrapolated = SimOptions {
+            time_step_s: extrapolate::extrapolation_step(default_s, interval_s, largest),
+            ..*options
+        };
         return if tolerance_deg < PLAIN_FIRST_FROM_DEG
             && extrapolate::applies(preset, &extrapolated)
         {
@@ -64,7 +76,16 @@ pub fn first_step(preset: &Preset, options: &SimOptions, tolerance_deg: f64) -> 
             default_s
         };
     };
-    let aimed = accurate_s * (tolerance_deg / PRIOR_TOLERANCE_DEG).powf(1.0 / PRIOR_ORDER);
+    let (reference_s, prior_deg, order) = if preset.excitation.waveform == Waveform::Step {
+        (
+            STEP_PRIOR_STEP_S,
+            STEP_PRIOR_TOLERANCE_DEG,
+            STEP_PRIOR_ORDER,
+        )
+    } else {
+        (accurate_s, PRIOR_TOLERANCE_DEG, PRIOR_ORDER)
+    };
+    let aimed = reference_s * (tolerance_deg / prior_deg).powf(1.0 / order);
     if aimed >= default_s {
         return default_s;
     }
@@ -72,11 +93,28 @@ pub fn first_step(preset: &Preset, options: &SimOptions, tolerance_deg: f64) -> 
     if step > default_s {
         step = on_output_grid(default_s, interval_s);
     }
-    let extrapolated = extrapolated_at(step);
+    let extrapolated = SimOptions {
+        time_step_s: nearest_extrapolation_step(aimed, interval_s, largest),
+        ..*options
+    };
     if step <= largest * (1.0 + 1e-9) && extrapolate::applies(preset, &extrapolated) {
         extrapolated.time_step_s
     } else {
         step
+    }
+}
+
+/// The step an extrapolation may take ([`extrapolate::extrapolation_step`]'s grid: the output
+/// interval divided by an even number) nearest to `step_s` in ratio terms, at most `largest_s`.
+fn nearest_extrapolation_step(step_s: f64, interval_s: f64, largest_s: f64) -> f64 {
+    if !(interval_s.is_finite() && interval_s > 0.0) || step_s >= interval_s {
+        return extrapolate::extrapolation_step(step_s, interval_s, largest_s);
+    }
+    let nearest = interval_s / (2.0 * (interval_s / (2.0 * step_s)).round().max(1.0));
+    if nearest > largest_s * (1.0 + 1e-9) {
+        extrapolate::extrapolation_step(largest_s, interval_s, largest_s)
+    } else {
+        nearest
     }
 }
 
@@ -217,6 +255,23 @@ mod tests {
     }
 
     #[test]
+    fn a_voltage_step_starts_where_its_first_order_error_meets_the_tolerance() {
+        let (mut p, _) = default_experiment();
+        p.excitation.waveform = Waveform::Step;
+        let o = SimOptions::from_preset(&p);
+        let first = |tol| SimOptions {
+            time_step_s: first_step(&p, &o, tol),
+            ..o
+        };
+        // 0.01°: 4 ms × 0.2 = 0.8 ms, on the grid 1 ms, extrapolated.
+        assert!((first(0.01).time_step_s - 1e-3).abs() < 1e-12);
+        assert!(extrapolate::applies(&p, &first(0.01)));
+        // 0.03°: 2.4 ms → 2 ms, plain.
+        assert!((first(0.03).time_step_s - 2e-3).abs() < 1e-12);
+        assert!(!extrapolate::applies(&p, &first(0.03)));
+    }
+
+    #[test]
     fn without_the_cost_model_a_tight_tolerance_starts_extrapolated() {
         let (mut p, _) = default_experiment();
         p.simulation.cells = CellFidelity::Full;
@@ -264,5 +319,8 @@ mod tests {
         assert_eq!(nearest_on_output_grid(2.23e-3, 2e-3), 2e-3);
         assert!((nearest_on_output_grid(1.2e-3, 2e-3) - 1e-3).abs() < 1e-15);
         assert!((nearest_on_output_grid(0.6e-3, 2e-3) - 2e-3 / 3.0).abs() < 1e-15);
+        assert!((nearest_extrapolation_step(0.8e-3, 2e-3, 1e-3) - 1e-3).abs() < 1e-15);
+        assert!((nearest_extrapolation_step(0.6e-3, 2e-3, 1e-3) - 0.5e-3).abs() < 1e-15);
+        assert!((nearest_extrapolation_step(0.9e-3, 2e-3, 0.5e-3) - 0.5e-3).abs() < 1e-15);
     }
 }
