@@ -71,8 +71,9 @@ pub struct NumericsArgs {
     #[arg(long, value_name = "GAMMA", allow_negative_numbers = true)]
     pub gamma: Option<f64>,
     /// The step is chosen for this RMS error of the flap angle, ° (default 0.01; the largest
-    /// error then stays under 3 ×): a run at the default step, finer ones until its error
-    /// estimate meets it. `--dt` fixes the step instead.
+    /// error then stays under 3 ×): a first run at the step expected to meet it at the least
+    /// cost (on the 0.5-Hz experiment 0.03 → 7 ms, 0.01 → 4 ms, 0.003 → 2 ms), finer ones until
+    /// its error estimate meets it. `--dt` fixes the step instead.
     #[arg(
         long,
         value_name = "DEG",
