@@ -41,7 +41,9 @@ def test_the_run_says_its_regime_and_error(cli):
     printed = next(l for l in done.stdout.splitlines() if l.startswith("regime: "))
     assert printed == "regime: " + run.regime
     assert run.summary["error_estimate_rms_deg"] > 0
-    assert run.summary["extrapolated"]
+    # The cost model's first step on this 2-Hz run is 2 ms, plain, with its own measured rate.
+    assert not run.summary["extrapolated"]
+    assert run.summary["time_step_s"] == 0.002
     assert 2.0 <= run.summary["error_estimate_rate_per_halving"] <= 4.0
     assert "per halving" in run._repr_html_()
     assert run.summary["tolerance_deg"] == 0.01

@@ -144,7 +144,8 @@ impl<'a> RunRequest<'a> {
     }
 
     /// Estimates the flap angle's error from a companion run at twice the step (half, where
-    /// twice is not allowed) on another thread ([`super::error_estimate`]).
+    /// twice is not allowed) on another thread if the run's core budget has one free, else after
+    /// the run on its own ([`super::error_estimate`], [`super::cores`]).
     pub fn estimate_error(mut self) -> Self {
         self.error_estimate = true;
         self
