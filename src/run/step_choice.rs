@@ -170,7 +170,7 @@ pub fn next_step(
     tolerance_deg: f64,
     interval_s: f64,
 ) -> Option<f64> {
-    if accepted(e, tolerance_deg) || step_s <= MIN_STEP_S {
+    if accepted(e, tolerance_deg) || step_s <= MIN_STEP_S || at_floor_within(e, tolerance_deg) {
         return None;
     }
     let shortfall = (tolerance_deg / e.rms_deg.max(1e-300))
@@ -186,6 +186,16 @@ pub fn next_step(
         .powf(1.0 / order)
         .clamp(1.0 / 16.0, 0.9);
     Some(on_output_grid(step_s * factor, interval_s).max(MIN_STEP_S))
+}
+
+/// Whether an extrapolated estimate stands at its floor
+/// ([`extrapolate::ESTIMATE_FLOOR_DEG`]) and meets the tolerance itself: a finer run would
+/// state the same floor (the extrapolation converges to about it and no further), so refining
+/// would only cost — a tolerance of 0.001° once took four runs down to 0.2 ms for it.
+fn at_floor_within(e: &ErrorEstimate, tolerance_deg: f64) -> bool {
+    e.extrapolated
+        && e.rms_deg <= extrapolate::ESTIMATE_FLOOR_DEG * (1.0 + 1e-9)
+        && meets(e, tolerance_deg)
 }
 
 /// The largest step not above `step_s` that keeps the output grid: a whole fraction of the
@@ -293,6 +303,22 @@ mod tests {
             next_attempt(&p, &o, 4e-3, &estimate(0.005, None), 0.01),
             None
         );
+    }
+
+    #[test]
+    fn an_extrapolated_estimate_at_its_floor_is_not_refined_for_nothing() {
+        let (p, o) = default_experiment();
+        let floor = ErrorEstimate {
+            rms_deg: extrapolate::ESTIMATE_FLOOR_DEG,
+            max_deg: 3.0 * extrapolate::ESTIMATE_FLOOR_DEG,
+            extrapolated: true,
+            ..estimate(0.001, Some(4.0))
+        };
+        assert_eq!(next_attempt(&p, &o, 1e-3, &floor, 0.001), None);
+        // Above the tolerance it is refined (the floor does not meet 0.0008°).
+        assert!(next_attempt(&p, &o, 1e-3, &floor, 0.0008).is_some());
+        // A plain estimate of the same size is refined.
+        assert!(next_attempt(&p, &o, 4e-3, &estimate(0.001, Some(3.5)), 0.001).is_some());
     }
 
     #[test]
