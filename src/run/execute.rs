@@ -136,8 +136,8 @@ enum Estimate {
     ExtrapolatedWhereSound,
 }
 
-/// The run, with its error estimate's companion on another thread while it steps (`None`:
-/// no estimate).
+/// The run, with its error estimate's companion on another thread while it steps if the run's
+/// core budget has one free, else after it on this thread (`None`: no estimate).
 fn estimated_run(
     plan: StepPlan<'_>,
     estimate_kind: Option<Estimate>,
@@ -247,7 +247,8 @@ fn beside_or_after<'scope, T: Send + 'scope>(
 
 /// The run at h extrapolated with its companion at 2·h (its whole table), the third run at
 /// 4·h and the fourth at h/2 over the run's first [`super::halving_rate::ORDER_WINDOW_SHARE`] (the
-/// flap angle only), stepped one after the other on another thread while the run steps; the
+/// flap angle only), stepped one after the other on another thread while the run steps (after
+/// it on this thread where the core budget has none free); the
 /// table the extrapolation, the estimate that of [`extrapolate::estimate`].
 fn extrapolated_run(
     plan: StepPlan<'_>,
