@@ -175,7 +175,7 @@ fn estimated_run(
         Ok::<_, RunError>((companion, ratio, window))
     });
     std::thread::scope(|scope| {
-        let companions = beside_or_after(scope, cores, companions);
+        let companions = companions.map(|work| beside_or_after(scope, cores, work));
         let mut flap_deg = Vec::new();
         let mut out = step_through(
             plan,
@@ -233,16 +233,15 @@ impl<T> Companions<'_, T> {
 fn beside_or_after<'scope, T: Send + 'scope>(
     scope: &'scope std::thread::Scope<'scope, '_>,
     cores: &std::sync::Arc<super::cores::CoreBudget>,
-    work: Option<impl FnOnce() -> Result<T, RunError> + Send + 'scope>,
-) -> Option<Companions<'scope, T>> {
-    let work = work?;
-    Some(match cores.try_extra() {
+    work: impl FnOnce() -> Result<T, RunError> + Send + 'scope,
+) -> Companions<'scope, T> {
+    match cores.try_extra() {
         Some(claim) => Companions::Beside(scope.spawn(move || {
             let _claim = claim;
             work()
         })),
         None => Companions::After(Box::new(work)),
-    })
+    }
 }
 
 /// The run at h extrapolated with its companion at 2·h (its whole table), the third run at
@@ -269,12 +268,12 @@ fn extrapolated_run(
         ..coarser(half_step_s / h)
     };
     let cores = plan.cores;
-    let companions = Some(move || {
+    let companions = move || {
         let (twice, table) = flap_run(twice_plan)?;
         let (four, _) = flap_run(four_plan)?;
         let (half, _) = flap_run(half_plan)?;
         Ok::<_, RunError>((table, twice, four, half))
-    });
+    };
     std::thread::scope(|scope| {
         let companions = beside_or_after(scope, cores, companions);
         let mut flap_deg = Vec::new();
@@ -288,9 +287,6 @@ fn extrapolated_run(
             },
             progress,
         )?;
-        let Some(companions) = companions else {
-            return Ok(out);
-        };
         let (table, twice, four, half) = companions.finish()?;
         if let Some(extrapolated) = extrapolate::extrapolate_table(&out.table, &table) {
             out.table = extrapolated;
