@@ -67,6 +67,8 @@ no-flap-mode = keine Eigenfrequenz der Klappe: { $reason }
 ## Mechanismus
 counterweight = Gegengewicht
 position-on-shaft = Lage auf der Welle
+temperature = Temperatur
+temperature-hover = Temperatur der Aktoren: der MFC dehnt sich stärker als der CFK (die Ruhelage der Klappe wandert, ohne Spannung), Moduln, d33 und Dämpfung folgen ihren linearen Gesetzen ([thermal] im Preset)
 advanced = Erweitert: alle Parameter
 table2-title = Abgeleitet, erste aktive Zelle (Tabelle 2 der Veröffentlichung)
 table2-torsion-rigidity = Torsionssteifigkeit (je eine von 2)
@@ -373,6 +375,15 @@ param-environment-gravity-m-s2 = Erdbeschleunigung
 param-group-actuator-layers = Aktorschichten
 param-group-geometry = Geometrie
 param-group-flap = Klappe
+param-group-thermal = Temperatur
+param-thermal-reference-temperature-c = Referenztemperatur
+param-thermal-passive-expansion-per-k = Wärmedehnung CFK α_p
+param-thermal-active-expansion-per-k = Wärmedehnung MFC α_a
+param-thermal-passive-modulus-per-k = E_p je Kelvin
+param-thermal-active-modulus-per-k = E_a je Kelvin
+param-thermal-d33-per-k = d33 je Kelvin
+param-thermal-passive-damping-grade-per-k = D_p je Kelvin
+param-thermal-active-damping-grade-per-k = D_a je Kelvin
 
 ## Anpassung
 fit-title = Anpassen … das Modell an die Messung
@@ -464,6 +475,7 @@ problem-flap-mode-incomplete = braucht sowohl analytic.natural_frequency_hz als 
 problem-chirp-end-missing = ein Chirp braucht eine Endfrequenz > 0 Hz
 problem-too-coarse = zu grob für { $frequency } Hz: mindestens { $steps } Schritte je Periode, also ≤ { $step } ms
 problem-active-run = die MFC-Zone neu zu teilen braucht genau einen zusammenhängenden Block aktiver Elemente in actuator.element_active
+problem-thermal-factor = macht seine Größe { $difference } K von der Referenz entfernt nicht-positiv (nötig: 1 + c·ΔT > 0)
 problem-value-entries = { $count } Einträge
 problem-value-no-active = kein aktives Element
 problem-value-missing = (fehlt)

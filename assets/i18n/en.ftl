@@ -66,6 +66,8 @@ no-flap-mode = no flap mode: { $reason }
 ## Mechanism
 counterweight = counterweight
 position-on-shaft = position on shaft
+temperature = temperature
+temperature-hover = Temperature of the actuators: the MFC expands more than the CFC (the flap's rest moves, with no voltage), the moduli, d33 and damping follow their linear laws ([thermal] in the preset)
 advanced = Advanced: every parameter
 table2-title = Derived, first active cell (the paper's Table 2)
 table2-torsion-rigidity = torsion rigidity (each of 2)
@@ -372,6 +374,15 @@ param-environment-gravity-m-s2 = gravity
 param-group-actuator-layers = Actuator layers
 param-group-geometry = Geometry
 param-group-flap = Flap
+param-group-thermal = Thermal
+param-thermal-reference-temperature-c = reference temperature
+param-thermal-passive-expansion-per-k = CFC expansion α_p
+param-thermal-active-expansion-per-k = MFC expansion α_a
+param-thermal-passive-modulus-per-k = E_p per kelvin
+param-thermal-active-modulus-per-k = E_a per kelvin
+param-thermal-d33-per-k = d33 per kelvin
+param-thermal-passive-damping-grade-per-k = D_p per kelvin
+param-thermal-active-damping-grade-per-k = D_a per kelvin
 
 ## Fit
 fit-title = Fit… the model to the measurement
@@ -463,6 +474,7 @@ problem-flap-mode-incomplete = needs both analytic.natural_frequency_hz and anal
 problem-chirp-end-missing = a chirp needs an end frequency > 0 Hz
 problem-too-coarse = too coarse for { $frequency } Hz: needs ≥ { $steps } steps per period, i.e. ≤ { $step } ms
 problem-active-run = re-dividing the MFC region needs exactly one contiguous run of active elements in actuator.element_active
+problem-thermal-factor = turns its property non-positive { $difference } K from the reference (needs 1 + c·ΔT > 0)
 problem-value-entries = { $count } entries
 problem-value-no-active = no active element
 problem-value-missing = (missing)

@@ -293,7 +293,9 @@ def study(
     ``sample`` (``"lhs:N"``, ``"sobol:N"``) or Morris screening (``method="morris:R"``), on
     the library's pool (``jobs`` threads). Returns the CLI's table: one row per point, the
     same columns and values. With ``out`` the same files as the CLI are written (CSV, or
-    Parquet for ``.parquet``; resumable with ``resume=True`` after an interruption)."""
+    Parquet for ``.parquet``; resumable with ``resume=True`` after an interruption). ``plot``
+    draws the CLI's chart (PNG); ``chart_output`` names the results it shows, comma-separated
+    (``"rest_deg,flap_mode_start_hz"``: a panel each for one varied key)."""
     texts = [_levels(k, v) for k, v in vary.items()]
     table = _acmlab.study(
         texts,

@@ -99,7 +99,7 @@ pub fn study<'py>(
     if let Some(p) = &plot {
         acmlab::io::AtomicFile::check_writable(p).map_err(|e| error(Kind::Output, e))?;
     }
-    let chart_output = chart_output.unwrap_or_else(|| "mean_opening_deg".into());
+    let chart_output = chart_output.unwrap_or_default();
     let result = detached::run(py, progress, |watch| {
         study_base.cancel = Some(watch.cancel.clone());
         let run = StudyRun {

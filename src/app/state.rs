@@ -327,6 +327,9 @@ pub fn problem_text(p: &model::Problem) -> String {
             ],
         ),
         model::Rule::ActiveRunNotContiguous => tr("problem-active-run"),
+        model::Rule::ThermalFactor(_, dt) => {
+            tr_args("problem-thermal-factor", &[("difference", shortest(*dt))])
+        }
     };
     let value = match &p.rule {
         model::Rule::OnePerElement(given, _) => {

@@ -1,7 +1,8 @@
 //! Quantities derived from a preset: the spring-damper values of Eq. 2–3 and 5–6, the
 //! exciter stroke of Eq. 12 and the element sequence of one actuator. Computed, never stored.
 
-use super::params::{Preset, Waveform};
+use super::params::{ActuatorParams, Preset, Waveform};
+use super::thermal;
 
 /// Converts N·m/rad to the paper's N·mm/° (Table 2).
 pub const NM_PER_RAD_TO_NMM_PER_DEG: f64 = 1000.0 * std::f64::consts::PI / 180.0;
@@ -71,13 +72,18 @@ pub struct Derived {
     pub layer_offset_m: f64,
     /// Exciter stroke A_a of the first active cell at the preset's voltage amplitude (Eq. 12), m.
     pub stroke_m: f64,
+    /// The MFC's thermal strain relative to the CFC as a stroke-equivalent voltage, V: added to
+    /// every voltage the MFCs see (0 at the reference temperature; [`thermal::thermal_offset_v`]).
+    pub thermal_offset_v: f64,
 }
 
 impl Derived {
-    /// Derives the element sequence and spring-dampers. The preset should be validated first
-    /// (non-finite or non-positive inputs give non-finite outputs, never a panic).
+    /// Derives the element sequence and spring-dampers from the materials at the preset's
+    /// temperature. The preset should be validated first (non-finite or non-positive inputs
+    /// give non-finite outputs, never a panic).
     pub fn new(preset: &Preset) -> Self {
-        let a = &preset.actuator;
+        let warm = thermal::actuator_at_temperature(preset);
+        let a: &ActuatorParams = &warm;
         let layer_offset_m = 0.5 * (a.passive_thickness_m + a.active_thickness_m);
         let section = |b: f64, h: f64| b * h * h * h / 6.0;
         let passive_section = section(a.passive_width_m, a.passive_thickness_m);
@@ -109,7 +115,7 @@ impl Derived {
             },
             mass_per_length_kg_per_m: passive_mu + if active { active_mu } else { 0.0 },
         };
-        let lengths = element_sequence(preset);
+        let lengths = sequence_of(a, preset.simulation.active_cells);
         let elements: Vec<Element> = lengths.iter().map(|&(l, act)| make(l, act)).collect();
         let stroke_m = elements.iter().find(|e| e.active).map_or(0.0, |e| {
             e.stroke_per_volt_m_per_v * preset.excitation.voltage_amplitude_v
@@ -118,6 +124,7 @@ impl Derived {
             elements,
             layer_offset_m,
             stroke_m,
+            thermal_offset_v: thermal::thermal_offset_v(preset),
         }
     }
 
@@ -151,16 +158,23 @@ impl Derived {
 
 /// The element lengths and activity of one actuator, with the MFC region re-divided into
 /// `simulation.active_cells` equal cells when that is set (refinement studies). Validation
-/// guarantees the active elements are contiguous when a refinement is asked for.
+/// guarantees the active elements are contiguous when a refinement is asked for. Lengths at the
+/// preset's temperature.
 pub fn element_sequence(preset: &Preset) -> Vec<(f64, bool)> {
-    let a = &preset.actuator;
+    sequence_of(
+        &thermal::actuator_at_temperature(preset),
+        preset.simulation.active_cells,
+    )
+}
+
+fn sequence_of(a: &ActuatorParams, active_cells: Option<i64>) -> Vec<(f64, bool)> {
     let given: Vec<(f64, bool)> = a
         .element_lengths_m
         .iter()
         .zip(a.element_active.iter())
         .map(|(&l, &act)| (l, act))
         .collect();
-    let Some(n) = preset.simulation.active_cells else {
+    let Some(n) = active_cells else {
         return given;
     };
     let n_given = given.iter().filter(|e| e.1).count() as i64;

@@ -2,7 +2,7 @@
 //! changed with the whole preset validated again — what a notebook's `preset[key]` does.
 
 use super::load::{ModelError, from_text_with, known_tables};
-use super::params::{HysteresisTable, Preset};
+use super::params::{HysteresisTable, Preset, ThermalTable};
 
 /// Where changed presets say they come from in messages.
 const ORIGIN: &str = "<preset>";
@@ -11,14 +11,19 @@ const ORIGIN: &str = "<preset>";
 pub type KeyChange = (String, Option<toml::Value>);
 
 impl Preset {
-    /// The preset as a TOML table in the file schema, with the optional `[hysteresis]` table
-    /// filled in with its defaults when the preset leaves it out.
+    /// The preset as a TOML table in the file schema, with the optional `[hysteresis]` and
+    /// `[thermal]` tables filled in with their defaults when the preset leaves them out.
     fn full_table(&self) -> toml::Table {
         let mut table: toml::Table = self.to_toml_string().parse().unwrap_or_default();
         if !table.contains_key("hysteresis")
             && let Ok(h) = toml::Table::try_from(HysteresisTable::default())
         {
             table.insert("hysteresis".into(), toml::Value::Table(h));
+        }
+        if !table.contains_key("thermal")
+            && let Ok(t) = toml::Table::try_from(ThermalTable::default())
+        {
+            table.insert("thermal".into(), toml::Value::Table(t));
         }
         table
     }

@@ -319,7 +319,7 @@ pub(super) fn known_tables() -> &'static [String] {
     TABLES.get_or_init(|| {
         let schema = toml::Table::try_from(Preset::demonstrator()).unwrap_or_default();
         let mut tables: Vec<String> = schema.keys().cloned().collect();
-        for optional in ["analytic", "simulation", "hysteresis"] {
+        for optional in ["analytic", "simulation", "hysteresis", "thermal"] {
             if !tables.iter().any(|t| t == optional) {
                 tables.push(optional.to_string());
             }

@@ -8,6 +8,7 @@ pub mod load;
 pub mod named_enum;
 pub mod params;
 pub mod scene;
+pub mod thermal;
 pub mod validate;
 
 pub use derived::{Derived, Element, Table2};

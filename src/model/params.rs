@@ -5,6 +5,8 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use super::thermal::ThermalTable;
+
 /// A complete parameter set of the mechanism: one preset file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Preset {
@@ -27,6 +29,9 @@ pub struct Preset {
     /// The MFC's hysteresis and creep, and their compensation (optional; default none).
     #[serde(default, skip_serializing_if = "HysteresisTable::is_none_default")]
     pub hysteresis: HysteresisTable,
+    /// The temperature and the layers' thermal coefficients (optional; default: the reference).
+    #[serde(default, skip_serializing_if = "ThermalTable::is_default")]
+    pub thermal: ThermalTable,
 }
 
 crate::named_enum! {

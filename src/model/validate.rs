@@ -68,6 +68,9 @@ pub enum Rule {
     TooCoarse(f64, f64, f64),
     /// Re-dividing the MFC region needs one contiguous run of active elements.
     ActiveRunNotContiguous,
+    /// A linear temperature law that turns a property non-positive at the preset's temperature:
+    /// (the property, the temperature difference K).
+    ThermalFactor(String, f64),
 }
 
 impl std::fmt::Display for Problem {
@@ -190,6 +193,7 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
     );
     check_simulation(p, &mut c);
     check_hysteresis(p, &mut c);
+    check_thermal(p, &mut c);
     if c.problems.is_empty() {
         Ok(())
     } else {
@@ -538,5 +542,57 @@ fn check_hysteresis(p: &Preset, c: &mut Checker) {
             "must be within 1 … 8",
             Rule::CountWithin(1, 8),
         );
+    }
+}
+
+/// Absolute zero, °C: the lowest a temperature can be.
+const ABSOLUTE_ZERO_C: f64 = -273.15;
+/// Highest temperature accepted, °C (beyond it the MFC's epoxy and the linear laws are gone).
+const MAX_TEMPERATURE_C: f64 = 200.0;
+
+fn check_thermal(p: &Preset, c: &mut Checker) {
+    let t = &p.thermal;
+    for (field, v) in [
+        ("thermal.temperature_c", t.temperature_c),
+        ("thermal.reference_temperature_c", t.reference_temperature_c),
+    ] {
+        if v <= ABSOLUTE_ZERO_C {
+            c.push_rule(
+                field,
+                v,
+                format!(
+                    "must be above absolute zero, within {ABSOLUTE_ZERO_C} … {MAX_TEMPERATURE_C} °C"
+                ),
+                Rule::Within(ABSOLUTE_ZERO_C, MAX_TEMPERATURE_C, "°C".into()),
+            );
+        } else {
+            c.within(field, v, ABSOLUTE_ZERO_C, MAX_TEMPERATURE_C, "°C");
+        }
+    }
+    for (field, v) in [
+        ("thermal.passive_expansion_per_k", t.passive_expansion_per_k),
+        ("thermal.active_expansion_per_k", t.active_expansion_per_k),
+    ] {
+        c.within(field, v, -5e-5, 1e-4, "1/K");
+    }
+    for (field, v) in t.relative_coefficients() {
+        c.within(field, v, -0.05, 0.05, "1/K");
+    }
+    let dt = t.temperature_difference_k();
+    if !dt.is_finite() {
+        return;
+    }
+    for (field, v) in t.relative_coefficients() {
+        let factor = 1.0 + v * dt;
+        if v.is_finite() && factor <= 0.0 {
+            c.push_rule(
+                field,
+                v,
+                format!(
+                    "turns its property non-positive {dt} K from the reference (needs 1 + c·ΔT > 0)"
+                ),
+                Rule::ThermalFactor(field.to_string(), dt),
+            );
+        }
     }
 }

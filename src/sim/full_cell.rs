@@ -51,7 +51,8 @@ pub fn build_chain(
     let n = chain.elements.len();
     let k0 = chain.curvature_per_m;
     let side = -chain.mfc_sense(); // the MFC's side along the chain's left normal
-    let a = &preset.actuator;
+    // The densities at the preset's temperature (they keep each element's mass as it stretches).
+    let a = &*crate::model::thermal::actuator_at_temperature(preset);
     let thickness_p = a.passive_thickness_m;
     let mut node = chain.clamp_m;
     // The body that holds node j (clamp, then interface links, last the final rocker's end),

@@ -173,6 +173,9 @@ pub struct Layout {
     pub flap_mass: PlanarMass,
     /// Gravity, m/s² (acting along −y).
     pub gravity_m_s2: f64,
+    /// The MFCs' thermal strain as a stroke-equivalent voltage, V, added to every held
+    /// voltage (0 at the reference temperature; [`Derived::thermal_offset_v`]).
+    pub thermal_offset_v: f64,
 }
 
 impl Layout {
@@ -192,7 +195,7 @@ impl Layout {
             clamp_m: DVec2::from(g.flap_clamp_m),
             clamp_angle_rad: g.flap_clamp_angle_rad(),
             curvature_per_m: g.flap_actuator_curvature_per_m,
-            elements: derived.elements,
+            elements: derived.elements.clone(),
         };
         let f = &preset.flap;
         let plate = PlanarMass::rod(f.mass_kg, DVec2::ZERO, DVec2::new(f.length_m, 0.0));
@@ -207,6 +210,7 @@ impl Layout {
             flap_chain,
             flap_mass,
             gravity_m_s2: preset.environment.gravity_m_s2,
+            thermal_offset_v: derived.thermal_offset_v,
         }
     }
 

@@ -22,6 +22,7 @@ pub mod relax;
 pub mod simulation;
 pub mod snapshot;
 pub mod statics;
+pub mod thermal;
 
 pub use analogue::{FlapAnalogue, OperatingPoint};
 pub use energy::Energies;

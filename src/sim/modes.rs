@@ -279,7 +279,8 @@ impl ModalAnalysis {
             snap.bends_rad[a] = bends[a].clone();
             for (k, el) in chains[a].elements.iter().enumerate() {
                 let dq = bends[a][k] - rest[k];
-                let x3 = el.stroke_per_volt_m_per_v * lin.held_voltage_v;
+                let x3 =
+                    el.stroke_per_volt_m_per_v * (lin.held_voltage_v + lin.layout.thermal_offset_v);
                 let x4 = if el.active {
                     chains[a].mfc_sense() * lin.layer_offset_m * dq
                 } else {

@@ -40,6 +40,8 @@ struct Hysteretic {
 #[derive(Clone, Debug)]
 pub struct PiezoDrive {
     excitation: Excitation,
+    /// The MFCs' thermal strain as a stroke-equivalent voltage, V (0 at the reference).
+    thermal_offset_v: f64,
     hysteretic: Option<Hysteretic>,
     voltage_range_v: (f64, f64),
     largest_clip_v: f64,
@@ -66,6 +68,7 @@ impl PiezoDrive {
         };
         Ok(Self {
             excitation,
+            thermal_offset_v: crate::model::thermal::thermal_offset_v(preset),
             hysteretic,
             voltage_range_v: (
                 preset.excitation.voltage_min_v,
@@ -79,6 +82,7 @@ impl PiezoDrive {
     pub fn linear(excitation: Excitation) -> Self {
         Self {
             excitation,
+            thermal_offset_v: 0.0,
             hysteretic: None,
             voltage_range_v: crate::model::MFC_VOLTAGE_RANGE_V,
             largest_clip_v: 0.0,
@@ -136,25 +140,37 @@ impl PiezoDrive {
         }
     }
 
-    /// Stroke-equivalent voltage Y at `t_s` (V; the free stroke is stroke_per_volt · Y).
+    /// Stroke-equivalent voltage Y at `t_s` (V; the free stroke is stroke_per_volt · Y),
+    /// the thermal strain included.
     pub fn effective_v(&self, t_s: f64) -> f64 {
-        match &self.hysteretic {
-            None => self.excitation.voltage_v(t_s),
-            Some(h) => {
-                let (u, rate) = self.command(t_s);
-                h.model.evaluate(&h.state, t_s, u, rate).0
-            }
-        }
+        self.effective_and_rate(t_s).0
     }
 
-    /// Stroke-equivalent voltage Y and its rate at `t_s`, V and V/s.
+    /// Stroke-equivalent voltage Y and its rate at `t_s`, V and V/s, the thermal strain
+    /// included (a constant: it has no rate).
     pub fn effective_and_rate(&self, t_s: f64) -> (f64, f64) {
-        match &self.hysteretic {
+        let (y, rate) = match &self.hysteretic {
             None => self.excitation.voltage_and_rate(t_s),
             Some(h) => {
                 let (u, rate) = self.command(t_s);
                 h.model.evaluate(&h.state, t_s, u, rate)
             }
+        };
+        (self.with_thermal(y), rate)
+    }
+
+    /// The stroke-equivalent voltage of a voltage `u` held on a drive without memory, V: `u`
+    /// plus the thermal strain's equivalent.
+    pub fn held_equivalent_v(&self, u: f64) -> f64 {
+        self.with_thermal(u)
+    }
+
+    fn with_thermal(&self, y: f64) -> f64 {
+        // Skipped at the reference so every run there is the paper's model bit for bit.
+        if self.thermal_offset_v == 0.0 {
+            y
+        } else {
+            y + self.thermal_offset_v
         }
     }
 

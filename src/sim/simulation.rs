@@ -131,7 +131,8 @@ impl Simulation {
         let e = self.energies();
         // The state rests at `rest_voltage_v`; a signal that starts elsewhere (a step) pulls
         // the layers at once: that jump is the exciters' work, not initial energy.
-        let jump_j = e.elastic_j - self.elastic_energy_j(self.rest_voltage_v);
+        let jump_j =
+            e.elastic_j - self.elastic_energy_j(self.drive.held_equivalent_v(self.rest_voltage_v));
         self.initial_mechanical_j = e.kinetic_j + e.elastic_j - jump_j + e.gravitational_j;
         self.ledger.exciter_work_j = jump_j;
         self.equilibrium_flap_angle_rad = self.flap_angle_rad();
@@ -142,11 +143,13 @@ impl Simulation {
     }
 
     /// Sets stiffness, rest and damping of every spring for the current options (the active
-    /// ones are refreshed every step).
+    /// ones are refreshed every step), the MFCs pulled by their thermal strain alone.
     fn configure_passive_springs(&mut self) -> Result<(), SimError> {
+        let held = self.drive.held_equivalent_v(0.0);
         for i in 0..self.mech.springs.len() {
             let s = self.mech.springs[i].clone();
-            self.apply_spring(&s, 0.0, 0.0)?;
+            let x3 = s.traction.map_or(0.0, |t| t.stroke_per_volt_m_per_v * held);
+            self.apply_spring(&s, x3, 0.0)?;
         }
         Ok(())
     }
@@ -182,11 +185,10 @@ impl Simulation {
         // The MFC's memory starts from the virgin state, raised to the held voltage.
         self.drive.reset();
         self.drive.commit(0.0);
+        let held = self.drive.held_equivalent_v(voltage_v);
         for i in 0..self.mech.springs.len() {
             let s = self.mech.springs[i].clone();
-            let x3 = s
-                .traction
-                .map_or(0.0, |t| t.stroke_per_volt_m_per_v * voltage_v);
+            let x3 = s.traction.map_or(0.0, |t| t.stroke_per_volt_m_per_v * held);
             self.apply_spring(&s, x3, 0.0)?;
         }
         self.relax_to_equilibrium()?;

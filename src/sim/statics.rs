@@ -57,8 +57,10 @@ fn perp(v: DVec2) -> DVec2 {
 }
 
 impl<'a> Statics<'a> {
-    /// The statics of `layout` with `voltage_v` held on both MFCs.
+    /// The statics of `layout` with `voltage_v` held on both MFCs (the layout's thermal
+    /// strain added as its stroke-equivalent voltage).
     pub fn new(layout: &'a Layout, layer_offset_m: f64, voltage_v: f64) -> Self {
+        let stroke_voltage_v = voltage_v + layout.thermal_offset_v;
         let stiffness = layout
             .frame_chain
             .elements
@@ -68,8 +70,8 @@ impl<'a> Statics<'a> {
         Self {
             layout,
             stiffness,
-            frame_rest: rest_angles(&layout.frame_chain, layer_offset_m, voltage_v),
-            flap_rest: rest_angles(&layout.flap_chain, layer_offset_m, voltage_v),
+            frame_rest: rest_angles(&layout.frame_chain, layer_offset_m, stroke_voltage_v),
+            flap_rest: rest_angles(&layout.flap_chain, layer_offset_m, stroke_voltage_v),
         }
     }
 

@@ -13,12 +13,13 @@ use crate::run::{AnalogueCache, AnalogueSource, RunRequest, default_duration_s};
 use crate::sim::SimOptions;
 
 /// The numeric results of a run, in their column order; each name carries its unit.
-pub const OUTPUTS: [&str; 16] = [
+pub const OUTPUTS: [&str; 17] = [
     "mean_opening_deg",
     "amplitude_deg",
     "phase_lag_deg",
     "peak_deg",
     "final_deg",
+    "rest_deg",
     "flap_mode_start_hz",
     "zeta_start",
     "flap_mode_operating_hz",
@@ -363,6 +364,7 @@ pub fn run_preset(
             s.phase_lag_deg.unwrap_or(f64::NAN),
             s.peak,
             s.final_value,
+            analogue.start.equilibrium_flap_deg,
             analogue.start.natural_frequency_hz,
             analogue.start.damping_ratio,
             analogue.natural_frequency_hz,

@@ -66,8 +66,19 @@ pub struct WholeStudy<'a> {
     pub design: Design,
 }
 
+/// What a heat map or the Morris chart shows when no result is named.
+pub const DEFAULT_CHART_OUTPUT: &str = "mean_opening_deg";
+/// The panels of a one-key study's chart when no result is named.
+pub const DEFAULT_PANELS: [&str; 3] = [
+    "mean_opening_deg",
+    "amplitude_deg",
+    "flap_mode_operating_hz",
+];
+
 impl WholeStudy<'_> {
-    /// Writes the Morris table (for a Morris design) and the chart (`plot`, of `chart_output`).
+    /// Writes the Morris table (for a Morris design) and the chart (`plot`): of the first result
+    /// in the comma list `chart_output` for a heat map or the Morris chart, a panel per listed
+    /// result (up to six) for one key; an empty list takes the defaults.
     pub fn finish(&self, plot: Option<&Path>, chart_output: &str) -> Result<Finished, WholeError> {
         let Self {
             out,
@@ -79,12 +90,26 @@ impl WholeStudy<'_> {
         } = *self;
         let mut finished = Finished::default();
         let is_morris = matches!(design, Design::Morris { .. });
-        if plot.is_some() && !header.iter().any(|h| h == chart_output) {
+        let chosen: Vec<&str> = chart_output
+            .split(',')
+            .map(str::trim)
+            .filter(|c| !c.is_empty())
+            .collect();
+        if plot.is_some()
+            && let Some(bad) = chosen.iter().find(|c| !header.iter().any(|h| h == *c))
+        {
             return Err(input(format!(
-                "--chart-output {chart_output}: allowed {}",
+                "--chart-output {bad}: allowed {}",
                 OUTPUTS.join(", ")
             )));
         }
+        // A heat map and the Morris chart show one result, a one-key study's panels up to six.
+        let chart_output = chosen.first().copied().unwrap_or(DEFAULT_CHART_OUTPUT);
+        let panel_outputs: Vec<&str> = if chosen.is_empty() {
+            DEFAULT_PANELS.to_vec()
+        } else {
+            chosen.iter().take(6).copied().collect()
+        };
         let outputs: Vec<Vec<f64>> = OUTPUTS
             .iter()
             .map(|o| column_values(header, rows, o).unwrap_or_default())
@@ -154,20 +179,16 @@ impl WholeStudy<'_> {
             1 => {
                 let x = key_values(0);
                 let log = matches!(factors[0].levels, super::Levels::Log { .. });
-                let panels: Vec<crate::view::study_chart::Panel> = [
-                    "mean_opening_deg",
-                    "amplitude_deg",
-                    "flap_mode_operating_hz",
-                ]
-                .iter()
-                .map(|name| {
-                    let o = OUTPUTS.iter().position(|n| n == name).unwrap_or(0);
-                    crate::view::study_chart::Panel {
-                        y_label: name.to_string(),
-                        points: x.iter().zip(&outputs[o]).map(|(a, b)| (*a, *b)).collect(),
-                    }
-                })
-                .collect();
+                let panels: Vec<crate::view::study_chart::Panel> = panel_outputs
+                    .iter()
+                    .map(|name| {
+                        let o = OUTPUTS.iter().position(|n| n == name).unwrap_or(0);
+                        crate::view::study_chart::Panel {
+                            y_label: name.to_string(),
+                            points: x.iter().zip(&outputs[o]).map(|(a, b)| (*a, *b)).collect(),
+                        }
+                    })
+                    .collect();
                 crate::view::study_chart::panels(
                     &format!("study over {}", factors[0].key),
                     &factors[0].key,

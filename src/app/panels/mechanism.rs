@@ -9,7 +9,10 @@ use super::widgets::{number_field, report};
 use crate::i18n::tr;
 use crate::model::Derived;
 
-/// Counterweight and, collapsed, every model parameter with the derived Table 2.
+/// The temperature slider's rail, °C: a cold hangar to a hot day in the sun.
+pub const TEMPERATURE_RAIL_C: std::ops::RangeInclusive<f64> = -40.0..=100.0;
+
+/// Counterweight, temperature and, collapsed, every model parameter with the derived Table 2.
 pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
     let mut m_g = s.preset.flap.counterweight_mass_kg * 1e3;
     if keyed_slider(
@@ -39,6 +42,22 @@ pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
     .changed()
     {
         let r = s.apply(|p| p.flap.counterweight_position_m = x_mm * 1e-3);
+        report(s, r);
+    }
+    let mut temperature_c = s.preset.thermal.temperature_c;
+    if keyed_slider(
+        ui,
+        &mut temperature_c,
+        TEMPERATURE_RAIL_C,
+        false,
+        tr("temperature"),
+        " °C",
+        |s| s.step_by(1.0),
+    )
+    .on_hover_text(tr("temperature-hover"))
+    .changed()
+    {
+        let r = s.apply(|p| p.thermal.temperature_c = temperature_c);
         report(s, r);
     }
     egui::CollapsingHeader::new(tr("advanced"))

@@ -75,6 +75,23 @@ pub fn advanced_params() -> Vec<(&'static str, Vec<Param>)> {
                 param!("gravity", "m/s²", environment.gravity_m_s2),
             ],
         ),
+        (
+            "Thermal",
+            vec![
+                param!(
+                    "reference temperature",
+                    "°C",
+                    thermal.reference_temperature_c
+                ),
+                param!("CFC expansion α_p", "1/K", thermal.passive_expansion_per_k),
+                param!("MFC expansion α_a", "1/K", thermal.active_expansion_per_k),
+                param!("E_p per kelvin", "1/K", thermal.passive_modulus_per_k),
+                param!("E_a per kelvin", "1/K", thermal.active_modulus_per_k),
+                param!("d33 per kelvin", "1/K", thermal.d33_per_k),
+                param!("D_p per kelvin", "1/K", thermal.passive_damping_grade_per_k),
+                param!("D_a per kelvin", "1/K", thermal.active_damping_grade_per_k),
+            ],
+        ),
     ]
 }
 

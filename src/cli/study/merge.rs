@@ -21,8 +21,8 @@ pub struct MergeArgs {
     /// A chart of the merged study (PNG).
     #[arg(long, value_name = "FILE")]
     plot: Option<PathBuf>,
-    /// The result the chart shows (a column name).
-    #[arg(long, value_name = "COLUMN", default_value = "mean_opening_deg")]
+    /// The results the chart shows, comma-separated column names (as for `acmlab study`).
+    #[arg(long, value_name = "COLUMNS", default_value = "")]
     chart_output: String,
 }
 

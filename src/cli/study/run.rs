@@ -61,8 +61,10 @@ pub struct RunArgs {
     /// A chart (PNG): one key — a panel per result; two — a heat map; Morris — μ* vs σ.
     #[arg(long, value_name = "FILE")]
     plot: Option<PathBuf>,
-    /// The result a heat map or the Morris chart shows (a column name).
-    #[arg(long, value_name = "COLUMN", default_value = "mean_opening_deg")]
+    /// The results the chart shows, comma-separated column names: a heat map or the Morris
+    /// chart the first (default mean_opening_deg), one key a panel each (up to six; default
+    /// mean_opening_deg, amplitude_deg, flap_mode_operating_hz).
+    #[arg(long, value_name = "COLUMNS", default_value = "")]
     chart_output: String,
 }
 
