@@ -579,7 +579,9 @@ fn check_thermal(p: &Preset, c: &mut Checker) {
         c.within(field, v, -0.05, 0.05, "1/K");
     }
     let dt = t.temperature_difference_k();
-    if !dt.is_finite() {
+    // An out-of-range temperature is the one error; the factors it would spoil are not another.
+    let in_range = |v: f64| v > ABSOLUTE_ZERO_C && v <= MAX_TEMPERATURE_C;
+    if !dt.is_finite() || !in_range(t.temperature_c) || !in_range(t.reference_temperature_c) {
         return;
     }
     for (field, v) in t.relative_coefficients() {
