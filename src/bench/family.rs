@@ -2,8 +2,9 @@
 //! designer would try next to the default demonstrator — seeded random members across CFC
 //! modulus 50–150 GPa, passive damping grade 10000–40000, counterweight 40–56 g, 200–1000 V,
 //! 0.2–10 Hz, 1–10 cycles, pulsating, sine and step, condensed and full cells, with and without
-//! the hysteresis preset — plus the paper's five cases; each run at its default step against
-//! the same model at a sixteenth of that step.
+//! the hysteresis preset — plus the paper's five cases, and after them the outlook's members
+//! (the physics beyond the paper: temperature, …); each run at its default step against the
+//! same model at a sixteenth of that step.
 
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -47,8 +48,49 @@ fn load(hysteresis: bool, typed: &[Override]) -> Result<Preset, BenchError> {
         .map_err(|e| BenchError::Preset(e.lines().join("; ")))
 }
 
-/// The paper's five cases (750 V pulsating, 0.5, 1, 2, 5 and 10 Hz, the demonstrator's cycles)
-/// and `random` seeded members (the same for the same seed on every machine).
+/// The outlook's members: the physics the paper left out, each at an experiment that shows it
+/// (label, overrides). Appended after the random members, so that a member's index stays.
+fn outlook() -> Vec<(&'static str, Vec<Override>)> {
+    let paper = |f: f64| {
+        vec![
+            Override::float("excitation.frequency_hz", f),
+            Override::float("excitation.voltage_amplitude_v", 750.0),
+        ]
+    };
+    let with = |mut o: Vec<Override>, more: Vec<Override>| {
+        o.extend(more);
+        o
+    };
+    vec![
+        (
+            "outlook: −20 °C, 750 V pulsating, 0.5 Hz",
+            with(paper(0.5), vec![Override::float("thermal.temperature_c", -20.0)]),
+        ),
+        (
+            "outlook: 80 °C, 750 V pulsating, 2 Hz",
+            with(paper(2.0), vec![Override::float("thermal.temperature_c", 80.0)]),
+        ),
+        (
+            "outlook: 60 °C, full cells, 750 V pulsating, 1 Hz",
+            with(
+                paper(1.0),
+                vec![
+                    Override::float("thermal.temperature_c", 60.0),
+                    Override::text("simulation.cells", "full"),
+                ],
+            ),
+        ),
+    ]
+}
+
+/// How many outlook members follow the random ones.
+pub fn outlook_members() -> usize {
+    outlook().len()
+}
+
+/// The paper's five cases (750 V pulsating, 0.5, 1, 2, 5 and 10 Hz, the demonstrator's cycles),
+/// `random` seeded members (the same for the same seed on every machine), then the outlook's
+/// members ([`outlook_members`]).
 pub fn family(random: usize, seed: u64) -> Result<Vec<Member>, BenchError> {
     let mut out = Vec::new();
     for f in [0.5, 1.0, 2.0, 5.0, 10.0] {
@@ -103,6 +145,12 @@ pub fn family(random: usize, seed: u64) -> Result<Vec<Member>, BenchError> {
                 mass * 1e3
             ),
             preset,
+        });
+    }
+    for (label, typed) in outlook() {
+        out.push(Member {
+            label: label.to_string(),
+            preset: load(false, &typed)?,
         });
     }
     Ok(out)
@@ -278,11 +326,11 @@ mod tests {
     fn the_family_is_the_same_for_a_seed_and_spans_its_ranges() {
         let a = family(40, 7).expect("family");
         let b = family(40, 7).expect("family");
-        assert_eq!(a.len(), 45);
+        assert_eq!(a.len(), 45 + outlook_members());
         let labels = |f: &[Member]| f.iter().map(|m| m.label.clone()).collect::<Vec<_>>();
         assert_eq!(labels(&a), labels(&b));
         assert_ne!(labels(&a), labels(&family(40, 8).expect("family")));
-        let p: Vec<&Preset> = a[5..].iter().map(|m| &m.preset).collect();
+        let p: Vec<&Preset> = a[5..45].iter().map(|m| &m.preset).collect();
         let any = |f: &dyn Fn(&Preset) -> bool| p.iter().any(|p| f(p));
         assert!(any(
             &|p| p.simulation.cells == crate::model::CellFidelity::Full
@@ -301,6 +349,8 @@ mod tests {
             assert!((0.2..=10.0).contains(&f), "{f}");
             assert!((1..=10).contains(&p.excitation.cycles));
         }
+        let outlook = &a[45..];
+        assert!(outlook.iter().any(|m| !m.preset.thermal.is_default()));
     }
 
     #[test]

@@ -24,8 +24,9 @@ pub struct BenchArgs {
     /// Instead: the batch targets (study vs one simulate per point, --jobs 2 vs 1 and the default, overhead; a 40-point sweep; the full cell at its tolerance).
     #[arg(long)]
     study: bool,
-    /// Instead: the family of mechanisms (the paper's five cases and --members seeded random
-    /// ones), each default run against its run at a sixteenth of the step.
+    /// Instead: the family of mechanisms (the paper's five cases, --members seeded random ones
+    /// and the outlook's: temperature, …), each default run against its run at a sixteenth of
+    /// the step.
     #[arg(long)]
     accuracy: bool,
     /// Random members of the --accuracy family.
@@ -42,7 +43,7 @@ pub struct BenchArgs {
     /// full cell, 2 ms with hysteresis), with its estimate, instead of a tolerance's step.
     #[arg(long, conflicts_with = "tolerance")]
     default_step: bool,
-    /// With --accuracy: only member K of the table (1 … 5 + --members), with the scene that
+    /// With --accuracy: only member K of the table (1 … 5 + --members + the outlook's), with the scene that
     /// reproduces it in `simulate --scene`.
     #[arg(long, value_name = "K")]
     member: Option<usize>,
@@ -152,13 +153,15 @@ fn bench_family(
         && !(1..=family.len()).contains(&k)
     {
         return Err(super::InputError(anyhow::anyhow!(
-            "--member {k}: allowed 1 … {} (the paper's five cases and --members {members})",
-            family.len()
+            "--member {k}: allowed 1 … {} (the paper's five cases, --members {members} and {} outlook members)",
+            family.len(),
+            acmlab::bench::family::outlook_members()
         ))
         .into());
     }
     println!(
-        "family: the paper's five cases and {members} members drawn with seed {seed}; each run ({}) against its run at dt/16, flap angle sampled every 10 ms",
+        "family: the paper's five cases, {members} members drawn with seed {seed} and {} outlook members; each run ({}) against its run at dt/16, flap angle sampled every 10 ms",
+        acmlab::bench::family::outlook_members(),
         match accuracy {
             FamilyAccuracy::DefaultStep => "default step, plain".to_string(),
             FamilyAccuracy::Tolerance(Some(t)) => format!("--tolerance {t}°"),
