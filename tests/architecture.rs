@@ -90,7 +90,10 @@ fn layer_of(src: &Path, file: &Path) -> String {
         .to_string()
 }
 
-const BELOW_SIM: [&str; 7] = [
+/// The layers every layer from `sim` down may use (`named_enum`: the model's macro for the
+/// enums of files and command lines).
+const BELOW_SIM: [&str; 8] = [
+    "named_enum",
     "model",
     "excitation",
     "hysteresis",

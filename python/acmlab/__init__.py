@@ -370,6 +370,9 @@ class FitResult:
 
     report: dict[str, Any]
     preset: Preset
+    #: With ``damping_model``: each law fitted, best first by BIC (``model``, ``aic``,
+    #: ``delta_aic``, ``bic``, ``delta_bic``, ``n``, ``k``, ``report``).
+    damping_models: list[dict[str, Any]] | None = None
 
     @property
     def values(self) -> dict[str, float]:
@@ -462,8 +465,9 @@ def _measured(measured: Any) -> Any:
 
 def fit(
     measured: Any,
-    free: Iterable[str],
+    free: Iterable[str] = (),
     *,
+    damping_model: str | None = None,
     bounds: Mapping[str, tuple[float, float]] | None = None,
     time_shift: float | None = None,
     angle_offset: float | None = None,
@@ -486,7 +490,12 @@ def fit(
     """Calibrates the ``free`` preset keys to a measured flap curve (``acmlab fit``):
     ``measured`` is a CSV path, a DataFrame (``t_s`` and ``angle_deg`` columns, or the first
     two) or a ``(t, angle_deg)`` pair of arrays; NaN angles (a lost marker) are left out.
-    The time shift and angle offset are estimated unless held."""
+    The time shift and angle offset are estimated unless held.
+
+    ``damping_model`` fits a damping law with its own keys freed (beside ``free``):
+    ``"viscous"``, ``"rayleigh"``, ``"loss-factor"``, ``"friction"``, or ``"auto"`` for every
+    one, ranked by BIC (``damping_models``: best first, each with AIC, BIC, their differences
+    and its report); ``report`` and ``preset`` are then the best law's."""
     b = [(k, float(lo), float(hi)) for k, (lo, hi) in (bounds or {}).items()]
     out = _acmlab.fit(
         _measured(measured),
@@ -502,8 +511,14 @@ def fit(
         huber,
         jobs=jobs,
         progress=_progress(progress, "fitting"),
+        damping_model=damping_model,
     )
-    return FitResult(report=json.loads(out["report_json"]), preset=Preset.from_toml(out["preset_toml"]))
+    ranking = json.loads(out["damping_models_json"]) if "damping_models_json" in out else None
+    return FitResult(
+        report=json.loads(out["report_json"]),
+        preset=Preset.from_toml(out["preset_toml"]),
+        damping_models=None if ranking is None else ranking["ranking"],
+    )
 
 
 # ---------------------------------------------------------------------------------------

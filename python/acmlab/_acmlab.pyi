@@ -81,6 +81,7 @@ def fit(
     patience: int = 30,
     jobs: int | None = None,
     progress: _Progress = None,
+    damping_model: str | None = None,
 ) -> dict[str, Any]: ...
 def modes(
     preset: Preset | None = None,

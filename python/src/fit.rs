@@ -2,6 +2,7 @@
 //! handed over as `acmlab fit --json` writes it, with the calibrated preset's TOML.
 
 use acmlab::analysis::measured::{Measured, load_measured};
+use acmlab::fit::damping_models::{Candidate, compare, ranking_json};
 use acmlab::fit::{FD_STEP, FitError, FitSpec, Loss, PATIENCE};
 use numpy::PyReadonlyArray1;
 use pyo3::prelude::*;
@@ -38,7 +39,7 @@ fn fit_error(e: FitError) -> PyErr {
 /// Fits `free` keys of `preset` (with the shared keyword arguments) to `measured`; returns
 /// `{report_json, preset_toml}`.
 #[pyfunction]
-#[pyo3(signature = (measured, free, preset=None, base=None, bounds=None, time_shift=None, angle_offset=None, starts=1, seed=1, huber=None, fd_step=0.001, patience=30, jobs=None, progress=None))]
+#[pyo3(signature = (measured, free, preset=None, base=None, bounds=None, time_shift=None, angle_offset=None, starts=1, seed=1, huber=None, fd_step=0.001, patience=30, jobs=None, progress=None, damping_model=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit<'py>(
     py: Python<'py>,
@@ -56,8 +57,19 @@ pub fn fit<'py>(
     patience: usize,
     jobs: Option<usize>,
     progress: Option<&Bound<'py, PyAny>>,
+    damping_model: Option<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec_err = |m: String| error(Kind::Spec, m);
+    let candidates = damping_model
+        .as_deref()
+        .map(Candidate::named)
+        .transpose()
+        .map_err(|e| spec_err(format!("damping_model: {e}")))?;
+    if candidates.is_none() && free.is_empty() {
+        return Err(spec_err(
+            "free: no keys to fit (name some, or a damping_model)".to_string(),
+        ));
+    }
     if !(1..=1000).contains(&starts) {
         return Err(spec_err(format!("starts = {starts}: allowed 1 … 1000")));
     }
@@ -134,19 +146,48 @@ pub fn fit<'py>(
             seed,
             fd_step,
             patience,
+            extrapolate: false,
         };
-        let report = acmlab::fit::fit(&spec)?;
+        let (report, fitted_preset, ranking) = match &candidates {
+            None => (acmlab::fit::fit(&spec)?, base_preset.clone(), None),
+            Some(candidates) => {
+                let (ranking, failed) = compare(&spec, &base_preset, candidates, &mut |_, _| {})?;
+                let best = ranking
+                    .best()
+                    .ok_or_else(|| FitError::Failed("no damping model was fitted".into()))?;
+                let changes: Vec<acmlab::model::KeyChange> = best
+                    .candidate
+                    .overrides()
+                    .into_iter()
+                    .map(|o| (o.key, Some(o.value)))
+                    .collect();
+                let with_model = base_preset
+                    .with_keys(&changes)
+                    .map_err(|e| FitError::Failed(e.to_string()))?;
+                (
+                    best.report.clone(),
+                    with_model,
+                    Some(ranking_json(&ranking, &failed)),
+                )
+            }
+        };
         let calibrated = acmlab::fit::calibrated_preset_from(
-            &base_preset,
+            &fitted_preset,
             &report,
             std::slice::from_ref(&source),
             std::slice::from_ref(&label),
         )?;
-        Ok::<_, FitError>((report, calibrated))
+        Ok::<_, FitError>((report, calibrated, ranking))
     })?;
-    let (report, calibrated) = outcome.map_err(fit_error)?;
+    let (report, calibrated, ranking) = outcome.map_err(fit_error)?;
     let json = acmlab::fit::report::report_json(&report, &[]);
     let dict = PyDict::new(py);
+    if let Some(r) = ranking {
+        dict.set_item(
+            "damping_models_json",
+            serde_json::to_string(&r).map_err(|e| error(Kind::Simulation, e))?,
+        )?;
+    }
     dict.set_item(
         "report_json",
         serde_json::to_string(&json).map_err(|e| error(Kind::Simulation, e))?,

@@ -45,3 +45,28 @@ def test_fit_takes_a_dataframe_and_a_file(synthetic, tmp_path):
     assert abs(a / true - 1) < 0.01 and abs(b / a - 1) < 1e-6
     assert from_frame.time_shift_s == 0.0
     assert np.isfinite(from_file.rms_deg)
+
+
+def test_fit_ranks_the_damping_law_a_recording_was_made_with():
+    """A Rayleigh recording (α = 2 1/s, β = 0.03 s) with 0.15° of noise: ``damping_model=
+    "auto"`` ranks Rayleigh first by BIC and recovers α, β within two deviations."""
+    run_args = dict(frequency=0.5, cycles=2, voltage=750.0, dt=0.002)
+    law = {
+        "damping.model": "rayleigh",
+        "damping.rayleigh_mass_per_s": 2.0,
+        "damping.rayleigh_stiffness_s": 0.03,
+    }
+    run = acmlab.simulate(duration=7.0, set=law, **run_args)
+    every = slice(None, None, 10)
+    t, angle = run.t[every], run.flap_deg[every]
+    angle = angle + np.random.default_rng(5).normal(0.0, 0.15, len(angle))
+    result = acmlab.fit((t, angle), damping_model="auto", **run_args)
+    ranking = result.damping_models
+    assert ranking is not None and ranking[0]["model"] == "rayleigh", ranking
+    assert [r["delta_bic"] for r in ranking][0] == 0.0
+    assert all(r["delta_bic"] > 10 for r in ranking[1:]), ranking
+    assert result.preset["damping.model"] == "rayleigh"
+    for key, truth in [("damping.rayleigh_mass_per_s", 2.0), ("damping.rayleigh_stiffness_s", 0.03)]:
+        assert abs(result.values[key] - truth) <= 2 * result.std[key], (key, result.values[key])
+    with pytest.raises(acmlab.SpecError, match="damping_model"):
+        acmlab.fit((t, angle), damping_model="hysteretic", **run_args)

@@ -98,6 +98,7 @@ impl FitPanel {
             seed: 1,
             fd_step: crate::fit::FD_STEP,
             patience: crate::fit::PATIENCE,
+            extrapolate: false,
         };
         let handle = std::thread::Builder::new()
             .name("acmlab-fit".into())

@@ -64,11 +64,17 @@ fn outlook() -> Vec<(&'static str, Vec<Override>)> {
     vec![
         (
             "outlook: −20 °C, 750 V pulsating, 0.5 Hz",
-            with(paper(0.5), vec![Override::float("thermal.temperature_c", -20.0)]),
+            with(
+                paper(0.5),
+                vec![Override::float("thermal.temperature_c", -20.0)],
+            ),
         ),
         (
             "outlook: 80 °C, 750 V pulsating, 2 Hz",
-            with(paper(2.0), vec![Override::float("thermal.temperature_c", 80.0)]),
+            with(
+                paper(2.0),
+                vec![Override::float("thermal.temperature_c", 80.0)],
+            ),
         ),
         (
             "outlook: 60 °C, full cells, 750 V pulsating, 1 Hz",
@@ -80,6 +86,60 @@ fn outlook() -> Vec<(&'static str, Vec<Override>)> {
                 ],
             ),
         ),
+        (
+            "outlook: viscoelastic layers (3-term Prony on both), 750 V pulsating, 0.5 Hz",
+            with(paper(0.5), prony_both()),
+        ),
+        (
+            "outlook: viscoelastic layers, full cells, 750 V pulsating, 2 Hz",
+            with(
+                paper(2.0),
+                with(
+                    prony_both(),
+                    vec![Override::text("simulation.cells", "full")],
+                ),
+            ),
+        ),
+        (
+            "outlook: Rayleigh α = 1 1/s, β = 0.05 s, 750 V pulsating, 1 Hz",
+            with(
+                paper(1.0),
+                vec![
+                    Override::text("damping.model", "rayleigh"),
+                    Override::float("damping.rayleigh_mass_per_s", 1.0),
+                    Override::float("damping.rayleigh_stiffness_s", 0.05),
+                ],
+            ),
+        ),
+        (
+            "outlook: loss factor η = 0.08 over 0.1–20 Hz, 750 V pulsating, 0.5 Hz",
+            with(
+                paper(0.5),
+                vec![
+                    Override::text("damping.model", "loss-factor"),
+                    Override::float("damping.loss_factor", 0.08),
+                ],
+            ),
+        ),
+        (
+            "outlook: bearing friction 0.002 N·m on the paper's damping, 750 V pulsating, 2 Hz",
+            with(
+                paper(2.0),
+                vec![Override::float("damping.bearing_friction_n_m", 0.002)],
+            ),
+        ),
+    ]
+}
+
+/// A 3-term Prony series on both layers (the speed benchmark's): 30 %, 20 % and 10 % of the
+/// relaxed modulus relaxing in 10 ms, 0.1 s and 1 s.
+pub fn prony_both() -> Vec<Override> {
+    let (moduli, times) = ([0.3, 0.2, 0.1], [0.01, 0.1, 1.0]);
+    vec![
+        Override::floats("viscoelastic.passive_moduli", &moduli),
+        Override::floats("viscoelastic.passive_times_s", &times),
+        Override::floats("viscoelastic.active_moduli", &moduli),
+        Override::floats("viscoelastic.active_times_s", &times),
     ]
 }
 

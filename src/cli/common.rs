@@ -207,6 +207,52 @@ pub fn step_text(s: f64) -> String {
     format!("{}", (s * 1e9).round() / 1e9)
 }
 
+/// One line on the damping beyond the paper's viscous grade, if the preset has any: the model
+/// with its coefficients, the loss factor's band and how well its series holds it, the
+/// viscoelastic branches, the bearing friction with its width.
+pub fn damping_text(preset: &acmlab::model::Preset) -> Option<String> {
+    use acmlab::model::DampingModel;
+    use acmlab::model::damping::constant_loss_series;
+    let d = &preset.damping;
+    let v = &preset.viscoelastic;
+    let mut parts = Vec::new();
+    match d.model {
+        DampingModel::Viscous => {}
+        DampingModel::Rayleigh => parts.push(format!(
+            "Rayleigh α = {} 1/s (mass), β = {} s (stiffness), in place of the grades",
+            d.rayleigh_mass_per_s, d.rayleigh_stiffness_s
+        )),
+        DampingModel::LossFactor => {
+            let fit = constant_loss_series(d);
+            parts.push(format!(
+                "loss factor η = {} over {}–{} Hz by {} Maxwell branches per layer spring, in place of the grades (η within ±{:.1} % over the band; storage {:.3}…{:.3} × the preset's modulus across it, which holds in the band's middle; relaxed springs × {:.3})",
+                d.loss_factor,
+                fit.band_hz.0,
+                fit.band_hz.1,
+                fit.branches.len(),
+                100.0 * fit.loss_error,
+                fit.storage_ratio.0,
+                fit.storage_ratio.1,
+                fit.relaxed_ratio
+            ));
+        }
+    }
+    if !v.is_default() {
+        parts.push(format!(
+            "viscoelastic layers (Prony, relative to the relaxed moduli): CFC {} branch(es), MFC {} branch(es)",
+            v.passive_moduli.len(),
+            v.active_moduli.len()
+        ));
+    }
+    if d.bearing_friction_n_m > 0.0 {
+        parts.push(format!(
+            "bearing friction T_f = {} N·m, regularised T_f·tanh(φ̇/w) with w = {} rad/s",
+            d.bearing_friction_n_m, d.friction_width_rad_s
+        ));
+    }
+    (!parts.is_empty()).then(|| format!("damping: {}", parts.join("; ")))
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use acmlab::analysis::measured::load_measured;
+use acmlab::fit::damping_models::{Candidate, Ranking, compare, ranking_json};
 use acmlab::fit::{FitReport, FitSpec, FittedValue, Loss, fit};
 use anyhow::anyhow;
 
@@ -25,9 +26,20 @@ pub struct FitArgs {
     /// and with the fitted keys, only its own time shift and angle offset estimated.
     #[arg(long, value_name = "FILE[@K=V,…]")]
     validate: Vec<String>,
-    /// The preset keys to fit, e.g. actuator.passive_damping_grade,actuator.d33_m_per_v.
-    #[arg(long, value_name = "KEY,…", value_delimiter = ',', required = true)]
+    /// The preset keys to fit, e.g. actuator.passive_damping_grade,actuator.d33_m_per_v
+    /// (with --damping-model: fitted beside each model's own damping keys).
+    #[arg(
+        long,
+        value_name = "KEY,…",
+        value_delimiter = ',',
+        required_unless_present = "damping_model"
+    )]
     free: Vec<String>,
+    /// Fit a damping law with its own keys freed: viscous (the CFC grade), rayleigh (α, β),
+    /// loss-factor (η), friction (the grade and the bearing's Coulomb torque); `auto` fits
+    /// every one to the same recordings and ranks them by BIC (AIC beside it).
+    #[arg(long, value_name = "MODEL|auto")]
+    damping_model: Option<String>,
     /// Bounds of a free key (default: a factor of 3 either side of its start).
     #[arg(long, value_name = "KEY=LO:HI")]
     bounds: Vec<String>,
@@ -188,6 +200,11 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     if let Some(k) = args.huber {
         check_range("--huber", k, 1e-6, 90.0, "°")?;
     }
+    let candidates = args
+        .damping_model
+        .as_deref()
+        .map(damping_candidates)
+        .transpose()?;
     let (base, preset) = args
         .numerics
         .study_base(&args.preset, &args.excitation, None)?;
@@ -231,22 +248,66 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         seed: args.seed,
         fd_step: args.fd_step,
         patience: args.patience,
+        extrapolate: false,
     };
     eprintln!(
         "fitting {} to {} …",
-        spec.keys
-            .iter()
-            .map(|k| k.key.as_str())
-            .collect::<Vec<_>>()
-            .join(", "),
+        if candidates.is_some() {
+            "each damping model".to_string()
+        } else {
+            spec.keys
+                .iter()
+                .map(|k| k.key.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        },
         spec.recordings
             .iter()
             .map(|r| format!("{} ({} samples)", r.label, r.measured.t_s.len()))
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let report = with_progress(&runs, || fit(&spec)).map_err(fit_error)?;
-    print_report(&report);
+    let mut ranking_doc: Option<serde_json::Value> = None;
+    let (report, preset) = match &candidates {
+        None => (
+            with_progress(&runs, || fit(&spec)).map_err(fit_error)?,
+            preset,
+        ),
+        Some(candidates) => {
+            let (ranking, failed) = with_progress(&runs, || {
+                compare(&spec, &preset, candidates, &mut |c, keys| {
+                    eprintln!(
+                        "damping model {c}: fitting {}",
+                        keys.iter()
+                            .map(|k| k.key.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    );
+                })
+            })
+            .map_err(fit_error)?;
+            for f in &ranking.fits {
+                println!("## damping model {}", f.candidate);
+                print_report(&f.report);
+            }
+            print_ranking(&ranking, &failed);
+            let best = ranking
+                .best()
+                .ok_or_else(|| anyhow!("no damping model was fitted"))?;
+            let changes: Vec<acmlab::model::KeyChange> = best
+                .candidate
+                .overrides()
+                .into_iter()
+                .map(|o| (o.key, Some(o.value)))
+                .collect();
+            let with_model = preset.with_keys(&changes).map_err(input)?;
+            ranking_doc = Some(ranking_json(&ranking, &failed));
+            (best.report.clone(), with_model)
+        }
+    };
+    if args.damping_model.is_none() {
+        print_report(&report);
+    }
     let mut validations = Vec::new();
     for (holdout, _) in &holdouts {
         let v = acmlab::fit::validate(&spec, &report, holdout).map_err(|e| match e {
@@ -272,7 +333,10 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         validations.push(v);
     }
     if let Some(file) = json {
-        let doc = acmlab::fit::report::report_json(&report, &validations);
+        let mut doc = acmlab::fit::report::report_json(&report, &validations);
+        if let (Some(ranking), Some(map)) = (ranking_doc, doc.as_object_mut()) {
+            map.insert("damping_models".into(), ranking);
+        }
         file.write_all_and_commit(serde_json::to_string_pretty(&doc)?.as_bytes())?;
     }
     if let Some(file) = out_preset {
@@ -352,6 +416,61 @@ fn with_progress<T>(runs: &std::sync::atomic::AtomicUsize, work: impl FnOnce() -
         done.store(true, Ordering::Relaxed);
         out
     })
+}
+
+/// The candidates `--damping-model NAME` asks for: one law, or every one for `auto`.
+fn damping_candidates(name: &str) -> anyhow::Result<Vec<Candidate>> {
+    Candidate::named(name).map_err(|e| input(format!("--damping-model {name}: {e}")))
+}
+
+/// The ranking table: each law's damping keys ± their deviations, RMS, k, AIC and BIC with
+/// their differences to the best, then the verdict.
+fn print_ranking(r: &Ranking, failed: &[(Candidate, String)]) {
+    println!(
+        "| rank | damping model | damping parameters (± std) | RMS ° | k | AIC | ΔAIC | BIC | ΔBIC |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for (i, f) in r.fits.iter().enumerate() {
+        let params = f
+            .report
+            .parameters
+            .iter()
+            .map(|p| format!("{} = {:.4e} ± {:.2e}", p.key, p.value, p.std))
+            .collect::<Vec<_>>()
+            .join(", ");
+        println!(
+            "| {} | {} | {params} | {:.4} | {} | {:.1} | {:.1} | {:.1} | {:.1} |",
+            i + 1,
+            f.candidate,
+            f.report.rms_deg,
+            f.k,
+            f.aic,
+            r.delta_aic(f),
+            f.bic,
+            r.delta_bic(f)
+        );
+    }
+    for (c, m) in failed {
+        println!("| – | {c} | not fitted: {m} | | | | | | |");
+    }
+    if let (Some(best), Some(next)) = (r.fits.first(), r.fits.get(1)) {
+        let gap = r.delta_bic(next);
+        let strength = if gap > 10.0 {
+            "very strong"
+        } else if gap > 6.0 {
+            "strong"
+        } else if gap > 2.0 {
+            "positive"
+        } else {
+            "not worth more than a bare mention"
+        };
+        println!(
+            "best by BIC: {} (ΔBIC {gap:.1} to {}: {strength} evidence, Kass & Raftery's scale); n = {} samples",
+            best.candidate, next.candidate, best.n
+        );
+    } else if let Some(best) = r.fits.first() {
+        println!("fitted: {} (n = {} samples)", best.candidate, best.n);
+    }
 }
 
 fn print_report(r: &FitReport) {

@@ -5,6 +5,7 @@ mod analytic;
 mod bench;
 mod common;
 mod compare;
+mod damping;
 mod fit;
 mod gui;
 mod lessons;
@@ -50,6 +51,9 @@ enum Command {
     Study(Box<study::StudyArgs>),
     /// Modal analysis at an operating point: linearised modes, the flap mode, JSON.
     Modes(modes::ModesArgs),
+    /// The layers' damping law over frequency: storage modulus and loss factor of each layer,
+    /// the flap mode's damping ratio under it; CSV and PNG.
+    Damping(damping::DampingArgs),
     /// The five lessons' prediction questions; `--guide FILE.md` writes the teacher's guide.
     Lessons(lessons::LessonsArgs),
     /// Compare a measured flap-angle CSV with the simulation of the same input.
@@ -77,6 +81,7 @@ pub fn run() -> ExitCode {
         Command::Compare(a) => compare::run(a),
         Command::Fit(a) => fit::run(*a),
         Command::Modes(a) => modes::run(a),
+        Command::Damping(a) => damping::run(a),
         Command::Lessons(a) => lessons::run(a),
         Command::Study(a) => study::run(*a),
         Command::Render(a) => render::run(a),

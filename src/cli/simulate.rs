@@ -270,6 +270,9 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         excitation.cycles,
         run.equilibrium_flap_rad.to_degrees()
     );
+    if let Some(line) = super::common::damping_text(&preset) {
+        println!("{line}");
+    }
     println!(
         "flap mode: {:.4} Hz, ζ = {:.4} at the start (0 V, φ = {:.2}°); {:.4} Hz, ζ = {:.4} at the operating point ({:.0} V held, φ = {:.2}°)",
         analogue.start.natural_frequency_hz,

@@ -82,7 +82,7 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     }
     let analogue = acmlab::sim::FlapAnalogue::of(&preset)?;
     let osc = analogue.oscillator();
-    let meter = acmlab::sim::numerical_damping::measure(&preset, SimOptions::from_preset(&preset))?;
+    let meter = acmlab::sim::numerical_damping::measure(&preset, SimOptions::from_preset(&preset));
     println!(
         "{:>10} {:>10} {:>12} {:>10} {:>12}",
         "f Hz", "mean °", "amplitude °", "lag °", "analytic °"
@@ -105,17 +105,25 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
             osc.natural_frequency_hz()
         );
     }
-    println!(
-        "numerical damping of the flap mode at dt = {} s: ζ(dt) − ζ(reference) = {:+.2e} vs ζ = {:.4}{}",
-        step_text(meter.time_step_s),
-        meter.numerical(),
-        meter.zeta_reference,
-        if meter.share().abs() > 0.1 {
-            "  WARNING: more than 10 % of ζ"
-        } else {
-            ""
+    match meter {
+        Ok(meter) => println!(
+            "numerical damping of the flap mode at dt = {} s: ζ(dt) − ζ(reference) = {:+.2e} vs ζ = {:.4}{}",
+            step_text(meter.time_step_s),
+            meter.numerical(),
+            meter.zeta_reference,
+            if meter.share().abs() > 0.1 {
+                "  WARNING: more than 10 % of ζ"
+            } else {
+                ""
+            }
+        ),
+        Err(acmlab::sim::SimError::OutsideOneStepMap(what)) => {
+            println!(
+                "numerical damping of the flap mode: not measured (the one-step map holds viscous dampers only, not {what})"
+            )
         }
-    );
+        Err(e) => return Err(e.into()),
+    }
     println!(
         "{} frequencies in {:.1} s on {threads} threads",
         points.len(),

@@ -7,6 +7,7 @@
 //! from the model curve itself.
 
 pub mod calibrated;
+pub mod damping_models;
 pub mod problem;
 pub mod report;
 pub mod setup;

@@ -254,6 +254,9 @@ fn run(spec: &FitSpec, recording: usize, values: &[f64], duration_s: f64) -> Opt
     }
     let (preset, options) = model_of(spec, recording, values)?;
     let mut request = crate::run::RunRequest::new(&preset, options, duration_s);
+    if spec.extrapolate {
+        request = request.extrapolate();
+    }
     if let Some(flag) = &spec.cancel {
         request = request.cancel(flag);
     }

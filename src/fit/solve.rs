@@ -231,6 +231,7 @@ pub fn validate(
             seed: spec.seed,
             fd_step: spec.fd_step,
             patience: spec.patience,
+            extrapolate: spec.extrapolate,
         })
     };
     let starts: Vec<f64> = spec.keys.iter().map(|k| k.start).collect();

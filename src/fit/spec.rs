@@ -141,6 +141,11 @@ pub struct FitSpec {
     /// residuals (MINPACK's `maxfev` factor, default [`PATIENCE`]); a fit that runs out of it
     /// is reported with a warning that it did not converge.
     pub patience: usize,
+    /// Each model run extrapolated with companions at 2 and 4 × its step where that is sound
+    /// (what a tolerance's runs do), at the recording's fixed step: for a law whose scheme is
+    /// first order at any affordable step (a loss factor, Rayleigh without β:
+    /// [`super::damping_models`] sets it from the step a tolerance chose).
+    pub extrapolate: bool,
 }
 
 impl FitSpec {
@@ -158,6 +163,7 @@ impl FitSpec {
             seed: 1,
             fd_step: FD_STEP,
             patience: PATIENCE,
+            extrapolate: false,
         }
     }
 

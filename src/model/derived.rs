@@ -1,6 +1,7 @@
 //! Quantities derived from a preset: the spring-damper values of Eq. 2–3 and 5–6, the
 //! exciter stroke of Eq. 12 and the element sequence of one actuator. Computed, never stored.
 
+use super::damping::{self, DampingModel, MaxwellBranch};
 use super::params::{ActuatorParams, Preset, Waveform};
 use super::thermal;
 
@@ -75,6 +76,13 @@ pub struct Derived {
     /// The MFC's thermal strain relative to the CFC as a stroke-equivalent voltage, V: added to
     /// every voltage the MFCs see (0 at the reference temperature; [`thermal::thermal_offset_v`]).
     pub thermal_offset_v: f64,
+    /// Maxwell branches of each element's passive springs, relative to their relaxed
+    /// stiffness (empty: elastic; [`damping::layer_springs`]).
+    pub passive_branches: Vec<MaxwellBranch>,
+    /// Maxwell branches of each active element's traction spring, relative to k_l.
+    pub active_branches: Vec<MaxwellBranch>,
+    /// Rayleigh's mass-proportional coefficient α on every link, 1/s (0 but under Rayleigh).
+    pub mass_damping_per_s: f64,
 }
 
 impl Derived {
@@ -87,33 +95,72 @@ impl Derived {
         let layer_offset_m = 0.5 * (a.passive_thickness_m + a.active_thickness_m);
         let section = |b: f64, h: f64| b * h * h * h / 6.0;
         let passive_section = section(a.passive_width_m, a.passive_thickness_m);
-        let torsion_damping = a.passive_damping_grade
-            * passive_section
-            * (a.passive_youngs_modulus_pa * a.passive_density_kg_m3).sqrt();
         let active_area = a.active_width_m * a.active_thickness_m;
-        let traction_damping = 2.0
-            * a.active_damping_grade
-            * active_area
-            * (a.active_youngs_modulus_pa * a.active_density_kg_m3).sqrt();
+        let model = preset.damping.model;
+        // The grades' dampers are the paper's law; the other models replace them.
+        let (torsion_damping, traction_damping) = if model == DampingModel::Viscous {
+            (
+                a.passive_damping_grade
+                    * passive_section
+                    * (a.passive_youngs_modulus_pa * a.passive_density_kg_m3).sqrt(),
+                2.0 * a.active_damping_grade
+                    * active_area
+                    * (a.active_youngs_modulus_pa * a.active_density_kg_m3).sqrt(),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let beta = if model == DampingModel::Rayleigh {
+            preset.damping.rayleigh_stiffness_s
+        } else {
+            0.0
+        };
         let passive_mu = a.passive_density_kg_m3 * a.passive_width_m * a.passive_thickness_m;
         let active_mu = a.active_density_kg_m3 * active_area;
-        let make = |length_m: f64, active: bool| Element {
-            length_m,
-            active,
-            torsion_stiffness_n_m_per_rad: a.passive_youngs_modulus_pa * passive_section / length_m,
-            torsion_damping_n_m_s_per_rad: torsion_damping,
-            traction_stiffness_n_per_m: if active {
-                a.active_youngs_modulus_pa * active_area / length_m
+        let make_element =
+            |length_m: f64,
+             active: bool,
+             (torsion_stiffness, torsion_damping): (f64, f64),
+             (traction_stiffness, traction_damping): (f64, f64)| Element {
+                length_m,
+                active,
+                torsion_stiffness_n_m_per_rad: torsion_stiffness,
+                torsion_damping_n_m_s_per_rad: torsion_damping,
+                traction_stiffness_n_per_m: traction_stiffness,
+                traction_damping_n_s_per_m: traction_damping,
+                stroke_per_volt_m_per_v: if active {
+                    a.d33_m_per_v * length_m / a.electrode_spacing_m
+                } else {
+                    0.0
+                },
+                mass_per_length_kg_per_m: passive_mu + if active { active_mu } else { 0.0 },
+            };
+        let springs = damping::layer_springs(preset);
+        let relaxed = springs.relaxed_ratio;
+        let make = |length_m: f64, active: bool| {
+            let torsion_stiffness =
+                relaxed * a.passive_youngs_modulus_pa * passive_section / length_m;
+            let traction_stiffness = if active {
+                relaxed * a.active_youngs_modulus_pa * active_area / length_m
             } else {
                 0.0
-            },
-            traction_damping_n_s_per_m: if active { traction_damping } else { 0.0 },
-            stroke_per_volt_m_per_v: if active {
-                a.d33_m_per_v * length_m / a.electrode_spacing_m
-            } else {
-                0.0
-            },
-            mass_per_length_kg_per_m: passive_mu + if active { active_mu } else { 0.0 },
+            };
+            make_element(
+                length_m,
+                active,
+                (
+                    torsion_stiffness,
+                    torsion_damping + beta * torsion_stiffness,
+                ),
+                (
+                    traction_stiffness,
+                    if active {
+                        traction_damping + beta * traction_stiffness
+                    } else {
+                        0.0
+                    },
+                ),
+            )
         };
         let lengths = sequence_of(a, preset.simulation.active_cells);
         let elements: Vec<Element> = lengths.iter().map(|&(l, act)| make(l, act)).collect();
@@ -125,6 +172,13 @@ impl Derived {
             layer_offset_m,
             stroke_m,
             thermal_offset_v: thermal::thermal_offset_v(preset),
+            passive_branches: springs.passive,
+            active_branches: springs.active,
+            mass_damping_per_s: if model == DampingModel::Rayleigh {
+                preset.damping.rayleigh_mass_per_s
+            } else {
+                0.0
+            },
         }
     }
 

@@ -2,7 +2,7 @@
 //! changed with the whole preset validated again — what a notebook's `preset[key]` does.
 
 use super::load::{ModelError, from_text_with, known_tables};
-use super::params::{HysteresisTable, Preset, ThermalTable};
+use super::params::{DampingTable, HysteresisTable, Preset, ThermalTable, ViscoelasticTable};
 
 /// Where changed presets say they come from in messages.
 const ORIGIN: &str = "<preset>";
@@ -11,8 +11,9 @@ const ORIGIN: &str = "<preset>";
 pub type KeyChange = (String, Option<toml::Value>);
 
 impl Preset {
-    /// The preset as a TOML table in the file schema, with the optional `[hysteresis]` and
-    /// `[thermal]` tables filled in with their defaults when the preset leaves them out.
+    /// The preset as a TOML table in the file schema, with the optional `[hysteresis]`,
+    /// `[thermal]`, `[damping]` and `[viscoelastic]` tables filled in with their defaults when
+    /// the preset leaves them out.
     fn full_table(&self) -> toml::Table {
         let mut table: toml::Table = self.to_toml_string().parse().unwrap_or_default();
         if !table.contains_key("hysteresis")
@@ -24,6 +25,16 @@ impl Preset {
             && let Ok(t) = toml::Table::try_from(ThermalTable::default())
         {
             table.insert("thermal".into(), toml::Value::Table(t));
+        }
+        if !table.contains_key("damping")
+            && let Ok(t) = toml::Table::try_from(DampingTable::default())
+        {
+            table.insert("damping".into(), toml::Value::Table(t));
+        }
+        if !table.contains_key("viscoelastic")
+            && let Ok(t) = toml::Table::try_from(ViscoelasticTable::default())
+        {
+            table.insert("viscoelastic".into(), toml::Value::Table(t));
         }
         table
     }

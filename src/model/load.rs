@@ -147,6 +147,14 @@ impl Override {
         }
     }
 
+    /// A list of floats (a Prony series' moduli or times).
+    pub fn floats(key: &str, v: &[f64]) -> Self {
+        Self {
+            key: key.to_string(),
+            value: toml::Value::Array(v.iter().map(|&x| toml::Value::Float(x)).collect()),
+        }
+    }
+
     /// A boolean value.
     pub fn boolean(key: &str, v: bool) -> Self {
         Self {
@@ -319,7 +327,14 @@ pub(super) fn known_tables() -> &'static [String] {
     TABLES.get_or_init(|| {
         let schema = toml::Table::try_from(Preset::demonstrator()).unwrap_or_default();
         let mut tables: Vec<String> = schema.keys().cloned().collect();
-        for optional in ["analytic", "simulation", "hysteresis", "thermal"] {
+        for optional in [
+            "analytic",
+            "simulation",
+            "hysteresis",
+            "thermal",
+            "damping",
+            "viscoelastic",
+        ] {
             if !tables.iter().any(|t| t == optional) {
                 tables.push(optional.to_string());
             }

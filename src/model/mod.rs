@@ -2,6 +2,7 @@
 //! validated, and the spring/damper values derived from them (Eq. 2–6, 12).
 //! Knows nothing of physics engines or graphics.
 
+pub mod damping;
 pub mod derived;
 pub mod keys;
 pub mod load;
@@ -11,6 +12,7 @@ pub mod scene;
 pub mod thermal;
 pub mod validate;
 
+pub use damping::{DampingModel, MaxwellBranch};
 pub use derived::{Derived, Element, Table2};
 pub use keys::KeyChange;
 pub use load::{ModelError, Override, load, load_file, load_with};

@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use super::damping::{DampingTable, ViscoelasticTable};
 pub use super::thermal::ThermalTable;
 
 /// A complete parameter set of the mechanism: one preset file.
@@ -32,6 +33,12 @@ pub struct Preset {
     /// The temperature and the layers' thermal coefficients (optional; default: the reference).
     #[serde(default, skip_serializing_if = "ThermalTable::is_default")]
     pub thermal: ThermalTable,
+    /// The layers' damping law and the bearing's friction (optional; default: the paper's).
+    #[serde(default, skip_serializing_if = "DampingTable::is_default")]
+    pub damping: DampingTable,
+    /// A Prony series per layer (optional; default: elastic layers).
+    #[serde(default, skip_serializing_if = "ViscoelasticTable::is_default")]
+    pub viscoelastic: ViscoelasticTable,
 }
 
 crate::named_enum! {

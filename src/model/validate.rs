@@ -194,6 +194,8 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
     check_simulation(p, &mut c);
     check_hysteresis(p, &mut c);
     check_thermal(p, &mut c);
+    check_damping(p, &mut c);
+    check_viscoelastic(p, &mut c);
     if c.problems.is_empty() {
         Ok(())
     } else {
@@ -595,6 +597,113 @@ fn check_thermal(p: &Preset, c: &mut Checker) {
                 ),
                 Rule::ThermalFactor(field.to_string(), dt),
             );
+        }
+    }
+}
+
+/// Largest Rayleigh α, 1/s: the mass-proportional force is explicit (Adams–Bashforth at the
+/// step's middle), stable while α·dt < 1 at the coarsest companion step (16 ms); 50/s damps
+/// the 0.75-Hz flap mode five times over critical.
+pub const MAX_RAYLEIGH_MASS_PER_S: f64 = 50.0;
+/// Largest Rayleigh β, s (the paper's grade is β ≈ 0.145 s on the CFC springs).
+pub const MAX_RAYLEIGH_STIFFNESS_S: f64 = 1.0;
+/// Largest loss factor (structural damping of fibre composites and MFCs: 0.001 … 0.1). Beyond
+/// it a constant loss over the band's six decades (Kramers–Kronig: E′ ∝ ω^(2η/π)) leaves a
+/// relaxed modulus too soft to hold the flap, and the series' band error passes 8 %.
+pub const MAX_LOSS_FACTOR: f64 = 0.2;
+/// Most branches of a layer's Prony series.
+pub const MAX_PRONY_TERMS: usize = 8;
+
+fn check_damping(p: &Preset, c: &mut Checker) {
+    let d = &p.damping;
+    c.within(
+        "damping.rayleigh_mass_per_s",
+        d.rayleigh_mass_per_s,
+        0.0,
+        MAX_RAYLEIGH_MASS_PER_S,
+        "1/s",
+    );
+    c.within(
+        "damping.rayleigh_stiffness_s",
+        d.rayleigh_stiffness_s,
+        0.0,
+        MAX_RAYLEIGH_STIFFNESS_S,
+        "s",
+    );
+    c.within(
+        "damping.loss_factor",
+        d.loss_factor,
+        0.0,
+        MAX_LOSS_FACTOR,
+        "(dimensionless)",
+    );
+    c.within(
+        "damping.loss_band_low_hz",
+        d.loss_band_low_hz,
+        1e-3,
+        MAX_FREQUENCY_HZ,
+        "Hz",
+    );
+    if d.loss_band_low_hz.is_finite() {
+        let lo = d.loss_band_low_hz * 2.0;
+        let hi = (d.loss_band_low_hz * 1e4).min(1e4);
+        c.within(
+            "damping.loss_band_high_hz",
+            d.loss_band_high_hz,
+            lo,
+            hi,
+            "Hz",
+        );
+    }
+    c.within(
+        "damping.bearing_friction_n_m",
+        d.bearing_friction_n_m,
+        0.0,
+        0.1,
+        "N·m",
+    );
+    c.within(
+        "damping.friction_width_rad_s",
+        d.friction_width_rad_s,
+        1e-4,
+        1.0,
+        "rad/s",
+    );
+}
+
+fn check_viscoelastic(p: &Preset, c: &mut Checker) {
+    let v = &p.viscoelastic;
+    for (layer, moduli, times) in [
+        ("passive", &v.passive_moduli, &v.passive_times_s),
+        ("active", &v.active_moduli, &v.active_times_s),
+    ] {
+        let moduli_key = format!("viscoelastic.{layer}_moduli");
+        let times_key = format!("viscoelastic.{layer}_times_s");
+        if moduli.len() != times.len() || moduli.len() > MAX_PRONY_TERMS {
+            c.push_rule(
+                &times_key,
+                format!("{times:?}"),
+                format!(
+                    "needs one relaxation time per modulus in {moduli_key} ({} there, {} here), at most {MAX_PRONY_TERMS} terms",
+                    moduli.len(),
+                    times.len()
+                ),
+                Rule::CountWithin(moduli.len() as i64, MAX_PRONY_TERMS as i64),
+            );
+            // The terms are not pairs yet: one problem, not one per term.
+            continue;
+        }
+        for (i, &g) in moduli.iter().enumerate() {
+            c.within(
+                &format!("{moduli_key}[{i}]"),
+                g,
+                0.0,
+                100.0,
+                "(relative to E∞)",
+            );
+        }
+        for (i, &t) in times.iter().enumerate() {
+            c.within(&format!("{times_key}[{i}]"), t, 1e-5, 1e4, "s");
         }
     }
 }

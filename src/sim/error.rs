@@ -46,6 +46,12 @@ pub enum SimError {
     /// The hysteresis model could not be built from the preset.
     #[error("hysteresis: {0}")]
     Hysteresis(String),
+    /// The scheme's one-step map (the default numerical-damping meter) holds viscous dampers
+    /// only; the named damping is outside it.
+    #[error(
+        "the scheme's one-step map holds viscous dampers only, not {0}; --free-decay-meter measures it from two free decays"
+    )]
+    OutsideOneStepMap(&'static str),
     /// A builder invariant failed (a defect, not the user's input).
     #[error("internal error while building the rapier world: {0}")]
     Internal(String),

@@ -3,6 +3,7 @@
 
 use rapier3d_f64::prelude::*;
 
+use super::damping::SpringLoad;
 use super::error::SimError;
 use super::mechanism::SpringDof;
 use super::piezo_drive::PiezoDrive;
@@ -103,6 +104,18 @@ impl Integrator {
         input: &PiezoDrive,
         t: f64,
     ) -> Result<(), SimError> {
+        self.drive_loaded(world, s, input, t, SpringLoad::default())
+    }
+
+    /// [`Integrator::drive`] with the Maxwell branches' `load` on the joint over the step.
+    pub fn drive_loaded(
+        &self,
+        world: &mut PhysicsWorld,
+        s: &SpringDof,
+        input: &PiezoDrive,
+        t: f64,
+        load: SpringLoad,
+    ) -> Result<(), SimError> {
         let gamma = self.centering(s);
         let (t_spring, t_damper) = self.drive_times(t, self.compensation(s), gamma);
         let (x3, x3_rate) = s.traction.map_or((0.0, 0.0), |tr| {
@@ -112,7 +125,7 @@ impl Integrator {
                 g * input.effective_and_rate(t_damper).1,
             )
         });
-        self.set(world, s, x3, x3_rate, gamma)
+        self.set_loaded(world, s, x3, x3_rate, gamma, load)
     }
 
     /// Sets a spring-damper with the exciter at (x3, ẋ3).
@@ -124,17 +137,35 @@ impl Integrator {
         x3_rate: f64,
         gamma: f64,
     ) -> Result<(), SimError> {
+        self.set_loaded(world, s, x3, x3_rate, gamma, SpringLoad::default())
+    }
+
+    /// [`Integrator::set`] with the Maxwell branches' `load`: its constant force moves the
+    /// spring's rest, its damper (already at the step's middle) adds to rapier's uncentred.
+    /// It does not count towards the damping that keeps the explicit stiffness stable: a
+    /// long branch's damper is the implicit half of a spring whose other half is explicit
+    /// (counted, it made a loss-factor run without grade dampers diverge); left out, the
+    /// branch drops out of the inertia-free stability bound for any relaxation time.
+    pub fn set_loaded(
+        &self,
+        world: &mut PhysicsWorld,
+        s: &SpringDof,
+        x3: f64,
+        x3_rate: f64,
+        gamma: f64,
+        load: SpringLoad,
+    ) -> Result<(), SimError> {
         let k = s.stiffness();
         let c = s.damping();
         let (drive_k, drive_d) = s.traction.map_or((0.0, 0.0), |t| {
             (t.lever * t.stiffness_n_per_m, t.lever * t.damping_n_s_per_m)
         });
         let rest = if k > 0.0 {
-            s.rest + (drive_k * x3 + drive_d * x3_rate) / k
+            s.rest + (drive_k * x3 + drive_d * x3_rate - load.force) / k
         } else {
             s.rest
         };
-        let damping = c - self.compensation(s) * k * self.dt_s;
+        let damping = c + load.damping - self.compensation_of(k, c) * k * self.dt_s;
         let armature = -0.5 * gamma * c * self.dt_s;
         set_spring_damper(
             world,

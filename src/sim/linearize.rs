@@ -16,7 +16,8 @@ use super::error::SimError;
 use super::layout::{Chain, rotate};
 use super::statics;
 use super::statics::{Configuration, Statics, StaticsError};
-use crate::model::{Derived, Preset};
+use crate::model::damping::complex_modulus_ratio;
+use crate::model::{Derived, MaxwellBranch, Preset};
 
 /// The linear model of the condensed mechanism at one operating point. SI: angles in rad,
 /// inertias in kg·m², damping in N·m·s/rad, stiffness in N·m/rad, inputs per volt.
@@ -57,6 +58,13 @@ pub struct LinearModel {
     pub layout: super::layout::Layout,
     /// Offset e of the MFC layer from the passive layer, m.
     pub layer_offset_m: f64,
+    /// The layers' Maxwell branches on each planar coordinate that has any: (coordinate,
+    /// relaxed passive stiffness ½k_θ, relaxed traction stiffness k_l·e²), N·m/rad.
+    pub branch_springs: Vec<(usize, f64, f64)>,
+    /// The passive layer's branches (relative to its relaxed stiffness).
+    pub passive_branches: Vec<MaxwellBranch>,
+    /// The active layer's branches (relative to k_l).
+    pub active_branches: Vec<MaxwellBranch>,
 }
 
 fn perp(v: DVec2) -> DVec2 {
@@ -110,13 +118,26 @@ impl LinearModel {
         let mass = mass_matrix(&statics, &equilibrium, dim);
 
         let e = derived.layer_offset_m;
-        let mut damping = DMatrix::zeros(dim, dim);
-        damping[(0, 0)] = preset.flap.bearing_damping_n_m_s_per_rad;
+        // Rayleigh's α·M: the mass-proportional forces on every link are α·M·q̇ exactly.
+        let mut damping = derived.mass_damping_per_s * &mass;
+        damping[(0, 0)] += preset.flap.bearing_damping_n_m_s_per_rad;
+        let mut branch_springs = Vec::new();
         let mut input_stiffness = DVector::zeros(dim);
         let mut input_damping = DVector::zeros(dim);
         for (offset, chain) in [(1, &layout.frame_chain), (1 + n, &layout.flap_chain)] {
             for (j, el) in chain.elements.iter().enumerate() {
-                damping[(offset + j, offset + j)] = el.condensed_damping_n_m_s_per_rad(e);
+                damping[(offset + j, offset + j)] += el.condensed_damping_n_m_s_per_rad(e);
+                let traction = el.traction_stiffness_n_per_m * e * e;
+                let passive = 0.5 * el.torsion_stiffness_n_m_per_rad;
+                let has_passive = !derived.passive_branches.is_empty();
+                let has_active = el.active && !derived.active_branches.is_empty();
+                if has_passive || has_active {
+                    branch_springs.push((
+                        offset + j,
+                        if has_passive { passive } else { 0.0 },
+                        if has_active { traction } else { 0.0 },
+                    ));
+                }
                 let lever = chain.mfc_sense() * e * el.stroke_per_volt_m_per_v;
                 input_stiffness[offset + j] = lever * el.traction_stiffness_n_per_m;
                 input_damping[offset + j] = lever * el.traction_damping_n_s_per_m;
@@ -155,7 +176,39 @@ impl LinearModel {
             flap_inertia_kg_m2: statics.flap_mass().inertia_about(DVec2::ZERO),
             layout: layout.clone(),
             layer_offset_m: derived.layer_offset_m,
+            branch_springs,
+            passive_branches: derived.passive_branches,
+            active_branches: derived.active_branches,
         })
+    }
+
+    /// True when the layers have Maxwell branches: stiffness and damping depend on frequency.
+    pub fn is_viscoelastic(&self) -> bool {
+        !self.branch_springs.is_empty()
+    }
+
+    /// Damping and stiffness in the independent coordinates for motion at `omega` rad/s: the
+    /// relaxed matrices plus each branch's storage (ΔK′) and loss (K″/ω) on its coordinate.
+    /// Without branches, or at ω = 0, the relaxed (static) matrices.
+    pub fn reduced_at(&self, omega: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+        if !self.is_viscoelastic() || omega <= 0.0 {
+            return (self.reduced_damping.clone(), self.reduced_stiffness.clone());
+        }
+        let dim = self.mass.nrows();
+        let mut damping = DMatrix::zeros(dim, dim);
+        let mut stiffness = DMatrix::zeros(dim, dim);
+        let rp = complex_modulus_ratio(&self.passive_branches, omega) - 1.0;
+        let ra = complex_modulus_ratio(&self.active_branches, omega) - 1.0;
+        for &(i, passive, traction) in &self.branch_springs {
+            let extra = passive * rp + traction * ra;
+            stiffness[(i, i)] = extra.re;
+            damping[(i, i)] = extra.im / omega;
+        }
+        let bt = self.basis.transpose();
+        (
+            &self.reduced_damping + &bt * damping * &self.basis,
+            &self.reduced_stiffness + &bt * stiffness * &self.basis,
+        )
     }
 
     /// Number of independent coordinates (degrees of freedom).
@@ -171,10 +224,11 @@ impl LinearModel {
         let bt = self.basis.transpose();
         let fk = &bt * &self.input_stiffness;
         let fd = &bt * &self.input_damping;
+        let (damping, stiffness) = self.reduced_at(w);
         let a = DMatrix::from_fn(m, m, |i, j| {
             Complex64::new(
-                self.reduced_stiffness[(i, j)] - w * w * self.reduced_mass[(i, j)],
-                w * self.reduced_damping[(i, j)],
+                stiffness[(i, j)] - w * w * self.reduced_mass[(i, j)],
+                w * damping[(i, j)],
             )
         });
         let b = DVector::from_fn(m, |i, _| Complex64::new(fk[i], w * fd[i]));

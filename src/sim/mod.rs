@@ -5,6 +5,7 @@ pub mod analogue;
 pub mod build;
 pub mod cell_rig;
 pub mod condensed_cell;
+pub mod damping;
 pub mod energy;
 pub mod error;
 pub mod full_cell;

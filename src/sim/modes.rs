@@ -189,6 +189,10 @@ pub fn modes_of(
     Some(modes)
 }
 
+/// Fixed-point iterations of a viscoelastic mode's frequency (converges in 3–5: the branches'
+/// stiffening changes slowly with frequency).
+const MODE_FREQUENCY_ITERATIONS: usize = 12;
+
 /// The modal analysis of the mechanism at one operating point.
 #[derive(Clone, Debug)]
 pub struct ModalAnalysis {
@@ -207,27 +211,32 @@ impl ModalAnalysis {
         Self::of(LinearModel::condensed(preset, held_voltage_v)?)
     }
 
-    /// The modes of a linear model.
+    /// The modes of a linear model. With viscoelastic layers each mode is the one of the
+    /// matrices at its own frequency (a fixed point: the branches stiffen and damp a mode by
+    /// what they do at the frequency it vibrates at).
     pub fn of(linear: LinearModel) -> Result<Self, SimError> {
-        let flap_inertia = linear.flap_inertia_kg_m2;
-        let basis = linear.basis.clone();
-        let full_mass = linear.mass.clone();
-        let modes = modes_of(
-            &linear.reduced_mass,
-            &linear.reduced_damping,
-            &linear.reduced_stiffness,
-            |y| {
-                let q = &basis * y;
-                let total = q.dot(&(&full_mass * &q));
-                if total > 0.0 {
-                    flap_inertia * q[0] * q[0] / total
-                } else {
-                    0.0
-                }
-            },
-            |y| (&basis * y).iter().copied().collect(),
-        )
-        .ok_or_else(|| SimError::Internal("modal eigenproblem failed".into()))?;
+        let relaxed = Self::modes_at(&linear, 0.0)?;
+        let modes = if linear.is_viscoelastic() {
+            (0..relaxed.len())
+                .map(|i| {
+                    let mut mode = relaxed[i].clone();
+                    for _ in 0..MODE_FREQUENCY_ITERATIONS {
+                        let omega = std::f64::consts::TAU * mode.natural_frequency_hz;
+                        let Some(next) = Self::modes_at(&linear, omega)?.get(i).cloned() else {
+                            break;
+                        };
+                        let change = (next.natural_frequency_hz - mode.natural_frequency_hz).abs();
+                        mode = next;
+                        if change <= 1e-10 * mode.natural_frequency_hz {
+                            break;
+                        }
+                    }
+                    Ok(mode)
+                })
+                .collect::<Result<Vec<_>, SimError>>()?
+        } else {
+            relaxed
+        };
         let flap_mode_index = (0..modes.len())
             .max_by(|&a, &b| {
                 modes[a]
@@ -240,6 +249,30 @@ impl ModalAnalysis {
             modes,
             flap_mode_index,
         })
+    }
+
+    /// The modes of the linear model's matrices at `omega` rad/s (0: the relaxed ones).
+    fn modes_at(linear: &LinearModel, omega: f64) -> Result<Vec<Mode>, SimError> {
+        let flap_inertia = linear.flap_inertia_kg_m2;
+        let basis = &linear.basis;
+        let full_mass = &linear.mass;
+        let (damping, stiffness) = linear.reduced_at(omega);
+        modes_of(
+            &linear.reduced_mass,
+            &damping,
+            &stiffness,
+            |y| {
+                let q = basis * y;
+                let total = q.dot(&(full_mass * &q));
+                if total > 0.0 {
+                    flap_inertia * q[0] * q[0] / total
+                } else {
+                    0.0
+                }
+            },
+            |y| (basis * y).iter().copied().collect(),
+        )
+        .ok_or_else(|| SimError::Internal("modal eigenproblem failed".into()))
     }
 
     /// The flap mode.

@@ -186,10 +186,28 @@ fn discrete_flap_pole(
         .min_by(|a, b| (a - continuous).norm().total_cmp(&(b - continuous).norm()))
 }
 
+/// The damping of `preset` that [`one_step_map`] does not model, if any: the Maxwell
+/// branches' internal forces, Rayleigh's explicit mass-proportional forces, bearing friction.
+fn outside_the_map(preset: &Preset) -> Option<&'static str> {
+    let derived = crate::model::Derived::new(preset);
+    if !derived.passive_branches.is_empty() || !derived.active_branches.is_empty() {
+        Some("the layers' Maxwell branches (viscoelastic layers or the loss factor)")
+    } else if derived.mass_damping_per_s > 0.0 {
+        Some("Rayleigh's mass-proportional forces")
+    } else if preset.damping.bearing_friction_n_m > 0.0 {
+        Some("bearing friction")
+    } else {
+        None
+    }
+}
+
 /// Discrete-map meter: ζ of the flap mode's pole of the scheme's one-step map at the run's step
 /// against the continuous system's (condensed model linearised at 0 V). Exact for the linear
 /// model, microseconds, any dt.
 pub fn discrete_map(preset: &Preset, options: SimOptions) -> Result<NumericalDamping, SimError> {
+    if let Some(what) = outside_the_map(preset) {
+        return Err(SimError::OutsideOneStepMap(what));
+    }
     let modal = ModalAnalysis::at_voltage(preset, 0.0)?;
     discrete_map_of(&modal, options)
 }

@@ -5,6 +5,7 @@ use glam::DVec2;
 use rapier3d_f64::prelude::*;
 
 use super::build::build;
+use super::damping::{BearingFriction, MassProportional, SpringLoad, SpringMemory};
 use super::energy::{DofState, Energies, EnergyLedger};
 pub use super::error::SimError;
 use super::integrator::Integrator;
@@ -44,6 +45,14 @@ pub struct Simulation {
     /// coordinate between steps (the drive changes only springs and dampers), so the next step
     /// may skip rapier's forward kinematics at its start (bit-identical, ~10 % of a step).
     kinematics_current: bool,
+    /// The Maxwell branches of each spring (empty when no layer has any).
+    memory: Vec<Option<SpringMemory>>,
+    /// Each spring's exciter stroke change over the step being taken, m (with `memory`).
+    stroke_changes: Vec<f64>,
+    /// Rayleigh's mass-proportional forces (α > 0).
+    mass_damping: Option<MassProportional>,
+    /// Coulomb friction in the bearing (T_f > 0), with its damper for the step being taken.
+    friction: Option<(BearingFriction, f64)>,
 }
 
 impl Simulation {
@@ -92,6 +101,7 @@ impl Simulation {
             .map_err(|e| SimError::Hysteresis(e.to_string()))?;
         let record_every =
             ((preset.simulation.output_interval_s / options.time_step_s).round() as u64).max(1);
+        let derived_alpha = derived.mass_damping_per_s;
         let mut sim = Self {
             preset: preset.clone(),
             layout,
@@ -111,7 +121,32 @@ impl Simulation {
             recorder: Recorder::default(),
             record_every,
             kinematics_current: false,
+            memory: Vec::new(),
+            stroke_changes: Vec::new(),
+            mass_damping: MassProportional::new(derived_alpha),
+            friction: BearingFriction::new(
+                preset.damping.bearing_friction_n_m,
+                preset.damping.friction_width_rad_s,
+            )
+            .map(|f| (f, 0.0)),
         };
+        let memory: Vec<Option<SpringMemory>> = sim
+            .mech
+            .springs
+            .iter()
+            .map(|s| {
+                SpringMemory::new(
+                    s,
+                    &sim.derived.passive_branches,
+                    &sim.derived.active_branches,
+                    options.time_step_s,
+                )
+            })
+            .collect();
+        if memory.iter().any(Option::is_some) {
+            sim.stroke_changes = vec![0.0; memory.len()];
+            sim.memory = memory;
+        }
         sim.configure_passive_springs()?;
         if relax {
             sim.relax_to_equilibrium()?;
@@ -122,6 +157,15 @@ impl Simulation {
 
     /// Zero time, ledgers and recorder at the current (equilibrium) state.
     fn start(&mut self) {
+        for m in self.memory.iter_mut().flatten() {
+            m.relax();
+        }
+        if let Some(m) = &mut self.mass_damping {
+            m.restart();
+        }
+        if let Some((f, _)) = &mut self.friction {
+            f.restart();
+        }
         self.time_s = 0.0;
         self.steps = 0;
         self.ledger = EnergyLedger::default();
@@ -226,9 +270,14 @@ impl Simulation {
         let dt = self.options.time_step_s;
         let t = self.time_s;
         let integrator = self.integrator();
-        for s in self.mech.springs.iter().filter(|s| s.traction.is_some()) {
-            integrator.drive(&mut self.mech.world, s, &self.drive, t)?;
+        if self.memory.is_empty() {
+            for s in self.mech.springs.iter().filter(|s| s.traction.is_some()) {
+                integrator.drive(&mut self.mech.world, s, &self.drive, t)?;
+            }
+        } else {
+            self.drive_with_memory(&integrator, t)?;
         }
+        self.apply_extra_damping()?;
         if self.kinematics_current {
             self.mech.world.step_with_unchanged_kinematics();
         } else {
@@ -242,6 +291,7 @@ impl Simulation {
         // The exciter's work over the step is evaluated from the drive's state at its start,
         // before the hysteresis commits the step's end.
         self.account_energy(&before, t, dt);
+        self.account_extra_damping(&before, dt);
         self.drive.commit(self.time_s);
         self.check_divergence()?;
         if self.steps.is_multiple_of(self.record_every) {
@@ -249,6 +299,59 @@ impl Simulation {
             self.recorder.push(row);
         }
         Ok(())
+    }
+
+    /// Drives every spring for the step from `t` with its Maxwell branches' load.
+    fn drive_with_memory(&mut self, integrator: &Integrator, t: f64) -> Result<(), SimError> {
+        let dt = self.options.time_step_s;
+        let du = self.drive.effective_v(t + dt) - self.drive.effective_v(t);
+        for (i, s) in self.mech.springs.iter().enumerate() {
+            let dx3 = s.traction.map_or(0.0, |tr| tr.stroke_per_volt_m_per_v * du);
+            self.stroke_changes[i] = dx3;
+            let load = self.memory[i]
+                .as_ref()
+                .map_or(SpringLoad::default(), |m| m.load(dx3));
+            if s.traction.is_some() || self.memory[i].is_some() {
+                integrator.drive_loaded(&mut self.mech.world, s, &self.drive, t, load)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Sets the mass-proportional forces and the bearing friction's damper for the next step.
+    fn apply_extra_damping(&mut self) -> Result<(), SimError> {
+        if let Some(m) = &mut self.mass_damping {
+            m.apply(&mut self.mech.world, &self.mech.links);
+        }
+        if self.friction.is_some() {
+            let rate = self.flap_rate_rad_s();
+            if let Some((f, damper)) = &mut self.friction {
+                *damper = f.damper_for_step(rate);
+                let total = self.mech.bearing_damping + *damper;
+                super::relax::set_bearing_damping(&mut self.mech, total)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Advances the Maxwell branches over the step just taken and books what the extra
+    /// damping took out (and what the exciters did on the branches).
+    fn account_extra_damping(&mut self, before: &[DofState], dt: f64) {
+        for (i, m) in self.memory.iter_mut().enumerate() {
+            if let Some(m) = m {
+                let dq = self.dofs[i].q - before[i].q;
+                let e = m.advance(dq, self.stroke_changes[i]);
+                self.ledger.dissipated_j += e.dissipated_j;
+                self.ledger.exciter_work_j += e.exciter_work_j;
+            }
+        }
+        if let Some(m) = &self.mass_damping {
+            self.ledger.dissipated_j += m.dissipated_j(&self.mech.world, &self.mech.links, dt);
+        }
+        if let Some((_, damper)) = self.friction {
+            let rate = self.flap_rate_rad_s();
+            self.ledger.dissipated_j += damper * rate * rate * dt;
+        }
     }
 
     /// Steps until `t_s` (at least one step if `t_s` is ahead).
@@ -507,7 +610,13 @@ impl Simulation {
                 }
                 e
             })
-            .sum()
+            .sum::<f64>()
+            + self
+                .memory
+                .iter()
+                .flatten()
+                .map(SpringMemory::stored_j)
+                .sum::<f64>()
     }
 
     /// Mechanical energy at t = 0 (kinetic + elastic), J.

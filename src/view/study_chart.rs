@@ -70,7 +70,14 @@ fn draw_panels<'a>(
         RGBColor(148, 103, 189),
     ];
     for (i, (panel, area)) in panels.iter().zip(&areas).enumerate() {
-        let (x0, x1) = range(panel.points.iter().map(|p| p.0));
+        // A logarithmic axis is padded by a factor: padded linearly, a span of decades would
+        // start below zero and fall back to a linear axis.
+        let (x0, x1) = if log_x && panel.points.iter().all(|p| p.0 > 0.0) {
+            let (lo, hi) = range(panel.points.iter().map(|p| p.0.ln()));
+            (lo.exp(), hi.exp())
+        } else {
+            range(panel.points.iter().map(|p| p.0))
+        };
         let (y0, y1) = range(panel.points.iter().map(|p| p.1));
         let mut builder = ChartBuilder::on(area);
         builder
