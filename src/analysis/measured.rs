@@ -84,7 +84,9 @@ fn sniff_delimiter(text: &str) -> (u8, bool) {
 /// Most data rows a measurement may have (about 5.5 h at 100 Hz, 33 min at 1 kHz).
 pub const MAX_MEASURED_ROWS: usize = 2_000_000;
 
-/// Parses measurement text (read with the `csv` crate); `origin` names it in messages.
+/// Parses measurement text (read with the `csv` crate): time in the first column, the angle in
+/// the second, or in the column a header names `flap_deg` (acmlab's own CSV) or `angle_deg`;
+/// `origin` names it in messages.
 pub fn parse_measured(text: &str, origin: &str) -> Result<Measured, MeasuredError> {
     parse_measured_from(text.as_bytes(), origin)
 }
@@ -139,6 +141,9 @@ fn parse_rows(
         .trim(csv::Trim::All)
         .from_reader(std::io::Read::chain(prefix.as_slice(), reader));
     let mut header_seen = false;
+    // The angle's column: the second, unless the header names one (acmlab's own CSV has
+    // `flap_deg` after the voltage and strokes, a tracker's may have `angle_deg` anywhere).
+    let mut angle_column = 1;
     for record in reader.records() {
         let record = record.map_err(|e| {
             let line = e.position().map_or(0, |p| p.line() as usize);
@@ -148,7 +153,17 @@ fn parse_rows(
         if record.iter().all(str::is_empty) {
             continue;
         }
-        if record.len() < 2 {
+        if !header_seen
+            && out.t_s.is_empty()
+            && parse_number(&record[0], decimal_comma).is_none()
+            && let Some(i) = record
+                .iter()
+                .position(|c| matches!(c.trim_matches('"'), "flap_deg" | "angle_deg"))
+            && i > 0
+        {
+            angle_column = i;
+        }
+        if record.len() <= angle_column {
             return Err(line_err(
                 line,
                 format!(
@@ -162,9 +177,11 @@ fn parse_rows(
             let f = f.trim().trim_matches('"');
             f.is_empty() || f.eq_ignore_ascii_case("nan")
         };
-        let angle = match parse_number(&record[1], decimal_comma) {
+        let angle = match parse_number(&record[angle_column], decimal_comma) {
             Some(a) => Some(a),
-            None if lost(&record[1]) && (header_seen || !out.t_s.is_empty()) => Some(f64::NAN),
+            None if lost(&record[angle_column]) && (header_seen || !out.t_s.is_empty()) => {
+                Some(f64::NAN)
+            }
             None => None,
         };
         match (parse_number(&record[0], decimal_comma), angle) {
@@ -195,7 +212,7 @@ fn parse_rows(
                     format!(
                         "'{}' and '{}' are not both numbers",
                         shown(&record[0]),
-                        shown(&record[1])
+                        shown(&record[angle_column])
                     ),
                 ));
             }
@@ -425,6 +442,26 @@ pub fn best_offset(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_header_naming_the_angle_picks_its_column() {
+        let rows = |f: &dyn Fn(usize) -> String| (0..5).map(f).collect::<String>();
+        let own = format!(
+            "t_s,voltage_v,x3_m,flap_deg\n{}",
+            rows(&|i| format!("{i},{},0,{}\n", 10 * i, 0.5 * i as f64))
+        );
+        let m = parse_measured(&own, "own").expect("acmlab's CSV");
+        assert_eq!(m.angle_deg, vec![0.0, 0.5, 1.0, 1.5, 2.0]);
+        let tracker = format!(
+            "time;frame;angle_deg\n{}",
+            rows(&|i| format!("{i};{};{:.2}\n", i + 1, 0.25 * i as f64).replace('.', ","))
+        );
+        let m = parse_measured(&tracker, "tracker").expect("a tracker's CSV");
+        assert_eq!(m.angle_deg, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+        let plain = format!("time,angle\n{}", rows(&|i| format!("{i},{}\n", i + 3)));
+        let m = parse_measured(&plain, "plain").expect("two columns");
+        assert_eq!(m.angle_deg, vec![3.0, 4.0, 5.0, 6.0, 7.0]);
+    }
 
     #[test]
     fn a_measurement_over_64_mib_is_refused_before_it_is_read() {

@@ -1,12 +1,13 @@
 //! Benchmarks of the multibody model, measured on this machine in one run: the accuracy of
 //! each time step and scheme against a finer run ([`accuracy`]), the frame-sequence path's
 //! frames/s ([`render`]), the family of mechanisms each default run is judged on
-//! ([`family`]), a study against one `acmlab simulate` per point ([`study`]) and
+//! ([`family`]), what the physics beyond the paper costs ([`outlook`]), a study against one `acmlab simulate` per point ([`study`]) and
 //! acmlab beside the MuJoCo peer ([`peer`]). `acmlab bench` prints their tables; the numbers
 //! are for the README, never for a test.
 
 pub mod accuracy;
 pub mod family;
+pub mod outlook;
 pub mod peer;
 pub mod render;
 pub mod study;

@@ -47,6 +47,11 @@ pub struct BenchArgs {
     /// reproduces it in `simulate --scene`.
     #[arg(long, value_name = "K")]
     member: Option<usize>,
+    /// Instead: what the physics beyond the paper costs — the default experiment at the
+    /// default tolerance with a 3-term Prony series on both layers, 60 °C, Rayleigh, a loss
+    /// factor and bearing friction, each as a ratio to the paper's viscous grade (best of 5).
+    #[arg(long)]
+    outlook: bool,
     /// Instead: acmlab's whole process and stepping against the MuJoCo peer, side by side.
     #[arg(long)]
     peer: bool,
@@ -81,6 +86,14 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
             FamilyAccuracy::Tolerance(args.tolerance)
         };
         return bench_family(args.members, args.seed, accuracy, args.member);
+    }
+    if args.outlook {
+        println!(
+            "experiment: 750 V pulsating, 10 cycles at 0.5 Hz, then 6 s of decay; each at the default tolerance, best of 5 in this process"
+        );
+        println!("{}", acmlab::bench::outlook::OUTLOOK_HEADER);
+        acmlab::bench::outlook::bench_outlook(5, &mut |row| println!("{}", row.markdown()))?;
+        return Ok(());
     }
     if args.peer {
         let script = args

@@ -601,10 +601,10 @@ fn check_thermal(p: &Preset, c: &mut Checker) {
     }
 }
 
-/// Largest Rayleigh α, 1/s: the mass-proportional force is explicit (Adams–Bashforth at the
-/// step's middle), stable while α·dt < 1 at the coarsest companion step (16 ms); 50/s damps
-/// the 0.75-Hz flap mode five times over critical.
-pub const MAX_RAYLEIGH_MASS_PER_S: f64 = 50.0;
+/// Largest Rayleigh α, 1/s: the mass-proportional force is explicit (extrapolated to the step's
+/// start, `sim::damping`), stable while α·dt < 0.45, at the coarsest companion step of an
+/// extrapolated run (4 × 7 ms) too; 15/s damps the 0.75-Hz flap mode 1.6 times over critical.
+pub const MAX_RAYLEIGH_MASS_PER_S: f64 = 15.0;
 /// Largest Rayleigh β, s (the paper's grade is β ≈ 0.145 s on the CFC springs).
 pub const MAX_RAYLEIGH_STIFFNESS_S: f64 = 1.0;
 /// Largest loss factor (structural damping of fibre composites and MFCs: 0.001 … 0.1). Beyond

@@ -5,7 +5,7 @@ use glam::DVec2;
 use rapier3d_f64::prelude::*;
 
 use super::build::build;
-use super::damping::{BearingFriction, MassProportional, SpringLoad, SpringMemory};
+use super::damping::{BearingFriction, FrictionStep, MassProportional, SpringLoad, SpringMemory};
 use super::energy::{DofState, Energies, EnergyLedger};
 pub use super::error::SimError;
 use super::integrator::Integrator;
@@ -51,8 +51,8 @@ pub struct Simulation {
     stroke_changes: Vec<f64>,
     /// Rayleigh's mass-proportional forces (α > 0).
     mass_damping: Option<MassProportional>,
-    /// Coulomb friction in the bearing (T_f > 0), with its damper for the step being taken.
-    friction: Option<(BearingFriction, f64)>,
+    /// Coulomb friction in the bearing (T_f > 0), with what it set for the step being taken.
+    friction: Option<(BearingFriction, FrictionStep)>,
 }
 
 impl Simulation {
@@ -102,6 +102,7 @@ impl Simulation {
         let record_every =
             ((preset.simulation.output_interval_s / options.time_step_s).round() as u64).max(1);
         let derived_alpha = derived.mass_damping_per_s;
+        let flap_inertia = mech_flap_inertia(&mech);
         let mut sim = Self {
             preset: preset.clone(),
             layout,
@@ -127,8 +128,9 @@ impl Simulation {
             friction: BearingFriction::new(
                 preset.damping.bearing_friction_n_m,
                 preset.damping.friction_width_rad_s,
+                flap_inertia,
             )
-            .map(|f| (f, 0.0)),
+            .map(|f| (f, FrictionStep::default())),
         };
         let memory: Vec<Option<SpringMemory>> = sim
             .mech
@@ -325,10 +327,19 @@ impl Simulation {
         }
         if self.friction.is_some() {
             let rate = self.flap_rate_rad_s();
-            if let Some((f, damper)) = &mut self.friction {
-                *damper = f.damper_for_step(rate);
-                let total = self.mech.bearing_damping + *damper;
-                super::relax::set_bearing_damping(&mut self.mech, total)?;
+            let dt = self.options.time_step_s;
+            if let Some((f, step)) = &mut self.friction {
+                *step = f.for_step(rate, dt);
+                super::rapier_util::set_spring_damper(
+                    &mut self.mech.world,
+                    self.mech.flap_joint,
+                    super::rapier_util::Dof::Angular,
+                    0.0,
+                    0.0,
+                    self.mech.bearing_damping + step.damper,
+                    step.armature(dt),
+                )
+                .ok_or_else(|| SimError::Internal("stale flap joint".into()))?;
             }
         }
         Ok(())
@@ -348,9 +359,8 @@ impl Simulation {
         if let Some(m) = &self.mass_damping {
             self.ledger.dissipated_j += m.dissipated_j(&self.mech.world, &self.mech.links, dt);
         }
-        if let Some((_, damper)) = self.friction {
-            let rate = self.flap_rate_rad_s();
-            self.ledger.dissipated_j += damper * rate * rate * dt;
+        if let Some((_, step)) = self.friction {
+            self.ledger.dissipated_j += step.dissipated_j(self.flap_rate_rad_s(), dt);
         }
     }
 
@@ -647,6 +657,13 @@ impl Simulation {
         *self = fresh;
         Ok(())
     }
+}
+
+/// The flap body's inertia about B0, kg·m² (a lower bound of the flap joint's): the first link.
+fn mech_flap_inertia(mech: &super::mechanism::Mechanism) -> f64 {
+    mech.links
+        .first()
+        .map_or(1e-6, |l| l.mass.inertia_about(glam::DVec2::ZERO).max(1e-9))
 }
 
 #[cfg(test)]

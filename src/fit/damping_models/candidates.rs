@@ -79,7 +79,12 @@ pub fn candidate_keys(preset: &Preset, candidate: Candidate) -> Result<Vec<FreeK
     Ok(match candidate {
         Candidate::Viscous => vec![grade_key],
         Candidate::Rayleigh => vec![
-            key("damping.rayleigh_mass_per_s", zeta * omega, 1e-3, 49.0),
+            key(
+                "damping.rayleigh_mass_per_s",
+                zeta * omega,
+                1e-3,
+                0.99 * crate::model::validate::MAX_RAYLEIGH_MASS_PER_S,
+            ),
             key("damping.rayleigh_stiffness_s", zeta / omega, 1e-5, 0.99),
         ],
         Candidate::LossFactor => {

@@ -8,6 +8,6 @@ mod bearing_friction;
 mod mass_proportional;
 mod maxwell;
 
-pub use bearing_friction::BearingFriction;
+pub use bearing_friction::{BearingFriction, FrictionStep};
 pub use mass_proportional::MassProportional;
 pub use maxwell::{BranchStep, SpringLoad, SpringMemory};
