@@ -69,6 +69,16 @@ counterweight = Gegengewicht
 position-on-shaft = Lage auf der Welle
 temperature = Temperatur
 temperature-hover = Temperatur der Aktoren: der MFC dehnt sich stärker als der CFK (die Ruhelage der Klappe wandert, ohne Spannung), Moduln, d33 und Dämpfung folgen ihren linearen Gesetzen ([thermal] im Preset)
+damping-law = Dämpfungsgesetz
+damping-law-hover = Wie die Schichten dissipieren: der viskose Dämpfungsgrad des Papers (Gl. 3, 6), Rayleigh (α auf den Massen, β auf den Federn) oder ein konstanter Verlustfaktor η über 0,1–20 Hz; die Moden zeigen ihr Dämpfungsmaß darunter ([damping] im Preset)
+damping-viscous = viskoser Dämpfungsgrad (des Papers)
+damping-rayleigh = Rayleigh α·M + β·K
+damping-loss-factor = Verlustfaktor η
+rayleigh-alpha = Rayleigh α (Masse)
+rayleigh-beta = Rayleigh β (Steifigkeit)
+loss-factor = Verlustfaktor η
+bearing-friction = Lagerreibung
+bearing-friction-hover = Coulombsche Reibung im Klappenlager B0, T_f·tanh(φ̇/w) mit w = 0,01 rad/s, zusätzlich zum Dämpfungsgesetz
 advanced = Erweitert: alle Parameter
 table2-title = Abgeleitet, erste aktive Zelle (Tabelle 2 der Veröffentlichung)
 table2-torsion-rigidity = Torsionssteifigkeit (je eine von 2)

@@ -68,6 +68,16 @@ counterweight = counterweight
 position-on-shaft = position on shaft
 temperature = temperature
 temperature-hover = Temperature of the actuators: the MFC expands more than the CFC (the flap's rest moves, with no voltage), the moduli, d33 and damping follow their linear laws ([thermal] in the preset)
+damping-law = damping law
+damping-law-hover = How the layers dissipate: the paper's viscous grade (Eq. 3, 6), Rayleigh (α on the masses, β on the springs) or a constant loss factor η over 0.1–20 Hz; the modes list each mode's damping ratio under it ([damping] in the preset)
+damping-viscous = viscous grade (the paper's)
+damping-rayleigh = Rayleigh α·M + β·K
+damping-loss-factor = loss factor η
+rayleigh-alpha = Rayleigh α (mass)
+rayleigh-beta = Rayleigh β (stiffness)
+loss-factor = loss factor η
+bearing-friction = bearing friction
+bearing-friction-hover = Coulomb friction in the flap bearing B0, T_f·tanh(φ̇/w) with w = 0.01 rad/s, on top of the damping law
 advanced = Advanced: every parameter
 table2-title = Derived, first active cell (the paper's Table 2)
 table2-torsion-rigidity = torsion rigidity (each of 2)

@@ -7,10 +7,125 @@ use super::slider_keys::keyed_slider;
 use super::vector_params::vector_params_ui;
 use super::widgets::{number_field, report};
 use crate::i18n::tr;
-use crate::model::Derived;
+use crate::model::{DampingModel, Derived};
 
 /// The temperature slider's rail, °C: a cold hangar to a hot day in the sun.
 pub const TEMPERATURE_RAIL_C: std::ops::RangeInclusive<f64> = -40.0..=100.0;
+
+/// The damping law's name as the window shows it.
+fn damping_label(m: DampingModel) -> String {
+    tr(match m {
+        DampingModel::Viscous => "damping-viscous",
+        DampingModel::Rayleigh => "damping-rayleigh",
+        DampingModel::LossFactor => "damping-loss-factor",
+    })
+}
+
+/// The damping law (the paper's viscous grade, Rayleigh, a loss factor) with its coefficients,
+/// and the bearing's Coulomb friction: each change re-runs as the sliders above do.
+fn damping_ui(ui: &mut Ui, s: &mut LabState) {
+    let d = s.preset.damping.clone();
+    let mut model = d.model;
+    egui::ComboBox::from_label(tr("damping-law"))
+        .selected_text(damping_label(model))
+        .show_ui(ui, |ui| {
+            for option in DampingModel::ALL {
+                ui.selectable_value(&mut model, *option, damping_label(*option));
+            }
+        })
+        .response
+        .on_hover_text(tr("damping-law-hover"));
+    if model != d.model {
+        let r = s.apply(|p| {
+            p.damping.model = model;
+            // A law switched on with nothing in it would be undamped: start where the
+            // paper's grade damps the flap mode about as much.
+            if model == DampingModel::Rayleigh
+                && p.damping.rayleigh_mass_per_s == 0.0
+                && p.damping.rayleigh_stiffness_s == 0.0
+            {
+                p.damping.rayleigh_mass_per_s = 0.7;
+                p.damping.rayleigh_stiffness_s = 0.03;
+            }
+            if model == DampingModel::LossFactor && p.damping.loss_factor == 0.0 {
+                p.damping.loss_factor = 0.1;
+            }
+        });
+        report(s, r);
+    }
+    let limits = (
+        crate::model::validate::MAX_RAYLEIGH_MASS_PER_S,
+        crate::model::validate::MAX_LOSS_FACTOR,
+    );
+    match model {
+        DampingModel::Viscous => {}
+        DampingModel::Rayleigh => {
+            let mut alpha = d.rayleigh_mass_per_s;
+            if keyed_slider(
+                ui,
+                &mut alpha,
+                0.0..=limits.0,
+                false,
+                tr("rayleigh-alpha"),
+                " 1/s",
+                |s| s,
+            )
+            .changed()
+            {
+                let r = s.apply(|p| p.damping.rayleigh_mass_per_s = alpha);
+                report(s, r);
+            }
+            let mut beta = d.rayleigh_stiffness_s;
+            if keyed_slider(
+                ui,
+                &mut beta,
+                0.0..=0.3,
+                false,
+                tr("rayleigh-beta"),
+                " s",
+                |s| s,
+            )
+            .changed()
+            {
+                let r = s.apply(|p| p.damping.rayleigh_stiffness_s = beta);
+                report(s, r);
+            }
+        }
+        DampingModel::LossFactor => {
+            let mut eta = d.loss_factor;
+            if keyed_slider(
+                ui,
+                &mut eta,
+                0.0..=limits.1,
+                false,
+                tr("loss-factor"),
+                "",
+                |s| s,
+            )
+            .changed()
+            {
+                let r = s.apply(|p| p.damping.loss_factor = eta);
+                report(s, r);
+            }
+        }
+    }
+    let mut friction_mn_m = d.bearing_friction_n_m * 1e3;
+    if keyed_slider(
+        ui,
+        &mut friction_mn_m,
+        0.0..=10.0,
+        false,
+        tr("bearing-friction"),
+        " mN·m",
+        |s| s,
+    )
+    .on_hover_text(tr("bearing-friction-hover"))
+    .changed()
+    {
+        let r = s.apply(|p| p.damping.bearing_friction_n_m = friction_mn_m * 1e-3);
+        report(s, r);
+    }
+}
 
 /// Counterweight, temperature and, collapsed, every model parameter with the derived Table 2.
 pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
@@ -60,6 +175,7 @@ pub fn mechanism_ui(ui: &mut Ui, s: &mut LabState) {
         let r = s.apply(|p| p.thermal.temperature_c = temperature_c);
         report(s, r);
     }
+    damping_ui(ui, s);
     egui::CollapsingHeader::new(tr("advanced"))
         .default_open(s.advanced_open)
         .show(ui, |ui| {
