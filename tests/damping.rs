@@ -231,12 +231,12 @@ fn a_constant_loss_factor_damps_the_flap_mode_by_half_of_it_within_the_band_erro
 #[test]
 fn the_viscoelastic_flap_mode_vibrates_at_the_frequency_of_its_modal_fixed_point() {
     let mut p = Preset::demonstrator();
-    // Relaxation times well below the period or well above the 5-s window: a branch relaxing
+    // Relaxation times well below the period or far above the 5-s window (the step strains every branch, and a slow one creeps): a branch relaxing
     // within it (τ ≈ 1 s) adds a creep that a damped sine with a constant centre cannot fit.
     p.viscoelastic.passive_moduli = vec![0.3, 0.2, 0.1];
-    p.viscoelastic.passive_times_s = vec![0.01, 0.1, 20.0];
+    p.viscoelastic.passive_times_s = vec![0.01, 0.1, 1000.0];
     p.viscoelastic.active_moduli = vec![0.3, 0.2, 0.1];
-    p.viscoelastic.active_times_s = vec![0.01, 0.1, 20.0];
+    p.viscoelastic.active_times_s = vec![0.01, 0.1, 1000.0];
     let plain = Preset::demonstrator();
     let elastic = ModalAnalysis::at_voltage(&plain, 0.0).expect("modes");
     let modal = ModalAnalysis::at_voltage(&p, 0.0).expect("modes");
@@ -258,23 +258,48 @@ fn the_viscoelastic_flap_mode_vibrates_at_the_frequency_of_its_modal_fixed_point
         (stiffening - 1.0).abs() < 0.01,
         "frequency ratio off by {stiffening}"
     );
+    // ζ to 6 %: the modes take the branches at the real frequency ω_n, not at the complex pole
+    // (off by about ζ·ω·(dK/dω)/K), and the step also excites the branches' own relaxation
+    // poles, which a damped sine does not model (measured +5.2 %; 2.6 % while the step did not
+    // strain the MFC's branches at t = 0, a bug).
     let damping = (zeta / zeta_e) / (v.damping_ratio / e.damping_ratio);
     assert!(
-        (damping - 1.0).abs() < 0.03,
+        (damping - 1.0).abs() < 0.06,
         "damping ratio off by {damping}"
     );
-    // The frequency response sees the stiffening: the static gain is the relaxed one, the
-    // gain well above the flap mode is smaller than the elastic model's.
-    let (ge, gv) = (
-        elastic.linear.frequency_response(5.0).expect("solves"),
-        modal.linear.frequency_response(5.0).expect("solves"),
-    );
-    assert!(gv.norm() < ge.norm(), "{gv} vs {ge}");
+    // The frequency response sees the stiffening: the static gain is the relaxed one, and at
+    // a small voltage (linear) the rapier model's forced amplitude and lag follow it below, at
+    // and above the flap mode (measured: 0.3 % and 1°), the exciter straining the MFC's
+    // branches as it does its spring.
     let (se, sv) = (
         elastic.linear.static_gain_rad_per_v(),
         modal.linear.static_gain_rad_per_v(),
     );
     assert!((sv / se - 1.0).abs() < 1e-9);
+    let mut small = p.clone();
+    small.excitation.voltage_amplitude_v = 20.0;
+    let points =
+        acmlab::sweep::sweep(&small, &[0.3, 0.766, 1.957, 5.0], 4.0, 2, &|_| {}).expect("sweeps");
+    for pt in &points {
+        eprintln!(
+            "{:.3} Hz: amplitude {:.5}° (linear {:.5}°), lag {:.1}° (linear {:.1}°)",
+            pt.frequency_hz,
+            pt.amplitude_deg,
+            pt.linear_amplitude_deg,
+            pt.phase_lag_deg,
+            pt.linear_phase_lag_deg
+        );
+        assert!(
+            (pt.amplitude_deg / pt.linear_amplitude_deg - 1.0).abs() < 0.01,
+            "{} Hz amplitude",
+            pt.frequency_hz
+        );
+        assert!(
+            (pt.phase_lag_deg - pt.linear_phase_lag_deg).abs() < 2.0,
+            "{} Hz lag",
+            pt.frequency_hz
+        );
+    }
 }
 
 #[test]

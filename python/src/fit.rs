@@ -160,6 +160,13 @@ pub fn fit<'py>(
                     .overrides()
                     .into_iter()
                     .map(|o| (o.key, Some(o.value)))
+                    // With its fitted values: the law alone may be one that damps nothing.
+                    .chain(
+                        best.report
+                            .parameters
+                            .iter()
+                            .map(|p| (p.key.clone(), Some(toml::Value::Float(p.value)))),
+                    )
                     .collect();
                 let with_model = base_preset
                     .with_keys(&changes)

@@ -167,7 +167,9 @@ fn parse_rows(
             return Err(line_err(
                 line,
                 format!(
-                    "expected two columns (time s, angle °), found '{}'",
+                    "expected {} columns (time s first, the angle ° in column {}), found '{}'",
+                    angle_column + 1,
+                    angle_column + 1,
                     shown(&record.iter().collect::<Vec<_>>().join(" "))
                 ),
             ));

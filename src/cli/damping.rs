@@ -74,7 +74,7 @@ pub fn run(args: DampingArgs) -> anyhow::Result<()> {
             );
         }
     }
-    let held = 0.5 * preset.excitation.voltage_amplitude_v;
+    let held = acmlab::excitation::Excitation::from_params(&preset.excitation).mean_voltage_v();
     for (what, v) in [("the start", 0.0), ("the operating point", held)] {
         match ModalAnalysis::at_voltage(&preset, v) {
             Ok(m) => {

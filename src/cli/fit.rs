@@ -205,6 +205,11 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         .as_deref()
         .map(damping_candidates)
         .transpose()?;
+    if candidates.is_some() && !args.validate.is_empty() {
+        return Err(input(
+            "--validate with --damping-model: rank the laws first, then validate the best one with --free its keys and --set damping.model=…",
+        ));
+    }
     let (base, preset) = args
         .numerics
         .study_base(&args.preset, &args.excitation, None)?;
@@ -299,6 +304,13 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
                 .overrides()
                 .into_iter()
                 .map(|o| (o.key, Some(o.value)))
+                // With its fitted values: the law alone may be one that damps nothing.
+                .chain(
+                    best.report
+                        .parameters
+                        .iter()
+                        .map(|p| (p.key.clone(), Some(toml::Value::Float(p.value)))),
+                )
                 .collect();
             let with_model = preset.with_keys(&changes).map_err(input)?;
             ranking_doc = Some(ranking_json(&ranking, &failed));
@@ -420,7 +432,7 @@ fn with_progress<T>(runs: &std::sync::atomic::AtomicUsize, work: impl FnOnce() -
 
 /// The candidates `--damping-model NAME` asks for: one law, or every one for `auto`.
 fn damping_candidates(name: &str) -> anyhow::Result<Vec<Candidate>> {
-    Candidate::named(name).map_err(|e| input(format!("--damping-model {name}: {e}")))
+    Candidate::named(name).map_err(|e| input(format!("--damping-model {e}")))
 }
 
 /// The ranking table: each law's damping keys ± their deviations, RMS, k, AIC and BIC with

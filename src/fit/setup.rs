@@ -16,10 +16,8 @@ pub fn free_keys(
     bounds: &[(String, f64, f64)],
 ) -> Result<Vec<FreeKey>, FitError> {
     let input = FitError::Input;
-    let table: toml::Table = preset
-        .to_toml_string()
-        .parse()
-        .map_err(|e| FitError::Failed(format!("the preset does not serialise: {e}")))?;
+    // The optional tables at their defaults too: a key of theirs is a preset key.
+    let table = preset.full_table();
     let mut free = Vec::new();
     for key in keys {
         let start = numeric_value(&table, key).ok_or_else(|| {

@@ -14,7 +14,7 @@ impl Preset {
     /// The preset as a TOML table in the file schema, with the optional `[hysteresis]`,
     /// `[thermal]`, `[damping]` and `[viscoelastic]` tables filled in with their defaults when
     /// the preset leaves them out.
-    fn full_table(&self) -> toml::Table {
+    pub fn full_table(&self) -> toml::Table {
         let mut table: toml::Table = self.to_toml_string().parse().unwrap_or_default();
         if !table.contains_key("hysteresis")
             && let Ok(h) = toml::Table::try_from(HysteresisTable::default())

@@ -1,6 +1,7 @@
 //! Validation of a preset: every problem at once, each naming the field, the value,
 //! the allowed range and the unit.
 
+use super::damping::DampingModel;
 use super::derived::voltage_extremes;
 use super::params::{Preset, Waveform};
 
@@ -608,14 +609,40 @@ pub const MAX_RAYLEIGH_MASS_PER_S: f64 = 15.0;
 /// Largest Rayleigh β, s (the paper's grade is β ≈ 0.145 s on the CFC springs).
 pub const MAX_RAYLEIGH_STIFFNESS_S: f64 = 1.0;
 /// Largest loss factor (structural damping of fibre composites and MFCs: 0.001 … 0.1). Beyond
-/// it a constant loss over the band's six decades (Kramers–Kronig: E′ ∝ ω^(2η/π)) leaves a
-/// relaxed modulus too soft to hold the flap, and the series' band error passes 8 %.
+/// it a constant loss over the series' decades (Kramers–Kronig: E′ ∝ ω^(2η/π)) leaves a
+/// relaxed modulus too soft to hold the flap (the series spans the band plus two decades each
+/// side), and the series' band error passes 8 %.
 pub const MAX_LOSS_FACTOR: f64 = 0.2;
+/// Smallest loss factor under the loss-factor model (below it the layers are undamped).
+pub const MIN_LOSS_FACTOR: f64 = 1e-4;
 /// Most branches of a layer's Prony series.
 pub const MAX_PRONY_TERMS: usize = 8;
 
 fn check_damping(p: &Preset, c: &mut Checker) {
     let d = &p.damping;
+    // A law chosen with nothing in it would leave the layers undamped (the grades are off).
+    if d.model == DampingModel::LossFactor
+        && d.loss_factor.is_finite()
+        && d.loss_factor < MIN_LOSS_FACTOR
+    {
+        c.push_rule(
+            "damping.loss_factor",
+            d.loss_factor,
+            format!("must be within {MIN_LOSS_FACTOR} … {MAX_LOSS_FACTOR} under damping.model = \"loss-factor\""),
+            Rule::Within(MIN_LOSS_FACTOR, MAX_LOSS_FACTOR, String::new()),
+        );
+    }
+    if d.model == DampingModel::Rayleigh
+        && d.rayleigh_mass_per_s == 0.0
+        && d.rayleigh_stiffness_s == 0.0
+    {
+        c.push_rule(
+            "damping.rayleigh_stiffness_s",
+            d.rayleigh_stiffness_s,
+            "must be above 0 where damping.rayleigh_mass_per_s is 0 under damping.model = \"rayleigh\" (both 0: no damping at all)",
+            Rule::Within(f64::MIN_POSITIVE, MAX_RAYLEIGH_STIFFNESS_S, "s".into()),
+        );
+    }
     c.within(
         "damping.rayleigh_mass_per_s",
         d.rayleigh_mass_per_s,
@@ -644,7 +671,7 @@ fn check_damping(p: &Preset, c: &mut Checker) {
         MAX_FREQUENCY_HZ,
         "Hz",
     );
-    if d.loss_band_low_hz.is_finite() {
+    if d.loss_band_low_hz.is_finite() && (1e-3..=MAX_FREQUENCY_HZ).contains(&d.loss_band_low_hz) {
         let lo = d.loss_band_low_hz * 2.0;
         let hi = (d.loss_band_low_hz * 1e4).min(1e4);
         c.within(

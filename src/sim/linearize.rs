@@ -231,7 +231,11 @@ impl LinearModel {
                 w * damping[(i, j)],
             )
         });
-        let b = DVector::from_fn(m, |i, _| Complex64::new(fk[i], w * fd[i]));
+        // The exciter strains the MFC's branches as it does its relaxed spring.
+        let through_spring = complex_modulus_ratio(&self.active_branches, w);
+        let b = DVector::from_fn(m, |i, _| {
+            fk[i] * through_spring + Complex64::new(0.0, w * fd[i])
+        });
         let y = a.lu().solve(&b)?;
         Some(
             (0..m)

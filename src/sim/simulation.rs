@@ -49,6 +49,9 @@ pub struct Simulation {
     memory: Vec<Option<SpringMemory>>,
     /// Each spring's exciter stroke change over the step being taken, m (with `memory`).
     stroke_changes: Vec<f64>,
+    /// The effective voltage the Maxwell branches last saw, V: the rest's at the start, so that a
+    /// signal that starts elsewhere (a step) strains them over the first step.
+    branch_voltage_v: f64,
     /// Rayleigh's mass-proportional forces (α > 0).
     mass_damping: Option<MassProportional>,
     /// Coulomb friction in the bearing (T_f > 0), with what it set for the step being taken.
@@ -124,6 +127,7 @@ impl Simulation {
             kinematics_current: false,
             memory: Vec::new(),
             stroke_changes: Vec::new(),
+            branch_voltage_v: 0.0,
             mass_damping: MassProportional::new(derived_alpha),
             friction: BearingFriction::new(
                 preset.damping.bearing_friction_n_m,
@@ -168,6 +172,7 @@ impl Simulation {
         if let Some((f, _)) = &mut self.friction {
             f.restart();
         }
+        self.branch_voltage_v = self.drive.held_equivalent_v(self.rest_voltage_v);
         self.time_s = 0.0;
         self.steps = 0;
         self.ledger = EnergyLedger::default();
@@ -306,7 +311,9 @@ impl Simulation {
     /// Drives every spring for the step from `t` with its Maxwell branches' load.
     fn drive_with_memory(&mut self, integrator: &Integrator, t: f64) -> Result<(), SimError> {
         let dt = self.options.time_step_s;
-        let du = self.drive.effective_v(t + dt) - self.drive.effective_v(t);
+        let next = self.drive.effective_v(t + dt);
+        let du = next - self.branch_voltage_v;
+        self.branch_voltage_v = next;
         for (i, s) in self.mech.springs.iter().enumerate() {
             let dx3 = s.traction.map_or(0.0, |tr| tr.stroke_per_volt_m_per_v * du);
             self.stroke_changes[i] = dx3;

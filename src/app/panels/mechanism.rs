@@ -96,7 +96,7 @@ fn damping_ui(ui: &mut Ui, s: &mut LabState) {
             if keyed_slider(
                 ui,
                 &mut eta,
-                0.0..=limits.1,
+                crate::model::validate::MIN_LOSS_FACTOR..=limits.1,
                 false,
                 tr("loss-factor"),
                 "",

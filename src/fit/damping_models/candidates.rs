@@ -28,7 +28,7 @@ impl Candidate {
         }
         text.parse::<Candidate>().map(|c| vec![c]).map_err(|_| {
             format!(
-                "damping model {text:?}: allowed auto, {}",
+                "{text}: allowed auto, {}",
                 Self::ALL
                     .iter()
                     .map(|c| c.name())
@@ -45,7 +45,12 @@ impl Candidate {
             Self::Rayleigh => "rayleigh",
             Self::LossFactor => "loss-factor",
         };
-        vec![Override::text("damping.model", model)]
+        let mut o = vec![Override::text("damping.model", model)];
+        if self != Self::Friction {
+            // Each law on its own: a base preset's friction would bias the others' fits.
+            o.push(Override::float("damping.bearing_friction_n_m", 0.0));
+        }
+        o
     }
 }
 

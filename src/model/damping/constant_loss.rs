@@ -1,6 +1,6 @@
 //! A constant loss factor η (frequency-independent structural damping) in the time domain: a
 //! Prony series with a flat relaxation spectrum, three branches per decade over the band
-//! widened by a decade each side, its height set so that the realised loss factor E''/E' is η
+//! widened by two decades each side, its height set so that the realised loss factor E''/E' is η
 //! on average (in logarithm) over the band. A causal material cannot hold E''/E' constant with
 //! E' constant (Kramers–Kronig): the storage modulus rises across the band by about
 //! (2η/π)·ln(f_high/f_low), and the loss factor ripples; both are reported. The preset's

@@ -25,7 +25,7 @@ use super::params::Preset;
 /// The layers' springs as the simulation builds them: the Maxwell branches of the passive
 /// (CFC) and the active (MFC) layer, each relative to its layer's relaxed spring, and that
 /// relaxed spring relative to the preset's modulus.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct LayerSprings {
     /// The CFC layer's branches.
     pub passive: Vec<MaxwellBranch>,
@@ -34,6 +34,17 @@ pub struct LayerSprings {
     /// E∞/E of both layers: 1 but under the loss-factor model, whose preset modulus is the
     /// storage modulus in its band's middle ([`ConstantLoss::relaxed_ratio`]).
     pub relaxed_ratio: f64,
+}
+
+impl Default for LayerSprings {
+    /// Elastic layers at the preset's moduli.
+    fn default() -> Self {
+        Self {
+            passive: Vec::new(),
+            active: Vec::new(),
+            relaxed_ratio: 1.0,
+        }
+    }
 }
 
 /// The layers' springs of `preset`: the `[viscoelastic]` table's branches (relative to the

@@ -25,7 +25,8 @@ pub struct FrictionStep {
     pub damper: f64,
     /// The share γ of it centred.
     pub centring: f64,
-    /// The flap rate at the step's start, rad/s.
+    /// The flap rate over the last step taken (the half-step rate φ̇ the centred damper
+    /// averages with φ̇⁺), rad/s.
     pub rate_before: f64,
 }
 
