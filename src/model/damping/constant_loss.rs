@@ -78,8 +78,40 @@ fn height_for(times: &[f64], shape: &[f64], guess: f64, eta: f64, low: f64, high
 }
 
 /// The series of the `[damping]` table's loss factor over its band (a validated table: η > 0,
-/// 0 < low < high); no branches for η = 0.
+/// 0 < low < high); no branches for η = 0. Remembered per thread for the last few tables
+/// (a fit takes about a million complex evaluations, and every `Derived` of the preset asks).
 pub fn constant_loss_series(table: &DampingTable) -> ConstantLoss {
+    type Key = (u64, u64, u64);
+    thread_local! {
+        static FITTED: std::cell::RefCell<Vec<(Key, ConstantLoss)>> =
+            const { std::cell::RefCell::new(Vec::new()) };
+    }
+    let key = (
+        table.loss_factor.to_bits(),
+        table.loss_band_low_hz.to_bits(),
+        table.loss_band_high_hz.to_bits(),
+    );
+    if let Some(hit) = FITTED.with(|f| {
+        f.borrow()
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, c)| c.clone())
+    }) {
+        return hit;
+    }
+    let fitted = fit_series(table);
+    FITTED.with(|f| {
+        let mut f = f.borrow_mut();
+        if f.len() >= 8 {
+            f.remove(0);
+        }
+        f.push((key, fitted.clone()));
+    });
+    fitted
+}
+
+/// [`constant_loss_series`] computed.
+fn fit_series(table: &DampingTable) -> ConstantLoss {
     let (low, high, eta) = (
         table.loss_band_low_hz,
         table.loss_band_high_hz,
