@@ -427,6 +427,11 @@ fn bad_damping_input_is_one_line_naming_the_key_exit_2_and_nothing_written() {
             "damping.loss_band_high_hz",
         ),
         (vec!["damping.model=coulomb"], "damping.model"),
+        (vec!["damping.model=loss-factor"], "damping.loss_factor"),
+        (
+            vec!["damping.model=rayleigh"],
+            "damping.rayleigh_stiffness_s",
+        ),
         (
             vec!["damping.bearing_friction_n_m=-1"],
             "damping.bearing_friction_n_m",

@@ -6,27 +6,13 @@
 use std::path::Path;
 
 mod common;
-use common::{acmlab_command as acmlab, succeeded as ok};
+use common::{acmlab_command as acmlab, gaussians, succeeded as ok};
 
 const TRUE_DAMPING: f64 = 26804.5 * 1.3;
 const TRUE_D33: f64 = 4.6e-10 * 0.9;
 const SHIFT_S: f64 = 0.8;
 const OFFSET_DEG: f64 = 0.5;
 const NOISE_DEG: f64 = 0.1;
-
-/// Gaussian numbers from a fixed seed (Box–Muller on a 64-bit LCG).
-fn gaussians(n: usize) -> Vec<f64> {
-    let mut s: u64 = 0x2545_f491_4f6c_dd1d;
-    let mut uniform = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((s >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    };
-    (0..n)
-        .map(|_| (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos())
-        .collect()
-}
 
 /// A recording as a tracker gives it: the true run (`excitation` flags) resampled at 100 Hz
 /// over `seconds`, started `shift` s before the burst, with a zero error `offset` and noise
@@ -68,7 +54,7 @@ fn record(dir: &Path, take: &Take<'_>) -> std::path::PathBuf {
         y.push(rec[iy].parse::<f64>().expect("y"));
     }
     let n = (take.seconds * 100.0).round() as usize;
-    let noise = gaussians(n + take.seed);
+    let noise = gaussians(n + take.seed, 0);
     let mut text = String::from("time_s,angle_deg\n");
     for (i, e) in noise[take.seed..].iter().enumerate() {
         let tr = i as f64 * 0.01;

@@ -5,24 +5,10 @@
 use std::path::{Path, PathBuf};
 
 mod common;
-use common::{acmlab_command as acmlab, succeeded as ok};
+use common::{acmlab_command as acmlab, gaussians, succeeded as ok};
 
 const NOISE_DEG: f64 = 0.15;
 const EXCITATION: [&str; 3] = ["--frequency=0.5", "--cycles=2", "--voltage=750"];
-
-/// Gaussian numbers from a fixed seed (Box–Muller on a 64-bit LCG).
-fn gaussians(n: usize, seed: u64) -> Vec<f64> {
-    let mut s: u64 = 0x2545_f491_4f6c_dd1d ^ seed;
-    let mut uniform = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((s >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    };
-    (0..n)
-        .map(|_| (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos())
-        .collect()
-}
 
 /// A recording of the default demonstrator with `sets` (its damping law), 7 s at 50 Hz with
 /// noise, as a tracker gives it.

@@ -152,25 +152,7 @@ pub fn fit<'py>(
             None => (acmlab::fit::fit(&spec)?, base_preset.clone(), None),
             Some(candidates) => {
                 let (ranking, failed) = compare(&spec, &base_preset, candidates, &mut |_, _| {})?;
-                let best = ranking
-                    .best()
-                    .ok_or_else(|| FitError::Failed("no damping model was fitted".into()))?;
-                let changes: Vec<acmlab::model::KeyChange> = best
-                    .candidate
-                    .overrides()
-                    .into_iter()
-                    .map(|o| (o.key, Some(o.value)))
-                    // With its fitted values: the law alone may be one that damps nothing.
-                    .chain(
-                        best.report
-                            .parameters
-                            .iter()
-                            .map(|p| (p.key.clone(), Some(toml::Value::Float(p.value)))),
-                    )
-                    .collect();
-                let with_model = base_preset
-                    .with_keys(&changes)
-                    .map_err(|e| FitError::Failed(e.to_string()))?;
+                let (best, with_model) = ranking.best_preset(&base_preset)?;
                 (
                     best.report.clone(),
                     with_model,

@@ -296,23 +296,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
                 print_report(&f.report);
             }
             print_ranking(&ranking, &failed);
-            let best = ranking
-                .best()
-                .ok_or_else(|| anyhow!("no damping model was fitted"))?;
-            let changes: Vec<acmlab::model::KeyChange> = best
-                .candidate
-                .overrides()
-                .into_iter()
-                .map(|o| (o.key, Some(o.value)))
-                // With its fitted values: the law alone may be one that damps nothing.
-                .chain(
-                    best.report
-                        .parameters
-                        .iter()
-                        .map(|p| (p.key.clone(), Some(toml::Value::Float(p.value)))),
-                )
-                .collect();
-            let with_model = preset.with_keys(&changes).map_err(input)?;
+            let (best, with_model) = ranking.best_preset(&preset).map_err(fit_error)?;
             ranking_doc = Some(ranking_json(&ranking, &failed));
             (best.report.clone(), with_model)
         }

@@ -5,7 +5,7 @@ use glam::DVec2;
 use rapier3d_f64::prelude::*;
 
 use super::build::build;
-use super::damping::{BearingFriction, FrictionStep, MassProportional, SpringLoad, SpringMemory};
+use super::damping::{BearingFriction, FrictionStep, MassProportional, SpringMemory};
 use super::energy::{DofState, Energies, EnergyLedger};
 pub use super::error::SimError;
 use super::integrator::Integrator;
@@ -19,6 +19,7 @@ use super::statics::Statics;
 use crate::excitation::Excitation;
 use crate::model::{CellFidelity, Derived, Preset};
 
+mod extra_damping;
 mod recording;
 
 /// The simulation of one preset with one excitation.
@@ -104,8 +105,6 @@ impl Simulation {
             .map_err(|e| SimError::Hysteresis(e.to_string()))?;
         let record_every =
             ((preset.simulation.output_interval_s / options.time_step_s).round() as u64).max(1);
-        let derived_alpha = derived.mass_damping_per_s;
-        let flap_inertia = mech_flap_inertia(&mech);
         let mut sim = Self {
             preset: preset.clone(),
             layout,
@@ -128,31 +127,10 @@ impl Simulation {
             memory: Vec::new(),
             stroke_changes: Vec::new(),
             branch_voltage_v: 0.0,
-            mass_damping: MassProportional::new(derived_alpha),
-            friction: BearingFriction::new(
-                preset.damping.bearing_friction_n_m,
-                preset.damping.friction_width_rad_s,
-                flap_inertia,
-            )
-            .map(|f| (f, FrictionStep::default())),
+            mass_damping: None,
+            friction: None,
         };
-        let memory: Vec<Option<SpringMemory>> = sim
-            .mech
-            .springs
-            .iter()
-            .map(|s| {
-                SpringMemory::new(
-                    s,
-                    &sim.derived.passive_branches,
-                    &sim.derived.active_branches,
-                    options.time_step_s,
-                )
-            })
-            .collect();
-        if memory.iter().any(Option::is_some) {
-            sim.stroke_changes = vec![0.0; memory.len()];
-            sim.memory = memory;
-        }
+        sim.attach_extra_damping();
         sim.configure_passive_springs()?;
         if relax {
             sim.relax_to_equilibrium()?;
@@ -163,16 +141,7 @@ impl Simulation {
 
     /// Zero time, ledgers and recorder at the current (equilibrium) state.
     fn start(&mut self) {
-        for m in self.memory.iter_mut().flatten() {
-            m.relax();
-        }
-        if let Some(m) = &mut self.mass_damping {
-            m.restart();
-        }
-        if let Some((f, _)) = &mut self.friction {
-            f.restart();
-        }
-        self.branch_voltage_v = self.drive.held_equivalent_v(self.rest_voltage_v);
+        self.restart_extra_damping();
         self.time_s = 0.0;
         self.steps = 0;
         self.ledger = EnergyLedger::default();
@@ -306,69 +275,6 @@ impl Simulation {
             self.recorder.push(row);
         }
         Ok(())
-    }
-
-    /// Drives every spring for the step from `t` with its Maxwell branches' load.
-    fn drive_with_memory(&mut self, integrator: &Integrator, t: f64) -> Result<(), SimError> {
-        let dt = self.options.time_step_s;
-        let next = self.drive.effective_v(t + dt);
-        let du = next - self.branch_voltage_v;
-        self.branch_voltage_v = next;
-        for (i, s) in self.mech.springs.iter().enumerate() {
-            let dx3 = s.traction.map_or(0.0, |tr| tr.stroke_per_volt_m_per_v * du);
-            self.stroke_changes[i] = dx3;
-            let load = self.memory[i]
-                .as_ref()
-                .map_or(SpringLoad::default(), |m| m.load(dx3));
-            if s.traction.is_some() || self.memory[i].is_some() {
-                integrator.drive_loaded(&mut self.mech.world, s, &self.drive, t, load)?;
-            }
-        }
-        Ok(())
-    }
-
-    /// Sets the mass-proportional forces and the bearing friction's damper for the next step.
-    fn apply_extra_damping(&mut self) -> Result<(), SimError> {
-        if let Some(m) = &mut self.mass_damping {
-            m.apply(&mut self.mech.world, &self.mech.links);
-        }
-        if self.friction.is_some() {
-            let rate = self.flap_rate_rad_s();
-            let dt = self.options.time_step_s;
-            if let Some((f, step)) = &mut self.friction {
-                *step = f.for_step(rate, dt);
-                super::rapier_util::set_spring_damper(
-                    &mut self.mech.world,
-                    self.mech.flap_joint,
-                    super::rapier_util::Dof::Angular,
-                    0.0,
-                    0.0,
-                    self.mech.bearing_damping + step.damper,
-                    step.armature(dt),
-                )
-                .ok_or_else(|| SimError::Internal("stale flap joint".into()))?;
-            }
-        }
-        Ok(())
-    }
-
-    /// Advances the Maxwell branches over the step just taken and books what the extra
-    /// damping took out (and what the exciters did on the branches).
-    fn account_extra_damping(&mut self, before: &[DofState], dt: f64) {
-        for (i, m) in self.memory.iter_mut().enumerate() {
-            if let Some(m) = m {
-                let dq = self.dofs[i].q - before[i].q;
-                let e = m.advance(dq, self.stroke_changes[i]);
-                self.ledger.dissipated_j += e.dissipated_j;
-                self.ledger.exciter_work_j += e.exciter_work_j;
-            }
-        }
-        if let Some(m) = &self.mass_damping {
-            self.ledger.dissipated_j += m.dissipated_j(&self.mech.world, &self.mech.links, dt);
-        }
-        if let Some((_, step)) = self.friction {
-            self.ledger.dissipated_j += step.dissipated_j(self.flap_rate_rad_s(), dt);
-        }
     }
 
     /// Steps until `t_s` (at least one step if `t_s` is ahead).
@@ -664,13 +570,6 @@ impl Simulation {
         *self = fresh;
         Ok(())
     }
-}
-
-/// The flap body's inertia about B0, kg·m² (a lower bound of the flap joint's): the first link.
-fn mech_flap_inertia(mech: &super::mechanism::Mechanism) -> f64 {
-    mech.links
-        .first()
-        .map_or(1e-6, |l| l.mass.inertia_about(glam::DVec2::ZERO).max(1e-9))
 }
 
 #[cfg(test)]

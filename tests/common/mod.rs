@@ -138,3 +138,18 @@ pub fn rows_without_wall_time(path: &std::path::Path) -> Vec<Vec<String>> {
         })
         .collect()
 }
+
+/// Gaussian numbers from a fixed seed (Box–Muller on a 64-bit LCG); `seed` 0 is the
+/// sequence `tests/fit.rs` was written with.
+pub fn gaussians(n: usize, seed: u64) -> Vec<f64> {
+    let mut s: u64 = 0x2545_f491_4f6c_dd1d ^ seed;
+    let mut uniform = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos())
+        .collect()
+}

@@ -126,6 +126,32 @@ pub fn ranking_json(ranking: &Ranking, failed: &[(Candidate, String)]) -> serde_
     })
 }
 
+impl Ranking {
+    /// The best law's fit and `base` with that law switched on and its fitted values set (the
+    /// law alone may be one that damps nothing, which a preset refuses).
+    pub fn best_preset(&self, base: &Preset) -> Result<(&CandidateFit, Preset), FitError> {
+        let best = self
+            .best()
+            .ok_or_else(|| FitError::Failed("no damping model was fitted".into()))?;
+        let changes: Vec<crate::model::KeyChange> = best
+            .candidate
+            .overrides()
+            .into_iter()
+            .map(|o| (o.key, Some(o.value)))
+            .chain(
+                best.report
+                    .parameters
+                    .iter()
+                    .map(|p| (p.key.clone(), Some(toml::Value::Float(p.value)))),
+            )
+            .collect();
+        let preset = base
+            .with_keys(&changes)
+            .map_err(|e| FitError::Failed(e.to_string()))?;
+        Ok((best, preset))
+    }
+}
+
 /// AIC and BIC of a fit of k parameters to n samples with residual sum of squares `rss`.
 pub fn criteria(n: usize, k: usize, rss: f64) -> (f64, f64) {
     let nf = n as f64;
