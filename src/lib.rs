@@ -27,6 +27,7 @@ pub mod analysis;
 pub mod analytic;
 pub mod app;
 pub mod bench;
+pub mod control;
 pub mod excitation;
 pub mod fit;
 pub mod hysteresis;

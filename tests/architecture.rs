@@ -92,10 +92,11 @@ fn layer_of(src: &Path, file: &Path) -> String {
 
 /// The layers every layer from `sim` down may use (`named_enum`: the model's macro for the
 /// enums of files and command lines).
-const BELOW_SIM: [&str; 8] = [
+const BELOW_SIM: [&str; 9] = [
     "named_enum",
     "model",
     "excitation",
+    "control",
     "hysteresis",
     "analytic",
     "analysis",
@@ -115,6 +116,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
     BTreeMap::from([
         ("model", vec!["named_enum"]),
         ("excitation", vec!["model", "named_enum"]),
+        ("control", vec!["model", "excitation", "named_enum"]),
         ("hysteresis", vec![]),
         ("io", vec![]),
         ("i18n", vec![]),

@@ -330,6 +330,12 @@ pub fn problem_text(p: &model::Problem) -> String {
         model::Rule::ThermalFactor(_, dt) => {
             tr_args("problem-thermal-factor", &[("difference", shortest(*dt))])
         }
+        model::Rule::StepOnly => tr("problem-step-only"),
+        model::Rule::OnePerMode(_, modes) => {
+            tr_args("problem-one-per-mode", &[("modes", modes.to_string())])
+        }
+        model::Rule::BandIncomplete => tr("problem-band-incomplete"),
+        model::Rule::BandForSiOnly => tr("problem-band-si-only"),
     };
     let value = match &p.rule {
         model::Rule::OnePerElement(given, _) => {

@@ -50,11 +50,94 @@ pub struct ExcitationArgs {
     /// End frequency of a chirp, Hz.
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub chirp_to: Option<f64>,
+    /// Voltage a step starts from, V (excitation.step_from_v; with --waveform step: a move
+    /// from this voltage to --voltage, the run starting at rest with it held).
+    #[arg(long, value_name = "V0", allow_negative_numbers = true)]
+    pub step_from: Option<f64>,
+    #[command(flatten)]
+    pub shaper: ShaperArgs,
+}
+
+/// An input shaper on the command; each flag overrides the preset's [shaper] table.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct ShaperArgs {
+    /// Input shaper: none, zv, mzv, zvd, zvdd, ei, ei2, ei3 or si (shaper.kind).
+    #[arg(long, value_name = "KIND")]
+    pub shaper: Option<acmlab::model::ShaperKind>,
+    /// Undamped natural frequency of the mode(s) to shape, Hz, comma-separated (shaper.mode_hz;
+    /// default: the flap mode at the operating point).
+    #[arg(
+        long,
+        value_name = "HZ[,HZ…]",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    pub shaper_mode_hz: Vec<f64>,
+    /// Damping ratio of the shaped mode(s), one or one per mode (shaper.zeta; default: the
+    /// flap mode's at the operating point).
+    #[arg(
+        long,
+        value_name = "ZETA[,ZETA…]",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    pub shaper_zeta: Vec<f64>,
+    /// Residual vibration the insensitive shapers (ei, ei2, ei3, si) allow, as a share of the
+    /// unshaped (shaper.vibration_tolerance; default 0.05).
+    #[arg(long, value_name = "SHARE", allow_negative_numbers = true)]
+    pub shaper_tolerance: Option<f64>,
+    /// The band si holds the residual over, Hz (shaper.band_low_hz, shaper.band_high_hz;
+    /// default: the flap mode's frequencies over the voltages the command passes through).
+    #[arg(long, value_name = "LOW,HIGH", value_parser = parse_band, allow_negative_numbers = true)]
+    pub shaper_band: Option<(f64, f64)>,
+}
+
+/// A frequency band "LOW,HIGH" (two numbers; the preset's checks judge their range).
+fn parse_band(text: &str) -> Result<(f64, f64), String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    match parts[..] {
+        [lo, hi] => match (lo.parse::<f64>(), hi.parse::<f64>()) {
+            (Ok(lo), Ok(hi)) => Ok((lo, hi)),
+            _ => Err(format!("{text}: two numbers LOW,HIGH in Hz")),
+        },
+        _ => Err(format!("{text}: two numbers LOW,HIGH in Hz")),
+    }
+}
+
+impl ShaperArgs {
+    /// The flags as typed overrides.
+    pub fn overrides(&self) -> Vec<Override> {
+        let mut out = Vec::new();
+        if let Some(k) = self.shaper {
+            out.push(Override::text("shaper.kind", k.name()));
+        }
+        if !self.shaper_mode_hz.is_empty() {
+            out.push(Override::floats("shaper.mode_hz", &self.shaper_mode_hz));
+        }
+        if !self.shaper_zeta.is_empty() {
+            out.push(Override::floats("shaper.zeta", &self.shaper_zeta));
+        }
+        if let Some(v) = self.shaper_tolerance {
+            out.push(Override::float("shaper.vibration_tolerance", v));
+        }
+        if let Some((lo, hi)) = self.shaper_band {
+            out.push(Override::float("shaper.band_low_hz", lo));
+            out.push(Override::float("shaper.band_high_hz", hi));
+        }
+        out
+    }
 }
 
 /// Flags that stand for preset keys, so messages can name what the user typed.
-const FLAG_OF_KEY: [(&str, &str); 6] = [
+const FLAG_OF_KEY: [(&str, &str); 13] = [
     ("excitation.frequency_hz", "--frequency"),
+    ("excitation.step_from_v", "--step-from"),
+    ("shaper.kind", "--shaper"),
+    ("shaper.mode_hz", "--shaper-mode-hz"),
+    ("shaper.zeta", "--shaper-zeta"),
+    ("shaper.vibration_tolerance", "--shaper-tolerance"),
+    ("shaper.band_low_hz", "--shaper-band"),
+    ("shaper.band_high_hz", "--shaper-band"),
     ("excitation.cycles", "--cycles"),
     ("excitation.voltage_amplitude_v", "--voltage"),
     ("excitation.chirp_end_frequency_hz", "--chirp-to"),
@@ -81,6 +164,10 @@ impl ExcitationArgs {
         if let Some(f) = self.chirp_to {
             out.push(Override::float("excitation.chirp_end_frequency_hz", f));
         }
+        if let Some(v) = self.step_from {
+            out.push(Override::float("excitation.step_from_v", v));
+        }
+        out.extend(self.shaper.overrides());
         out
     }
 }
@@ -110,6 +197,10 @@ pub fn is_input_error(e: &anyhow::Error) -> bool {
         )
         || e.downcast_ref::<OutputError>().is_some()
         || e.downcast_ref::<super::InputError>().is_some()
+        || matches!(
+            e.downcast_ref::<acmlab::run::RunError>(),
+            Some(acmlab::run::RunError::Shaping(_))
+        )
 }
 
 /// Prints a run summary. `scale` converts the signal to the printed `unit`; `reference`
@@ -200,6 +291,79 @@ pub fn run_error(e: acmlab::run::RunError) -> anyhow::Error {
 /// The title line of a spreadsheet CSV: acmlab's version, what was written and its scene.
 pub fn scene_title(preset: &Preset, what: &str) -> String {
     acmlab::model::scene::Scene::of(preset, None, None).title(what)
+}
+
+/// The lines on a run's input shaper: what it was designed for, its impulses at their exact
+/// times, how they went onto the run's grid, and any clipping.
+pub fn shaping_lines(report: &acmlab::run::ShapingReport) -> Vec<String> {
+    use acmlab::run::shaping::ModeSource;
+    let c = &report.command;
+    let modes: Vec<String> = c
+        .modes
+        .iter()
+        .map(|m| {
+            format!(
+                "{:.4} Hz, ζ = {:.4}",
+                m.natural_frequency_hz, m.damping_ratio
+            )
+        })
+        .collect();
+    let source = match c.mode_source {
+        ModeSource::Preset => "as given".to_string(),
+        ModeSource::OperatingPoint { voltage_v } => {
+            format!("the flap mode at the operating point, {voltage_v:.0} V held")
+        }
+    };
+    let mut out = vec![format!(
+        "shaper: {} for {} ({source}){}{}; {} impulses over {:.6} s",
+        c.kind,
+        modes.join(" and "),
+        match c.kind {
+            acmlab::model::ShaperKind::Ei
+            | acmlab::model::ShaperKind::Ei2
+            | acmlab::model::ShaperKind::Ei3
+            | acmlab::model::ShaperKind::Si => format!(", V_tol = {}", c.vibration_tolerance),
+            _ => String::new(),
+        },
+        c.band_hz
+            .map(|(lo, hi)| format!(", band {lo:.4} … {hi:.4} Hz"))
+            .unwrap_or_default(),
+        c.train.impulses().len(),
+        c.train.duration_s()
+    )];
+    let splits: Vec<String> = report
+        .splits
+        .iter()
+        .map(|s| {
+            if s.earlier_share >= 1.0 {
+                format!("{:.6} at {:.6} s", s.impulse.amplitude, s.impulse.time_s)
+            } else {
+                format!(
+                    "{:.6} at {:.6} s → {:.3}/{:.3} at {}/{} s",
+                    s.impulse.amplitude,
+                    s.impulse.time_s,
+                    s.earlier_share,
+                    1.0 - s.earlier_share,
+                    step_text(s.earlier_s),
+                    step_text(s.later_s)
+                )
+            }
+        })
+        .collect();
+    out.push(format!(
+        "  impulses on the run's {}-s grid (4 steps; split between neighbours, amplitude and mean time kept): {}",
+        step_text(report.grid_s),
+        splits.join("; ")
+    ));
+    out.push(if report.clipped_steps == 0 {
+        "  command within the MFC's range at every step (no clipping)".to_string()
+    } else {
+        format!(
+            "  WARNING: the command was clipped to the MFC's range at {} steps: the shaper no longer cancels what it was designed to",
+            report.clipped_steps
+        )
+    });
+    out
 }
 
 /// A time step in seconds as printed: to the nanosecond, so 1/3 ms reads 0.000333333.

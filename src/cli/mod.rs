@@ -12,6 +12,7 @@ mod lessons;
 mod modes;
 mod params;
 mod render;
+mod shaper;
 mod simulate;
 mod study;
 mod sweep;
@@ -54,6 +55,9 @@ enum Command {
     /// The layers' damping law over frequency: storage modulus and loss factor of each layer,
     /// the flap mode's damping ratio under it; CSV and PNG.
     Damping(damping::DampingArgs),
+    /// An input shaper: impulses at exact times, duration, sensitivity curve (CSV, PNG);
+    /// `--measure` runs the mechanism shaped and unshaped.
+    Shaper(shaper::ShaperCommandArgs),
     /// The five lessons' prediction questions; `--guide FILE.md` writes the teacher's guide.
     Lessons(lessons::LessonsArgs),
     /// Compare a measured flap-angle CSV with the simulation of the same input.
@@ -82,6 +86,7 @@ pub fn run() -> ExitCode {
         Command::Fit(a) => fit::run(*a),
         Command::Modes(a) => modes::run(a),
         Command::Damping(a) => damping::run(a),
+        Command::Shaper(a) => shaper::run(a),
         Command::Lessons(a) => lessons::run(a),
         Command::Study(a) => study::run(*a),
         Command::Render(a) => render::run(a),

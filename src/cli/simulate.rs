@@ -262,14 +262,29 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         range(run.beta_per_joint),
         options.damping_centering,
     );
-    println!(
-        "input: {} {} V at {} Hz, {} cycles; {duration} s simulated; start (0-V equilibrium) φ = {:.3}°",
-        excitation.waveform,
-        excitation.voltage_amplitude_v,
-        excitation.frequency_hz,
-        excitation.cycles,
-        run.equilibrium_flap_rad.to_degrees()
-    );
+    if excitation.waveform == acmlab::model::Waveform::Step {
+        println!(
+            "input: step {} → {} V at t = 0; {duration} s simulated; start ({}-V equilibrium) φ = {:.3}°",
+            excitation.step_from_v,
+            excitation.voltage_amplitude_v,
+            excitation.step_from_v,
+            run.equilibrium_flap_rad.to_degrees()
+        );
+    } else {
+        println!(
+            "input: {} {} V at {} Hz, {} cycles; {duration} s simulated; start (0-V equilibrium) φ = {:.3}°",
+            excitation.waveform,
+            excitation.voltage_amplitude_v,
+            excitation.frequency_hz,
+            excitation.cycles,
+            run.equilibrium_flap_rad.to_degrees()
+        );
+    }
+    if let Some(report) = &run.shaping {
+        for line in super::common::shaping_lines(report) {
+            println!("{line}");
+        }
+    }
     if let Some(line) = super::common::damping_text(&preset) {
         println!("{line}");
     }
@@ -301,7 +316,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         );
     }
     let clip = run.largest_clip_v;
-    if clip > 0.0 {
+    if clip > 0.0 && run.hysteretic {
         eprintln!(
             "warning: the compensated command left the MFC's range {} … {} V and was clipped by up to {clip:.1} V",
             preset.excitation.voltage_min_v, preset.excitation.voltage_max_v

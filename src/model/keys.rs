@@ -12,7 +12,7 @@ pub type KeyChange = (String, Option<toml::Value>);
 
 impl Preset {
     /// The preset as a TOML table in the file schema, with the optional `[hysteresis]`,
-    /// `[thermal]`, `[damping]` and `[viscoelastic]` tables filled in with their defaults when
+    /// `[thermal]`, `[damping]`, `[viscoelastic]` and `[shaper]` tables filled in with their defaults when
     /// the preset leaves them out.
     pub fn full_table(&self) -> toml::Table {
         let mut table: toml::Table = self.to_toml_string().parse().unwrap_or_default();
@@ -35,6 +35,11 @@ impl Preset {
             && let Ok(t) = toml::Table::try_from(ViscoelasticTable::default())
         {
             table.insert("viscoelastic".into(), toml::Value::Table(t));
+        }
+        if !table.contains_key("shaper")
+            && let Ok(t) = toml::Table::try_from(super::shaper::ShaperTable::default())
+        {
+            table.insert("shaper".into(), toml::Value::Table(t));
         }
         table
     }

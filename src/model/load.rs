@@ -334,6 +334,7 @@ pub(super) fn known_tables() -> &'static [String] {
             "thermal",
             "damping",
             "viscoelastic",
+            "shaper",
         ] {
             if !tables.iter().any(|t| t == optional) {
                 tables.push(optional.to_string());

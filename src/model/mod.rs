@@ -9,6 +9,7 @@ pub mod load;
 pub mod named_enum;
 pub mod params;
 pub mod scene;
+pub mod shaper;
 pub mod thermal;
 pub mod validate;
 
@@ -17,4 +18,7 @@ pub use derived::{Derived, Element, Table2};
 pub use keys::KeyChange;
 pub use load::{ModelError, Override, load, load_file, load_with};
 pub use params::*;
-pub use validate::{MFC_VOLTAGE_RANGE_V, Problem, Rule, validate};
+pub use shaper::{ShaperKind, ShaperTable};
+pub use validate::{
+    MAX_SHAPED_MODES, MFC_VOLTAGE_RANGE_V, Problem, Rule, SHAPER_TOLERANCE_RANGE, validate,
+};

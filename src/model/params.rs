@@ -39,6 +39,12 @@ pub struct Preset {
     /// A Prony series per layer (optional; default: elastic layers).
     #[serde(default, skip_serializing_if = "ViscoelasticTable::is_default")]
     pub viscoelastic: ViscoelasticTable,
+    /// An input shaper on the command (optional; default: none).
+    #[serde(
+        default,
+        skip_serializing_if = "super::shaper::ShaperTable::is_default"
+    )]
+    pub shaper: super::shaper::ShaperTable,
 }
 
 crate::named_enum! {
@@ -173,6 +179,10 @@ pub struct ExcitationParams {
     /// End frequency of a chirp, Hz (only used by `waveform = "chirp"`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub chirp_end_frequency_hz: Option<f64>,
+    /// Voltage a step starts from, V (only used by `waveform = "step"`; unset: 0 V). The run
+    /// starts at rest with it held: a move from this voltage to the amplitude.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_from_v: Option<f64>,
 }
 
 /// Side-view layout, origin at the flap bearing B0, x along the horizontal flap, y up.

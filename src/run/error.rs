@@ -11,6 +11,9 @@ pub enum RunError {
     /// The simulation could not be continued (it diverged).
     #[error(transparent)]
     Sim(#[from] SimError),
+    /// The shaper of the command could not be made.
+    #[error("cannot shape the command: {0}")]
+    Shaping(#[from] super::shaping::ShapingError),
     /// The caller's cancel flag was raised; the run stopped after `at_s` simulated seconds.
     #[error("cancelled at t = {at_s:.3} s")]
     Cancelled {

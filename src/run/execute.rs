@@ -47,7 +47,9 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
     } = req;
     // The run's own thread counts in the budget it runs under.
     let (cores, _running) = super::cores::for_run();
-    let plan = |options| StepPlan {
+    // Designed once at exact times; each attempt puts it on its own grid.
+    let shaper = super::shaping::shaped_command(preset)?;
+    let plan = |options: SimOptions| StepPlan {
         preset,
         options,
         duration_s,
@@ -56,6 +58,8 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         cancel,
         companion: false,
         cores: &cores,
+        shaper: shaper.as_ref(),
+        command_step_s: options.time_step_s,
     };
     let asked = Analyses {
         summary,
@@ -309,6 +313,11 @@ struct StepPlan<'a> {
     companion: bool,
     /// The budget the run's companions ask for a thread of their own.
     cores: &'a std::sync::Arc<super::cores::CoreBudget>,
+    /// The command's shaper, at exact times (None: unshaped).
+    shaper: Option<&'a super::ShapedCommand>,
+    /// The step of the run whose grid the shaper's impulses go on, s (the run's own; its
+    /// companions keep it).
+    command_step_s: f64,
 }
 
 impl<'a> StepPlan<'a> {
@@ -324,6 +333,8 @@ impl<'a> StepPlan<'a> {
             cancel: self.cancel,
             companion: true,
             cores: self.cores,
+            shaper: self.shaper,
+            command_step_s: self.command_step_s,
         }
     }
 }
@@ -400,6 +411,8 @@ fn step_through(
         cancel,
         companion,
         cores: _,
+        shaper,
+        command_step_s,
     } = plan;
     let built = Instant::now();
     let mut sim = if companion {
@@ -418,6 +431,11 @@ fn step_through(
         }
         None => None,
     };
+    let shaped = shaper.map(|command| {
+        let (applied, splits) = command.on_grid(command_step_s);
+        sim.set_command_shaper(Some(applied.clone()));
+        (command, applied, splits)
+    });
     let build_s = built.elapsed().as_secs_f64();
 
     let wall = Instant::now();
@@ -475,6 +493,13 @@ fn step_through(
         excitation: sim.excitation().clone(),
         hysteretic: sim.drive().is_hysteretic(),
         largest_clip_v: sim.drive().largest_clip_v(),
+        shaping: shaped.map(|(command, applied, splits)| super::ShapingReport {
+            command: command.clone(),
+            grid_s: super::shaping::GRID_STEPS * command_step_s,
+            splits,
+            applied,
+            clipped_steps: sim.drive().clipped_steps(),
+        }),
         layout: sim.layout().clone(),
         build_s,
         wall_s,

@@ -21,6 +21,7 @@ pub mod halving_rate;
 pub mod modes;
 pub mod output;
 pub mod request;
+pub mod shaping;
 pub mod step_choice;
 
 pub use analogue_cache::AnalogueCache;
@@ -29,3 +30,4 @@ pub use error_estimate::ErrorEstimate;
 pub use modes::{ModesReport, modes_report};
 pub use output::RunOutput;
 pub use request::{AnalogueSource, Meter, RunRequest, Settle, default_duration_s, steps_for};
+pub use shaping::{ShapedCommand, ShapingReport};

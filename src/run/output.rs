@@ -49,8 +49,10 @@ pub struct RunOutput {
     pub excitation: Excitation,
     /// Whether the MFC drive is hysteretic.
     pub hysteretic: bool,
-    /// Largest clipping of the compensated command, V (0: none).
+    /// Largest clipping of the command to the MFC's range, V (0: none).
     pub largest_clip_v: f64,
+    /// What the input shaper did, if the preset has one.
+    pub shaping: Option<super::ShapingReport>,
     /// The mechanism's planar layout (what frames are drawn on).
     pub layout: Layout,
     /// Wall time to build (and settle) the model, s.

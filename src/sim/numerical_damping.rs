@@ -61,7 +61,8 @@ impl NumericalDamping {
     }
 }
 
-/// (ζ, f_d) of the free decay after a 2 V step from the 0-V equilibrium at `options`' step,
+/// (ζ, f_d) of the free decay after a 2 V step from the equilibrium the run starts at (0 V,
+/// or a move's start voltage) at `options`' step,
 /// over three periods of the linearised flap mode.
 fn identified(
     preset: &Preset,
@@ -71,7 +72,8 @@ fn identified(
     let mut sim = Simulation::with_options(preset, options)?;
     sim.set_excitation(Excitation {
         waveform: Waveform::Step,
-        voltage_amplitude_v: 2.0,
+        voltage_amplitude_v: sim.excitation().start_voltage_v() + 2.0,
+        shaped_by: None,
         ..sim.excitation().clone()
     });
     sim.run_until(3.0 * periods_s)?;

@@ -45,6 +45,7 @@ pub struct PiezoDrive {
     hysteretic: Option<Hysteretic>,
     voltage_range_v: (f64, f64),
     largest_clip_v: f64,
+    clipped_steps: u64,
 }
 
 impl PiezoDrive {
@@ -75,6 +76,7 @@ impl PiezoDrive {
                 preset.excitation.voltage_max_v,
             ),
             largest_clip_v: 0.0,
+            clipped_steps: 0,
         })
     }
 
@@ -86,6 +88,7 @@ impl PiezoDrive {
             hysteretic: None,
             voltage_range_v: crate::model::MFC_VOLTAGE_RANGE_V,
             largest_clip_v: 0.0,
+            clipped_steps: 0,
         }
     }
 
@@ -179,6 +182,13 @@ impl PiezoDrive {
         let u_ref = self.excitation.voltage_v(t_s);
         let range = self.voltage_range_v;
         let Some(h) = &mut self.hysteretic else {
+            // A command outside the range (a shaper with negative impulses could make one).
+            if !(range.0..=range.1).contains(&u_ref) {
+                self.clipped_steps += 1;
+                self.largest_clip_v = self
+                    .largest_clip_v
+                    .max((u_ref - u_ref.clamp(range.0, range.1)).abs());
+            }
             return;
         };
         let u = match &mut h.compensation {
@@ -186,6 +196,9 @@ impl PiezoDrive {
                 let cmd = c.advance(s, t_s, u_ref);
                 let clipped = cmd.clamp(range.0, range.1);
                 self.largest_clip_v = self.largest_clip_v.max((cmd - clipped).abs());
+                if clipped != cmd {
+                    self.clipped_steps += 1;
+                }
                 clipped
             }
             None => u_ref,
@@ -202,10 +215,17 @@ impl PiezoDrive {
             }
         }
         self.largest_clip_v = 0.0;
+        self.clipped_steps = 0;
     }
 
-    /// Largest amount by which the compensated command was clipped to the MFC's range so far, V.
+    /// Largest amount by which the command was clipped to (or, without hysteresis, left)
+    /// the MFC's range so far, V.
     pub fn largest_clip_v(&self) -> f64 {
         self.largest_clip_v
+    }
+
+    /// Steps at whose end the command was clipped to (or left) the MFC's range so far.
+    pub fn clipped_steps(&self) -> u64 {
+        self.clipped_steps
     }
 }

@@ -35,8 +35,9 @@ pub struct Simulation {
     ledger: EnergyLedger,
     initial_mechanical_j: f64,
     initial_gravitational_j: f64,
-    /// Voltage the state at t = 0 rests at (0 V, or the voltage a settle held), V.
-    rest_voltage_v: f64,
+    /// Stroke-equivalent voltage the state at t = 0 rests at (the thermal strain's at 0 V, or
+    /// what the drive gave the voltage a settle held, hysteresis and all), V.
+    rest_effective_v: f64,
     equilibrium_flap_angle_rad: f64,
     energy_scale_j: f64,
     dofs: Vec<DofState>,
@@ -105,6 +106,7 @@ impl Simulation {
             .map_err(|e| SimError::Hysteresis(e.to_string()))?;
         let record_every =
             ((preset.simulation.output_interval_s / options.time_step_s).round() as u64).max(1);
+        let rest_effective_v = drive.held_equivalent_v(0.0);
         let mut sim = Self {
             preset: preset.clone(),
             layout,
@@ -117,7 +119,7 @@ impl Simulation {
             ledger: EnergyLedger::default(),
             initial_mechanical_j: 0.0,
             initial_gravitational_j: 0.0,
-            rest_voltage_v: 0.0,
+            rest_effective_v,
             equilibrium_flap_angle_rad: 0.0,
             energy_scale_j: 0.0,
             dofs: Vec::new(),
@@ -136,7 +138,23 @@ impl Simulation {
             sim.relax_to_equilibrium()?;
         }
         sim.start();
+        // A move between two voltages starts at rest at the first one.
+        let start_v = sim.drive.excitation().start_voltage_v();
+        if start_v != 0.0 {
+            let signal = sim.drive.excitation().clone();
+            sim.settle_at(start_v)?;
+            sim.drive.set_excitation(signal);
+            sim.start();
+        }
         Ok(sim)
+    }
+
+    /// Shapes the command by `train` (None: unshaped) and restarts the run's clock, ledgers
+    /// and recorder at the current state (call it at t = 0, before the first step).
+    pub fn set_command_shaper(&mut self, train: Option<crate::excitation::ImpulseTrain>) {
+        let signal = self.drive.excitation().clone().shaped(train);
+        self.drive.set_excitation(signal);
+        self.start();
     }
 
     /// Zero time, ledgers and recorder at the current (equilibrium) state.
@@ -149,10 +167,9 @@ impl Simulation {
         self.initial_gravitational_j = self.gravitational_energy_j();
         self.initial_mechanical_j = 0.0;
         let e = self.energies();
-        // The state rests at `rest_voltage_v`; a signal that starts elsewhere (a step) pulls
+        // The state rests at `rest_effective_v`; a signal that starts elsewhere (a step) pulls
         // the layers at once: that jump is the exciters' work, not initial energy.
-        let jump_j =
-            e.elastic_j - self.elastic_energy_j(self.drive.held_equivalent_v(self.rest_voltage_v));
+        let jump_j = e.elastic_j - self.elastic_energy_j(self.rest_effective_v);
         self.initial_mechanical_j = e.kinetic_j + e.elastic_j - jump_j + e.gravitational_j;
         self.ledger.exciter_work_j = jump_j;
         self.equilibrium_flap_angle_rad = self.flap_angle_rad();
@@ -200,19 +217,22 @@ impl Simulation {
         self.drive.set_excitation(Excitation {
             waveform: crate::model::Waveform::Step,
             voltage_amplitude_v: voltage_v,
+            step_from_v: voltage_v,
+            shaped_by: None,
             ..self.drive.excitation().clone()
         });
-        // The MFC's memory starts from the virgin state, raised to the held voltage.
+        // The MFC's memory starts from the virgin state, raised to the held voltage; the
+        // springs rest at the stroke that memory gives it (the voltage itself without one).
         self.drive.reset();
         self.drive.commit(0.0);
-        let held = self.drive.held_equivalent_v(voltage_v);
+        let held = self.drive.effective_v(0.0);
         for i in 0..self.mech.springs.len() {
             let s = self.mech.springs[i].clone();
             let x3 = s.traction.map_or(0.0, |t| t.stroke_per_volt_m_per_v * held);
             self.apply_spring(&s, x3, 0.0)?;
         }
         self.relax_to_equilibrium()?;
-        self.rest_voltage_v = voltage_v;
+        self.rest_effective_v = held;
         self.start();
         Ok(self.flap_angle_rad())
     }
@@ -246,6 +266,7 @@ impl Simulation {
         let dt = self.options.time_step_s;
         let t = self.time_s;
         let integrator = self.integrator();
+        self.account_command_jump(t, dt);
         if self.memory.is_empty() {
             for s in self.mech.springs.iter().filter(|s| s.traction.is_some()) {
                 integrator.drive(&mut self.mech.world, s, &self.drive, t)?;
@@ -284,6 +305,26 @@ impl Simulation {
             self.step()?;
         }
         Ok(())
+    }
+
+    /// A shaped step's later stairs jump the exciters' strokes at the step's start `t` (on the
+    /// grid): the springs' energy jump at the state there is the exciters' work, as at t = 0.
+    fn account_command_jump(&mut self, t: f64, dt: f64) {
+        let e = self.drive.excitation();
+        let Some(train) = &e.shaped_by else {
+            return;
+        };
+        if e.waveform != crate::model::Waveform::Step || t <= 0.0 {
+            return;
+        }
+        // Well outside the excitation's guard before a stair, well inside the step.
+        let near = 1e-3 * dt;
+        if !train.impulses().iter().any(|i| (i.time_s - t).abs() < near) {
+            return;
+        }
+        let before = self.elastic_energy_j(self.drive.effective_v(t - near));
+        let after = self.elastic_energy_j(self.drive.effective_v(t));
+        self.ledger.exciter_work_j += after - before;
     }
 
     fn account_energy(&mut self, before: &[DofState], t: f64, dt: f64) {

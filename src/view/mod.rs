@@ -6,6 +6,7 @@
 pub mod decimate;
 pub mod frame_sinks;
 pub mod frames;
+pub mod line_chart;
 pub mod mechanism_scene;
 pub mod overlays;
 pub mod study_chart;

@@ -1,10 +1,13 @@
 //! Validation of a preset: every problem at once, each naming the field, the value,
 //! the allowed range and the unit.
 
+mod control;
 mod outlook;
 
 use super::derived::voltage_extremes;
 use super::params::{Preset, Waveform};
+pub use control::{MAX_SHAPED_MODES, SHAPER_TOLERANCE_RANGE};
+use control::{check_shaper, check_step_start};
 pub use outlook::{
     MAX_LOSS_FACTOR, MAX_PRONY_TERMS, MAX_RAYLEIGH_MASS_PER_S, MAX_RAYLEIGH_STIFFNESS_S,
     MIN_LOSS_FACTOR,
@@ -78,6 +81,14 @@ pub enum Rule {
     /// A linear temperature law that turns a property non-positive at the preset's temperature:
     /// (the property, the temperature difference K).
     ThermalFactor(String, f64),
+    /// A start voltage given to a signal that is not a step.
+    StepOnly,
+    /// A list of per-mode values that matches neither one value nor the modes: (given, modes).
+    OnePerMode(usize, usize),
+    /// One end of a frequency band without the other.
+    BandIncomplete,
+    /// A band given to a shaper that is not `si`.
+    BandForSiOnly,
 }
 
 impl std::fmt::Display for Problem {
@@ -203,6 +214,8 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
     check_thermal(p, &mut c);
     check_damping(p, &mut c);
     check_viscoelastic(p, &mut c);
+    check_step_start(p, &mut c);
+    check_shaper(p, &mut c);
     if c.problems.is_empty() {
         Ok(())
     } else {

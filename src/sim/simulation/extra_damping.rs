@@ -51,7 +51,7 @@ impl Simulation {
         if let Some((f, _)) = &mut self.friction {
             f.restart();
         }
-        self.branch_voltage_v = self.drive.held_equivalent_v(self.rest_voltage_v);
+        self.branch_voltage_v = self.rest_effective_v;
     }
 
     /// Drives every spring for the step from `t` with its Maxwell branches' load.

@@ -1,10 +1,19 @@
 //! Input signals: the voltage u(t) applied to the MFCs and its rate. The exciter stroke of a
 //! cell follows it linearly, x3(t) = (d33·L0/t_IDE)·u(t) (Eq. 4, 12), so a signal is
-//! described in volts and each cell scales it by its own stroke per volt.
+//! described in volts and each cell scales it by its own stroke per volt. A signal may be
+//! shaped by a train of impulses (an input shaper, [`ImpulseTrain`]): u_s(t) = Σ aᵢ·u(t − tᵢ).
 
 use std::f64::consts::TAU;
 
 use crate::model::{ExcitationParams, Waveform};
+
+mod impulses;
+
+/// How early a delayed impulse of a shaper takes effect, s: far below any time step (≥ 10 µs),
+/// far above the rounding of a run's accumulated time (≈ 1e-13 s after 10⁵ steps).
+pub const GRID_TIME_GUARD_S: f64 = 1e-9;
+
+pub use impulses::{GridSplit, Impulse, ImpulseTrain};
 
 /// A voltage signal of one of the [`Waveform`] shapes, ready to evaluate.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,6 +28,11 @@ pub struct Excitation {
     pub cycles: u32,
     /// End frequency of a chirp, Hz.
     pub chirp_end_frequency_hz: f64,
+    /// Voltage before t = 0, V: where a step starts (a move between two voltages); 0 for the
+    /// other shapes.
+    pub step_from_v: f64,
+    /// The impulses the signal is shaped by (None: unshaped).
+    pub shaped_by: Option<ImpulseTrain>,
 }
 
 impl Excitation {
@@ -30,6 +44,11 @@ impl Excitation {
             frequency_hz: p.frequency_hz,
             cycles: p.cycles.clamp(0, i64::from(u32::MAX)) as u32,
             chirp_end_frequency_hz: p.chirp_end_frequency_hz.unwrap_or(p.frequency_hz),
+            step_from_v: match p.waveform {
+                Waveform::Step => p.step_from_v.unwrap_or(0.0),
+                _ => 0.0,
+            },
+            shaped_by: None,
         }
     }
 
@@ -41,11 +60,65 @@ impl Excitation {
             frequency_hz,
             cycles,
             chirp_end_frequency_hz: frequency_hz,
+            step_from_v: 0.0,
+            shaped_by: None,
         }
+    }
+
+    /// A step from `from_v` to `to_v` at t = 0, unshaped, V.
+    pub fn step(from_v: f64, to_v: f64) -> Self {
+        Self {
+            waveform: Waveform::Step,
+            voltage_amplitude_v: to_v,
+            frequency_hz: 1.0,
+            cycles: 0,
+            chirp_end_frequency_hz: 1.0,
+            step_from_v: from_v,
+            shaped_by: None,
+        }
+    }
+
+    /// The same signal shaped by `train` (None: unshaped).
+    pub fn shaped(self, train: Option<ImpulseTrain>) -> Self {
+        Self {
+            shaped_by: train,
+            ..self
+        }
+    }
+
+    /// The voltage held before the signal starts, V (the state at t = 0 rests there).
+    pub fn start_voltage_v(&self) -> f64 {
+        self.step_from_v
+    }
+
+    /// The voltage the signal ends at and holds, V (a step's target; 0 after a burst).
+    pub fn final_voltage_v(&self) -> f64 {
+        match self.waveform {
+            Waveform::Step => self.voltage_amplitude_v,
+            _ => 0.0,
+        }
+    }
+
+    /// Time at which the command has come to its final value and stays there, s: the end of
+    /// the burst, or of a step's shaped staircase (0 for an unshaped step).
+    pub fn command_end_s(&self) -> f64 {
+        let delay = self
+            .shaped_by
+            .as_ref()
+            .map_or(0.0, ImpulseTrain::duration_s);
+        self.unshaped_end_s().unwrap_or(0.0) + delay
     }
 
     /// Time at which the input ends and stays zero, s (`None` for a held step).
     pub fn end_time_s(&self) -> Option<f64> {
+        let delay = self
+            .shaped_by
+            .as_ref()
+            .map_or(0.0, ImpulseTrain::duration_s);
+        self.unshaped_end_s().map(|end| end + delay)
+    }
+
+    fn unshaped_end_s(&self) -> Option<f64> {
         match self.waveform {
             Waveform::Step => None,
             Waveform::Pulsating | Waveform::Sine => {
@@ -87,7 +160,7 @@ impl Excitation {
     }
 
     fn is_on(&self, t_s: f64) -> bool {
-        t_s >= 0.0 && self.end_time_s().is_none_or(|end| t_s <= end)
+        t_s >= 0.0 && self.unshaped_end_s().is_none_or(|end| t_s <= end)
     }
 
     /// Phase θ(t) of the periodic part, rad, and its rate dθ/dt, rad/s.
@@ -114,8 +187,30 @@ impl Excitation {
     }
 
     /// Voltage u(t), V, and its rate du/dt, V/s. The step's jump has no rate (its Dirac
-    /// impulse through the dampers is left out, as in the step part of Eq. 16).
+    /// impulse through the dampers is left out, as in the step part of Eq. 16). A shaped
+    /// signal is the sum of the unshaped one delayed by each impulse, times its amplitude.
     pub fn voltage_and_rate(&self, t_s: f64) -> (f64, f64) {
+        match &self.shaped_by {
+            None => self.unshaped_voltage_and_rate(t_s),
+            Some(train) => train.impulses().iter().fold((0.0, 0.0), |(u, du), i| {
+                // An impulse on a run's grid is seen from its grid point on, whatever the
+                // rounding of the run's accumulated time (companions accumulate differently).
+                let guard = if i.time_s > 0.0 {
+                    GRID_TIME_GUARD_S
+                } else {
+                    0.0
+                };
+                let (ui, dui) = self.unshaped_voltage_and_rate(t_s - i.time_s + guard);
+                (u + i.amplitude * ui, du + i.amplitude * dui)
+            }),
+        }
+    }
+
+    /// The signal without its shaper, V and V/s (the start voltage before t = 0).
+    pub fn unshaped_voltage_and_rate(&self, t_s: f64) -> (f64, f64) {
+        if t_s < 0.0 {
+            return (self.step_from_v, 0.0);
+        }
         if !self.is_on(t_s) {
             return (0.0, 0.0);
         }
@@ -184,6 +279,8 @@ mod tests {
                 frequency_hz: 1.0,
                 cycles: 4,
                 chirp_end_frequency_hz: 5.0,
+                step_from_v: 0.0,
+                shaped_by: None,
             };
             let h = 1e-6;
             for t in [0.1, 0.37, 1.2, 1.9] {
@@ -205,6 +302,8 @@ mod tests {
             frequency_hz: 0.5,
             cycles: 20,
             chirp_end_frequency_hz: 8.0,
+            step_from_v: 0.0,
+            shaped_by: None,
         };
         let end = e.end_time_s().unwrap_or(f64::NAN);
         assert!((e.frequency_at_hz(0.0) - 0.5).abs() < 1e-12);
