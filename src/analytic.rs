@@ -168,7 +168,19 @@ impl Oscillator {
 
     /// Exact response to `input` scaled by `stroke_per_volt` (x3 = g·u), at time `t` s.
     /// `None` for a chirp, which has no closed form.
+    /// A shaped input is the sum of the unshaped one's responses, each delayed by an impulse
+    /// and scaled by its amplitude (the oscillator is linear).
     pub fn response(&self, input: &Excitation, stroke_per_volt: f64, t: f64) -> Option<State> {
+        if let Some(train) = &input.shaped_by {
+            let base = input.clone().shaped(None);
+            let mut sum = State { x: 0.0, v: 0.0 };
+            for i in train.impulses() {
+                let r = self.response(&base, stroke_per_volt, t - i.time_s)?;
+                sum.x += i.amplitude * r.x;
+                sum.v += i.amplitude * r.v;
+            }
+            return Some(sum);
+        }
         let h = self.harmonic_input(input, stroke_per_volt)?;
         Some(self.harmonic_response(&h, t))
     }
@@ -180,6 +192,21 @@ impl Oscillator {
         stroke_per_volt: f64,
         t: f64,
     ) -> Option<Decomposition> {
+        if let Some(train) = &input.shaped_by {
+            let base = input.clone().shaped(None);
+            let mut sum = Decomposition {
+                step: 0.0,
+                harmonic: 0.0,
+                free: 0.0,
+            };
+            for i in train.impulses() {
+                let d = self.decomposition(&base, stroke_per_volt, t - i.time_s)?;
+                sum.step += i.amplitude * d.step;
+                sum.harmonic += i.amplitude * d.harmonic;
+                sum.free += i.amplitude * d.free;
+            }
+            return Some(sum);
+        }
         let h = self.harmonic_input(input, stroke_per_volt)?;
         if t < 0.0 {
             return Some(Decomposition {
@@ -224,7 +251,8 @@ impl Oscillator {
     }
 
     fn harmonic_input(&self, input: &Excitation, g: f64) -> Option<HarmonicInput> {
-        let a = g * input.voltage_amplitude_v;
+        // Relative to the rest the input starts from (a move's first voltage).
+        let a = g * (input.voltage_amplitude_v - input.start_voltage_v());
         let omega = std::f64::consts::TAU * input.frequency_hz;
         let end = input.end_time_s();
         let (constant, phasor) = match input.waveform {

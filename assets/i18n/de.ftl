@@ -19,6 +19,26 @@ section-excitation = Erregung
 section-mechanism = Mechanismus
 section-presets = Voreinstellungen
 section-hysteresis = Piezo-Hysterese
+section-control = Schwingungsregelung
+step-from = Sprung beginnt bei
+step-from-only-step = Eine Startspannung gilt für den Sprung (eine Bewegung zwischen zwei Spannungen).
+shaper = Input Shaper
+shaper-hover = Eine Folge von Impulsen, mit dem Befehl gefaltet: jeder spätere Impuls löscht die Schwingung, die die früheren angestoßen haben, für die Eigenform, für die er entworfen ist.
+shaper-off = Kein Shaper: der Befehl wie gegeben.
+shaper-failed = Kein Shaper: { $reason }
+shaper-design = Entworfen für { $frequency } Hz, ζ = { $zeta }: { $impulses } Impulse über { $duration } s
+shaper-axis-ratio = Eigenfrequenz / Entwurfsfrequenz
+shaper-axis-residual = Restschwingung, % der ungeformten
+shaper-design-line = Entwurf
+shaper-none = keiner
+shaper-zv = ZV (Nullschwingung)
+shaper-mzv = MZV (modifizierter ZV)
+shaper-zvd = ZVD (Nullschwingung und Ableitung)
+shaper-zvdd = ZVDD
+shaper-ei = EI (extra unempfindlich)
+shaper-ei2 = EI mit zwei Höckern
+shaper-ei3 = EI mit drei Höckern
+shaper-si = SI (vorgegebene Unempfindlichkeit)
 section-modes = Eigenformen
 section-measured = Messdaten
 section-view = Ansicht
@@ -107,6 +127,7 @@ no-gpu = keine GPU
 ## Was die Klappe antreibt (die Live-Zeile) und die Bereiche
 context-driven = erregt mit { $ratio } × { $mode }: { $regime }
 context-step = ein Sprung auf { $voltage } V: die Klappe stellt sich auf { $angle }° ein und schwingt frei mit { $frequency } Hz
+context-move = eine Bewegung von { $from } auf { $voltage } V: die Klappe stellt sich auf { $angle }° ein und schwingt frei mit { $frequency } Hz
 context-chirp = ein Chirp von { $from } bis { $to } × { $mode }: { $first } bis { $last }
 context-mode-operating = der Eigenfrequenz der Klappe im Arbeitspunkt ({ $frequency } Hz)
 context-mode-preset = der Eigenfrequenz der Voreinstellung ({ $frequency } Hz)
@@ -121,6 +142,7 @@ regime-sentence = { $frequency } Hz sind { $ratio-start } × die Eigenfrequenz i
 regime-against-operating = die Eigenfrequenz im Arbeitspunkt ({ $frequency } Hz bei { $angle }°, { $voltage } V gehalten)
 regime-against-preset = das f0 der Voreinstellung = { $frequency } Hz
 input-step = ein Sprung auf { $voltage } V hat keine Erregerfrequenz: die Klappe stellt sich um { $rise }° auf { $angle }° ein (statische Verstärkung { $gain } °/V) und schwingt frei mit der Eigenfrequenz im Arbeitspunkt, { $frequency } Hz, ζ = { $zeta }
+input-move = eine Bewegung von { $from } auf { $voltage } V hat keine Erregerfrequenz: die Klappe stellt sich um { $rise }° auf { $angle }° ein (statische Verstärkung { $gain } °/V) und schwingt frei mit der Eigenfrequenz im Arbeitspunkt, { $frequency } Hz, ζ = { $zeta }
 input-chirp = ein Chirp von { $from } bis { $to } Hz überstreicht r = { $ratio-from } … { $ratio-to } gegen die Eigenfrequenz im Arbeitspunkt ({ $frequency } Hz): { $first } am Anfang, { $last } am Ende
 source-operating = Eigenfrequenz der Klappe im Arbeitspunkt ({ $voltage } V gehalten, φ = { $angle }°)
 source-preset = Vorgabe der Voreinstellung ([analytic] override_flap_mode = true)

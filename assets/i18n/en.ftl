@@ -18,6 +18,26 @@ section-excitation = Excitation
 section-mechanism = Mechanism
 section-presets = Presets
 section-hysteresis = Piezo hysteresis
+section-control = Vibration control
+step-from = Step starts at
+step-from-only-step = A start voltage applies to the step (a move between two voltages).
+shaper = Input shaper
+shaper-hover = A train of impulses convolved with the command: each later impulse cancels the vibration the earlier ones started, for the flap mode it is designed for.
+shaper-off = No shaper: the command as given.
+shaper-failed = No shaper: { $reason }
+shaper-design = Designed for { $frequency } Hz, ζ = { $zeta }: { $impulses } impulses over { $duration } s
+shaper-axis-ratio = mode frequency / design frequency
+shaper-axis-residual = residual, % of unshaped
+shaper-design-line = design
+shaper-none = none
+shaper-zv = ZV (zero vibration)
+shaper-mzv = MZV (modified ZV)
+shaper-zvd = ZVD (zero vibration and derivative)
+shaper-zvdd = ZVDD
+shaper-ei = EI (extra insensitive)
+shaper-ei2 = two-hump EI
+shaper-ei3 = three-hump EI
+shaper-si = SI (specified insensitivity)
 section-modes = Modes
 section-measured = Measured data
 section-view = View
@@ -106,6 +126,7 @@ no-gpu = no GPU
 ## What drives the flap (the live context line) and the regimes
 context-driven = driven at { $ratio } × { $mode }: { $regime }
 context-step = a { $voltage } V step: the flap settles at { $angle }° and swings freely at { $frequency } Hz
+context-move = a move from { $from } to { $voltage } V: the flap settles at { $angle }° and swings freely at { $frequency } Hz
 context-chirp = a chirp from { $from } to { $to } × { $mode }: { $first } to { $last }
 context-mode-operating = the flap mode at the operating point ({ $frequency } Hz)
 context-mode-preset = the preset's flap mode ({ $frequency } Hz)
@@ -120,6 +141,7 @@ regime-sentence = { $frequency } Hz is { $ratio-start } × the start mode ({ $st
 regime-against-operating = the operating-point mode ({ $frequency } Hz at { $angle }°, { $voltage } V held)
 regime-against-preset = the preset's override f0 = { $frequency } Hz
 input-step = a { $voltage } V step has no excitation frequency: the flap settles { $rise }° to { $angle }° (static gain { $gain } °/V) with its free oscillation at the operating-point mode, { $frequency } Hz, ζ = { $zeta }
+input-move = a move from { $from } to { $voltage } V has no excitation frequency: the flap settles { $rise }° to { $angle }° (static gain { $gain } °/V) with its free oscillation at the operating-point mode, { $frequency } Hz, ζ = { $zeta }
 input-chirp = a chirp from { $from } to { $to } Hz sweeps r = { $ratio-from } … { $ratio-to } against the operating-point mode ({ $frequency } Hz): { $first } at its start, { $last } at its end
 source-operating = flap mode at the operating point ({ $voltage } V held, φ = { $angle }°)
 source-preset = preset override ([analytic] override_flap_mode = true)

@@ -45,6 +45,7 @@ __all__ = [
     "PresetError",
     "RenderError",
     "Run",
+    "Shaper",
     "SimulationError",
     "SpecError",
     "UnknownKeyError",
@@ -52,6 +53,7 @@ __all__ = [
     "fit",
     "modes",
     "render",
+    "shaper",
     "simulate",
     "study",
     "sweep",
@@ -134,6 +136,13 @@ class Run:
         return self.series["flap_deg"]
 
     @property
+    def shaping(self) -> dict[str, Any] | None:
+        """What the input shaper did (``command``: kind, modes, exact impulses; ``grid_s``,
+        ``splits``, ``applied``, ``clipped_steps``), None for an unshaped run."""
+        s = self.summary.get("shaping")
+        return None if s is None else dict(s)
+
+    @property
     def regime_code(self) -> str | None:
         """The regime as the JSON names it (``under_critical``, …; None for a step)."""
         s = self.summary.get("summary_deg") or {}
@@ -195,6 +204,12 @@ def simulate(
     cycles: int | None = None,
     waveform: str | None = None,
     chirp_to: float | None = None,
+    step_from: float | None = None,
+    shaper: str | None = None,
+    shaper_mode_hz: float | Sequence[float] | None = None,
+    shaper_zeta: float | Sequence[float] | None = None,
+    shaper_tolerance: float | None = None,
+    shaper_band: tuple[float, float] | None = None,
     duration: float | None = None,
     dt: float | None = None,
     tolerance: float | None = None,
@@ -210,14 +225,20 @@ def simulate(
     """Simulates the mechanism (``acmlab simulate``): a burst of ``cycles`` at ``frequency`` Hz
     and ``voltage`` V, then free decay (default duration: the burst plus 6 s). ``tolerance``
     (° RMS of the flap angle, default 0.01) chooses the step unless ``dt`` (s) fixes it;
-    ``set`` overrides preset keys (``{"flap.counterweight_mass_kg": 0.05}``)."""
+    ``set`` overrides preset keys (``{"flap.counterweight_mass_kg": 0.05}``).
+    ``waveform="step"`` with ``step_from`` (V) moves from that voltage to ``voltage``;
+    ``shaper`` (``"zv"``, ``"zvd"``, ``"ei"``, ``"si"``, …) shapes the command for the flap mode
+    at the operating point, or for ``shaper_mode_hz`` (undamped, Hz) and ``shaper_zeta``;
+    ``Run.shaping`` reports what it did."""
     out = _acmlab.simulate(
         preset,
         _base(
             frequency=frequency, voltage=voltage, cycles=cycles, waveform=waveform,
-            chirp_to=chirp_to, duration=duration, dt=dt, tolerance=tolerance, cells=cells,
-            active_cells=active_cells, output_interval=output_interval, beta=beta,
-            gamma=gamma, set=set,
+            chirp_to=chirp_to, step_from=step_from, shaper=shaper,
+            shaper_mode_hz=shaper_mode_hz, shaper_zeta=shaper_zeta,
+            shaper_tolerance=shaper_tolerance, shaper_band=shaper_band, duration=duration,
+            dt=dt, tolerance=tolerance, cells=cells, active_cells=active_cells,
+            output_interval=output_interval, beta=beta, gamma=gamma, set=set,
         ),
         estimate,
         _progress(progress, "simulating"),
@@ -227,6 +248,60 @@ def simulate(
         summary=json.loads(out["summary_json"]),
         regime=out["regime"],
         columns=list(out["columns"]),
+    )
+
+
+# ---------------------------------------------------------------------------------------
+# input shaping
+
+
+@dataclass(frozen=True)
+class Shaper:
+    """An input shaper: impulses at exact ``times`` (s) with ``amplitudes`` (summing to 1),
+    designed for ``modes`` ((f_n Hz undamped, ζ) pairs)."""
+
+    kind: str
+    times: np.ndarray
+    amplitudes: np.ndarray
+    modes: tuple[tuple[float, float], ...]
+
+    @property
+    def duration(self) -> float:
+        """Time of the last impulse, s (the delay the shaper adds to a command)."""
+        return float(self.times[-1])
+
+    def residual(self, f_hz: float, zeta: float | None = None) -> float:
+        """Residual vibration (share of the unshaped) on a mode of undamped natural frequency
+        ``f_hz`` and damping ``zeta`` (default: the first designed mode's)."""
+        z = self.modes[0][1] if zeta is None else zeta
+        return _acmlab.residual_vibration_of(
+            [float(t) for t in self.times], [float(a) for a in self.amplitudes],
+            float(f_hz), float(z),
+        )
+
+
+def shaper(
+    kind: str,
+    f_hz: float | Sequence[float],
+    zeta: float | Sequence[float],
+    *,
+    tolerance: float = 0.05,
+    band: tuple[float, float] | None = None,
+) -> Shaper:
+    """The impulses of an input shaper (``acmlab shaper``): ``kind`` one of ``zv``, ``mzv``,
+    ``zvd``, ``zvdd``, ``ei``, ``ei2``, ``ei3``, ``si``; ``f_hz`` the undamped natural
+    frequency of the mode (a list: one shaper per mode, convolved), ``zeta`` its damping ratio
+    (one, or one per mode); ``tolerance`` the insensitive shapers' V_tol, ``band`` (low, high)
+    Hz the band ``si`` holds it over (default ±10 % about the mode)."""
+    times, amplitudes = _acmlab.shaper(kind, f_hz, zeta, tolerance, band)
+    fs = [float(f_hz)] if isinstance(f_hz, (int, float)) else [float(f) for f in f_hz]
+    zs = [float(zeta)] if isinstance(zeta, (int, float)) else [float(z) for z in zeta]
+    modes = tuple((f, zs[0] if len(zs) == 1 else zs[i]) for i, f in enumerate(fs))
+    return Shaper(
+        kind=kind,
+        times=np.asarray(times, dtype=np.float64),
+        amplitudes=np.asarray(amplitudes, dtype=np.float64),
+        modes=modes,
     )
 
 

@@ -6,7 +6,18 @@ from typing import Any, Callable, ClassVar, Iterator, Mapping, Sequence, final
 _Progress = Callable[[int, int | None], Any] | None
 
 __version__: str
-__all__ = ["Preset", "__version__", "fit", "modes", "render", "simulate", "study", "sweep"]
+__all__ = [
+    "Preset",
+    "__version__",
+    "fit",
+    "modes",
+    "render",
+    "residual_vibration_of",
+    "shaper",
+    "simulate",
+    "study",
+    "sweep",
+]
 
 @final
 class Preset:
@@ -102,3 +113,13 @@ def render(
     exaggeration: float = 1.0,
     hud: bool = True,
 ) -> dict[str, Any]: ...
+def shaper(
+    kind: str,
+    f_hz: float | Sequence[float],
+    zeta: float | Sequence[float],
+    tolerance: float = 0.05,
+    band: tuple[float, float] | None = None,
+) -> tuple[list[float], list[float]]: ...
+def residual_vibration_of(
+    times: Sequence[float], amplitudes: Sequence[float], f_hz: float, zeta: float
+) -> float: ...

@@ -11,8 +11,15 @@ use crate::errors::{Kind, error, model_error};
 use crate::values::from_py;
 
 /// Preset keys the keyword arguments stand for, so messages name what the user typed.
-pub const NAMES: [(&str, &str); 10] = [
+pub const NAMES: [(&str, &str); 17] = [
     ("excitation.frequency_hz", "frequency="),
+    ("excitation.step_from_v", "step_from="),
+    ("shaper.kind", "shaper="),
+    ("shaper.mode_hz", "shaper_mode_hz="),
+    ("shaper.zeta", "shaper_zeta="),
+    ("shaper.vibration_tolerance", "shaper_tolerance="),
+    ("shaper.band_low_hz", "shaper_band="),
+    ("shaper.band_high_hz", "shaper_band="),
     ("excitation.cycles", "cycles="),
     ("excitation.voltage_amplitude_v", "voltage="),
     ("excitation.waveform", "waveform="),
@@ -84,10 +91,24 @@ impl Base {
                     .value_of(key)
                     .map_err(model_error)?
                     .or((*key == "simulation.active_cells").then_some(toml::Value::Integer(0)));
+                if key.starts_with("shaper.band_") {
+                    let (lo, hi): (f64, f64) = v.extract().map_err(|_| {
+                        error(Kind::Preset, "shaper_band = … : a pair (low_hz, high_hz)")
+                    })?;
+                    base.typed.push(Override::float("shaper.band_low_hz", lo));
+                    base.typed.push(Override::float("shaper.band_high_hz", hi));
+                    continue;
+                }
                 let value = if v.is_instance_of::<PyString>() {
                     toml::Value::String(v.extract()?)
                 } else {
                     from_py(&v, like.as_ref(), &name)?
+                };
+                // A list key given one number: a list of one.
+                let value = match (&like, value) {
+                    (Some(toml::Value::Array(_)), v @ toml::Value::Array(_)) => v,
+                    (Some(toml::Value::Array(_)), v) => toml::Value::Array(vec![v]),
+                    (_, v) => v,
                 };
                 base.typed.push(Override {
                     key: key.to_string(),

@@ -11,6 +11,7 @@ mod fit;
 mod modes;
 mod preset;
 mod render;
+mod shaper;
 mod simulate;
 mod study;
 mod values;
@@ -27,5 +28,7 @@ fn _acmlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add_function(wrap_pyfunction!(modes::modes, m)?)?;
     m.add_function(wrap_pyfunction!(render::render, m)?)?;
+    m.add_function(wrap_pyfunction!(shaper::shaper, m)?)?;
+    m.add_function(wrap_pyfunction!(shaper::residual_vibration_of, m)?)?;
     Ok(())
 }

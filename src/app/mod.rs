@@ -3,6 +3,7 @@
 
 mod central;
 pub mod compare;
+pub mod control_panel;
 pub mod damping_meter;
 pub mod export;
 pub mod file_dialog;
@@ -130,6 +131,8 @@ pub struct LabApp {
     lessons: lessons_panel::LessonsPanel,
     main_view: MainView,
     modes: modes_panel::ModesPanel,
+    /// The input shaper and a step's start voltage.
+    control: control_panel::ControlPanel,
     damping_meter: damping_meter::DampingMeter,
     /// The run pinned as B and the A/B summary.
     compare: compare::AbCompare,
@@ -275,6 +278,7 @@ impl LabApp {
             lessons,
             main_view,
             damping_meter: damping_meter::DampingMeter::default(),
+            control: control_panel::ControlPanel::default(),
             compare: compare::AbCompare::default(),
             fit: fit_panel::FitPanel::default(),
             recorder: None,

@@ -54,6 +54,20 @@ pub fn lab_plot(id: &str, height: f32) -> Plot<'static> {
         .grid_spacing(egui::Rangef::new(MIN_GRID_SPACING_PX, 300.0))
         .x_grid_spacer(spacer())
         .y_grid_spacer(spacer())
+        .x_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
+        .y_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
+}
+
+/// A tick's label with as many decimals as its grid step needs (0.5-steps read 9.5, 10.0,
+/// 10.5, not 10, 10, 10), in the language's decimal mark.
+pub fn tick_label(value: f64, step: f64) -> String {
+    // 1 → 0 decimals, 0.5 and 0.1 → 1, 0.05 → 2.
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-step.log10() - 1e-9).ceil().clamp(0.0, 6.0) as usize
+    } else {
+        0
+    };
+    crate::i18n::num(value, decimals)
 }
 
 /// The points of `points` (x ascending) worth drawing in the plot as it was last shown: the

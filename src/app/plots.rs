@@ -60,7 +60,12 @@ fn compute(
     duration_s: f64,
     equilibrium_deg: f64,
 ) -> Curves {
-    let exc = Excitation::from_params(&preset.excitation);
+    // The command as the run shapes it (the oscillator is linear: a sum of delayed responses).
+    let train = crate::run::shaping::shaped_command(preset)
+        .ok()
+        .flatten()
+        .map(|c| c.train);
+    let exc = Excitation::from_params(&preset.excitation).shaped(train);
     let g = Derived::new(preset)
         .first_active()
         .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
@@ -170,7 +175,9 @@ pub fn plots_ui(
         .link_axis(link, [true, false])
         .legend(Legend::default().text_style(egui::TextStyle::Small))
         .custom_y_axes(vec![
-            egui_plot::AxisHints::new_y().label(tr("plot-stroke-axis")),
+            egui_plot::AxisHints::new_y()
+                .label(tr("plot-stroke-axis"))
+                .formatter(|mark, _| super::plot_style::tick_label(mark.value, mark.step_size)),
             egui_plot::AxisHints::new_y()
                 .label(tr("plot-voltage-axis"))
                 .placement(egui_plot::HPlacement::Right)

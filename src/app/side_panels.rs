@@ -102,6 +102,9 @@ impl LabApp {
                             self.main_view = MainView::FrequencyResponse;
                         }
                     });
+                    egui::CollapsingHeader::new(tr("section-control"))
+                        .default_open(self.options.opens("control"))
+                        .show(ui, |ui| self.control.ui(ui, &mut self.state));
                     egui::CollapsingHeader::new(tr("section-hysteresis"))
                         .default_open(self.options.opens("hysteresis"))
                         .show(ui, |ui| {

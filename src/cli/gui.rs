@@ -26,7 +26,7 @@ pub struct GuiArgs {
     /// Save a PNG of the window just before exiting (with --exit-after).
     #[arg(long, value_name = "FILE")]
     screenshot: Option<std::path::PathBuf>,
-    /// Open these side panels at start (comma-separated: lessons, compare, response, modes, hysteresis, measured, view, advanced, performance, scene).
+    /// Open these side panels at start (comma-separated: lessons, control, compare, response, modes, hysteresis, measured, view, advanced, performance, scene).
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     open: Vec<String>,
     /// Animate mode N (1 = lowest) in the 3D view from the start.
@@ -96,8 +96,9 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             .map_err(|e| InputError(anyhow!("--record {e}")))?;
         acmlab::io::AtomicFile::check_writable(path)?;
     }
-    const PANELS: [&str; 10] = [
+    const PANELS: [&str; 11] = [
         "lessons",
+        "control",
         "compare",
         "response",
         "modes",

@@ -289,9 +289,10 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         println!("{line}");
     }
     println!(
-        "flap mode: {:.4} Hz, ζ = {:.4} at the start (0 V, φ = {:.2}°); {:.4} Hz, ζ = {:.4} at the operating point ({:.0} V held, φ = {:.2}°)",
+        "flap mode: {:.4} Hz, ζ = {:.4} at the start ({:.0} V, φ = {:.2}°); {:.4} Hz, ζ = {:.4} at the operating point ({:.0} V held, φ = {:.2}°)",
         analogue.start.natural_frequency_hz,
         analogue.start.damping_ratio,
+        analogue.start.held_voltage_v,
         analogue.start.equilibrium_flap_deg,
         analogue.operating.natural_frequency_hz,
         analogue.operating.damping_ratio,

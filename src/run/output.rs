@@ -115,6 +115,7 @@ impl RunOutput {
             "tolerance_deg": self.tolerance.as_ref().map(|t| t.tolerance_deg),
             "tolerance_met": self.tolerance.as_ref().map(|t| t.met),
             "steps_tried_s": self.tolerance.as_ref().map(|t| t.steps_tried_s.clone()),
+            "shaping": self.shaping,
         })
     }
 }

@@ -63,7 +63,7 @@ pub enum AnalogueSource {
 /// The flap's 1-DOF analogue for one preset and its excitation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct FlapAnalogue {
-    /// The flap mode at the start (0 V held).
+    /// The flap mode at the start (0 V held; a move's first voltage).
     pub start: OperatingPoint,
     /// The flap mode at the run's operating point (the excitation's mean voltage held).
     pub operating: OperatingPoint,
@@ -89,9 +89,11 @@ impl FlapAnalogue {
 
     /// The analogue of `preset` driven by `excitation`.
     pub fn for_excitation(preset: &Preset, excitation: &Excitation) -> Result<Self, SimError> {
-        let start = OperatingPoint::at(preset, 0.0)?;
+        // A move starts at rest at its first voltage; everything else at 0 V.
+        let start_v = excitation.start_voltage_v();
+        let start = OperatingPoint::at(preset, start_v)?;
         let mean_v = excitation.mean_voltage_v();
-        let operating = if mean_v.abs() < 1e-9 {
+        let operating = if (mean_v - start_v).abs() < 1e-9 {
             start
         } else {
             OperatingPoint::at(preset, mean_v)?
@@ -99,8 +101,8 @@ impl FlapAnalogue {
         let g = Derived::new(preset)
             .first_active()
             .map_or(0.0, |e| e.stroke_per_volt_m_per_v);
-        let gain_deg_per_m = if mean_v.abs() > 1e-9 && g > 0.0 {
-            (operating.equilibrium_flap_deg - start.equilibrium_flap_deg) / (g * mean_v)
+        let gain_deg_per_m = if (mean_v - start_v).abs() > 1e-9 && g > 0.0 {
+            (operating.equilibrium_flap_deg - start.equilibrium_flap_deg) / (g * (mean_v - start_v))
         } else if g > 0.0 {
             start.tangent_gain_deg_per_v / g
         } else {
@@ -171,11 +173,21 @@ impl FlapAnalogue {
         match excitation.waveform {
             Waveform::Step => {
                 let v = excitation.voltage_amplitude_v;
+                let v0 = excitation.start_voltage_v();
                 let rise = self.operating.equilibrium_flap_deg - self.start.equilibrium_flap_deg;
-                let gain = if v.abs() > 0.0 { rise / v } else { f64::NAN };
+                let gain = if (v - v0).abs() > 0.0 {
+                    rise / (v - v0)
+                } else {
+                    f64::NAN
+                };
                 tr_args(
-                    "input-step",
+                    if v0 == 0.0 {
+                        "input-step"
+                    } else {
+                        "input-move"
+                    },
                     &[
+                        ("from", format!("{v0}")),
                         ("voltage", format!("{v}")),
                         ("rise", signed_num(rise, 2)),
                         ("angle", num(self.operating.equilibrium_flap_deg, 2)),
@@ -220,8 +232,13 @@ impl FlapAnalogue {
         };
         match excitation.waveform {
             Waveform::Step => tr_args(
-                "context-step",
+                if excitation.start_voltage_v() == 0.0 {
+                    "context-step"
+                } else {
+                    "context-move"
+                },
                 &[
+                    ("from", format!("{}", excitation.start_voltage_v())),
                     ("voltage", format!("{}", excitation.voltage_amplitude_v)),
                     ("angle", num(self.operating.equilibrium_flap_deg, 2)),
                     ("frequency", num(self.operating.natural_frequency_hz, 3)),

@@ -29,13 +29,15 @@ pub const DEFAULT_BAND_HALF_WIDTH: f64 = 0.10;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ShaperError {
     /// The mode's frequency is not a positive finite number.
-    #[error("shaper mode frequency = {0}: must be a finite number > 0 Hz")]
+    #[error("f_hz = {0}: the mode's frequency must be a finite number > 0 Hz")]
     Frequency(f64),
     /// ζ outside 0 … 1 (a mode with ζ ≥ 1 does not vibrate).
-    #[error("shaper ζ = {0}: must be within 0 … 1 (exclusive; ζ ≥ 1 does not vibrate)")]
+    #[error(
+        "zeta = {0}: the mode's damping ratio must be within 0 … 1 (exclusive; ζ ≥ 1 does not vibrate)"
+    )]
     Damping(f64),
     /// The tolerance of an insensitive shaper is outside its range.
-    #[error("shaper vibration tolerance = {0}: must be within 0.005 … 0.25")]
+    #[error("tolerance = {0}: the residual vibration allowed must be within 0.005 … 0.25")]
     Tolerance(f64),
     /// No modes were given.
     #[error("a shaper needs at least one mode")]
