@@ -512,6 +512,7 @@ problem-step-only = gilt nur für einen Sprung
 problem-one-per-mode = braucht einen Wert für alle Moden oder einen je Mode ({ $modes })
 problem-band-incomplete = braucht beide Enden des Bands
 problem-band-si-only = ein Band gilt nur für den SI-Shaper
+problem-setpoint-file = ein CSV-Sollwert braucht eine Datei mit t_s,flap_deg-Zeilen
 problem-value-entries = { $count } Einträge
 problem-value-no-active = kein aktives Element
 problem-value-missing = (fehlt)

@@ -511,6 +511,7 @@ problem-step-only = applies to a step only
 problem-one-per-mode = needs one value for all modes or one per mode ({ $modes })
 problem-band-incomplete = needs both ends of the band
 problem-band-si-only = a band applies to the si shaper only
+problem-setpoint-file = a csv setpoint needs a file of t_s,flap_deg rows
 problem-value-entries = { $count } entries
 problem-value-no-active = no active element
 problem-value-missing = (missing)

@@ -336,6 +336,7 @@ pub fn problem_text(p: &model::Problem) -> String {
         }
         model::Rule::BandIncomplete => tr("problem-band-incomplete"),
         model::Rule::BandForSiOnly => tr("problem-band-si-only"),
+        model::Rule::SetpointFileMissing => tr("problem-setpoint-file"),
     };
     let value = match &p.rule {
         model::Rule::OnePerElement(given, _) => {

@@ -56,6 +56,60 @@ pub struct ExcitationArgs {
     pub step_from: Option<f64>,
     #[command(flatten)]
     pub shaper: ShaperArgs,
+    #[command(flatten)]
+    pub control: ControlArgs,
+}
+
+/// A loop closed on the flap angle; each flag overrides the preset's [control] table.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct ControlArgs {
+    /// Close the loop: feedback (PID through the MFCs), feedforward (the static inverse
+    /// alone) or off (control.mode).
+    #[arg(long, value_name = "MODE")]
+    pub control: Option<acmlab::model::ControlMode>,
+    /// The setpoint: step, pulsating, sine or csv (control.setpoint).
+    #[arg(long, value_name = "SHAPE")]
+    pub setpoint: Option<acmlab::model::SetpointKind>,
+    /// The commanded swing from the rest angle, ° (control.setpoint_swing_deg).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub swing: Option<f64>,
+    /// Proportional gain, V/° (control.kp_v_per_deg).
+    #[arg(long, value_name = "V_PER_DEG", allow_negative_numbers = true)]
+    pub kp: Option<f64>,
+    /// Integral gain, V/(°·s) (control.ki_v_per_deg_s).
+    #[arg(long, value_name = "V_PER_DEG_S", allow_negative_numbers = true)]
+    pub ki: Option<f64>,
+    /// Derivative gain, V·s/° (control.kd_v_s_per_deg).
+    #[arg(long, value_name = "V_S_PER_DEG", allow_negative_numbers = true)]
+    pub kd: Option<f64>,
+    /// Velocity feedback (active damping), V·s/° (control.velocity_gain_v_s_per_deg).
+    #[arg(long, value_name = "V_S_PER_DEG", allow_negative_numbers = true)]
+    pub velocity_gain: Option<f64>,
+}
+
+impl ControlArgs {
+    /// The flags as typed overrides.
+    pub fn overrides(&self) -> Vec<Override> {
+        let mut out = Vec::new();
+        if let Some(m) = self.control {
+            out.push(Override::text("control.mode", m.name()));
+        }
+        if let Some(s) = self.setpoint {
+            out.push(Override::text("control.setpoint", s.name()));
+        }
+        for (key, v) in [
+            ("control.setpoint_swing_deg", self.swing),
+            ("control.kp_v_per_deg", self.kp),
+            ("control.ki_v_per_deg_s", self.ki),
+            ("control.kd_v_s_per_deg", self.kd),
+            ("control.velocity_gain_v_s_per_deg", self.velocity_gain),
+        ] {
+            if let Some(v) = v {
+                out.push(Override::float(key, v));
+            }
+        }
+        out
+    }
 }
 
 /// An input shaper on the command; each flag overrides the preset's [shaper] table.
@@ -129,7 +183,14 @@ impl ShaperArgs {
 }
 
 /// Flags that stand for preset keys, so messages can name what the user typed.
-const FLAG_OF_KEY: [(&str, &str); 13] = [
+const FLAG_OF_KEY: [(&str, &str); 20] = [
+    ("control.mode", "--control"),
+    ("control.setpoint", "--setpoint"),
+    ("control.setpoint_swing_deg", "--swing"),
+    ("control.kp_v_per_deg", "--kp"),
+    ("control.ki_v_per_deg_s", "--ki"),
+    ("control.kd_v_s_per_deg", "--kd"),
+    ("control.velocity_gain_v_s_per_deg", "--velocity-gain"),
     ("excitation.frequency_hz", "--frequency"),
     ("excitation.step_from_v", "--step-from"),
     ("shaper.kind", "--shaper"),
@@ -168,6 +229,7 @@ impl ExcitationArgs {
             out.push(Override::float("excitation.step_from_v", v));
         }
         out.extend(self.shaper.overrides());
+        out.extend(self.control.overrides());
         out
     }
 }
@@ -199,8 +261,10 @@ pub fn is_input_error(e: &anyhow::Error) -> bool {
         || e.downcast_ref::<super::InputError>().is_some()
         || matches!(
             e.downcast_ref::<acmlab::run::RunError>(),
-            Some(acmlab::run::RunError::Shaping(_))
+            Some(acmlab::run::RunError::Shaping(_) | acmlab::run::RunError::Control(_))
         )
+        || e.downcast_ref::<acmlab::run::closed_loop::ClosedLoopError>()
+            .is_some()
 }
 
 /// Prints a run summary. `scale` converts the signal to the printed `unit`; `reference`
@@ -363,6 +427,59 @@ pub fn shaping_lines(report: &acmlab::run::ShapingReport) -> Vec<String> {
             report.clipped_steps
         )
     });
+    out
+}
+
+/// The lines on a closed-loop run: how it tracked, and its linearised loop.
+pub fn control_lines(r: &acmlab::run::closed_loop::ControlReport) -> Vec<String> {
+    let t = &r.tracking;
+    let mut out = vec![format!(
+        "control: {} tracking a {} setpoint of {:.3}° swing from the rest at {:.3}°: error {:.4}° RMS ({:.2} % of the swing), {:.4}° max ({:.2} %){}",
+        r.mode,
+        r.setpoint,
+        t.swing_deg,
+        r.rest_deg,
+        t.rms_error_deg,
+        t.rms_error_pct,
+        t.max_error_deg,
+        t.max_error_pct,
+        match (t.overshoot_pct, t.settling_time_s) {
+            (Some(o), Some(s)) => format!("; overshoot {o:.2} %, 2 % settling time {s:.3} s"),
+            (Some(o), None) => format!("; overshoot {o:.2} %, not settled within 2 % by the end"),
+            _ => String::new(),
+        }
+    )];
+    if r.saturated_samples > 0 {
+        out.push(format!(
+            "  the output was at the MFC's voltage limit at {} samples (anti-windup held the integral)",
+            r.saturated_samples
+        ));
+    }
+    if let Some(l) = &r.linear {
+        let m = &l.margins;
+        out.push(format!(
+            "  loop linearised at {:.1} V held (plant {:.5} °/V; delay {:.4} s with the hold): phase margin {}, gain margin {}, crossover {} Hz, bandwidth {} Hz — {}",
+            l.operating_voltage_v,
+            l.static_gain_deg_per_v,
+            l.loop_delay_s,
+            m.phase_margin_deg.map_or("none".into(), |p| format!("{p:.2}°")),
+            if m.gain_margin.is_finite() {
+                format!("{:.3} ({:.2} dB)", m.gain_margin, 20.0 * m.gain_margin.log10())
+            } else {
+                "infinite".into()
+            },
+            m.gain_crossover_hz.map_or("–".into(), |f| format!("{f:.4}")),
+            m.bandwidth_hz.map_or("–".into(), |f| format!("{f:.4}")),
+            if l.stable {
+                "stable".to_string()
+            } else {
+                format!(
+                    "UNSTABLE (a closed-loop pole at Re = +{:.3} 1/s): the run shows what the loop does",
+                    l.spectral_abscissa_per_s
+                )
+            }
+        ));
+    }
     out
 }
 

@@ -16,6 +16,7 @@ mod shaper;
 mod simulate;
 mod study;
 mod sweep;
+mod tune;
 
 use std::process::ExitCode;
 
@@ -64,6 +65,8 @@ enum Command {
     Compare(compare::CompareArgs),
     /// Calibrate preset keys to a measured flap curve: values, deviations, correlations.
     Fit(Box<fit::FitArgs>),
+    /// PID gains for the flap loop for a phase margin, from the linearised mechanism.
+    Tune(tune::TuneArgs),
     /// Benchmark: real-time factor and accuracy-vs-time-step table of the multibody model.
     Bench(bench::BenchArgs),
 }
@@ -87,6 +90,7 @@ pub fn run() -> ExitCode {
         Command::Modes(a) => modes::run(a),
         Command::Damping(a) => damping::run(a),
         Command::Shaper(a) => shaper::run(a),
+        Command::Tune(a) => tune::run(a),
         Command::Lessons(a) => lessons::run(a),
         Command::Study(a) => study::run(*a),
         Command::Render(a) => render::run(a),

@@ -262,7 +262,13 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         range(run.beta_per_joint),
         options.damping_centering,
     );
-    if excitation.waveform == acmlab::model::Waveform::Step {
+    if preset.control.is_active() {
+        println!(
+            "input: the controller's output (sampled at {} Hz) drives the MFCs; {duration} s simulated; start φ = {:.3}°",
+            preset.control.sample_rate_hz,
+            run.equilibrium_flap_rad.to_degrees()
+        );
+    } else if excitation.waveform == acmlab::model::Waveform::Step {
         println!(
             "input: step {} → {} V at t = 0; {duration} s simulated; start ({}-V equilibrium) φ = {:.3}°",
             excitation.step_from_v,
@@ -285,6 +291,11 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
             println!("{line}");
         }
     }
+    if let Some(report) = &run.control {
+        for line in super::common::control_lines(report) {
+            println!("{line}");
+        }
+    }
     if let Some(line) = super::common::damping_text(&preset) {
         println!("{line}");
     }
@@ -299,7 +310,21 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         analogue.operating.held_voltage_v,
         analogue.operating.equilibrium_flap_deg,
     );
-    println!("regime: {}", analogue.input_sentence(&excitation));
+    match &run.control {
+        Some(c) => println!(
+            "regime: closed loop ({}), {}",
+            c.mode,
+            match &c.linear {
+                Some(l) if l.stable => "stable as linearised at the operating point".to_string(),
+                Some(l) => format!(
+                    "UNSTABLE as linearised at the operating point (a pole at Re = +{:.3} 1/s)",
+                    l.spectral_abscissa_per_s
+                ),
+                None => "no sensor in the loop".to_string(),
+            }
+        ),
+        None => println!("regime: {}", analogue.input_sentence(&excitation)),
+    }
     if run.hysteretic {
         let h = &preset.hysteresis;
         println!(

@@ -41,6 +41,11 @@ impl Preset {
         {
             table.insert("shaper".into(), toml::Value::Table(t));
         }
+        if !table.contains_key("control")
+            && let Ok(t) = toml::Table::try_from(super::control::ControlTable::default())
+        {
+            table.insert("control".into(), toml::Value::Table(t));
+        }
         table
     }
 

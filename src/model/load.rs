@@ -335,6 +335,7 @@ pub(super) fn known_tables() -> &'static [String] {
             "damping",
             "viscoelastic",
             "shaper",
+            "control",
         ] {
             if !tables.iter().any(|t| t == optional) {
                 tables.push(optional.to_string());

@@ -2,6 +2,7 @@
 //! validated, and the spring/damper values derived from them (Eq. 2–6, 12).
 //! Knows nothing of physics engines or graphics.
 
+pub mod control;
 pub mod damping;
 pub mod derived;
 pub mod keys;
@@ -13,6 +14,7 @@ pub mod shaper;
 pub mod thermal;
 pub mod validate;
 
+pub use control::{ControlMode, ControlTable, SetpointKind};
 pub use damping::{DampingModel, MaxwellBranch};
 pub use derived::{Derived, Element, Table2};
 pub use keys::KeyChange;

@@ -45,6 +45,12 @@ pub struct Preset {
         skip_serializing_if = "super::shaper::ShaperTable::is_default"
     )]
     pub shaper: super::shaper::ShaperTable,
+    /// A feedback loop on the flap angle (optional; default: open loop).
+    #[serde(
+        default,
+        skip_serializing_if = "super::control::ControlTable::is_default"
+    )]
+    pub control: super::control::ControlTable,
 }
 
 crate::named_enum! {

@@ -14,6 +14,9 @@ pub enum RunError {
     /// The shaper of the command could not be made.
     #[error("cannot shape the command: {0}")]
     Shaping(#[from] super::shaping::ShapingError),
+    /// The loop could not be closed.
+    #[error("cannot close the loop: {0}")]
+    Control(#[from] super::closed_loop::ClosedLoopError),
     /// The caller's cancel flag was raised; the run stopped after `at_s` simulated seconds.
     #[error("cancelled at t = {at_s:.3} s")]
     Cancelled {

@@ -49,6 +49,22 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
     let (cores, _running) = super::cores::for_run();
     // Designed once at exact times; each attempt puts it on its own grid.
     let shaper = super::shaping::shaped_command(preset)?;
+    // The loop, resolved once; its sample instants on every attempt's grid.
+    let control = super::closed_loop::loop_plan(preset)?;
+    if let Some(c) = &control
+        && c.sensor.delay_s >= duration_s
+    {
+        return Err(super::closed_loop::ClosedLoopError::DelayBeyondRun {
+            delay_s: c.sensor.delay_s,
+            duration_s,
+        }
+        .into());
+    }
+    let fit_step = |h: f64| {
+        control
+            .as_ref()
+            .map_or(h, |c| super::closed_loop::fit_step(c, h))
+    };
     let plan = |options: SimOptions| StepPlan {
         preset,
         options,
@@ -60,6 +76,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         cores: &cores,
         shaper: shaper.as_ref(),
         command_step_s: options.time_step_s,
+        control: control.as_ref(),
     };
     let asked = Analyses {
         summary,
@@ -88,13 +105,14 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         };
         let mut out = estimated_run(plan(options), estimate, &mut observer, &mut progress)?;
         analyse(preset, &mut out, &asked, free_decay)?;
+        add_linear_loop(preset, control.as_ref(), &mut out);
         return Ok(out);
     };
     // Each attempt is a whole run with its estimate; the next step follows from the estimate
     // with the scheme's effective order, on the output grid. The analyses asked for are made
     // once, of the last attempt.
     let mut tried = Vec::new();
-    let mut step = step_choice::first_step(preset, &options, tolerance);
+    let mut step = fit_step(step_choice::first_step(preset, &options, tolerance));
     let mut wall_s = 0.0;
     loop {
         let mut out = estimated_run(
@@ -111,8 +129,8 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         let next = out
             .error_estimate
             .and_then(|e| step_choice::next_attempt(preset, &options, step, &e, tolerance));
-        match next {
-            Some(s) if tried.len() < step_choice::MAX_ATTEMPTS => step = s,
+        match next.map(fit_step) {
+            Some(s) if tried.len() < step_choice::MAX_ATTEMPTS && s != step => step = s,
             _ => {
                 let met = out
                     .error_estimate
@@ -125,6 +143,7 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
                     steps_tried_s: tried,
                 });
                 analyse(preset, &mut out, &asked, None)?;
+                add_linear_loop(preset, control.as_ref(), &mut out);
                 return Ok(out);
             }
         }
@@ -318,6 +337,8 @@ struct StepPlan<'a> {
     /// The step of the run whose grid the shaper's impulses go on, s (the run's own; its
     /// companions keep it).
     command_step_s: f64,
+    /// The loop closed around the run (None: open loop).
+    control: Option<&'a super::closed_loop::LoopPlan>,
 }
 
 impl<'a> StepPlan<'a> {
@@ -335,6 +356,7 @@ impl<'a> StepPlan<'a> {
             cores: self.cores,
             shaper: self.shaper,
             command_step_s: self.command_step_s,
+            control: self.control,
         }
     }
 }
@@ -413,6 +435,7 @@ fn step_through(
         cores: _,
         shaper,
         command_step_s,
+        control,
     } = plan;
     let built = Instant::now();
     let mut sim = if companion {
@@ -436,6 +459,7 @@ fn step_through(
         sim.set_command_shaper(Some(applied.clone()));
         (command, applied, splits)
     });
+    let mut control_loop = control.map(|c| super::closed_loop::LoopState::start(c, &mut sim));
     let build_s = built.elapsed().as_secs_f64();
 
     let wall = Instant::now();
@@ -460,6 +484,9 @@ fn step_through(
         }
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return Err(RunError::Cancelled { at_s: sim.time_s() });
+        }
+        if let Some(c) = control_loop.as_mut() {
+            c.before_step(&mut sim);
         }
         sim.step()?;
         done += 1;
@@ -503,8 +530,39 @@ fn step_through(
         layout: sim.layout().clone(),
         build_s,
         wall_s,
+        control: None,
         table: sim.into_recorder().into_table(),
     })
+    .map(|mut out| {
+        if let (Some(plan), Some(l)) = (control, control_loop) {
+            let (t, flap) = out.flap_curve();
+            out.control = Some(super::closed_loop::control_report(
+                preset,
+                plan,
+                l.setpoint(),
+                (&t, &flap),
+                l.saturated_samples(),
+            ));
+        }
+        out
+    })
+}
+
+/// The linearised loop of a closed-loop run's report (once per run, not per companion).
+fn add_linear_loop(
+    preset: &crate::model::Preset,
+    plan: Option<&super::closed_loop::LoopPlan>,
+    out: &mut RunOutput,
+) {
+    if let (Some(plan), Some(report)) = (plan, out.control.as_mut())
+        && report.mode == crate::model::ControlMode::Feedback
+    {
+        let setpoint = crate::control::setpoint::Setpoint {
+            rest_deg: report.rest_deg,
+            ..plan.setpoint.clone()
+        };
+        report.linear = super::closed_loop::report::linear_loop(preset, plan, &setpoint);
+    }
 }
 
 /// The companion of an error estimate: `plan` (the run at the step of `ratio`), its flap

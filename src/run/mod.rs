@@ -12,6 +12,7 @@
 //! through here, so one rule fixes the number of steps: [`steps_for`].
 
 pub mod analogue_cache;
+pub mod closed_loop;
 pub mod cores;
 pub mod error;
 pub mod error_estimate;

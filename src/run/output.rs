@@ -53,6 +53,8 @@ pub struct RunOutput {
     pub largest_clip_v: f64,
     /// What the input shaper did, if the preset has one.
     pub shaping: Option<super::ShapingReport>,
+    /// The closed loop's figures, if the preset closes one.
+    pub control: Option<super::closed_loop::ControlReport>,
     /// The mechanism's planar layout (what frames are drawn on).
     pub layout: Layout,
     /// Wall time to build (and settle) the model, s.
@@ -116,6 +118,7 @@ impl RunOutput {
             "tolerance_met": self.tolerance.as_ref().map(|t| t.met),
             "steps_tried_s": self.tolerance.as_ref().map(|t| t.steps_tried_s.clone()),
             "shaping": self.shaping,
+            "control": self.control,
         })
     }
 }

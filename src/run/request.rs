@@ -18,13 +18,16 @@ pub fn steps_for(duration_s: f64, dt_s: f64) -> u64 {
     (duration_s / dt_s).round() as u64
 }
 
-/// The simulated time of a run of `preset` when none is given, s: its burst plus 6 s of free
-/// decay (a burst without end: 4 s plus 6 s).
+/// The simulated time of a run of `preset` when none is given, s: its burst (a closed loop:
+/// its setpoint's profile) plus 6 s of free decay (without end: 4 s plus 6 s).
 pub fn default_duration_s(preset: &Preset) -> f64 {
-    Excitation::from_params(&preset.excitation)
-        .end_time_s()
-        .unwrap_or(4.0)
-        + 6.0
+    // A closed loop runs for its setpoint's profile; the excitation does not drive then.
+    let end = if preset.control.is_active() {
+        preset.control.profile_duration_s()
+    } else {
+        Excitation::from_params(&preset.excitation).end_time_s()
+    };
+    end.unwrap_or(4.0) + 6.0
 }
 
 /// A settle phase before the run: the mechanism comes to rest with `held_voltage_v` on both

@@ -216,6 +216,39 @@ impl LinearModel {
         self.basis.ncols()
     }
 
+    /// Voltage → flap angle as state space, °/V: x = (y, ẏ − M⁻¹·f_d·u) in the reduced
+    /// coordinates y, so that the damping path's u̇ leaves no derivative of the input (the
+    /// plant keeps the zero it puts in): ẋ = [[0, I], [−M⁻¹K, −M⁻¹C]]·x + [M⁻¹f_d;
+    /// M⁻¹(f_k − C·M⁻¹f_d)]·u. The layers' Maxwell branches are left out (their relaxed
+    /// springs stay): for elastic layers, the paper's, it equals [`LinearModel::frequency_response`].
+    pub fn state_space_deg(&self) -> Option<crate::control::linear::StateSpace> {
+        let m = self.degrees_of_freedom();
+        let bt = self.basis.transpose();
+        let fk = &bt * &self.input_stiffness;
+        let fd = &bt * &self.input_damping;
+        let inv = self.reduced_mass.clone().try_inverse()?;
+        let mk = -(&inv * &self.reduced_stiffness);
+        let mc = -(&inv * &self.reduced_damping);
+        let b_top = &inv * &fd;
+        let b_bottom = &inv * (&fk - &self.reduced_damping * &b_top);
+        let mut a = DMatrix::zeros(2 * m, 2 * m);
+        let mut b = nalgebra::DVector::zeros(2 * m);
+        for i in 0..m {
+            a[(i, m + i)] = 1.0;
+            for j in 0..m {
+                a[(m + i, j)] = mk[(i, j)];
+                a[(m + i, m + j)] = mc[(i, j)];
+            }
+            b[i] = b_top[i];
+            b[m + i] = b_bottom[i];
+        }
+        let mut c = nalgebra::DVector::zeros(2 * m);
+        for k in 0..m {
+            c[k] = self.basis[(0, k)].to_degrees();
+        }
+        Some(crate::control::linear::StateSpace { a, b, c, d: 0.0 })
+    }
+
     /// Voltage → flap angle at `frequency_hz`, rad/V (complex: magnitude and phase); 0 Hz is
     /// the static tangent gain.
     pub fn frequency_response(&self, frequency_hz: f64) -> Option<Complex64> {

@@ -46,6 +46,8 @@ pub struct PiezoDrive {
     voltage_range_v: (f64, f64),
     largest_clip_v: f64,
     clipped_steps: u64,
+    /// A controller's output held until its next sample, V (None: the excitation drives).
+    held_command_v: Option<f64>,
 }
 
 impl PiezoDrive {
@@ -77,6 +79,7 @@ impl PiezoDrive {
             ),
             largest_clip_v: 0.0,
             clipped_steps: 0,
+            held_command_v: None,
         })
     }
 
@@ -89,6 +92,7 @@ impl PiezoDrive {
             voltage_range_v: crate::model::MFC_VOLTAGE_RANGE_V,
             largest_clip_v: 0.0,
             clipped_steps: 0,
+            held_command_v: None,
         }
     }
 
@@ -114,9 +118,27 @@ impl PiezoDrive {
             .is_some_and(|h| h.compensation.is_some())
     }
 
-    /// The intended voltage at `t_s`, V.
+    /// The intended voltage at `t_s`, V: a controller's held output, else the excitation's.
     pub fn reference_v(&self, t_s: f64) -> f64 {
-        self.excitation.voltage_v(t_s)
+        self.reference_and_rate(t_s).0
+    }
+
+    /// The intended voltage and its rate at `t_s`, V and V/s (a held output has no rate).
+    fn reference_and_rate(&self, t_s: f64) -> (f64, f64) {
+        match self.held_command_v {
+            Some(u) => (u, 0.0),
+            None => self.excitation.voltage_and_rate(t_s),
+        }
+    }
+
+    /// Holds a controller's output `u` V from now on (None: back to the excitation).
+    pub fn hold_command(&mut self, u: Option<f64>) {
+        self.held_command_v = u;
+    }
+
+    /// The controller's held output, V (None: the excitation drives).
+    pub fn held_command_v(&self) -> Option<f64> {
+        self.held_command_v
     }
 
     fn clip(&self, u: f64) -> f64 {
@@ -131,15 +153,12 @@ impl PiezoDrive {
             .and_then(|h| h.compensation.as_ref())
         {
             Some((c, s)) => {
-                let (u, rate) = self.excitation.voltage_and_rate(t_s);
+                let (u, rate) = self.reference_and_rate(t_s);
                 let (cmd, cmd_rate) = c.evaluate(s, t_s, u, rate);
                 let clipped = self.clip(cmd);
                 (clipped, if clipped == cmd { cmd_rate } else { 0.0 })
             }
-            None => (
-                self.excitation.voltage_v(t_s),
-                self.excitation.voltage_and_rate(t_s).1,
-            ),
+            None => self.reference_and_rate(t_s),
         }
     }
 
@@ -153,7 +172,7 @@ impl PiezoDrive {
     /// included (a constant: it has no rate).
     pub fn effective_and_rate(&self, t_s: f64) -> (f64, f64) {
         let (y, rate) = match &self.hysteretic {
-            None => self.excitation.voltage_and_rate(t_s),
+            None => self.reference_and_rate(t_s),
             Some(h) => {
                 let (u, rate) = self.command(t_s);
                 h.model.evaluate(&h.state, t_s, u, rate)
@@ -179,7 +198,7 @@ impl PiezoDrive {
 
     /// Commits the drive at `t_s` (the end of a step): the hysteresis remembers the voltage.
     pub fn commit(&mut self, t_s: f64) {
-        let u_ref = self.excitation.voltage_v(t_s);
+        let u_ref = self.reference_v(t_s);
         let range = self.voltage_range_v;
         let Some(h) = &mut self.hysteretic else {
             // A command outside the range (a shaper with negative impulses could make one).

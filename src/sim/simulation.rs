@@ -149,6 +149,16 @@ impl Simulation {
         Ok(sim)
     }
 
+    /// Holds a controller's output `u_v` V on both MFCs from the next step on (a sample of a
+    /// loop; None: the excitation drives again). The springs' energy jump at the current state
+    /// is the exciters' work.
+    pub fn hold_command(&mut self, u_v: Option<f64>) {
+        let before = self.elastic_energy_j(self.drive.effective_v(self.time_s));
+        self.drive.hold_command(u_v);
+        let after = self.elastic_energy_j(self.drive.effective_v(self.time_s));
+        self.ledger.exciter_work_j += after - before;
+    }
+
     /// Shapes the command by `train` (None: unshaped) and restarts the run's clock, ledgers
     /// and recorder at the current state (call it at t = 0, before the first step).
     pub fn set_command_shaper(&mut self, train: Option<crate::excitation::ImpulseTrain>) {

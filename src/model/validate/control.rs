@@ -134,3 +134,99 @@ pub(super) fn check_shaper(p: &Preset, c: &mut Checker) {
         }
     }
 }
+
+/// Highest controller sample rate, Hz (the step must be a quarter of its period or less).
+pub const MAX_SAMPLE_RATE_HZ: f64 = 10_000.0;
+/// Largest gain magnitudes: beyond them one degree of error asks more than the MFC's range.
+const MAX_GAIN: f64 = 1e5;
+
+pub(super) fn check_control(p: &Preset, c: &mut Checker) {
+    use super::super::control::SetpointKind;
+    let t = &p.control;
+    c.within(
+        "control.setpoint_swing_deg",
+        t.setpoint_swing_deg,
+        -90.0,
+        90.0,
+        "°",
+    );
+    if c.finite(
+        "control.setpoint_frequency_hz",
+        t.setpoint_frequency_hz,
+        "Hz",
+    ) && (t.setpoint_frequency_hz <= 0.0 || t.setpoint_frequency_hz > MAX_FREQUENCY_HZ)
+    {
+        c.push_rule(
+            "control.setpoint_frequency_hz",
+            t.setpoint_frequency_hz,
+            format!("must be > 0 and ≤ {MAX_FREQUENCY_HZ} Hz"),
+            Rule::PositiveAtMost(MAX_FREQUENCY_HZ, "Hz".into()),
+        );
+    }
+    if !(1..=super::MAX_CYCLES).contains(&t.setpoint_cycles) {
+        c.push_rule(
+            "control.setpoint_cycles",
+            t.setpoint_cycles,
+            format!("must be within 1 … {} cycles", super::MAX_CYCLES),
+            Rule::Cycles(super::MAX_CYCLES),
+        );
+    }
+    if t.setpoint == SetpointKind::Csv && t.setpoint_csv.is_none() {
+        c.push_rule(
+            "control.setpoint_csv",
+            "(missing)",
+            "setpoint = \"csv\" needs a file of t_s,flap_deg rows",
+            Rule::SetpointFileMissing,
+        );
+    }
+    for (field, v) in [
+        ("control.kp_v_per_deg", t.kp_v_per_deg),
+        ("control.ki_v_per_deg_s", t.ki_v_per_deg_s),
+        ("control.kd_v_s_per_deg", t.kd_v_s_per_deg),
+        (
+            "control.velocity_gain_v_s_per_deg",
+            t.velocity_gain_v_s_per_deg,
+        ),
+    ] {
+        c.within(
+            field,
+            v,
+            -MAX_GAIN,
+            MAX_GAIN,
+            "(V per °, per ° s, or V·s per °)",
+        );
+    }
+    if c.finite("control.sample_rate_hz", t.sample_rate_hz, "Hz")
+        && (t.sample_rate_hz <= 0.0 || t.sample_rate_hz > MAX_SAMPLE_RATE_HZ)
+    {
+        c.push_rule(
+            "control.sample_rate_hz",
+            t.sample_rate_hz,
+            format!("must be > 0 and ≤ {MAX_SAMPLE_RATE_HZ} Hz"),
+            Rule::PositiveAtMost(MAX_SAMPLE_RATE_HZ, "Hz".into()),
+        );
+    }
+    // The derivative's filter must sit below the sampling's Nyquist frequency.
+    let nyquist = 0.5 * t.sample_rate_hz;
+    if t.sample_rate_hz.is_finite()
+        && t.sample_rate_hz > 0.0
+        && c.finite("control.derivative_filter_hz", t.derivative_filter_hz, "Hz")
+        && (t.derivative_filter_hz <= 0.0 || t.derivative_filter_hz > nyquist)
+    {
+        c.push_rule(
+            "control.derivative_filter_hz",
+            t.derivative_filter_hz,
+            format!("must be > 0 and ≤ {nyquist} Hz (half the sample rate)"),
+            Rule::PositiveAtMost(nyquist, "Hz".into()),
+        );
+    }
+    c.within("control.delay_s", t.delay_s, 0.0, 1.0, "s");
+    c.within(
+        "control.quantisation_deg",
+        t.quantisation_deg,
+        0.0,
+        1.0,
+        "°",
+    );
+    c.within("control.noise_deg", t.noise_deg, 0.0, 1.0, "°");
+}

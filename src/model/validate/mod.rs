@@ -6,8 +6,8 @@ mod outlook;
 
 use super::derived::voltage_extremes;
 use super::params::{Preset, Waveform};
-pub use control::{MAX_SHAPED_MODES, SHAPER_TOLERANCE_RANGE};
-use control::{check_shaper, check_step_start};
+pub use control::{MAX_SAMPLE_RATE_HZ, MAX_SHAPED_MODES, SHAPER_TOLERANCE_RANGE};
+use control::{check_control, check_shaper, check_step_start};
 pub use outlook::{
     MAX_LOSS_FACTOR, MAX_PRONY_TERMS, MAX_RAYLEIGH_MASS_PER_S, MAX_RAYLEIGH_STIFFNESS_S,
     MIN_LOSS_FACTOR,
@@ -89,6 +89,8 @@ pub enum Rule {
     BandIncomplete,
     /// A band given to a shaper that is not `si`.
     BandForSiOnly,
+    /// A csv setpoint without its file.
+    SetpointFileMissing,
 }
 
 impl std::fmt::Display for Problem {
@@ -216,6 +218,7 @@ pub fn validate(p: &Preset) -> Result<(), Vec<Problem>> {
     check_viscoelastic(p, &mut c);
     check_step_start(p, &mut c);
     check_shaper(p, &mut c);
+    check_control(p, &mut c);
     if c.problems.is_empty() {
         Ok(())
     } else {
