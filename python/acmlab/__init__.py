@@ -143,6 +143,21 @@ class Run:
         return None if s is None else dict(s)
 
     @property
+    def control(self) -> dict[str, Any] | None:
+        """A closed loop's figures (``tracking``: ``rms_error_deg``, ``rms_error_pct``,
+        ``overshoot_pct``, ``settling_time_s``, …; ``linear``: ``margins``, ``stable``), None
+        in open loop."""
+        c = self.summary.get("control")
+        return None if c is None else dict(c)
+
+    @property
+    def phase_margin_deg(self) -> float | None:
+        """The linearised loop's phase margin, ° (None in open loop)."""
+        lin = (self.control or {}).get("linear") or {}
+        pm = (lin.get("margins") or {}).get("phase_margin_deg")
+        return None if pm is None else float(pm)
+
+    @property
     def regime_code(self) -> str | None:
         """The regime as the JSON names it (``under_critical``, …; None for a step)."""
         s = self.summary.get("summary_deg") or {}
@@ -210,6 +225,13 @@ def simulate(
     shaper_zeta: float | Sequence[float] | None = None,
     shaper_tolerance: float | None = None,
     shaper_band: tuple[float, float] | None = None,
+    control: str | None = None,
+    setpoint: str | None = None,
+    swing: float | None = None,
+    kp: float | None = None,
+    ki: float | None = None,
+    kd: float | None = None,
+    velocity_gain: float | None = None,
     duration: float | None = None,
     dt: float | None = None,
     tolerance: float | None = None,
@@ -229,14 +251,19 @@ def simulate(
     ``waveform="step"`` with ``step_from`` (V) moves from that voltage to ``voltage``;
     ``shaper`` (``"zv"``, ``"zvd"``, ``"ei"``, ``"si"``, …) shapes the command for the flap mode
     at the operating point, or for ``shaper_mode_hz`` (undamped, Hz) and ``shaper_zeta``;
-    ``Run.shaping`` reports what it did."""
+    ``Run.shaping`` reports what it did. ``control="feedback"`` closes a loop on the flap
+    angle (``setpoint`` ``"step"``, ``"pulsating"``, ``"sine"``; ``swing`` °; gains ``kp`` V/°,
+    ``ki`` V/(°·s), ``kd`` V·s/°, ``velocity_gain`` V·s/°); ``Run.control`` holds the tracking
+    and the linearised loop's margins."""
     out = _acmlab.simulate(
         preset,
         _base(
             frequency=frequency, voltage=voltage, cycles=cycles, waveform=waveform,
             chirp_to=chirp_to, step_from=step_from, shaper=shaper,
             shaper_mode_hz=shaper_mode_hz, shaper_zeta=shaper_zeta,
-            shaper_tolerance=shaper_tolerance, shaper_band=shaper_band, duration=duration,
+            shaper_tolerance=shaper_tolerance, shaper_band=shaper_band, control=control,
+            setpoint=setpoint, swing=swing, kp=kp, ki=ki, kd=kd, velocity_gain=velocity_gain,
+            duration=duration,
             dt=dt, tolerance=tolerance, cells=cells, active_cells=active_cells,
             output_interval=output_interval, beta=beta, gamma=gamma, set=set,
         ),

@@ -11,7 +11,14 @@ use crate::errors::{Kind, error, model_error};
 use crate::values::from_py;
 
 /// Preset keys the keyword arguments stand for, so messages name what the user typed.
-pub const NAMES: [(&str, &str); 17] = [
+pub const NAMES: [(&str, &str); 24] = [
+    ("control.mode", "control="),
+    ("control.setpoint", "setpoint="),
+    ("control.setpoint_swing_deg", "swing="),
+    ("control.kp_v_per_deg", "kp="),
+    ("control.ki_v_per_deg_s", "ki="),
+    ("control.kd_v_s_per_deg", "kd="),
+    ("control.velocity_gain_v_s_per_deg", "velocity_gain="),
     ("excitation.frequency_hz", "frequency="),
     ("excitation.step_from_v", "step_from="),
     ("shaper.kind", "shaper="),

@@ -66,3 +66,17 @@ def test_the_integral_only_gain_limit_holds_in_both(cli, tmp_path, factor, stabl
     plant, pid = plant_and_controller(d)
     poles = control.poles(control.feedback(control.series(pid, plant), 1))
     assert bool(np.all(poles.real < 0)) is stable
+
+
+def test_simulate_closes_the_loop_from_python():
+    import acmlab
+
+    run = acmlab.simulate(control="feedback", setpoint="step", swing=5.0, duration=4.0)
+    c = run.control
+    assert c is not None and c["mode"] == "feedback"
+    assert c["tracking"]["overshoot_pct"] is not None
+    assert run.phase_margin_deg == pytest.approx(c["linear"]["margins"]["phase_margin_deg"])
+    assert c["linear"]["stable"] is True
+    with pytest.raises(acmlab.PresetError, match="kp"):
+        acmlab.simulate(control="feedback", kp=float("nan"), duration=1.0)
+    assert acmlab.simulate(duration=1.0).control is None

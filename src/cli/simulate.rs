@@ -42,6 +42,9 @@ pub struct SimulateArgs {
     /// 0.7 × the 28 s run's steps (condensed) or about the run's own time (full cell), on the other core.
     #[arg(long)]
     free_decay_meter: bool,
+    /// Plot the flap angle over time (PNG); with a closed loop, its setpoint too.
+    #[arg(long, value_name = "FILE")]
+    plot: Option<PathBuf>,
     /// Leave out the error estimate and the tolerance (the default step, as before 0.2; no
     /// companion run).
     #[arg(long)]
@@ -210,6 +213,9 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
     check_range("--duration", duration, 1e-3, 3600.0, "s")?;
     let csv_file = args.csv.as_deref().map(AtomicFile::create).transpose()?;
     let json_file = args.json.as_deref().map(AtomicFile::create).transpose()?;
+    if let Some(p) = &args.plot {
+        AtomicFile::check_writable(p)?;
+    }
 
     let mut bar = LateProgress::new(steps_for(duration, options.time_step_s), "simulating");
     let mut progress = |done: u64, total: u64| {
@@ -453,6 +459,10 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<()> {
         run.table.save_csv_for(file, args.spreadsheet, &title)?;
         println!("wrote {} rows to {path}", run.table.rows.len());
     }
+    if let Some(p) = &args.plot {
+        acmlab::view::frame_sinks::write_png(p, &flap_chart(&preset, &run).draw(900, 520))?;
+        println!("plot → {}", p.display());
+    }
     if let Some(file) = json_file {
         let path = file.path().display().to_string();
         let doc = run.simulate_json();
@@ -471,4 +481,60 @@ fn rate_text(rate: f64, step_s: f64, duration_s: f64) -> String {
         "its error taken to fall {rate:.2} × per halving of the step, measured at dt = {} s over the first {span_s:.3} s",
         step_text(half_step_s)
     )
+}
+
+/// The flap angle over time; with a closed loop its setpoint (about the run's rest angle).
+fn flap_chart<'a>(
+    preset: &Preset,
+    run: &acmlab::run::RunOutput,
+) -> acmlab::view::line_chart::LineChart<'a> {
+    use acmlab::view::line_chart::LineChart;
+    use acmlab::view::sweep_chart::Series;
+    let (t, flap) = run.flap_curve();
+    let mut series = vec![Series {
+        name: "flap angle",
+        points: t.iter().copied().zip(flap.iter().copied()).collect(),
+        color: [31, 119, 180],
+        markers: false,
+    }];
+    let mut title = format!("flap angle, {} s simulated", run.duration_s);
+    if let (Some(report), Ok(Some(plan))) =
+        (&run.control, acmlab::run::closed_loop::loop_plan(preset))
+    {
+        let setpoint = acmlab::control::setpoint::Setpoint {
+            rest_deg: report.rest_deg,
+            ..plan.setpoint
+        };
+        series.push(Series {
+            name: "setpoint",
+            points: t.iter().map(|&t| (t, setpoint.angle_deg(t))).collect(),
+            color: [200, 80, 60],
+            markers: false,
+        });
+        let who = match report.mode {
+            acmlab::model::ControlMode::Feedforward => "feedforward alone",
+            _ => "feedback (with feedforward)",
+        };
+        title = format!(
+            "{who} tracking a {} setpoint: {:.2} % RMS error of the swing",
+            report.setpoint, report.tracking.rms_error_pct
+        );
+    }
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+            (a.min(y), b.max(y))
+        });
+    let pad = 0.08 * (hi - lo).max(0.1);
+    LineChart {
+        title,
+        x_label: "time, s".into(),
+        y_label: "flap angle, °".into(),
+        series,
+        x_range: (0.0, run.duration_s),
+        y_range: (lo - pad, hi + 2.0 * pad),
+        horizontal: Vec::new(),
+        vertical: Vec::new(),
+    }
 }
