@@ -187,16 +187,16 @@ fn the_teachers_guide_gives_this_mechanism_s_answers_and_numbers() {
         .map(|l| &l[2..3])
         .collect();
     // The paper's behaviour: swings after a step, follows slowly, resonates at the mode,
-    // half the stroke above √2, only the mean far above.
-    assert_eq!(marked, ["B", "A", "B", "C", "D"], "{guide}");
-    for n in 1..=5 {
+    // half the stroke above √2, only the mean far above; then a shaped step hardly rings.
+    assert_eq!(marked, ["B", "A", "B", "C", "D", "C"], "{guide}");
+    for n in 1..=6 {
         assert!(guide.contains(&format!("## Step {n} ·")), "step {n}");
     }
     assert!(
         guide.contains("| flap mode at the operating point (375 V held"),
         "{guide}"
     );
-    assert!(guide.matches("**Discuss.**").count() == 5);
+    assert!(guide.matches("**Discuss.**").count() == 6);
     // Another counterweight: the guide's own numbers.
     let mut heavy = Preset::demonstrator();
     heavy.flap.counterweight_mass_kg = 0.056;

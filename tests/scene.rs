@@ -122,7 +122,7 @@ fn simulate_with_a_scene_is_simulate_with_its_keys() {
     assert_eq!(bad.status.code(), Some(2));
     let err = String::from_utf8_lossy(&bad.stderr);
     assert!(
-        err.contains("--scene: scene: lesson=9: allowed 1 … 5"),
+        err.contains("--scene: scene: lesson=9: allowed 1 … 6"),
         "{err}"
     );
 }

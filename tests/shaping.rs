@@ -284,3 +284,46 @@ fn bad_shaper_input_is_refused_in_one_line() {
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
 }
+
+/// Lesson 6's answer from real runs on either side of each boundary: the ZV step designed for
+/// the flap mode hardly rings, one designed for a mode far off rings about half as much, the
+/// unshaped step as much.
+#[test]
+fn lesson_six_classifies_real_runs_on_either_side_of_its_boundaries() {
+    use acmlab::lessons::{LessonRun, predict::right_answer, setup};
+    let base = Preset::demonstrator();
+    let lesson = setup(6, &base).expect("setup");
+    let answer = |p: &Preset| {
+        let out = RunRequest::new(p, SimOptions::from_preset(p), 8.0)
+            .preset_tolerance()
+            .run()
+            .expect("runs");
+        let (t, y) = out.flap_curve();
+        let run = LessonRun::analyse(p, &t, &y).expect("analyses");
+        (
+            right_answer(6, p, &run),
+            run.shaped.map_or(1.0, |r| r.ratio),
+        )
+    };
+    let (f, z) = {
+        let c = shaped_command(&lesson).expect("designs").expect("zv");
+        (c.modes[0].natural_frequency_hz, c.modes[0].damping_ratio)
+    };
+    let at = |ratio: f64| {
+        let mut p = lesson.clone();
+        p.shaper.mode_hz = vec![ratio * f];
+        p.shaper.zeta = vec![z];
+        p
+    };
+    let mut none = lesson.clone();
+    none.shaper.kind = ShaperKind::None;
+    let cases = [(lesson.clone(), 2), (at(0.6), 1), (at(1.5), 1), (none, 0)];
+    for (p, expected) in cases {
+        let (got, ratio) = answer(&p);
+        println!(
+            "lesson 6, mode ×{:?}: residual {ratio:.3} → answer {got}",
+            p.shaper.mode_hz
+        );
+        assert_eq!(got, expected, "residual ratio {ratio}");
+    }
+}

@@ -153,11 +153,11 @@ lesson-skip = Überspringen
 lesson-skip-hover = den Lauf ohne Vorhersage abspielen
 lesson-guide = Leitfaden
 lesson-write-guide = Leitfaden schreiben
-lesson-write-guide-hover = der Leitfaden für Lehrkräfte zu diesem Mechanismus: Aufbau, Lernziel, Frage mit der Antwort dieses Mechanismus und die erwarteten Zahlen jedes Schritts (Markdown; fünf Läufe)
+lesson-write-guide-hover = der Leitfaden für Lehrkräfte zu diesem Mechanismus: Aufbau, Lernziel, Frage mit der Antwort dieses Mechanismus und die erwarteten Zahlen jedes Schritts (Markdown; sechs Läufe)
 lesson-back = Zurück
 lesson-next = Weiter
 lesson-ask = Vor jedem Lauf eine Vorhersage erbitten
-lesson-pick = Fünf Schritte durch unter- und überkritische Erregung: mit 1 beginnen.
+lesson-pick = Sechs Schritte: unter- und überkritische Erregung, dann das Wackeln stoppen; mit 1 beginnen.
 lesson-playing = der Lauf spielt; die Auswertung folgt, wenn er zu Ende ist …
 lesson-look-decomposition = Sieh dir das Diagramm der Klappe an, mit der analytischen Zerlegung.
 lesson-look = Sieh dir das Diagramm der Klappe an (oben rechts).
@@ -168,6 +168,7 @@ lesson-title-2 = 2 · Langsame Erregung: die Klappe folgt
 lesson-title-3 = 3 · Resonanz im Arbeitspunkt
 lesson-title-4 = 4 · Überkritisch: halber Hub, klein und nacheilend
 lesson-title-5 = 5 · Weit darüber: nur der Mittelwert bleibt
+lesson-title-6 = 6 · Das Wackeln stoppen: ein Sprung in zwei Hälften
 ratio-regime-under = unterkritisch: die Klappe folgt der Spannung
 ratio-regime-over-amplified = überkritisch, aber unter √2: die Klappe öffnet auf etwa den halben Hub, und die Harmonische ist noch verstärkt
 ratio-regime-over = überkritisch über √2: die Klappe öffnet auf etwa den halben Hub, und die Harmonische ist abgeschwächt
@@ -182,6 +183,8 @@ explain-2 = Bei { $frequency } Hz ist die Erregung langsam: r = { $ratio } gegen
 explain-3 = Bei { $frequency } Hz treibt der Impulszug die Klappe mit ihrer eigenen Frequenz um den Arbeitspunkt: der größte Ausschlag ({ $harmonic } hinter der Spannung — ein linearer Schwinger mit einem Freiheitsgrad, mit seiner Eigenfrequenz erregt, eilte um 90° nach; Spitze { $peak }°) und lange Einschwingvorgänge. Diese Eigenfrequenz ({ $mode } Hz bei φ = { $angle }°, { $held } V gehalten) liegt unter der beim waagerechten Start ({ $start } Hz): die Klappe wird weicher, je weiter sie öffnet, daher liegt die Resonanz der geöffneten Klappe unter den 0,75 Hz, die man in Ruhe misst. Nach dem Impulszug schwingt sie frei mit { $identified }.
 explain-4 = Bei { $frequency } Hz (r = { $ratio } gegen die Eigenfrequenz im Arbeitspunkt, über √2 = 1,41) kann die Klappe nicht folgen: sie öffnet auf einen Mittelwert von { $mean }°, etwa die Hälfte ihres statischen Hubs von { $stroke }°, und schwingt darum { $harmonic } — klein und nacheilend. In den ersten Perioden liegt die freie Schwingung mit der Eigenfrequenz der Klappe darüber (gezeichnet: der analytische Sprunganteil, die erzwungene Harmonische und die freie Schwingung). Nach der letzten Periode fällt sie auf { $final }° zurück.
 explain-5 = Bei { $frequency } Hz (r = { $ratio }) bleibt nur der Mittelwert: { $mean }° mit einer Harmonischen von { $harmonic }. Wenn der Impulszug endet, fällt die Klappe zurück und schwingt frei mit { $identified }, zuletzt bei { $final }° — wieder waagerecht. Mit der Hysterese-Voreinstellung (assets/demonstrator-hysteresis.toml) kehrt sie nicht ganz zurück: der MFC behält einen Teil seines Hubs, wie im Versuch der Veröffentlichung.
+explain-6 = Der erste Halbsprung ({ $first } davon) stößt die Klappe zur Schwingung in ihrer Eigenform an, { $frequency } Hz (ζ = { $zeta }). { $delay } s später — eine halbe Schwingung — ist die Klappe am anderen Ende dieser Schwingung und auf dem Rückweg; der zweite Halbsprung ({ $second }, kleiner um das, was die Dämpfung genommen hat) drückt genau gegen diese Bewegung, und die beiden Schwingungen löschen sich aus. Der Shaper ist für die Eigenform am Ende des Sprungs entworfen: liegt die Eigenform 10 % daneben, lässt ein Shaper mit zwei Impulsen (ZV) weit mehr übrig; drei Impulse (ZVD, `acmlab shaper zvd`) halten sie.
+explain-6-unshaped = Dieser Lauf hat keinen Shaper: der Sprung schwingt wie in Lektion 1.
 
 ## Vorhersagen, beobachten, erklären (lessons::predict)
 choice-burst-1 = Sie folgt der Spannung, fast in Phase
@@ -191,10 +194,15 @@ choice-burst-4 = Nur die mittlere Öffnung bleibt; die Schwingung verschwindet f
 choice-step-1 = Sie geht auf einen neuen Winkel und bleibt dort, ohne zu schwingen
 choice-step-2 = Sie schwingt über und pendelt um einen neuen Winkel, abklingend
 choice-step-3 = Sie springt hoch und fällt gleich wieder in die Waagerechte
+choice-shaped-1 = Sie schwingt genauso stark wie nach einem Sprung, nur später
+choice-shaped-2 = Sie schwingt etwa halb so stark
+choice-shaped-3 = Sie schwingt kaum: der zweite Halbsprung löscht die Schwingung, die der erste angestoßen hat
 question-step = Ein Sprung auf { $voltage } V wird an beide MFCs gelegt und gehalten. Was macht die Klappe?
+question-shaped = Derselbe Sprung auf { $voltage } V, jetzt als zwei Halbsprünge gesendet: der zweite eine halbe Schwingung der Klappe nach dem ersten. Verglichen mit einem Sprung schwingt die Klappe nach dem zweiten Halbsprung …
 question-burst = Ein pulsierender Impulszug 0 … { $voltage } V mit { $cycles } Perioden erregt die Klappe mit { $frequency } Hz. Wie antwortet die Klappe, solange er dauert?
 why-step-swings = der Lauf schwingt mit { $frequency } Hz und ζ = { $zeta } (unter 1: er schwingt über) um { $mean }°
 why-step-settles = der Lauf stellt sich ohne freie Schwingung auf { $mean }° ein
+why-shaped = nach dem zweiten Halbsprung schwingt die Klappe höchstens { $swing }°, gegen die { $rise }° eines Sprungs ({ $percent } %)
 why-burst = der Lauf schwingt ±{ $amplitude }° ({ $factor } × die statischen ±{ $static }° des linearisierten Mechanismus) und eilt { $lag }° nach, bei r = { $ratio } gegen die Eigenfrequenz im Arbeitspunkt
 verdict-right = Richtig: „{ $choice }“ — { $why }.
 verdict-wrong = Nicht ganz: du hast „{ $chosen }“ gewählt, der Lauf zeigt „{ $right }“ — { $why }.
@@ -214,6 +222,9 @@ guide-goal-2 = Weit unter ihrer Eigenfrequenz erregt, folgt die Klappe der Spann
 guide-goal-3 = Bei ihrer Eigenfrequenz schwingt die Klappe am weitesten und eilt etwa eine Viertelperiode nach. Es zählt die Eigenfrequenz im Arbeitspunkt: die geöffnete Klappe ist weicher als in Ruhe.
 guide-goal-4 = Über dem √2-Fachen der Eigenfrequenz kann die Klappe nicht folgen: sie öffnet auf etwa den halben Hub und schwingt klein und nacheilend, anfangs mit ihrer freien Schwingung darüber; nach dem Impulszug fällt sie zurück.
 guide-goal-5 = Weit über der Eigenfrequenz bleibt nur die mittlere Öffnung: die Schwingung verschwindet fast, der Mechanismus filtert die Erregung.
+guide-goal-6 = Ein Befehl lässt sich so formen, dass die Klappe nicht nachschwingt: die zweite Hälfte des Sprungs kommt eine halbe Schwingung später und löscht die Schwingung, die die erste Hälfte angestoßen hat (Input Shaping, ZV).
+guide-shaped-residual = Schwingung nach dem geformten Sprung
+guide-shaped-residual-value = { $swing }° ({ $percent } % des Anstiegs)
 guide-discuss-1-1 = Wie würde ein schwereres Gegengewicht die Frequenz der Schwingung ändern? Probiere es aus.
 guide-discuss-1-2 = Warum klingt die Schwingung ab, und wohin geht ihre Energie?
 guide-discuss-2-1 = Warum eilt die Klappe der Spannung hier kaum nach?
@@ -224,6 +235,8 @@ guide-discuss-4-1 = Warum ist die mittlere Öffnung etwa die Hälfte des statisc
 guide-discuss-4-2 = Woher kommt die freie Schwingung am Anfang, und warum klingt sie ab?
 guide-discuss-5-1 = Warum wird die Schwingung mit steigender Frequenz kleiner, während der Mittelwert bleibt?
 guide-discuss-5-2 = Was macht der Mechanismus mit der Erregung, als Filter gesehen?
+guide-discuss-6-1 = Warum muss der zweite Halbsprung genau eine halbe Schwingung später kommen, nicht eine ganze?
+guide-discuss-6-2 = Was passiert, wenn die Eigenform der Klappe nicht die ist, für die der Shaper entworfen wurde (Gegengewicht ändern)?
 guide-signal-step = Sprung auf { $voltage } V, gehalten
 guide-signal-burst = { $waveform } 0 … { $voltage } V, { $cycles } Perioden bei { $frequency } Hz
 guide-setup = Aufbau
@@ -525,6 +538,6 @@ scene-error-prefix = Szene
 scene-error-too-long = Szene: { $bytes } Bytes, mehr als eine Szene hat ({ $most })
 scene-error-not-key-value = Szene: „{ $what }“: erwartet Schlüssel=Wert
 scene-error-twice = Szene: { $what } ist doppelt angegeben
-scene-error-lesson = Szene: lesson={ $what }: erlaubt 1 … 5
+scene-error-lesson = Szene: lesson={ $what }: erlaubt 1 … 6
 scene-error-camera = Szene: camera={ $what }: erlaubt { $allowed }
 record-done = { $frames } Bilder aufgenommen ({ $seconds } s bei { $rate } Bildern/s; Wiedergabe { $first } … { $last } s) nach { $path }

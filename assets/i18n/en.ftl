@@ -152,11 +152,11 @@ lesson-skip = Skip
 lesson-skip-hover = play the run without a prediction
 lesson-guide = guide
 lesson-write-guide = Write guide
-lesson-write-guide-hover = the teacher's guide for this mechanism: each step's set-up, goal, question with this mechanism's answer, expected numbers (Markdown; five runs)
+lesson-write-guide-hover = the teacher's guide for this mechanism: each step's set-up, goal, question with this mechanism's answer, expected numbers (Markdown; six runs)
 lesson-back = Back
 lesson-next = Next
 lesson-ask = Ask for a prediction before each run
-lesson-pick = Five steps through under- and over-critical excitation: pick 1 to start.
+lesson-pick = Six steps: under- and over-critical excitation, then stopping the wobble; pick 1 to start.
 lesson-playing = the run plays; its verdict follows when it has ended…
 lesson-look-decomposition = Look at the flap plot, with the analytic decomposition drawn.
 lesson-look = Look at the flap plot (top right).
@@ -167,6 +167,7 @@ lesson-title-2 = 2 · Slow excitation: the flap follows
 lesson-title-3 = 3 · Resonance at the operating point
 lesson-title-4 = 4 · Over-critical: half the stroke, small and lagging
 lesson-title-5 = 5 · Far above: only the mean remains
+lesson-title-6 = 6 · Stop the wobble: a step in two halves
 ratio-regime-under = under-critical: the flap follows the voltage
 ratio-regime-over-amplified = over-critical but below √2: the flap opens to about half the stroke and the harmonic is still amplified
 ratio-regime-over = over-critical above √2: the flap opens to about half the stroke and the harmonic is attenuated
@@ -181,6 +182,8 @@ explain-2 = At { $frequency } Hz the excitation is slow: r = { $ratio } against 
 explain-3 = At { $frequency } Hz the burst drives the flap at its own mode around the operating point: the largest swing ({ $harmonic } behind the voltage — a linear 1-DOF oscillator driven at its mode would lag 90°; peak { $peak }°) and long transients. This mode ({ $mode } Hz at φ = { $angle }°, { $held } V held) is lower than at the horizontal start ({ $start } Hz): the flap softens as it opens, so the resonance of the opened flap sits below the 0.75 Hz one measures at rest. After the burst it swings freely at { $identified }.
 explain-4 = At { $frequency } Hz (r = { $ratio } against the operating-point mode, above √2 = 1.41) the flap cannot follow: it opens to a mean of { $mean }°, about half of its { $stroke }° static stroke, and oscillates around it { $harmonic } — small and lagging. The free oscillation at the flap's own frequency rides on top in the first cycles (drawn: the analytic step part, forced harmonic and free oscillation). After the last cycle it drops back to { $final }°.
 explain-5 = At { $frequency } Hz (r = { $ratio }) only the mean remains: { $mean }° with a harmonic of { $harmonic }. When the burst ends the flap drops back and swings freely at { $identified }, ending at { $final }° — back at the horizontal. With the hysteresis preset (assets/demonstrator-hysteresis.toml) it does not return all the way: the MFC keeps part of its stroke, as in the paper's experiment.
+explain-6 = The first half-step ({ $first } of it) starts the flap swinging at its mode, { $frequency } Hz (ζ = { $zeta }). { $delay } s later — half a swing — the flap is at the far end of that swing and on its way back; the second half-step ({ $second }, less by what the damping took) pushes against exactly that motion, and the two swings cancel. The shaper is designed for the flap mode at the step's end: with the mode 10 % off, a two-impulse shaper (ZV) leaves far more; three impulses (ZVD, `acmlab shaper zvd`) hold it.
+explain-6-unshaped = This run has no shaper: the step rings as lesson 1's did.
 
 ## Predict, observe, explain (lessons::predict)
 choice-burst-1 = It follows the voltage, nearly in phase
@@ -190,10 +193,15 @@ choice-burst-4 = Only the mean opening remains; the oscillation all but vanishes
 choice-step-1 = It moves to a new angle and stays there, without swinging
 choice-step-2 = It overshoots and swings around a new angle, dying away
 choice-step-3 = It jumps up and falls straight back to horizontal
+choice-shaped-1 = It rings just as much as after one step, only later
+choice-shaped-2 = It rings about half as much
+choice-shaped-3 = It hardly rings: the second half-step cancels the swing the first one started
 question-step = A { $voltage } V step is applied to both MFCs and then held. What does the flap do?
+question-shaped = The same { $voltage } V step, now sent as two half-steps: the second half a swing of the flap after the first. Compared with one step, the flap after the second half-step…
 question-burst = A pulsating 0 … { $voltage } V burst of { $cycles } cycles drives the flap at { $frequency } Hz. How does the flap respond while it lasts?
 why-step-swings = the run swings at { $frequency } Hz with ζ = { $zeta } (under 1: it overshoots) around { $mean }°
 why-step-settles = the run settles at { $mean }° without a free oscillation
+why-shaped = after the second half-step the flap swings { $swing }° at most, against the { $rise }° of one step ({ $percent } %)
 why-burst = the run oscillates ±{ $amplitude }° ({ $factor } × the static ±{ $static }° of the linearised mechanism) lagging { $lag }°, at r = { $ratio } against the operating-point mode
 verdict-right = Right: "{ $choice }" — { $why }.
 verdict-wrong = Not quite: you chose "{ $chosen }", the run shows "{ $right }" — { $why }.
@@ -213,6 +221,9 @@ guide-goal-2 = Excited well below its mode, the flap follows the voltage: its an
 guide-goal-3 = At its mode the flap swings widest and lags about a quarter period. The mode that counts is the one at the operating point: the opened flap is softer than at rest.
 guide-goal-4 = Above √2 times the mode the flap cannot follow: it opens to about half the stroke and oscillates small and lagging, with its free oscillation on top at first; after the burst it drops back.
 guide-goal-5 = Far above the mode only the mean opening remains: the oscillation all but vanishes, the mechanism filters the excitation.
+guide-goal-6 = A command can be shaped so that the flap does not ring: the second half of the step arrives half a swing later and cancels the swing the first half started (input shaping, ZV).
+guide-shaped-residual = swing left after the shaped step
+guide-shaped-residual-value = { $swing }° ({ $percent } % of the rise)
 guide-discuss-1-1 = How would a heavier counterweight change the frequency of the swing? Try it.
 guide-discuss-1-2 = Why does the swing die away, and where does its energy go?
 guide-discuss-2-1 = Why does the flap lag the voltage hardly at all here?
@@ -223,6 +234,8 @@ guide-discuss-4-1 = Why is the mean opening about half of the static stroke?
 guide-discuss-4-2 = Where does the free oscillation at the start come from, and why does it fade?
 guide-discuss-5-1 = Why does the oscillation shrink as the frequency rises, while the mean stays?
 guide-discuss-5-2 = What does the mechanism do to the excitation, seen as a filter?
+guide-discuss-6-1 = Why must the second half-step come exactly half a swing later, not a whole one?
+guide-discuss-6-2 = What happens when the flap's mode is not the one the shaper was designed for (change the counterweight)?
 guide-signal-step = step to { $voltage } V, held
 guide-signal-burst = { $waveform } 0 … { $voltage } V, { $cycles } cycles at { $frequency } Hz
 guide-setup = set-up
@@ -524,6 +537,6 @@ scene-error-prefix = scene
 scene-error-too-long = scene: { $bytes } bytes, more than a scene has ({ $most })
 scene-error-not-key-value = scene: '{ $what }': expected key=value
 scene-error-twice = scene: { $what } is given twice
-scene-error-lesson = scene: lesson={ $what }: allowed 1 … 5
+scene-error-lesson = scene: lesson={ $what }: allowed 1 … 6
 scene-error-camera = scene: camera={ $what }: allowed { $allowed }
 record-done = recorded { $frames } frames ({ $seconds } s at { $rate } frames/s; playback { $first } … { $last } s) to { $path }

@@ -1,4 +1,4 @@
-//! The "Lessons" section: five guided steps (see [`crate::lessons`]), Back/Next; each step
+//! The "Lessons" section: six guided steps (see [`crate::lessons`]), Back/Next; each step
 //! first asks a prediction (the run waits, paused, for a choice; "Skip" plays it at once),
 //! then says which answer the run bears out, with its own numbers; a sentence that follows the
 //! user's changes; and the teacher's guide written for the current mechanism.

@@ -32,7 +32,7 @@ pub struct GuiArgs {
     /// Animate mode N (1 = lowest) in the 3D view from the start.
     #[arg(long, value_name = "N")]
     show_mode: Option<usize>,
-    /// Open lesson N (1…5) at the start: it sets up its run, asks for a prediction and
+    /// Open lesson N (1…6) at the start: it sets up its run, asks for a prediction and
     /// explains the run.
     #[arg(long, value_name = "N")]
     lesson: Option<usize>,

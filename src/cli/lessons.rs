@@ -1,4 +1,4 @@
-//! `acmlab lessons`: the five lesson steps with their prediction questions, and `--guide`:
+//! `acmlab lessons`: the six lesson steps with their prediction questions, and `--guide`:
 //! the teacher's guide for the preset's mechanism (Markdown, every number from its own runs).
 
 use std::path::PathBuf;

@@ -59,7 +59,7 @@ enum Command {
     /// An input shaper: impulses at exact times, duration, sensitivity curve (CSV, PNG);
     /// `--measure` runs the mechanism shaped and unshaped.
     Shaper(shaper::ShaperCommandArgs),
-    /// The five lessons' prediction questions; `--guide FILE.md` writes the teacher's guide.
+    /// The six lessons' prediction questions; `--guide FILE.md` writes the teacher's guide.
     Lessons(lessons::LessonsArgs),
     /// Compare a measured flap-angle CSV with the simulation of the same input.
     Compare(compare::CompareArgs),

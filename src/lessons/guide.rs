@@ -85,7 +85,7 @@ fn mode_value(frequency_hz: f64, zeta: f64) -> String {
     )
 }
 
-fn numbers_table(out: &mut String, n: usize, p: &Preset, run: &LessonRun) {
+fn numbers_table(out: &mut String, p: &Preset, run: &LessonRun) {
     let a = &run.analogue;
     let s = &run.summary;
     let mut row = |name: String, value: String| {
@@ -121,7 +121,20 @@ fn numbers_table(out: &mut String, n: usize, p: &Preset, run: &LessonRun) {
         ),
     );
     row(tr("guide-mean"), format!("{}°", num(s.mean, 2)));
-    if n != 1 {
+    // A step has no frequency and no harmonic; a shaped one has its residual instead.
+    if let Some(r) = &run.shaped {
+        row(
+            tr("guide-shaped-residual"),
+            tr_args(
+                "guide-shaped-residual-value",
+                &[
+                    ("swing", num(r.swing_after_deg, 3)),
+                    ("percent", num(100.0 * r.ratio, 1)),
+                ],
+            ),
+        );
+    }
+    if p.excitation.waveform != crate::model::Waveform::Step {
         row(
             tr("guide-ratio"),
             num(p.excitation.frequency_hz / a.natural_frequency_hz, 2),
@@ -207,7 +220,7 @@ pub fn guide_markdown(
             tr("guide-shows"),
             verdict(n, &p, &lesson, None)
         );
-        numbers_table(&mut out, n, &p, &lesson);
+        numbers_table(&mut out, &p, &lesson);
         let [d1, d2] = discussion(n);
         let _ = writeln!(out, "\n**{}**\n\n1. {d1}\n2. {d2}\n", tr("guide-discuss"));
         progress(n, LESSON_COUNT);

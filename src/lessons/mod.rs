@@ -1,5 +1,5 @@
-//! Five guided lessons on under- and over-critical excitation: each sets up a run of the
-//! current mechanism and explains it in a few sentences that quote that run's own numbers —
+//! Six guided lessons: five on under- and over-critical excitation, a sixth on stopping the
+//! wobble with a shaped command. Each sets up a run of the current mechanism and explains it in a few sentences that quote that run's own numbers —
 //! identified from the recorded flap angle and from the linearised mechanism at the run's
 //! operating point, never canned. Pure functions of (preset, run): the window and the command
 //! line show them, nothing here draws or prints.
@@ -15,7 +15,7 @@ use crate::model::{Preset, Waveform};
 use crate::sim::{FlapAnalogue, SimError};
 
 /// Number of lessons.
-pub const LESSON_COUNT: usize = 5;
+pub const LESSON_COUNT: usize = crate::model::scene::LESSON_STEPS;
 
 /// The plot a lesson is about (the window highlights it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,6 +75,16 @@ pub fn setup(n: usize, base: &Preset) -> Result<Preset, SimError> {
             e.frequency_hz = 2.0;
             e.cycles = 10;
         }
+        6 => {
+            // Lesson 1's step, sent as two half-steps half a swing apart (ZV for the flap
+            // mode at the step's end).
+            e.waveform = Waveform::Step;
+            e.voltage_amplitude_v = STEP_VOLTAGE_V;
+            e.cycles = 1;
+            p.shaper.kind = crate::model::ShaperKind::Zv;
+            p.shaper.mode_hz.clear();
+            p.shaper.zeta.clear();
+        }
         _ => {
             e.frequency_hz = 10.0;
             e.cycles = 10;
@@ -89,14 +99,62 @@ fn round_to(v: f64, decimals: i32) -> f64 {
     ((v * scale).round() / scale).max(1.0 / scale)
 }
 
+/// What a shaped step left: the flap's largest distance from where it ends, after the last
+/// impulse, against the whole rise (what a single step leaves right after it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShapedResidual {
+    /// Largest |φ − φ_end| after the shaped command ends, °.
+    pub swing_after_deg: f64,
+    /// The rise from the start to the end, °.
+    pub rise_deg: f64,
+    /// `swing_after_deg / |rise_deg|`: 1 for an unshaped step.
+    pub ratio: f64,
+    /// The impulses' amplitudes and times, s.
+    pub impulses: [(f64, f64); 2],
+    /// The mode the shaper was designed for: f_n Hz, ζ.
+    pub mode: (f64, f64),
+}
+
 /// What a run of lesson `n` showed: the summary of its flap angle (°) and the analogue of its
-/// preset; for a step, the free oscillation identified from the whole record.
+/// preset; for a step, the free oscillation identified from the whole record; for a shaped
+/// step, what the shaper left.
 #[derive(Clone, Debug)]
 pub struct LessonRun {
     /// The summary of the recorded flap angle, °.
     pub summary: ResponseSummary,
     /// The flap mode at the start and at the operating point.
     pub analogue: FlapAnalogue,
+    /// A shaped step's residual (None for the others).
+    pub shaped: Option<ShapedResidual>,
+}
+
+/// The residual of a shaped step `flap_deg(t_s)` of `preset` (None without a shaper).
+fn shaped_residual(preset: &Preset, t_s: &[f64], flap_deg: &[f64]) -> Option<ShapedResidual> {
+    if preset.excitation.waveform != Waveform::Step {
+        return None;
+    }
+    let command = crate::run::shaping::shaped_command(preset).ok()??;
+    let imp = command.train.impulses();
+    let end_s = command.train.duration_s();
+    let (first, last) = (*flap_deg.first()?, *flap_deg.last()?);
+    let swing = t_s
+        .iter()
+        .zip(flap_deg)
+        .filter(|(t, _)| **t >= end_s)
+        .map(|(_, y)| (y - last).abs())
+        .fold(0.0, f64::max);
+    let rise = last - first;
+    let pair = |i: usize| imp.get(i).map_or((0.0, 0.0), |x| (x.amplitude, x.time_s));
+    Some(ShapedResidual {
+        swing_after_deg: swing,
+        rise_deg: rise,
+        ratio: swing / rise.abs().max(1e-12),
+        impulses: [pair(0), pair(1)],
+        mode: (
+            command.modes[0].natural_frequency_hz,
+            command.modes[0].damping_ratio,
+        ),
+    })
 }
 
 impl LessonRun {
@@ -108,7 +166,12 @@ impl LessonRun {
         if preset.excitation.waveform == Waveform::Step && summary.free_oscillation.is_none() {
             summary.free_oscillation = identify_free_decay(t_s, flap_deg).ok();
         }
-        Ok(Self { summary, analogue })
+        let shaped = shaped_residual(preset, t_s, flap_deg);
+        Ok(Self {
+            summary,
+            analogue,
+            shaped,
+        })
     }
 }
 
@@ -235,6 +298,19 @@ pub fn explain(n: usize, preset: &Preset, run: &LessonRun) -> String {
                 ("final", num(s.final_value, 2)),
             ],
         ),
+        6 => match &run.shaped {
+            Some(r) => tr_args(
+                "explain-6",
+                &[
+                    ("first", num(r.impulses[0].0, 2)),
+                    ("second", num(r.impulses[1].0, 2)),
+                    ("delay", num(r.impulses[1].1, 3)),
+                    ("frequency", num(r.mode.0, 3)),
+                    ("zeta", num(r.mode.1, 3)),
+                ],
+            ),
+            None => tr("explain-6-unshaped"),
+        },
         _ => tr_args(
             "explain-5",
             &[
@@ -273,6 +349,9 @@ mod tests {
         );
         assert_eq!(setup(4, &base).expect("4").excitation.frequency_hz, 2.0);
         assert_eq!(setup(5, &base).expect("5").excitation.frequency_hz, 10.0);
+        let six = setup(6, &base).expect("6");
+        assert_eq!(six.shaper.kind, crate::model::ShaperKind::Zv);
+        assert_eq!(six.excitation.waveform, Waveform::Step);
         for n in 1..=LESSON_COUNT {
             crate::model::validate(&setup(n, &base).expect("setup")).expect("valid");
         }

@@ -27,9 +27,27 @@ const BURST_CHOICES: [&str; 4] = [
 /// Lesson 1's three answers to a voltage step (message IDs).
 const STEP_CHOICES: [&str; 3] = ["choice-step-1", "choice-step-2", "choice-step-3"];
 
+/// Lesson 6's three answers to a step sent as two half-steps (message IDs): rings as much,
+/// about half as much, hardly at all.
+const SHAPED_CHOICES: [&str; 3] = ["choice-shaped-1", "choice-shaped-2", "choice-shaped-3"];
+
+/// What a shaped step leaves, as a share of the rise, below which it "hardly rings" …
+pub const HARDLY_RINGS: f64 = 0.25;
+/// … and below which it rings "about half as much" (above: as much as one step).
+pub const RINGS_LESS: f64 = 0.75;
+
 /// Lesson `n`'s question for its set-up `preset` (what [`super::setup`] made).
 pub fn question(n: usize, preset: &Preset) -> Question {
     let e = &preset.excitation;
+    if n == 6 {
+        return Question {
+            text: tr_args(
+                "question-shaped",
+                &[("voltage", num(e.voltage_amplitude_v, 0))],
+            ),
+            choices: SHAPED_CHOICES.iter().map(|c| tr(c)).collect(),
+        };
+    }
     if n == 1 || e.waveform == Waveform::Step {
         return Question {
             text: tr_args(
@@ -66,6 +84,17 @@ pub fn static_amplitude_deg(preset: &Preset, run: &LessonRun) -> f64 {
 /// The index of the right answer to lesson `n`'s question, from `run` (a run of `preset`).
 pub fn right_answer(n: usize, preset: &Preset, run: &LessonRun) -> usize {
     let s = &run.summary;
+    if n == 6 {
+        // What is left after the last half-step against what one step leaves (its rise).
+        let ratio = run.shaped.map_or(1.0, |r| r.ratio);
+        return if ratio < HARDLY_RINGS {
+            2
+        } else if ratio < RINGS_LESS {
+            1
+        } else {
+            0
+        };
+    }
     if n == 1 || preset.excitation.waveform == Waveform::Step {
         let swings = s
             .free_oscillation
@@ -102,7 +131,17 @@ pub fn verdict(n: usize, preset: &Preset, run: &LessonRun, picked: Option<usize>
     let q = question(n, preset);
     let right = right_answer(n, preset, run);
     let s = &run.summary;
-    let why = if n == 1 || preset.excitation.waveform == Waveform::Step {
+    let why = if n == 6 {
+        let r = run.shaped;
+        tr_args(
+            "why-shaped",
+            &[
+                ("swing", num(r.map_or(0.0, |r| r.swing_after_deg), 3)),
+                ("rise", num(r.map_or(0.0, |r| r.rise_deg.abs()), 2)),
+                ("percent", num(100.0 * r.map_or(1.0, |r| r.ratio), 1)),
+            ],
+        )
+    } else if n == 1 || preset.excitation.waveform == Waveform::Step {
         match &s.free_oscillation {
             Some(f) => tr_args(
                 "why-step-swings",
@@ -180,6 +219,7 @@ mod tests {
                 free_oscillation: None,
             },
             analogue: FlapAnalogue::of(preset).expect("analogue"),
+            shaped: None,
         }
     }
 
@@ -197,5 +237,67 @@ mod tests {
         assert!(verdict(4, &p, &run_with(&p, 0.2 * stat, 170.0), Some(2)).starts_with("Right"));
         assert_eq!(question(4, &p).choices.len(), 4);
         assert_eq!(question(1, &Preset::demonstrator()).choices.len(), 3);
+    }
+
+    /// Each boundary of the burst lessons' classification, with a run on either side.
+    #[test]
+    fn the_burst_boundaries_are_where_the_lessons_say() {
+        let p = super::super::setup(4, &Preset::demonstrator()).expect("setup");
+        let stat = static_amplitude_deg(&p, &run_with(&p, 1.0, 0.0));
+        let answer = |ratio: f64, lag: f64| right_answer(4, &p, &run_with(&p, ratio * stat, lag));
+        // The lag boundary at 45° (following in phase against lagging).
+        assert_eq!(answer(1.0, 44.0), 0);
+        assert_eq!(answer(1.0, 46.0), 2);
+        // All but gone below 5 % of the static response.
+        assert_eq!(answer(0.049, 170.0), 3);
+        assert_eq!(answer(0.051, 170.0), 2);
+        // Amplified above 1.5 times it.
+        assert_eq!(answer(1.49, 30.0), 0);
+        assert_eq!(answer(1.51, 30.0), 1);
+    }
+
+    /// Lesson 1's step: back at the horizontal below a fifth of the mean; else swinging or not.
+    #[test]
+    fn the_step_boundaries_are_where_the_lessons_say() {
+        let p = super::super::setup(1, &Preset::demonstrator()).expect("setup");
+        let with = |final_value: f64, zeta: Option<f64>| {
+            let mut r = run_with(&p, 0.0, 0.0);
+            r.summary.final_value = final_value;
+            r.summary.free_oscillation = zeta.map(|z| crate::analysis::identify::FreeDecay {
+                damped_frequency_hz: 0.7,
+                damping_ratio: z,
+                equilibrium: 10.0,
+                initial_amplitude: 1.0,
+                rms_residual: 0.0,
+            });
+            right_answer(1, &p, &r)
+        };
+        assert_eq!(with(1.99, Some(0.1)), 2);
+        assert_eq!(with(2.01, Some(0.1)), 1);
+        assert_eq!(with(10.0, Some(0.99)), 1);
+        assert_eq!(with(10.0, Some(1.01)), 0);
+        assert_eq!(with(10.0, None), 0);
+    }
+
+    /// Lesson 6: hardly rings below a quarter of the rise, about half below three quarters.
+    #[test]
+    fn the_shaped_step_boundaries_are_where_the_lesson_says() {
+        let p = super::super::setup(6, &Preset::demonstrator()).expect("setup");
+        let with = |ratio: f64| {
+            let mut r = run_with(&p, 0.0, 0.0);
+            r.shaped = Some(crate::lessons::ShapedResidual {
+                swing_after_deg: ratio * 2.0,
+                rise_deg: 2.0,
+                ratio,
+                impulses: [(0.5, 0.0), (0.5, 0.9)],
+                mode: (0.7, 0.1),
+            });
+            right_answer(6, &p, &r)
+        };
+        assert_eq!(with(HARDLY_RINGS - 0.01), 2);
+        assert_eq!(with(HARDLY_RINGS + 0.01), 1);
+        assert_eq!(with(RINGS_LESS - 0.01), 1);
+        assert_eq!(with(RINGS_LESS + 0.01), 0);
+        assert_eq!(question(6, &p).choices.len(), 3);
     }
 }

@@ -12,6 +12,8 @@ use super::params::Preset;
 
 /// Keys of a scene that are not preset keys.
 const LESSON: &str = "lesson";
+/// Lesson steps a scene may open (the lessons' count, kept here: the model layer knows no lessons).
+pub const LESSON_STEPS: usize = 6;
 const CAMERA: &str = "camera";
 /// The cameras a scene may name.
 pub const CAMERAS: [&str; 2] = ["front", "perspective"];
@@ -24,7 +26,7 @@ pub const MAX_SCENE_BYTES: usize = 16 * 1024;
 pub struct Scene {
     /// Preset keys and their values, sorted by key.
     pub keys: Vec<(String, toml::Value)>,
-    /// The open lesson step, 1 … 5.
+    /// The open lesson step, 1 … 6.
     pub lesson: Option<usize>,
     /// `front` or `perspective`.
     pub camera: Option<String>,
@@ -42,8 +44,8 @@ pub enum SceneError {
     /// A key given twice.
     #[error("scene: {0} is given twice")]
     Twice(String),
-    /// A lesson step outside 1 … 5 (as given).
-    #[error("scene: lesson={0}: allowed 1 … 5")]
+    /// A lesson step outside 1 … 6 (as given).
+    #[error("scene: lesson={0}: allowed 1 … 6")]
     Lesson(String),
     /// A camera the scene does not know (as given).
     #[error("scene: camera={0}: allowed {cameras}", cameras = CAMERAS.join(", "))]
@@ -122,7 +124,7 @@ impl Scene {
         )
     }
 
-    /// Reads a scene text; an unknown key, a lesson outside 1 … 5, an unknown camera or values
+    /// Reads a scene text; an unknown key, a lesson outside 1 … 6, an unknown camera or values
     /// that do not make a valid preset are refused in one line.
     pub fn parse(text_in: &str) -> Result<Self, SceneError> {
         if text_in.len() > MAX_SCENE_BYTES {
@@ -143,7 +145,7 @@ impl Scene {
                     let n = raw
                         .parse::<usize>()
                         .ok()
-                        .filter(|n| (1..=5).contains(n))
+                        .filter(|n| (1..=LESSON_STEPS).contains(n))
                         .ok_or_else(|| SceneError::Lesson(raw.to_string()))?;
                     scene.lesson = Some(n);
                 }
@@ -208,7 +210,7 @@ mod tests {
         assert_eq!(back.preset().expect("valid"), p);
         for bad in [
             "flap.counterweight_masss_kg=1",
-            "lesson=6",
+            "lesson=7",
             "camera=top",
             "nonsense",
             "flap.counterweight_mass_kg=-1",
