@@ -14,6 +14,7 @@ pub mod frame_rate;
 pub mod hysteresis_panel;
 pub mod launch;
 pub mod lessons_panel;
+pub mod loop_panel;
 pub mod modes_panel;
 pub mod panels;
 pub mod plot_style;
@@ -133,6 +134,8 @@ pub struct LabApp {
     modes: modes_panel::ModesPanel,
     /// The input shaper and a step's start voltage.
     control: control_panel::ControlPanel,
+    /// The closed loop.
+    control_loop: loop_panel::LoopPanel,
     damping_meter: damping_meter::DampingMeter,
     /// The run pinned as B and the A/B summary.
     compare: compare::AbCompare,
@@ -279,6 +282,7 @@ impl LabApp {
             main_view,
             damping_meter: damping_meter::DampingMeter::default(),
             control: control_panel::ControlPanel::default(),
+            control_loop: loop_panel::LoopPanel::default(),
             compare: compare::AbCompare::default(),
             fit: fit_panel::FitPanel::default(),
             recorder: None,

@@ -60,6 +60,21 @@ fn compute(
     duration_s: f64,
     equilibrium_deg: f64,
 ) -> Curves {
+    // A closed loop: the setpoint, not the open loop's 1-DOF answer to the excitation.
+    if let Ok(Some(plan)) = crate::run::closed_loop::loop_plan(preset) {
+        let setpoint = crate::control::setpoint::Setpoint {
+            rest_deg: equilibrium_deg,
+            ..plan.setpoint
+        };
+        let n = (duration_s / 0.01) as usize;
+        let total = (0..=n)
+            .map(|i| {
+                let t = i as f64 * 0.01;
+                [t, setpoint.angle_deg(t)]
+            })
+            .collect();
+        return (total, Default::default());
+    }
     // The command as the run shapes it (the oscillator is linear: a sum of delayed responses).
     let train = crate::run::shaping::shaped_command(preset)
         .ok()
@@ -134,6 +149,7 @@ pub fn plots_ui(
     now_s: f64,
     height: f32,
     stroke_um_per_v: f64,
+    analytic_label: &str,
 ) {
     let k = if stroke_um_per_v.is_finite() && stroke_um_per_v > 0.0 {
         stroke_um_per_v
@@ -152,7 +168,7 @@ pub fn plots_ui(
                 p.line(pinned_line(p, phi, b, series_color(0), |r| r.flap_deg));
             }
             p.line(
-                screen_line(p, &tr("plot-analytic"), analytic)
+                screen_line(p, analytic_label, analytic)
                     .color(series_color(1))
                     .style(egui_plot::LineStyle::dashed_loose()),
             );

@@ -104,7 +104,11 @@ impl LabApp {
                     });
                     egui::CollapsingHeader::new(tr("section-control"))
                         .default_open(self.options.opens("control"))
-                        .show(ui, |ui| self.control.ui(ui, &mut self.state));
+                        .show(ui, |ui| {
+                            self.control.ui(ui, &mut self.state);
+                            ui.separator();
+                            self.control_loop.ui(ui, &mut self.state);
+                        });
                     egui::CollapsingHeader::new(tr("section-hysteresis"))
                         .default_open(self.options.opens("hysteresis"))
                         .show(ui, |ui| {
@@ -208,6 +212,11 @@ impl LabApp {
             crate::model::Derived::new(&self.state.preset)
                 .first_active()
                 .map_or(f64::NAN, |e| e.stroke_per_volt_m_per_v * 1e6),
+            &tr(if self.state.preset.control.is_active() {
+                "plot-setpoint"
+            } else {
+                "plot-analytic"
+            }),
         );
     }
 }
