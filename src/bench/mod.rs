@@ -6,6 +6,7 @@
 //! are for the README, never for a test.
 
 pub mod accuracy;
+pub mod control;
 pub mod family;
 pub mod outlook;
 pub mod peer;

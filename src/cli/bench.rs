@@ -52,6 +52,10 @@ pub struct BenchArgs {
     /// factor and bearing friction, each as a ratio to the paper's viscous grade (best of 5).
     #[arg(long)]
     outlook: bool,
+    /// What closing the loop costs: feedback and feedforward alone tracking the pulsating
+    /// profile, and the open-loop experiment, at the default tolerance.
+    #[arg(long)]
+    control: bool,
     /// Instead: acmlab's whole process and stepping against the MuJoCo peer, side by side.
     #[arg(long)]
     peer: bool,
@@ -86,6 +90,14 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
             FamilyAccuracy::Tolerance(args.tolerance)
         };
         return bench_family(args.members, args.seed, accuracy, args.member);
+    }
+    if args.control {
+        println!(
+            "setpoint: the 0.5-Hz pulsating profile of 10°, 5 cycles, then 6 s; sensor 250 Hz; each at the default tolerance, best of 5 in this process"
+        );
+        println!("{}", acmlab::bench::control::CONTROL_HEADER);
+        acmlab::bench::control::bench_control(5, &mut |row| println!("{}", row.markdown()))?;
+        return Ok(());
     }
     if args.outlook {
         println!(

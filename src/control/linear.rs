@@ -157,7 +157,7 @@ pub struct Margins {
 }
 
 /// Frequencies scanned for crossings, Hz (log-spaced), before each is refined by bisection.
-const SCAN: (f64, f64, usize) = (1e-3, 200.0, 2000);
+const SCAN: (f64, f64, usize) = (1e-3, 200.0, 800);
 
 fn scan() -> impl Iterator<Item = f64> {
     let (lo, hi, n) = SCAN;
