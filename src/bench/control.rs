@@ -4,12 +4,8 @@
 //! same mean opening (400 V) — each at the default tolerance, its best wall time of a few
 //! repetitions in this process, with the loop's analysis (linearisation, margins) inside.
 
-use std::time::Instant;
-
 use super::BenchError;
 use crate::model::{self, Override};
-use crate::run::{RunRequest, default_duration_s};
-use crate::sim::SimOptions;
 
 /// One run's cost.
 #[derive(Clone, Debug, PartialEq)]
@@ -85,18 +81,7 @@ pub fn bench_control(
             &typed,
         )
         .map_err(|e| BenchError::Preset(e.lines().join("; ")))?;
-        let duration = default_duration_s(&preset);
-        let mut best = f64::INFINITY;
-        let mut last = None;
-        for _ in 0..repetitions.max(1) {
-            let started = Instant::now();
-            let run = RunRequest::new(&preset, SimOptions::from_preset(&preset), duration)
-                .preset_tolerance()
-                .run()?;
-            best = best.min(started.elapsed().as_secs_f64());
-            last = Some(run);
-        }
-        let Some(run) = last else { continue };
+        let (best, run) = super::best_of(&preset, repetitions)?;
         let reference = out.first().map_or(best, |r| r.wall_s);
         let cost = ControlCost {
             label: label.to_string(),

@@ -34,3 +34,29 @@ pub enum BenchError {
     #[error("{0}")]
     Command(String),
 }
+
+/// `preset`'s run at its tolerance over its default duration, `repetitions` times (at least
+/// once) in this process: the best wall time, s, and the last run.
+pub fn best_of(
+    preset: &crate::model::Preset,
+    repetitions: usize,
+) -> Result<(f64, crate::run::RunOutput), BenchError> {
+    use crate::run::{RunRequest, default_duration_s};
+    let duration = default_duration_s(preset);
+    let mut best = f64::INFINITY;
+    let mut last = None;
+    for _ in 0..repetitions.max(1) {
+        let started = std::time::Instant::now();
+        let run = RunRequest::new(
+            preset,
+            crate::sim::SimOptions::from_preset(preset),
+            duration,
+        )
+        .preset_tolerance()
+        .run()?;
+        best = best.min(started.elapsed().as_secs_f64());
+        last = Some(run);
+    }
+    let run = last.ok_or_else(|| BenchError::Command("no run".into()))?;
+    Ok((best, run))
+}

@@ -4,13 +4,9 @@
 //! layers, 60 °C, Rayleigh, a loss factor, bearing friction — each its best wall time of a few
 //! repetitions in this process, as a ratio to the viscous run's.
 
-use std::time::Instant;
-
 use super::BenchError;
 use super::family::prony_both;
 use crate::model::{self, Override, Preset};
-use crate::run::{RunRequest, default_duration_s};
-use crate::sim::SimOptions;
 
 /// One option's run at the tolerance.
 #[derive(Clone, Debug, PartialEq)]
@@ -106,18 +102,7 @@ pub fn bench_outlook(
     let mut out: Vec<OutlookCost> = Vec::new();
     for (label, overrides) in options() {
         let preset = preset_with(&overrides)?;
-        let duration = default_duration_s(&preset);
-        let mut best = f64::INFINITY;
-        let mut last = None;
-        for _ in 0..repetitions.max(1) {
-            let started = Instant::now();
-            let run = RunRequest::new(&preset, SimOptions::from_preset(&preset), duration)
-                .preset_tolerance()
-                .run()?;
-            best = best.min(started.elapsed().as_secs_f64());
-            last = Some(run);
-        }
-        let Some(run) = last else { continue };
+        let (best, run) = super::best_of(&preset, repetitions)?;
         let estimate = run.error_estimate;
         let reference = out.first().map_or(best, |r| r.wall_s);
         let cost = OutlookCost {

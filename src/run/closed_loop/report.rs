@@ -160,14 +160,18 @@ pub fn control_report(
     }
 }
 
-/// PID gains for the loop of `preset` (its sensor, its setpoint's operating point) that give
-/// the linearised loop the phase margin `phase_margin_deg` (the delay counted), with the
-/// loop's figures at those gains. None if no crossover gives it with a stable loop and a gain
-/// margin of 2.
-pub fn tune(
-    preset: &Preset,
-    phase_margin_deg: f64,
-) -> Result<Option<(crate::control::pid::PidGains, LinearLoop)>, super::ClosedLoopError> {
+/// The loop of `preset` closed for analysis: its plan, the setpoint about the static rest,
+/// and the mechanism linearised at the setpoint's mean (None if it has no loop or cannot be
+/// linearised there).
+struct AtOperatingPoint {
+    preset: Preset,
+    plan: LoopPlan,
+    setpoint: Setpoint,
+    voltage_v: f64,
+    linear: LinearModel,
+}
+
+fn at_operating_point(preset: &Preset) -> Result<Option<AtOperatingPoint>, super::ClosedLoopError> {
     let mut p = preset.clone();
     p.control.mode = ControlMode::Feedback;
     let Some(plan) = super::loop_plan(&p)? else {
@@ -181,11 +185,38 @@ pub fn tune(
         rest_deg: map.angle_at_zero_deg(),
         ..plan.setpoint.clone()
     };
-    let v = map.voltage_for(mean_angle_deg(&setpoint));
-    let Some(plant) = LinearModel::condensed(&p, v)
-        .ok()
-        .and_then(|l| l.state_space_deg())
+    let voltage_v = map.voltage_for(mean_angle_deg(&setpoint));
+    let Ok(linear) = LinearModel::condensed(&p, voltage_v) else {
+        return Ok(None);
+    };
+    Ok(Some(AtOperatingPoint {
+        preset: p,
+        plan,
+        setpoint,
+        voltage_v,
+        linear,
+    }))
+}
+
+/// PID gains for the loop of `preset` (its sensor, its setpoint's operating point) that give
+/// the linearised loop the phase margin `phase_margin_deg` (the delay counted), with the
+/// loop's figures at those gains. None if no crossover gives it with a stable loop and a gain
+/// margin of 2.
+pub fn tune(
+    preset: &Preset,
+    phase_margin_deg: f64,
+) -> Result<Option<(crate::control::pid::PidGains, LinearLoop)>, super::ClosedLoopError> {
+    let Some(AtOperatingPoint {
+        preset: p,
+        plan,
+        setpoint,
+        linear,
+        ..
+    }) = at_operating_point(preset)?
     else {
+        return Ok(None);
+    };
+    let Some(plant) = linear.state_space_deg() else {
         return Ok(None);
     };
     let delay = plan.sensor.delay_s + 0.5 * plan.sample_period_s;
@@ -237,26 +268,19 @@ pub fn analyse_loop(
     gains: Option<crate::control::pid::PidGains>,
 ) -> Result<Option<LoopAnalysis>, super::ClosedLoopError> {
     use crate::control::linear::{margins, step_info};
-    let mut p = preset.clone();
-    p.control.mode = ControlMode::Feedback;
-    let Some(mut plan) = super::loop_plan(&p)? else {
+    let Some(AtOperatingPoint {
+        preset: p,
+        mut plan,
+        setpoint,
+        voltage_v: v,
+        linear,
+    }) = at_operating_point(preset)?
+    else {
         return Ok(None);
     };
     if let Some(g) = gains {
         plan.gains = g;
     }
-    let map = match &plan.map {
-        Some(m) => m.clone(),
-        None => StaticMap::of(&p).map_err(super::ClosedLoopError::StaticMap)?,
-    };
-    let setpoint = Setpoint {
-        rest_deg: map.angle_at_zero_deg(),
-        ..plan.setpoint.clone()
-    };
-    let v = map.voltage_for(mean_angle_deg(&setpoint));
-    let Ok(linear) = LinearModel::condensed(&p, v) else {
-        return Ok(None);
-    };
     let Some(plant) = linear.state_space_deg() else {
         return Ok(None);
     };

@@ -6,7 +6,7 @@ use crate::sim::layout::Layout;
 use crate::sim::statics::Statics;
 
 /// Voltage between the map's points, V.
-const MAP_STEP_V: f64 = 50.0;
+const MAP_STEP_V: f64 = 20.0;
 
 /// Equilibrium angle over held voltage, ascending in voltage.
 #[derive(Clone, Debug, PartialEq)]
