@@ -15,6 +15,7 @@ pub mod rows;
 pub mod runner;
 pub mod session;
 pub mod shard;
+pub mod sobol;
 pub mod table;
 pub mod whole;
 
