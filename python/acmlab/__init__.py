@@ -55,6 +55,7 @@ __all__ = [
     "render",
     "shaper",
     "simulate",
+    "sobol_indices",
     "study",
     "sweep",
 ]
@@ -330,6 +331,34 @@ def shaper(
         amplitudes=np.asarray(amplitudes, dtype=np.float64),
         modes=modes,
     )
+
+
+# ---------------------------------------------------------------------------------------
+# sensitivity
+
+
+def sobol_indices(
+    y: Any,
+    num_vars: int,
+    *,
+    second_order: bool = False,
+    num_resamples: int = 100,
+    conf_level: float = 0.95,
+    seed: int = 1,
+) -> dict[str, np.ndarray]:
+    """Sobol indices of outputs ``y`` in SALib's Saltelli layout (``N·(D+2)`` values, or
+    ``N·(2D+2)`` with ``second_order``) for ``num_vars`` = D inputs: ``S1``, ``ST`` (and
+    ``S2``) with bootstrap half-widths ``S1_conf``, ``ST_conf`` (``S2_conf``) at ``conf_level``
+    over ``num_resamples`` resamples drawn with ``seed`` — the keys and estimators of
+    ``SALib.analyze.sobol.analyze``. A length that fits neither layout is refused."""
+    values = np.asarray(y)
+    if values.dtype.kind not in "fiu":
+        raise TypeError(f"y: an array of numbers, not of dtype {values.dtype}")
+    out = _acmlab.sobol_indices(
+        [float(v) for v in values.ravel()], int(num_vars), bool(second_order),
+        int(num_resamples), float(conf_level), int(seed),
+    )
+    return {k: (np.asarray(v, dtype=np.float64) if k != "N" else v) for k, v in out.items()}
 
 
 # ---------------------------------------------------------------------------------------

@@ -15,6 +15,7 @@ __all__ = [
     "residual_vibration_of",
     "shaper",
     "simulate",
+    "sobol_indices",
     "study",
     "sweep",
 ]
@@ -123,3 +124,11 @@ def shaper(
 def residual_vibration_of(
     times: Sequence[float], amplitudes: Sequence[float], f_hz: float, zeta: float
 ) -> float: ...
+def sobol_indices(
+    y: Sequence[float],
+    num_vars: int,
+    second_order: bool = False,
+    num_resamples: int = 100,
+    conf_level: float = 0.95,
+    seed: int = 1,
+) -> dict[str, Any]: ...

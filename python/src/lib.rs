@@ -13,6 +13,7 @@ mod preset;
 mod render;
 mod shaper;
 mod simulate;
+mod sobol;
 mod study;
 mod values;
 
@@ -30,5 +31,6 @@ fn _acmlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(render::render, m)?)?;
     m.add_function(wrap_pyfunction!(shaper::shaper, m)?)?;
     m.add_function(wrap_pyfunction!(shaper::residual_vibration_of, m)?)?;
+    m.add_function(wrap_pyfunction!(sobol::sobol_indices, m)?)?;
     Ok(())
 }
