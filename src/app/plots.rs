@@ -61,10 +61,12 @@ fn compute(
     equilibrium_deg: f64,
 ) -> Curves {
     // A closed loop: the setpoint, not the open loop's 1-DOF answer to the excitation.
-    if let Ok(Some(plan)) = crate::run::closed_loop::loop_plan(preset) {
+    if preset.control.is_active()
+        && let Ok(setpoint) = crate::run::closed_loop::loop_setpoint(preset)
+    {
         let setpoint = crate::control::setpoint::Setpoint {
             rest_deg: equilibrium_deg,
-            ..plan.setpoint
+            ..setpoint
         };
         let n = (duration_s / 0.01) as usize;
         let total = (0..=n)

@@ -2,15 +2,14 @@
 //! a fixed time step, with its state, energies and recorded time series.
 
 use glam::DVec2;
-use rapier3d_f64::prelude::*;
 
 use super::build::build;
 use super::damping::{BearingFriction, FrictionStep, MassProportional, SpringMemory};
-use super::energy::{DofState, Energies, EnergyLedger};
+use super::energy::{DofState, EnergyLedger};
 pub use super::error::SimError;
 use super::integrator::Integrator;
 use super::layout::Layout;
-use super::mechanism::{Actuator, Link, Mechanism, SpringDof, WorldSettings};
+use super::mechanism::{Mechanism, SpringDof, WorldSettings};
 pub use super::options::SimOptions;
 use super::piezo_drive::PiezoDrive;
 use super::rapier_util::joint_state;
@@ -19,7 +18,10 @@ use super::statics::Statics;
 use crate::excitation::Excitation;
 use crate::model::{CellFidelity, Derived, Preset};
 
+mod command;
+mod energy;
 mod extra_damping;
+mod pose;
 mod recording;
 
 /// The simulation of one preset with one excitation.
@@ -147,24 +149,6 @@ impl Simulation {
             sim.start();
         }
         Ok(sim)
-    }
-
-    /// Holds a controller's output `u_v` V on both MFCs from the next step on (a sample of a
-    /// loop; None: the excitation drives again). The springs' energy jump at the current state
-    /// is the exciters' work.
-    pub fn hold_command(&mut self, u_v: Option<f64>) {
-        let before = self.elastic_energy_j(self.drive.effective_v(self.time_s));
-        self.drive.hold_command(u_v);
-        let after = self.elastic_energy_j(self.drive.effective_v(self.time_s));
-        self.ledger.exciter_work_j += after - before;
-    }
-
-    /// Shapes the command by `train` (None: unshaped) and restarts the run's clock, ledgers
-    /// and recorder at the current state (call it at t = 0, before the first step).
-    pub fn set_command_shaper(&mut self, train: Option<crate::excitation::ImpulseTrain>) {
-        let signal = self.drive.excitation().clone().shaped(train);
-        self.drive.set_excitation(signal);
-        self.start();
     }
 
     /// Zero time, ledgers and recorder at the current (equilibrium) state.
@@ -317,53 +301,6 @@ impl Simulation {
         Ok(())
     }
 
-    /// A shaped step's later stairs jump the exciters' strokes at the step's start `t` (on the
-    /// grid): the springs' energy jump at the state there is the exciters' work, as at t = 0.
-    fn account_command_jump(&mut self, t: f64, dt: f64) {
-        let e = self.drive.excitation();
-        let Some(train) = &e.shaped_by else {
-            return;
-        };
-        if e.waveform != crate::model::Waveform::Step || t <= 0.0 {
-            return;
-        }
-        // Well outside the excitation's guard before a stair, well inside the step.
-        let near = 1e-3 * dt;
-        if !train.impulses().iter().any(|i| (i.time_s - t).abs() < near) {
-            return;
-        }
-        let before = self.elastic_energy_j(self.drive.effective_v(t - near));
-        let after = self.elastic_energy_j(self.drive.effective_v(t));
-        self.ledger.exciter_work_j += after - before;
-    }
-
-    fn account_energy(&mut self, before: &[DofState], t: f64, dt: f64) {
-        let tm = t + 0.5 * dt;
-        let (u_mid, du_mid) = self.drive.effective_and_rate(tm);
-        let mut dissipation = 0.0;
-        let mut power = 0.0;
-        for ((s, b), a) in self.mech.springs.iter().zip(before).zip(&self.dofs) {
-            let rate = (a.q - b.q) / dt;
-            dissipation += s.passive_damping * rate * rate;
-            if let Some(tr) = s.traction {
-                let q_mid = 0.5 * (a.q + b.q);
-                let x4 = tr.lever * (q_mid - s.rest);
-                let x4_rate = tr.lever * rate;
-                let x3 = tr.stroke_per_volt_m_per_v * u_mid;
-                let x3_rate = tr.stroke_per_volt_m_per_v * du_mid;
-                let slip = x4_rate - x3_rate;
-                dissipation += tr.damping_n_s_per_m * slip * slip;
-                let force_on_layer =
-                    tr.stiffness_n_per_m * (x3 - x4) + tr.damping_n_s_per_m * (x3_rate - x4_rate);
-                power += force_on_layer * x3_rate;
-            }
-        }
-        let flap_rate = self.flap_rate_rad_s();
-        dissipation += self.mech.bearing_damping * flap_rate * flap_rate;
-        self.ledger.dissipated_j += dissipation * dt;
-        self.ledger.exciter_work_j += power * dt;
-    }
-
     fn check_divergence(&self) -> Result<(), SimError> {
         let phi = self.flap_angle_rad();
         let ke = self.kinetic_energy_j();
@@ -386,25 +323,6 @@ impl Simulation {
             }),
             None => Ok(()),
         }
-    }
-
-    /// Energy scale of the mechanism, J: every joint spring turned 0.1 rad (an extension 0.1 mm),
-    /// plus its weight lifted 0.1 m.
-    fn energy_scale_j(&self) -> f64 {
-        let springs: f64 = self
-            .mech
-            .springs
-            .iter()
-            .map(|s| {
-                let q = match s.dof {
-                    super::rapier_util::Dof::Angular => 0.1,
-                    super::rapier_util::Dof::Linear => 1e-4,
-                };
-                s.stiffness() * q * q
-            })
-            .sum();
-        let mass: f64 = self.mech.links.iter().map(|l| l.mass.mass_kg).sum();
-        springs + mass * self.layout.gravity_m_s2.abs() * 0.1
     }
 
     /// Range (min, max) of the compensation β and centring γ the joints actually run with.
@@ -452,150 +370,9 @@ impl Simulation {
         &self.derived
     }
 
-    /// The input signal.
-    pub fn excitation(&self) -> &Excitation {
-        self.drive.excitation()
-    }
-
-    /// Replaces the input signal (takes effect from the next step); a voltage that jumps with
-    /// the switch is the exciters' work on the springs, counted in the energy ledger.
-    pub fn set_excitation(&mut self, excitation: Excitation) {
-        let before = self.elastic_energy_j(self.drive.effective_v(self.time_s));
-        self.drive.set_excitation(excitation);
-        let after = self.elastic_energy_j(self.drive.effective_v(self.time_s));
-        self.ledger.exciter_work_j += after - before;
-    }
-
-    /// Flap angle φ (relative rotation in B0, counter-clockwise = open), rad.
-    pub fn flap_angle_rad(&self) -> f64 {
-        joint_state(
-            &self.mech.world,
-            self.mech.flap_joint,
-            super::rapier_util::Dof::Angular,
-        )
-        .map_or(f64::NAN, |(q, _)| q + self.mech.flap_angle_at_zero)
-    }
-
-    /// Flap angular rate, rad/s.
-    pub fn flap_rate_rad_s(&self) -> f64 {
-        joint_state(
-            &self.mech.world,
-            self.mech.flap_joint,
-            super::rapier_util::Dof::Angular,
-        )
-        .map_or(f64::NAN, |(_, v)| v)
-    }
-
     /// Flap angle of the static equilibrium the run started from, rad.
     pub fn equilibrium_flap_angle_rad(&self) -> f64 {
         self.equilibrium_flap_angle_rad
-    }
-
-    /// Every link with its current planar pose (origin, angle).
-    pub fn link_poses(&self) -> Vec<(&Link, DVec2, f64)> {
-        self.mech
-            .links
-            .iter()
-            .map(|l| {
-                let p = self.mech.world.bodies[l.body].position();
-                let angle = p.rotation.to_scaled_axis().z;
-                (l, DVec2::new(p.translation.x, p.translation.y), angle)
-            })
-            .collect()
-    }
-
-    /// World position of a body-local point.
-    fn world_point(&self, body: RigidBodyHandle, local: DVec2) -> DVec2 {
-        let p = self.mech.world.bodies[body]
-            .position()
-            .transform_point(Vector::new(local.x, local.y, 0.0));
-        DVec2::new(p.x, p.y)
-    }
-
-    /// Largest gap in any loop closure (pin A, full-cell loops), m.
-    pub fn max_closure_error_m(&self) -> f64 {
-        self.mech
-            .closures
-            .iter()
-            .map(|(b1, a1, b2, a2)| {
-                self.world_point(*b1, *a1)
-                    .distance(self.world_point(*b2, *a2))
-            })
-            .fold(0.0, f64::max)
-    }
-
-    /// World positions of the element joints of the condensed model (A0A, then AB), m; empty
-    /// for the full-cell model.
-    pub fn joint_positions(&self) -> Vec<Vec<DVec2>> {
-        if self.options.fidelity != CellFidelity::Condensed {
-            return Vec::new();
-        }
-        Actuator::BOTH
-            .iter()
-            .map(|&a| self.link_poses().iter().filter(|(l, _, _)| matches!(l.kind, super::mechanism::LinkKind::Condensed { actuator, .. } if actuator == a)).map(|(_, p, _)| *p).collect())
-            .collect()
-    }
-
-    fn kinetic_energy_j(&self) -> f64 {
-        self.mech
-            .links
-            .iter()
-            .map(|l| self.mech.world.bodies[l.body].kinetic_energy())
-            .sum()
-    }
-
-    fn gravitational_energy_j(&self) -> f64 {
-        let g = self.layout.gravity_m_s2;
-        self.mech
-            .links
-            .iter()
-            .map(|l| {
-                // From the link's own mass model: rapier's world COM is stale before the first step.
-                let com = self.world_point(l.body, l.mass.com_m);
-                g * l.mass.mass_kg * com.y
-            })
-            .sum()
-    }
-
-    /// Energies of the current state.
-    pub fn energies(&self) -> Energies {
-        let u = self.drive.effective_v(self.time_s);
-        Energies {
-            kinetic_j: self.kinetic_energy_j(),
-            elastic_j: self.elastic_energy_j(u),
-            gravitational_j: self.gravitational_energy_j() - self.initial_gravitational_j,
-            dissipated_j: self.ledger.dissipated_j,
-            exciter_work_j: self.ledger.exciter_work_j,
-        }
-    }
-
-    /// Elastic energy of the springs in the current state with the MFCs at `u` V, J.
-    fn elastic_energy_j(&self, u: f64) -> f64 {
-        self.mech
-            .springs
-            .iter()
-            .zip(&self.dofs)
-            .map(|(s, d)| {
-                let dq = d.q - s.rest;
-                let mut e = 0.5 * s.passive_stiffness * dq * dq;
-                if let Some(tr) = s.traction {
-                    let slip = tr.lever * dq - tr.stroke_per_volt_m_per_v * u;
-                    e += 0.5 * tr.stiffness_n_per_m * slip * slip;
-                }
-                e
-            })
-            .sum::<f64>()
-            + self
-                .memory
-                .iter()
-                .flatten()
-                .map(SpringMemory::stored_j)
-                .sum::<f64>()
-    }
-
-    /// Mechanical energy at t = 0 (kinetic + elastic), J.
-    pub fn initial_mechanical_energy_j(&self) -> f64 {
-        self.initial_mechanical_j
     }
 
     /// The recorded time series.

@@ -70,10 +70,6 @@ pub fn loop_plan(preset: &Preset) -> Result<Option<LoopPlan>, ClosedLoopError> {
     if !t.is_active() {
         return Ok(None);
     }
-    let table = match (&t.setpoint, &t.setpoint_csv) {
-        (SetpointKind::Csv, Some(path)) => read_table(path)?,
-        _ => Vec::new(),
-    };
     let map = t
         .feedforward
         .then(|| StaticMap::of(preset))
@@ -81,14 +77,7 @@ pub fn loop_plan(preset: &Preset) -> Result<Option<LoopPlan>, ClosedLoopError> {
         .map_err(ClosedLoopError::StaticMap)?;
     Ok(Some(LoopPlan {
         mode: t.mode,
-        setpoint: Setpoint {
-            kind: t.setpoint,
-            rest_deg: 0.0,
-            swing_deg: t.setpoint_swing_deg,
-            frequency_hz: t.setpoint_frequency_hz,
-            cycles: t.setpoint_cycles.clamp(1, i64::from(u32::MAX)) as u32,
-            table,
-        },
+        setpoint: loop_setpoint(preset)?,
         map,
         gains: PidGains {
             kp: t.kp_v_per_deg,
@@ -109,6 +98,24 @@ pub fn loop_plan(preset: &Preset) -> Result<Option<LoopPlan>, ClosedLoopError> {
             preset.excitation.voltage_max_v,
         ),
     }))
+}
+
+/// The setpoint of `preset`'s `[control]` table about a rest angle of 0° (a run puts its own
+/// rest angle in), its csv table read — without the static map a loop's feedforward needs.
+pub fn loop_setpoint(preset: &Preset) -> Result<Setpoint, ClosedLoopError> {
+    let t = &preset.control;
+    let table = match (&t.setpoint, &t.setpoint_csv) {
+        (SetpointKind::Csv, Some(path)) => read_table(path)?,
+        _ => Vec::new(),
+    };
+    Ok(Setpoint {
+        kind: t.setpoint,
+        rest_deg: 0.0,
+        swing_deg: t.setpoint_swing_deg,
+        frequency_hz: t.setpoint_frequency_hz,
+        cycles: t.setpoint_cycles.clamp(1, i64::from(u32::MAX)) as u32,
+        table,
+    })
 }
 
 /// Rows `t_s,flap_deg` of a setpoint table (a header line allowed), ascending in time.
