@@ -110,7 +110,7 @@ fn zvd_holds_with_the_mode_ten_percent_off_where_zv_fails() {
 #[test]
 fn a_shaped_steps_impulses_sit_on_the_runs_grid_and_keep_the_estimates_order() {
     let p = small_move("zvd", &[]);
-    let run = RunRequest::new(&p, SimOptions::from_preset(&p), 4.0)
+    let run = RunRequest::new(&p, SimOptions::from_preset(&p), 12.0)
         .preset_tolerance()
         .run()
         .expect("runs");

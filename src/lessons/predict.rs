@@ -294,10 +294,11 @@ mod tests {
             });
             right_answer(6, &p, &r)
         };
-        assert_eq!(with(HARDLY_RINGS - 0.01), 2);
-        assert_eq!(with(HARDLY_RINGS + 0.01), 1);
-        assert_eq!(with(RINGS_LESS - 0.01), 1);
-        assert_eq!(with(RINGS_LESS + 0.01), 0);
+        // The lesson's words: a quarter and three quarters of the rise.
+        assert_eq!(with(0.24), 2);
+        assert_eq!(with(0.26), 1);
+        assert_eq!(with(0.74), 1);
+        assert_eq!(with(0.76), 0);
         assert_eq!(question(6, &p).choices.len(), 3);
     }
 }
