@@ -6,8 +6,11 @@ from typing import Any, Callable, ClassVar, Iterator, Mapping, Sequence, final
 _Progress = Callable[[int, int | None], Any] | None
 
 __version__: str
+OUTPUTS: list[str]
 __all__ = [
+    "OUTPUTS",
     "Preset",
+    "StudyTask",
     "__version__",
     "fit",
     "modes",
@@ -17,7 +20,11 @@ __all__ = [
     "simulate",
     "sobol_indices",
     "study",
+    "study_indices",
+    "study_task",
+    "merge_parts",
     "sweep",
+    "write_part",
 ]
 
 @final
@@ -67,6 +74,7 @@ def study(
     plot: str | None = None,
     chart_output: str | None = None,
     progress: _Progress = None,
+    second_order: bool = False,
 ) -> dict[str, Any]: ...
 def sweep(
     preset: Preset | None = None,
@@ -131,4 +139,42 @@ def sobol_indices(
     num_resamples: int = 100,
     conf_level: float = 0.95,
     seed: int = 1,
+) -> dict[str, Any]: ...
+def study_indices(
+    header: Sequence[str],
+    rows: Sequence[Sequence[str]],
+    keys: Sequence[str],
+    outputs: Sequence[str],
+    design: str | None = None,
+    num_resamples: int = 100,
+    conf_level: float = 0.95,
+    seed: int = 1,
+) -> dict[str, Any]: ...
+def study_task(
+    vary: Sequence[str],
+    preset: Preset | None = None,
+    base: Mapping[str, Any] | None = None,
+    sample: str | None = None,
+    method: str | None = None,
+    seed: int | None = None,
+    second_order: bool = False,
+) -> dict[str, Any]: ...
+@final
+class StudyTask:
+    """A study rebuilt from its spec text in this process, to run its points."""
+
+    def __new__(cls, spec: str) -> StudyTask: ...
+    @property
+    def spec_hash(self) -> str: ...
+    @property
+    def total_points(self) -> int: ...
+    def run(self, indices: Sequence[int]) -> list[list[str]]: ...
+    def failed_rows(self, indices: Sequence[int], reason: str) -> list[list[str]]: ...
+
+def write_part(manifest: str, rows: Sequence[Sequence[str]], path: str | os.PathLike[str]) -> None: ...
+def merge_parts(
+    parts: Sequence[str | os.PathLike[str]],
+    out: str | os.PathLike[str],
+    plot: str | os.PathLike[str] | None = None,
+    chart_output: str | None = None,
 ) -> dict[str, Any]: ...

@@ -6,6 +6,7 @@
 
 mod base;
 mod detached;
+mod engines;
 mod errors;
 mod fit;
 mod modes;
@@ -15,6 +16,7 @@ mod shaper;
 mod simulate;
 mod sobol;
 mod study;
+mod study_indices;
 mod values;
 
 use pyo3::prelude::*;
@@ -22,6 +24,7 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _acmlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("OUTPUTS", acmlab::study::OUTPUTS.to_vec())?;
     m.add_class::<preset::Preset>()?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(study::study, m)?)?;
@@ -32,5 +35,10 @@ fn _acmlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(shaper::shaper, m)?)?;
     m.add_function(wrap_pyfunction!(shaper::residual_vibration_of, m)?)?;
     m.add_function(wrap_pyfunction!(sobol::sobol_indices, m)?)?;
+    m.add_function(wrap_pyfunction!(study_indices::study_indices, m)?)?;
+    m.add_class::<engines::StudyTask>()?;
+    m.add_function(wrap_pyfunction!(engines::study_task, m)?)?;
+    m.add_function(wrap_pyfunction!(engines::write_part, m)?)?;
+    m.add_function(wrap_pyfunction!(engines::merge_parts, m)?)?;
     Ok(())
 }

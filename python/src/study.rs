@@ -14,7 +14,8 @@ use crate::detached;
 use crate::errors::{Kind, error};
 use crate::preset::{Preset, preset_or_default};
 
-fn study_error(e: StudyError) -> PyErr {
+/// A study's error as the Python exception a caller expects.
+pub fn study_error(e: StudyError) -> PyErr {
     match e {
         StudyError::Input(m) => error(Kind::Spec, m),
         StudyError::Output(m) | StudyError::Table(m) => error(Kind::Output, m),
@@ -24,7 +25,7 @@ fn study_error(e: StudyError) -> PyErr {
 
 /// A table's columns as Python values: integers, numbers (NaN where a cell says so) or text —
 /// the types `pandas.read_csv` gives the CLI's file.
-fn columns<'py>(
+pub fn columns<'py>(
     py: Python<'py>,
     header: &[String],
     rows: &acmlab::study::table::Rows,
@@ -59,7 +60,7 @@ fn columns<'py>(
 /// keyword arguments; writes `out` (a temporary file if None) as the CLI does and returns
 /// `{header, columns}` of its table.
 #[pyfunction]
-#[pyo3(signature = (vary, preset=None, base=None, sample=None, method=None, seed=None, jobs=None, out=None, resume=false, plot=None, chart_output=None, progress=None))]
+#[pyo3(signature = (vary, preset=None, base=None, sample=None, method=None, seed=None, jobs=None, out=None, resume=false, plot=None, chart_output=None, progress=None, second_order=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn study<'py>(
     py: Python<'py>,
@@ -75,10 +76,13 @@ pub fn study<'py>(
     plot: Option<PathBuf>,
     chart_output: Option<String>,
     progress: Option<&Bound<'py, PyAny>>,
+    second_order: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let start = preset_or_default(preset);
     let kw = Base::extract(base, &start)?;
-    let spec = StudySpec::build(&vary, None, sample, method, seed).map_err(study_error)?;
+    let spec = StudySpec::build(&vary, None, sample, method, seed)
+        .and_then(|s| s.with_second_order(second_order))
+        .map_err(study_error)?;
     let (mut study_base, base_preset) = kw.study_base(&start)?;
     let jobs = match jobs {
         Some(n) if !(1..=1024).contains(&n) => {
@@ -122,6 +126,14 @@ pub fn study<'py>(
     let dict = PyDict::new(py);
     dict.set_item("header", result.header.clone())?;
     dict.set_item("columns", columns(py, &result.header, &result.rows)?)?;
+    dict.set_item("design", spec.design.label())?;
+    dict.set_item(
+        "keys",
+        spec.factors
+            .iter()
+            .map(|f| f.key.clone())
+            .collect::<Vec<_>>(),
+    )?;
     dict.set_item(
         "outcomes",
         (

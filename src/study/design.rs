@@ -23,6 +23,14 @@ pub enum Design {
         /// Points.
         n: usize,
     },
+    /// Saltelli's sample for Sobol indices: `n` base points (a power of two), each expanded to
+    /// k + 2 rows (2·k + 2 with second order) in SALib's row order.
+    Saltelli {
+        /// Base points N.
+        n: usize,
+        /// Whether the rows for the second-order indices are in.
+        second_order: bool,
+    },
     /// Morris screening: `r` trajectories of k + 1 points on a `levels`-level grid.
     Morris {
         /// Trajectories.
@@ -44,14 +52,20 @@ pub const MAX_POINTS: usize = 10_000_000;
 pub const SOBOL_MAX_POINTS: usize = 1 << 16;
 
 impl Design {
-    /// Parses `--sample lhs:N` / `sobol:N` (or `--method morris:R`).
+    /// Parses `--sample lhs:N` / `sobol:N` / `saltelli:N` (`saltelli:N:second-order`, as the
+    /// manifest records it) or `--method morris:R`.
     pub fn parse(text: &str) -> Result<Self, DesignError> {
         let bad = || {
             DesignError(format!(
-                "'{text}': expected lhs:N or sobol:N (--sample), morris:R (--method)"
+                "'{text}': expected lhs:N, sobol:N or saltelli:N (--sample), morris:R (--method)"
             ))
         };
         let (name, n) = text.split_once(':').ok_or_else(bad)?;
+        let (n, second_order) = match n.split_once(':') {
+            Some((n, "second-order")) if name.trim() == "saltelli" => (n, true),
+            Some(_) => return Err(bad()),
+            None => (n, false),
+        };
         let n: usize = n.trim().parse().map_err(|_| bad())?;
         if !(1..=MAX_POINTS).contains(&n) {
             return Err(DesignError(format!(
@@ -65,6 +79,10 @@ impl Design {
                 "'{text}': Sobol sampling takes at most {SOBOL_MAX_POINTS} points (lhs:N takes more)"
             ))),
             "sobol" => Ok(Self::Sobol { n }),
+            "saltelli" => {
+                saltelli_base_points(n).map_err(|m| DesignError(format!("'{text}': {m}")))?;
+                Ok(Self::Saltelli { n, second_order })
+            }
             "morris" => Ok(Self::Morris { r: n, levels: 4 }),
             _ => Err(bad()),
         }
@@ -76,9 +94,40 @@ impl Design {
             Self::Grid => "grid".into(),
             Self::Lhs { n } => format!("lhs:{n}"),
             Self::Sobol { n } => format!("sobol:{n}"),
+            Self::Saltelli {
+                n,
+                second_order: false,
+            } => format!("saltelli:{n}"),
+            Self::Saltelli {
+                n,
+                second_order: true,
+            } => format!("saltelli:{n}:second-order"),
             Self::Morris { r, levels } => format!("morris:{r} ({levels} levels)"),
         }
     }
+}
+
+/// Checks Saltelli's N: a power of two (the Sobol sequence's balance) within the sequence's
+/// 2^16 points; the refusal names the nearest powers of two.
+pub fn saltelli_base_points(n: usize) -> Result<usize, String> {
+    if n > SOBOL_MAX_POINTS {
+        return Err(format!(
+            "N = {n}: Saltelli's sample takes at most N = {SOBOL_MAX_POINTS} (2^16) base points"
+        ));
+    }
+    if n < 2 || !n.is_power_of_two() {
+        let above = n.max(2).next_power_of_two();
+        let below = above / 2;
+        let nearest = if n < 2 || below < 2 {
+            "2".to_string()
+        } else {
+            format!("{below} or {above}")
+        };
+        return Err(format!(
+            "N = {n} is not a power of two (the Sobol sequence balances only there): the nearest are {nearest}"
+        ));
+    }
+    Ok(n)
 }
 
 /// The points of a design: the level of every factor at every point, and for sampled designs
@@ -137,6 +186,20 @@ pub fn plan(factors: &[Factor], design: Design, seed: u64) -> Result<Plan, Desig
             "sobol:{n}: Sobol sampling takes at most {SOBOL_MAX_POINTS} points"
         )));
     }
+    if let Design::Saltelli { n, second_order } = design {
+        if 2 * k > 256 {
+            return Err(DesignError(
+                "Saltelli's sample takes at most 128 keys (2·k Sobol dimensions of 256)".into(),
+            ));
+        }
+        let rows = super::sobol::saltelli_rows(k, second_order);
+        if n.saturating_mul(rows) > MAX_POINTS {
+            return Err(DesignError(format!(
+                "saltelli:{n} with {k} keys is {} points: at most {MAX_POINTS}",
+                n.saturating_mul(rows)
+            )));
+        }
+    }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let unit: Vec<Vec<f64>> = match design {
         Design::Grid => return grid(factors),
@@ -170,6 +233,9 @@ pub fn plan(factors: &[Factor], design: Design, seed: u64) -> Result<Plan, Desig
                         .collect()
                 })
                 .collect()
+        }
+        Design::Saltelli { n, second_order } => {
+            super::sobol::saltelli_sample(n, k, second_order, (seed ^ (seed >> 32)) as u32)
         }
         Design::Morris { r, levels } => morris_trajectories(k, r, levels, &mut rng),
     };
@@ -277,6 +343,32 @@ mod tests {
         }
         assert_eq!(plan(&f, Design::Lhs { n: 8 }, 7).expect("again"), p);
         assert_ne!(plan(&f, Design::Lhs { n: 8 }, 8).expect("other seed"), p);
+    }
+
+    #[test]
+    fn saltelli_takes_powers_of_two_and_names_the_nearest_otherwise() {
+        assert_eq!(
+            Design::parse("saltelli:1024").expect("parse"),
+            Design::Saltelli {
+                n: 1024,
+                second_order: false
+            }
+        );
+        let e = Design::parse("saltelli:1000")
+            .expect_err("1000")
+            .to_string();
+        assert!(e.contains("512 or 1024"), "{e}");
+        let d = Design::parse("saltelli:8:second-order").expect("second order");
+        assert_eq!(Design::parse(&d.label()).expect("label parses"), d);
+        let f = factors();
+        let p = plan(&f, d, 3).expect("plan");
+        assert_eq!(p.len(), 8 * 6);
+        // A point's block: A, A with column j from B, B with column j from A, B.
+        let u = p.unit.expect("unit");
+        assert_eq!(u[1][1], u[0][1]);
+        assert_eq!(u[1][0], u[5][0]);
+        assert_eq!(u[3][0], u[0][0]);
+        assert_eq!(u[3][1], u[5][1]);
     }
 
     #[test]

@@ -16,7 +16,9 @@ pub mod runner;
 pub mod session;
 pub mod shard;
 pub mod sobol;
+pub mod sobol_table;
 pub mod table;
+pub mod task;
 pub mod whole;
 
 pub use design::{Design, DesignError};

@@ -48,7 +48,8 @@ pub struct PointOutcome {
 }
 
 impl PointOutcome {
-    fn failed(status: String, wall_time_s: f64) -> Self {
+    /// A point without results: NaN values, no regime, the reason as its status.
+    pub fn failed(status: String, wall_time_s: f64) -> Self {
         Self {
             values: [f64::NAN; OUTPUTS.len()],
             regime: String::new(),

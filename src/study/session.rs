@@ -63,17 +63,36 @@ impl StudySpec {
     ) -> Result<Self, StudyError> {
         let mut factors = Vec::new();
         let (mut sample, mut method, mut seed) = (sample, method, seed);
+        let mut second_order = false;
         if let Some(path) = file {
             let f = read_spec_file(path)?;
             factors.extend(f.factors);
             sample = sample.or(f.sample);
             method = method.or(f.method);
             seed = seed.or(f.seed);
+            second_order = f.second_order;
         }
         for v in vary {
             factors.push(Factor::parse(v).map_err(input)?);
         }
-        Self::of_factors(factors, sample.as_deref(), method.as_deref(), seed)
+        Self::of_factors(factors, sample.as_deref(), method.as_deref(), seed)?
+            .with_second_order(second_order)
+    }
+
+    /// The spec with the second-order rows of Saltelli's sample (N·(2k + 2) runs instead of
+    /// N·(k + 2)) when `on`; refused for any other design.
+    pub fn with_second_order(mut self, on: bool) -> Result<Self, StudyError> {
+        match (&mut self.design, on) {
+            (_, false) => Ok(self),
+            (Design::Saltelli { second_order, .. }, true) => {
+                *second_order = true;
+                Ok(self)
+            }
+            (other, true) => Err(input(format!(
+                "--second-order is a part of Saltelli's sample (--sample saltelli:N), not of {}",
+                other.label()
+            ))),
+        }
     }
 
     /// A spec of parsed factors with a sample or method text and a seed (default 1).
@@ -134,9 +153,12 @@ pub struct StudyFile {
     pub method: Option<String>,
     /// The seed.
     pub seed: Option<u64>,
+    /// `second_order = true`: Saltelli's sample with the second-order rows.
+    pub second_order: bool,
 }
 
-/// Reads a study file: `[vary] KEY = "FROM:TO:N"` or `[a, b, c]`; `[study] sample, method, seed`.
+/// Reads a study file: `[vary] KEY = "FROM:TO:N"` or `[a, b, c]`; `[study] sample, method,
+/// seed, second_order`.
 pub fn read_spec_file(path: &Path) -> Result<StudyFile, StudyError> {
     let text = crate::model::load::read_text_file(path, crate::model::load::MAX_PRESET_BYTES)
         .map_err(|e| input(format!("{}: cannot read ({e})", path.display())))?;
@@ -182,11 +204,21 @@ pub fn parse_spec_text(text: &str, origin: &str) -> Result<StudyFile, StudyError
         .and_then(|s| s.get("seed"))
         .and_then(|v| v.as_integer())
         .map(|s| s as u64);
+    let second_order = match study.and_then(|s| s.get("second_order")) {
+        None => false,
+        Some(toml::Value::Boolean(b)) => *b,
+        Some(other) => {
+            return Err(input(format!(
+                "{origin}: [study] second_order = {other}: allowed true or false"
+            )));
+        }
+    };
     Ok(StudyFile {
         factors,
         sample: text_of("sample"),
         method: text_of("method"),
         seed,
+        second_order,
     })
 }
 

@@ -1,10 +1,11 @@
 //! What a complete study writes after its runs (whole, or merged from shards): the Morris
-//! screening table and the chart.
+//! screening table, a Saltelli study's Sobol indices, and the chart.
 
 use std::path::{Path, PathBuf};
 
 use super::design::{Design, Plan};
 use super::morris::{MorrisEffect, screen};
+use super::sobol_table::{Bootstrap, SobolRanking, StudyIndices, study_indices};
 use super::table;
 use super::{Factor, Level, OUTPUTS};
 
@@ -35,6 +36,9 @@ pub type Ranking = (String, Vec<(String, f64)>);
 pub struct Finished {
     /// The Morris table's file, with the ranking by μ* of the headline outputs.
     pub morris: Option<(PathBuf, Vec<Ranking>)>,
+    /// The Sobol indices' table (a Saltelli study), with each output's keys ranked by ST:
+    /// (output, [(key, S1, ST)]).
+    pub sobol: Option<(PathBuf, Vec<SobolRanking>)>,
     /// The chart's file.
     pub chart: Option<PathBuf>,
     /// Why no chart was drawn although one was asked for.
@@ -122,6 +126,9 @@ impl WholeStudy<'_> {
                     .collect()
             })
             .collect();
+        if matches!(design, Design::Saltelli { .. }) {
+            return self.finish_saltelli(plot, &panel_outputs, finished);
+        }
         if is_morris {
             let effects = screen(plan, factors.len(), &y);
             let path = with_suffix(out, ".morris.csv");
@@ -241,6 +248,65 @@ impl WholeStudy<'_> {
         finished.chart = Some(p.to_path_buf());
         Ok(finished)
     }
+}
+
+impl WholeStudy<'_> {
+    /// A Saltelli study's end: the Sobol indices of `outputs` to `OUT.sobol.csv` and, with
+    /// `plot`, their bars; a sample with points that did not run has no indices (a note).
+    fn finish_saltelli(
+        &self,
+        plot: Option<&Path>,
+        outputs: &[&str],
+        mut finished: Finished,
+    ) -> Result<Finished, WholeError> {
+        let keys: Vec<String> = self.factors.iter().map(|f| f.key.clone()).collect();
+        let outputs: Vec<String> = outputs.iter().map(|o| o.to_string()).collect();
+        let indices = match study_indices(
+            self.header,
+            self.rows,
+            &keys,
+            Some(self.design),
+            &outputs,
+            Bootstrap::default(),
+        ) {
+            Ok(i) => i,
+            Err(e) => {
+                finished.note = Some(format!("no Sobol indices: {e}"));
+                return Ok(finished);
+            }
+        };
+        let path = with_suffix(self.out, ".sobol.csv");
+        indices.write(&path).map_err(output)?;
+        finished.sobol = Some((path, indices.ranking()));
+        if let Some(p) = plot {
+            save_png(p, &sobol_chart(&indices))?;
+            finished.chart = Some(p.to_path_buf());
+        }
+        Ok(finished)
+    }
+}
+
+/// The Sobol indices' bars, a panel per output.
+pub fn sobol_chart(indices: &StudyIndices) -> image::RgbaImage {
+    let panels: Vec<image::RgbaImage> = indices
+        .outputs
+        .iter()
+        .map(|(name, s)| {
+            crate::view::study_chart::SobolBars {
+                title: &format!(
+                    "Sobol indices of {name} (N = {}, {:.0} % half-widths from {} resamples)",
+                    s.n,
+                    s.conf_level * 100.0,
+                    s.num_resamples
+                ),
+                keys: &indices.keys,
+                s1: (&s.s1, &s.s1_conf),
+                st: (&s.st, &s.st_conf),
+            }
+            .draw(1000, 380)
+        })
+        .collect();
+    crate::view::study_chart::stack_vertically(&panels)
 }
 
 fn level_number(l: &Level) -> f64 {

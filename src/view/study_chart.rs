@@ -1,6 +1,7 @@
 //! Raster charts (PNG) of a design study, drawn with `plotters` like the sweep chart: one
 //! varied key — a panel per result over that key; two — a heat map of one result over both;
-//! Morris screening — μ* against σ, one labelled point per key. Plain numbers in, no domain
+//! Morris screening — μ* against σ, one labelled point per key; Sobol indices — S1 and ST
+//! bars per key with their confidence half-widths. Plain numbers in, no domain
 //! types.
 
 use image::RgbaImage;
@@ -307,6 +308,132 @@ fn draw_mu_sigma<'a>(
     }
     root.present()?;
     Ok(())
+}
+
+/// One result's Sobol indices: per key, a bar of S1 and one of ST with their half-widths.
+pub struct SobolBars<'a> {
+    /// The caption.
+    pub title: &'a str,
+    /// The varied keys.
+    pub keys: &'a [String],
+    /// First-order indices and their half-widths, per key.
+    pub s1: (&'a [f64], &'a [f64]),
+    /// Total indices and their half-widths, per key.
+    pub st: (&'a [f64], &'a [f64]),
+}
+
+impl SobolBars<'_> {
+    /// The chart as an image of `width` × `height` pixels.
+    pub fn draw(&self, width: u32, height: u32) -> RgbaImage {
+        let mut rgb = vec![255u8; (width * height * 3) as usize];
+        let _ = self.draw_into(&mut rgb, (width, height));
+        to_rgba(&rgb, width, height)
+    }
+
+    fn draw_into<'a>(&self, rgb: &'a mut [u8], size: (u32, u32)) -> DrawResult<'a> {
+        let text = register_font();
+        let root = BitMapBackend::with_buffer(rgb, size).into_drawing_area();
+        root.fill(&WHITE)?;
+        let d = self.keys.len().max(1);
+        let top = self
+            .st
+            .0
+            .iter()
+            .zip(self.st.1)
+            .chain(self.s1.0.iter().zip(self.s1.1))
+            .map(|(v, c)| v + c)
+            .filter(|v| v.is_finite())
+            .fold(1.0f64, f64::max)
+            * 1.08;
+        let bottom = self
+            .s1
+            .0
+            .iter()
+            .zip(self.s1.1)
+            .map(|(v, c)| v - c)
+            .filter(|v| v.is_finite())
+            .fold(0.0f64, f64::min)
+            .max(-0.5);
+        let mut builder = ChartBuilder::on(&root);
+        builder
+            .margin(14)
+            .x_label_area_size(if text { 40 } else { 8 })
+            .y_label_area_size(56);
+        if text {
+            builder.caption(self.title, ("sans-serif", 18));
+        }
+        let mut chart = builder.build_cartesian_2d(-0.5..d as f64 - 0.5, bottom..top)?;
+        let keys = self.keys;
+        let key_label = |x: &f64| {
+            let j = x.round();
+            if (x - j).abs() < 1e-6 && j >= 0.0 && (j as usize) < keys.len() {
+                keys[j as usize].clone()
+            } else {
+                String::new()
+            }
+        };
+        let mut mesh = chart.configure_mesh();
+        mesh.disable_x_mesh()
+            .x_labels(4 * d + 1)
+            .x_label_formatter(&key_label)
+            .y_desc("share of the variance")
+            .light_line_style(RGBColor(235, 235, 235));
+        if !text {
+            mesh.disable_x_axis().disable_y_axis();
+        }
+        mesh.draw()?;
+        let colours = [RGBColor(31, 119, 180), RGBColor(255, 127, 14)];
+        let width = 0.36;
+        for (series, ((values, half), colour)) in [self.s1, self.st].iter().zip(colours).enumerate()
+        {
+            let offset = if series == 0 {
+                -width / 2.0
+            } else {
+                width / 2.0
+            };
+            let bars = values.iter().enumerate().map(|(j, v)| {
+                let x = j as f64 + offset;
+                let v = if v.is_finite() { *v } else { 0.0 };
+                Rectangle::new(
+                    [(x - width / 2.0, 0.0), (x + width / 2.0, v)],
+                    colour.filled(),
+                )
+            });
+            let drawn = chart.draw_series(bars)?;
+            if text {
+                drawn
+                    .label(if series == 0 {
+                        "S1 (first order)"
+                    } else {
+                        "ST (total)"
+                    })
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 5), (x + 14, y + 5)], colour.filled())
+                    });
+            }
+            chart.draw_series(
+                values
+                    .iter()
+                    .zip(half.iter())
+                    .enumerate()
+                    .filter(|(_, (v, c))| v.is_finite() && c.is_finite())
+                    .map(|(j, (v, c))| {
+                        let x = j as f64 + offset;
+                        PathElement::new(vec![(x, v - c), (x, v + c)], BLACK.stroke_width(2))
+                    }),
+            )?;
+        }
+        if text {
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(200, 200, 200))
+                .draw()?;
+        }
+        root.present()?;
+        Ok(())
+    }
 }
 
 /// A fit: the measured samples, the start and the fitted model over time, and the residuals

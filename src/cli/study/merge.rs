@@ -2,13 +2,10 @@
 
 use std::path::PathBuf;
 
-use acmlab::study::Factor;
-use acmlab::study::design::{Design, plan};
-use acmlab::study::table;
-use anyhow::{Context, anyhow};
+use acmlab::study::session::StudyError;
+use acmlab::study::task::merge_parts;
 
 use super::input;
-use acmlab::study::whole::WholeStudy;
 
 #[derive(clap::Args, Debug)]
 pub struct MergeArgs {
@@ -27,56 +24,22 @@ pub struct MergeArgs {
 }
 
 pub fn merge(args: MergeArgs) -> anyhow::Result<()> {
-    // The outputs' folders first, before reading every part.
-    for path in std::iter::once(&args.out).chain(&args.plot) {
-        acmlab::io::AtomicFile::check_writable(path)?;
-    }
-    let (header, rows, manifest) = table::merge(&args.parts).map_err(input)?;
-    table::write_table(&args.out, &header, &rows)?;
-    manifest.write_beside(&args.out)?;
+    let merged = merge_parts(
+        &args.parts,
+        &args.out,
+        args.plot.as_deref(),
+        &args.chart_output,
+    )
+    .map_err(|e| match e {
+        StudyError::Input(m) | StudyError::Output(m) => input(m),
+        other => anyhow::Error::new(other).context("after the merge"),
+    })?;
     println!(
         "merged {} parts: {} points → {}",
         args.parts.len(),
-        rows.len(),
+        merged.rows.len(),
         args.out.display()
     );
-    // The design again from the manifest's spec, for Morris and the chart.
-    let spec = &manifest.spec;
-    let factors: Vec<Factor> = spec["factors"]
-        .as_array()
-        .map(|fs| {
-            fs.iter()
-                .filter_map(|f| {
-                    Factor::parse_levels(f["key"].as_str()?, f["levels"].as_str()?).ok()
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    let label = spec["design"].as_str().unwrap_or("grid");
-    let design = if label == "grid" {
-        Design::Grid
-    } else {
-        Design::parse(label.split_whitespace().next().unwrap_or(label)).map_err(input)?
-    };
-    let seed = spec["seed"].as_u64().unwrap_or(1);
-    let plan = plan(&factors, design, seed).map_err(input)?;
-    if plan.len() != manifest.total_points {
-        return Err(anyhow!(
-            "the manifest's study does not rebuild ({} points, {} recorded)",
-            plan.len(),
-            manifest.total_points
-        ));
-    }
-    WholeStudy {
-        out: &args.out,
-        header: &header,
-        rows: &rows,
-        factors: &factors,
-        plan: &plan,
-        design,
-    }
-    .finish(args.plot.as_deref(), &args.chart_output)
-    .map(|f| super::print_finished(&f))
-    .map_err(super::whole_error)
-    .context("after the merge")
+    super::print_finished(&merged.finished);
+    Ok(())
 }

@@ -1,9 +1,9 @@
 //! `acmlab study`: design studies over preset keys (grid, Latin hypercube, Sobol sampling,
 //! Morris screening) on all cores, in shards across machines, resumable; `acmlab study merge`
 //! joins the shards. The work is in `acmlab::study`; these files read flags and write files:
-//! `run` (a study or a shard), `progress`, `whole` (what a
-//! complete study writes: the Morris table and the chart), `merge`.
+//! `run` (a study or a shard), `progress`, `merge`, `indices` (Sobol indices of a table).
 
+mod indices;
 mod merge;
 mod progress;
 mod run;
@@ -25,11 +25,14 @@ pub struct StudyArgs {
 enum StudyCommand {
     /// Join the parts of a sharded study (checks that no point is missing or doubled).
     Merge(merge::MergeArgs),
+    /// Sobol indices (S1, ST, S2) of a Saltelli study's table, with bootstrap half-widths.
+    Indices(indices::IndicesArgs),
 }
 
 pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     match args.command {
         Some(StudyCommand::Merge(m)) => merge::merge(m),
+        Some(StudyCommand::Indices(i)) => indices::indices(i),
         None => run::run_study(args.run),
     }
 }
@@ -49,6 +52,19 @@ fn print_finished(f: &acmlab::study::whole::Finished) {
         for (name, list) in ranking {
             let list: Vec<String> = list.iter().map(|(k, m)| format!("{k} {m:.3}")).collect();
             println!("  {name}: {}", list.join(", "));
+        }
+    }
+    if let Some((path, ranking)) = &f.sobol {
+        println!(
+            "Sobol indices (S1 first order, ST total; keys by ST, 95 % half-widths in the table) → {}",
+            path.display()
+        );
+        for (name, list) in ranking {
+            let list: Vec<String> = list
+                .iter()
+                .map(|(k, s1, st)| format!("{k} {s1:.3}/{st:.3}"))
+                .collect();
+            println!("  {name} (S1/ST): {}", list.join(", "));
         }
     }
     if let Some(p) = &f.chart {

@@ -19,9 +19,13 @@ pub struct RunArgs {
     /// A study file: [vary] KEY = "FROM:TO:N" or [a, b, c]; [study] sample, method, seed.
     #[arg(long, value_name = "FILE")]
     spec: Option<PathBuf>,
-    /// Sample instead of a full grid: lhs:N (Latin hypercube) or sobol:N (quasi-random).
+    /// Sample instead of a full grid: lhs:N (Latin hypercube), sobol:N (quasi-random) or
+    /// saltelli:N (for Sobol indices: N a power of two, N·(k + 2) runs over k keys).
     #[arg(long, value_name = "KIND:N")]
     sample: Option<String>,
+    /// With saltelli:N: also the rows for the second-order indices (N·(2k + 2) runs).
+    #[arg(long)]
+    second_order: bool,
     /// Sensitivity screening: morris:R (R trajectories of k + 1 runs each).
     #[arg(long, value_name = "morris:R")]
     method: Option<String>,
@@ -58,7 +62,8 @@ pub struct RunArgs {
     /// Also write each run's time series to DIR/point_NNNNNN.csv.
     #[arg(long, value_name = "DIR")]
     keep_series: Option<PathBuf>,
-    /// A chart (PNG): one key — a panel per result; two — a heat map; Morris — μ* vs σ.
+    /// A chart (PNG): one key — a panel per result; two — a heat map; Morris — μ* vs σ;
+    /// Saltelli — the Sobol indices' bars.
     #[arg(long, value_name = "FILE")]
     plot: Option<PathBuf>,
     /// The results the chart shows, comma-separated column names: a heat map or the Morris
@@ -90,6 +95,7 @@ pub fn run_study(args: RunArgs) -> anyhow::Result<()> {
         args.method.clone(),
         args.seed,
     )
+    .and_then(|s| s.with_second_order(args.second_order))
     .map_err(study_error)?;
     if let Some(d) = args.duration {
         check_range("--duration", d, 1e-3, 3600.0, "s")?;
