@@ -717,3 +717,88 @@ fn a_live_context_line_says_what_drives_the_flap_and_follows_the_frequency() {
         lines[0]
     );
 }
+
+/// A Saltelli study's table on disk whose amplitude is the first key's value alone (so its S1
+/// and ST are 1 and the second key's 0), with its manifest.
+fn saltelli_table(dir: &std::path::Path) -> std::path::PathBuf {
+    use acmlab::study::design::{Design, plan};
+    use acmlab::study::table::{Manifest, Rows, columns, row, write_table};
+    use acmlab::study::{Factor, Level, OUTPUTS, PointOutcome, Shard};
+    let factors = vec![
+        Factor::parse("flap.counterweight_mass_kg=0.044:0.052").expect("factor"),
+        Factor::parse("excitation.voltage_amplitude_v=500:900").expect("factor"),
+    ];
+    let design = Design::Saltelli {
+        n: 64,
+        second_order: false,
+    };
+    let p = plan(&factors, design, 1).expect("plan");
+    let amplitude = OUTPUTS
+        .iter()
+        .position(|o| *o == "amplitude_deg")
+        .expect("amplitude");
+    let mut rows = Rows::new();
+    for (i, levels) in p.levels.iter().enumerate() {
+        let Level::Number(mass) = levels[0] else {
+            panic!("a number")
+        };
+        let mut values = [1.0; OUTPUTS.len()];
+        values[amplitude] = mass * 1000.0;
+        let o = PointOutcome {
+            values,
+            regime: "under-critical".into(),
+            status: "ok".into(),
+            wall_time_s: 0.1,
+        };
+        rows.insert(i, row(i, levels, &o));
+    }
+    let out = dir.join("saltelli.csv");
+    write_table(&out, &columns(&factors), &rows).expect("table");
+    let spec = serde_json::json!({
+        "base_preset": "",
+        "factors": factors.iter().map(|f| serde_json::json!({"key": f.key, "levels": f.levels.spec_text()})).collect::<Vec<_>>(),
+        "design": design.label(),
+        "seed": 1,
+    });
+    Manifest::new(spec, p.len(), Shard::default(), &factors)
+        .write_beside(&out)
+        .expect("manifest");
+    out
+}
+
+#[test]
+fn the_study_view_opens_a_saltelli_table_and_shows_its_indices() {
+    use acmlab::app::study_panel::StudyPanel;
+    let dir = tempfile::tempdir().expect("tmp");
+    let path = saltelli_table(dir.path());
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(520.0, 600.0))
+        .build_ui_state(|ui, p: &mut StudyPanel| p.ui(ui), StudyPanel::default());
+    h.run();
+    type_into(&mut h, "Table", &path.display().to_string());
+    h.get_by_label("Open").click();
+    h.run();
+    let indices = match &h.state().indices {
+        Some(Ok(i)) => i.clone(),
+        other => panic!("no indices: {:?}", other.as_ref().map(|r| r.as_ref().err())),
+    };
+    let s = &indices.outputs[0].1;
+    assert_eq!(indices.outputs[0].0, "amplitude_deg");
+    assert!(
+        (s.s1[0] - 1.0).abs() < 0.05 && (s.st[0] - 1.0).abs() < 0.05,
+        "{s:?}"
+    );
+    assert!(s.s1[1].abs() < 0.05 && s.st[1].abs() < 0.05, "{s:?}");
+    // The summary and the table are on screen.
+    h.get_by_label_contains("256 points (saltelli:64), 2 keys: 256 ok");
+    h.get_by_label_contains("flap.counterweight_mass_kg");
+    h.get_by_label_contains("Sobol indices of amplitude_deg (N = 64");
+    // A table that is not a Saltelli sample says why there are no indices.
+    std::fs::remove_file(path.with_extension("csv.manifest.json")).ok();
+    let text = std::fs::read_to_string(&path).expect("table");
+    let lines: Vec<&str> = text.lines().take(20).collect();
+    std::fs::write(&path, lines.join("\n") + "\n").expect("cut");
+    h.state_mut().open(&path);
+    h.run();
+    h.get_by_label_contains("No Sobol indices");
+}

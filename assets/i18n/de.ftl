@@ -61,6 +61,16 @@ loop-bode-gain = |L|, dB
 loop-bode-phase = Phase von L, °
 section-modes = Eigenformen
 section-measured = Messdaten
+section-study = Versuchsplan
+study-table = Tabelle
+study-open = Öffnen
+study-hint = Die Tabelle eines Versuchsplans (acmlab study … --out DATEI): wie seine Punkte ausgingen und, bei --sample saltelli:N, die Sobol-Indizes eines Ergebnisses.
+study-no-manifest = ohne Manifest
+study-summary = { $points } Punkte ({ $design }), { $keys } Größen: { $ok } ok, { $invalid } ungültig, { $failed } gescheitert
+study-output = Ergebnis
+study-no-indices = Keine Sobol-Indizes: { $why }
+study-indices-of = Sobol-Indizes von { $output } (N = { $n }; { $level }-%-Halbbreiten aus { $resamples } Stichproben): S1 erster Ordnung, ST total
+study-key = Größe
 section-view = Ansicht
 section-performance = Leistung
 response-in-main = Frequenzgang:

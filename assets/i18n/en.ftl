@@ -60,6 +60,16 @@ loop-bode-gain = |L|, dB
 loop-bode-phase = phase of L, °
 section-modes = Modes
 section-measured = Measured data
+section-study = Design study
+study-table = Table
+study-open = Open
+study-hint = A study's table (acmlab study … --out FILE): how its points ended and, for --sample saltelli:N, the Sobol indices of a result.
+study-no-manifest = no manifest
+study-summary = { $points } points ({ $design }), { $keys } keys: { $ok } ok, { $invalid } invalid, { $failed } failed
+study-output = result
+study-no-indices = No Sobol indices: { $why }
+study-indices-of = Sobol indices of { $output } (N = { $n }; { $level } % half-widths from { $resamples } resamples): S1 first order, ST total
+study-key = key
 section-view = View
 section-performance = Performance
 response-in-main = Frequency response:

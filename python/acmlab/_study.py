@@ -118,7 +118,7 @@ def iter_study(
     executor: Any,
     chunk_size: int | None = None,
     retries: int = 0,
-    parts: str | os.PathLike[str],
+    parts: str | os.PathLike[str] | None = None,
     resume: bool = False,
     sample: str | None = None,
     method: str | None = None,
@@ -143,10 +143,8 @@ def iter_study(
 ) -> Iterator["_pandas.DataFrame"]:
     """A design study on ``executor`` (as :func:`study`), yielding each chunk's rows as a
     DataFrame as it finishes (a progress bar by default), every chunk kept as a part file in
-    ``parts`` first. Stop iterating to cancel; ``resume=True`` later runs only the chunks not
-    yet in ``parts``."""
-    import pandas as pd  # type: ignore[import-untyped, unused-ignore]
-
+    ``parts`` first (a temporary folder if None). Stop iterating to cancel; ``resume=True``
+    later runs only the chunks not yet in ``parts``."""
     check_engine_arguments(chunk_size, retries)
     engine_of(executor, retries)  # refused before anything runs
     plan = _plan(
@@ -159,14 +157,27 @@ def iter_study(
         ),
         sample, method, seed, second_order,
     )
+    if resume and parts is None:
+        raise SpecError("resume=True needs parts=DIR, where the finished chunks are kept")
+    # Checked now, not at the first next(): the chunks run as they are iterated.
+    return _frames(plan, executor, chunk_size, retries, parts, resume, _progress(progress, "study"))
+
+
+def _frames(
+    plan: StudyPlan, executor: Any, chunk_size: int | None, retries: int,
+    parts: str | os.PathLike[str] | None, resume: bool, progress: Any,
+) -> Iterator["_pandas.DataFrame"]:
+    import pandas as pd  # type: ignore[import-untyped, unused-ignore]
+
     size = chunk_size or default_chunk_size(plan.total_points)
-    folder = os.fspath(parts)
-    for rows, _path in iter_parts(
-        plan, executor, chunk_size=size, retries=retries, parts=folder, resume=resume,
-        progress=_progress(progress, "study"),
-    ):
-        frame = pd.read_csv(io.StringIO(_csv_text(plan.columns, rows)))
-        yield _attach(frame, plan.design, plan.keys)
+    with tempfile.TemporaryDirectory(prefix="acmlab-study-") as scratch:
+        folder = os.fspath(parts) if parts is not None else scratch
+        for rows, _path in iter_parts(
+            plan, executor, chunk_size=size, retries=retries, parts=folder, resume=resume,
+            progress=progress,
+        ):
+            frame = pd.read_csv(io.StringIO(_csv_text(plan.columns, rows)))
+            yield _attach(frame, plan.design, plan.keys)
 
 
 def _csv_text(columns: Sequence[str], rows: list[list[str]]) -> str:

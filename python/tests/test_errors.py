@@ -15,7 +15,8 @@ FLAGS = {"--frequency": "frequency=", "--voltage": "voltage=", "--cycles": "cycl
 def as_python(message: str) -> str:
     for flag, name in FLAGS.items():
         message = message.replace(f"({flag})", f"({name})").replace(f"{flag} =", f"{name} =")
-    return message
+    # A study's keys are the keys of its `vary` mapping.
+    return message.replace("--vary ", "vary: ")
 
 
 CASES = [

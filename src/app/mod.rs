@@ -26,6 +26,7 @@ pub mod screenshot;
 mod side_panels;
 pub mod state;
 mod status;
+pub mod study_panel;
 pub mod sweep_panel;
 pub mod theme;
 mod view_blit;
@@ -79,6 +80,8 @@ pub struct GuiOptions {
     /// Where the look and the zoom are kept (None: the user's configuration folder,
     /// `WindowSettings::default_path`).
     pub settings_file: Option<std::path::PathBuf>,
+    /// A study's table to open in the "Design study" section at start.
+    pub study: Option<std::path::PathBuf>,
 }
 
 impl GuiOptions {
@@ -141,6 +144,7 @@ pub struct LabApp {
     compare: compare::AbCompare,
     /// "Fit…" of the measured-data section.
     fit: fit_panel::FitPanel,
+    study: study_panel::StudyPanel,
     /// The clip being recorded.
     recorder: Option<recorder::Recorder>,
     /// Where the next clip goes (typed in View; empty: a new name each time).
@@ -207,6 +211,7 @@ impl LabApp {
         preset: Preset,
         options: GuiOptions,
     ) -> Self {
+        let study_table = options.study.clone();
         let viewport = render_state.map(Viewport::new);
         if let Some(v) = &viewport {
             log::info!("window renders on {}", v.adapter_name());
@@ -285,6 +290,13 @@ impl LabApp {
             control_loop: loop_panel::LoopPanel::default(),
             compare: compare::AbCompare::default(),
             fit: fit_panel::FitPanel::default(),
+            study: {
+                let mut panel = study_panel::StudyPanel::default();
+                if let Some(path) = &study_table {
+                    panel.open(path);
+                }
+                panel
+            },
             recorder: None,
             clip_path: String::new(),
             clip_source,

@@ -129,6 +129,9 @@ impl LabApp {
                                 self.fit.ui(ui, &mut self.state);
                             }
                         });
+                    egui::CollapsingHeader::new(tr("section-study"))
+                        .default_open(self.options.opens("study"))
+                        .show(ui, |ui| self.study.ui(ui));
                     egui::CollapsingHeader::new(tr("section-view"))
                         .default_open(self.options.opens("view"))
                         .show(ui, |ui| self.view_ui(ui));

@@ -26,7 +26,7 @@ pub struct GuiArgs {
     /// Save a PNG of the window just before exiting (with --exit-after).
     #[arg(long, value_name = "FILE")]
     screenshot: Option<std::path::PathBuf>,
-    /// Open these side panels at start (comma-separated: lessons, control, compare, response, modes, hysteresis, measured, view, advanced, performance, scene).
+    /// Open these side panels at start (comma-separated: lessons, control, compare, response, modes, hysteresis, measured, view, advanced, performance, scene, study).
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     open: Vec<String>,
     /// Animate mode N (1 = lowest) in the 3D view from the start.
@@ -56,6 +56,10 @@ pub struct GuiArgs {
     /// LANG), English unless it is German.
     #[arg(long, value_name = "LANG")]
     lang: Option<String>,
+    /// Open this study's table (CSV or Parquet, as `acmlab study --out` wrote it) in the
+    /// "Design study" section: its outcomes and, for a Saltelli study, its Sobol indices.
+    #[arg(long, value_name = "FILE")]
+    study: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
@@ -96,7 +100,20 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             .map_err(|e| InputError(anyhow!("--record {e}")))?;
         acmlab::io::AtomicFile::check_writable(path)?;
     }
-    const PANELS: [&str; 11] = [
+    if let Some(path) = &args.study
+        && !path.is_file()
+    {
+        return Err(InputError(anyhow!(
+            "--study {}: no such file (a study's table, as acmlab study --out wrote it)",
+            path.display()
+        ))
+        .into());
+    }
+    let mut open = args.open.clone();
+    if args.study.is_some() && !open.iter().any(|p| p == "study") {
+        open.push("study".into());
+    }
+    const PANELS: [&str; 12] = [
         "lessons",
         "control",
         "compare",
@@ -108,8 +125,9 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
         "advanced",
         "performance",
         "scene",
+        "study",
     ];
-    if let Some(bad) = args.open.iter().find(|p| !PANELS.contains(&p.as_str())) {
+    if let Some(bad) = open.iter().find(|p| !PANELS.contains(&p.as_str())) {
         return Err(InputError(anyhow!("--open {bad}: allowed {}", PANELS.join(", "))).into());
     }
     if !app::display_available() {
@@ -126,7 +144,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             paused: args.paused,
             start_time_s: args.time.unwrap_or(0.0),
             screenshot: args.screenshot,
-            open_panels: args.open,
+            open_panels: open,
             show_mode: args.show_mode,
             lesson: args.lesson,
             scene_lesson: scene.as_ref().and_then(|s| s.lesson),
@@ -138,6 +156,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             record_window: args.record_window,
             projector: args.projector,
             settings_file: None,
+            study: args.study,
         },
     )
     .map_err(|e| anyhow!("the window failed: {e}"))
