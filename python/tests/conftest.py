@@ -12,6 +12,12 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 
 
+def pytest_configure(config: pytest.Config) -> None:
+    config.addinivalue_line(
+        "markers", "slow: starts a heavy engine (Ray); deselect with -m 'not slow'"
+    )
+
+
 def _cli_binary() -> Path:
     """The CLI of the same build as the package: $ACMLAB_BIN, else target/debug/acmlab
     (built here if missing)."""

@@ -364,10 +364,20 @@ impl SobolBars<'_> {
         }
         let mut chart = builder.build_cartesian_2d(-0.5..d as f64 - 0.5, bottom..top)?;
         let keys = self.keys;
+        // Whole keys where they fit under their bars (about 7 px a character at 13 px type),
+        // else without their table (`flap.counterweight_mass_kg` → `counterweight_mass_kg`).
+        let room = f64::from(size.0) * 0.9 / d as f64;
+        let longest = keys.iter().map(|k| k.chars().count()).max().unwrap_or(0);
+        let whole = (longest as f64) * 7.0 <= room;
         let key_label = |x: &f64| {
             let j = x.round();
             if (x - j).abs() < 1e-6 && j >= 0.0 && (j as usize) < keys.len() {
-                keys[j as usize].clone()
+                let k = &keys[j as usize];
+                if whole {
+                    k.clone()
+                } else {
+                    k.split_once('.').map_or(k.as_str(), |(_, rest)| rest).to_string()
+                }
             } else {
                 String::new()
             }
