@@ -5,6 +5,8 @@
    for the same run, alternated, median of N pairs (target: ≤ 5 % more);
 2. the GIL and the cores: two threads simulating at once against the same two runs one after
    the other, at the defaults and without the estimate (target on 2 cores: ≥ 1.6× faster);
+   two threads each running a study on an executor of its own against one after the other
+   (target: ≤ 0.6 × the time);
 3. Ctrl-C: seconds from SIGINT to the KeyboardInterrupt for a simulate, a study, a fit and a sweep,
    each in its own process (target: ≤ 0.5 s).
 
@@ -107,6 +109,37 @@ def threads(reps: int = 3) -> None:
               f"on 2 cores; {os.cpu_count()} CPUs here)")
 
 
+def study_threads(reps: int = 3) -> None:
+    # Two studies, each on a one-thread pool of its own (chunks run at one thread, the GIL
+    # released), one after the other against both at once from two Python threads.
+    from concurrent.futures import ThreadPoolExecutor
+
+    vary = {"flap.counterweight_mass_kg": "0.044:0.052", "excitation.voltage_amplitude_v": "500:900"}
+
+    def one() -> None:
+        with ThreadPoolExecutor(1) as pool:
+            acmlab.study(vary, sample="saltelli:8", executor=pool, chunk_size=4)
+
+    one()  # warm-up
+    shares = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        one()
+        one()
+        serial = time.perf_counter() - t0
+        workers = [threading.Thread(target=one) for _ in range(2)]
+        t0 = time.perf_counter()
+        for w in workers:
+            w.start()
+        for w in workers:
+            w.join()
+        parallel = time.perf_counter() - t0
+        shares.append((parallel / serial, serial, parallel))
+    share, serial, parallel = statistics.median(shares)
+    print(f"two 32-run studies (executor= a one-thread pool each) one after the other {serial:.3f} s, "
+          f"from two threads at once {parallel:.3f} s: {share:.2f} × (median of {reps}; target ≤ 0.6)")
+
+
 def interrupts() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for kind in ["simulate", "study", "fit", "sweep"]:
@@ -126,6 +159,7 @@ def main() -> None:
     print(f"acmlab {acmlab.__version__}, binary {a.bin}")
     overhead(a.bin, a.pairs)
     threads()
+    study_threads()
     interrupts()
 
 

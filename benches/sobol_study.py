@@ -74,7 +74,8 @@ def slurm_study(binary: str, n: int, folder: Path) -> float:
     env = dict(os.environ, ACMLAB=binary, VARY=vary, BASE=f"--sample saltelli:{n}")
     started = time.monotonic()
     subprocess.run(
-        ["sbatch", "--parsable", "--wait", "--array=1-2", "--cpus-per-task=1",
+        # --chdir: sbatch takes the working folder from $PWD, not from its own cwd.
+        ["sbatch", "--parsable", "--wait", "--array=1-2", "--cpus-per-task=1", "--chdir", str(folder),
          str(REPO / "examples" / "study_slurm.sbatch")],
         cwd=folder, env=env, check=True, capture_output=True, text=True,
     )

@@ -52,7 +52,7 @@ def dask_client():
     cluster.close()
 
 
-def test_a_thread_pool_a_spawned_process_pool_and_a_map_callable_give_the_rows_of_one_job(reference, tmp_path):
+def test_a_thread_pool_a_spawned_process_pool_and_a_map_callable_give_the_rows_of_one_job(reference, tmp_path, cli):
     with cf.ThreadPoolExecutor(2) as pool:
         pd.testing.assert_frame_equal(rows(acmlab.study(executor=pool, chunk_size=3, **STUDY)), reference)
     spawn = multiprocessing.get_context("spawn")
@@ -66,6 +66,9 @@ def test_a_thread_pool_a_spawned_process_pool_and_a_map_callable_give_the_rows_o
         pd.testing.assert_frame_equal(rows(acmlab.study(executor=pool.imap, **STUDY)), reference)
     # The parts are `--shard` parts: the CLI merges them too.
     assert got.attrs["acmlab"]["design"] == "saltelli:4"
+    merged = tmp_path / "merged.csv"
+    cli("study", "merge", *[str(tmp_path / "parts" / p) for p in parts], "--out", str(merged))
+    pd.testing.assert_frame_equal(rows(pd.read_csv(merged)), reference)
 
 
 def test_a_dask_cluster_gives_the_rows_of_one_job_and_survives_a_killed_worker(reference, dask_client, tmp_path):

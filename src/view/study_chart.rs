@@ -376,7 +376,9 @@ impl SobolBars<'_> {
                 if whole {
                     k.clone()
                 } else {
-                    k.split_once('.').map_or(k.as_str(), |(_, rest)| rest).to_string()
+                    k.split_once('.')
+                        .map_or(k.as_str(), |(_, rest)| rest)
+                        .to_string()
                 }
             } else {
                 String::new()
