@@ -30,6 +30,7 @@ pub mod bench;
 pub mod control;
 pub mod excitation;
 pub mod fit;
+pub mod fmu;
 pub mod hysteresis;
 pub mod i18n;
 pub mod io;

@@ -7,6 +7,7 @@ mod common;
 mod compare;
 mod damping;
 mod fit;
+mod fmu;
 mod gui;
 mod lessons;
 mod modes;
@@ -69,6 +70,9 @@ enum Command {
     Tune(tune::TuneArgs),
     /// Benchmark: real-time factor and accuracy-vs-time-step table of the multibody model.
     Bench(bench::BenchArgs),
+    /// The mechanism of a preset as an FMI 2.0 co-simulation FMU (for Simulink, OpenModelica,
+    /// Dymola, FMPy, …).
+    Fmu(fmu::FmuArgs),
 }
 
 /// Marks an error as the user's input (exit code 2) rather than a failed run (1).
@@ -94,6 +98,7 @@ pub fn run() -> ExitCode {
         Command::Lessons(a) => lessons::run(a),
         Command::Study(a) => study::run(*a),
         Command::Render(a) => render::run(a),
+        Command::Fmu(a) => fmu::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

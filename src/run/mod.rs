@@ -24,6 +24,7 @@ pub mod output;
 pub mod request;
 pub mod shaping;
 pub mod step_choice;
+pub mod stepper;
 
 pub use analogue_cache::AnalogueCache;
 pub use error::RunError;

@@ -48,6 +48,9 @@ pub struct PiezoDrive {
     clipped_steps: u64,
     /// A controller's output held until its next sample, V (None: the excitation drives).
     held_command_v: Option<f64>,
+    /// An outside input added to the reference, V (a co-simulation's input on top of the
+    /// preset's own excitation; 0: none).
+    input_offset_v: f64,
 }
 
 impl PiezoDrive {
@@ -80,6 +83,7 @@ impl PiezoDrive {
             largest_clip_v: 0.0,
             clipped_steps: 0,
             held_command_v: None,
+            input_offset_v: 0.0,
         })
     }
 
@@ -93,6 +97,7 @@ impl PiezoDrive {
             largest_clip_v: 0.0,
             clipped_steps: 0,
             held_command_v: None,
+            input_offset_v: 0.0,
         }
     }
 
@@ -125,10 +130,26 @@ impl PiezoDrive {
 
     /// The intended voltage and its rate at `t_s`, V and V/s (a held output has no rate).
     fn reference_and_rate(&self, t_s: f64) -> (f64, f64) {
-        match self.held_command_v {
+        let (u, rate) = match self.held_command_v {
             Some(u) => (u, 0.0),
             None => self.excitation.voltage_and_rate(t_s),
+        };
+        // Skipped at 0 so that a run without an outside input is the excitation's bit for bit.
+        if self.input_offset_v == 0.0 {
+            (u, rate)
+        } else {
+            (u + self.input_offset_v, rate)
         }
+    }
+
+    /// Adds an outside input of `v` V to the reference from now on (0: none).
+    pub fn set_input_offset(&mut self, v: f64) {
+        self.input_offset_v = v;
+    }
+
+    /// The outside input added to the reference, V.
+    pub fn input_offset_v(&self) -> f64 {
+        self.input_offset_v
     }
 
     /// Holds a controller's output `u` V from now on (None: back to the excitation).

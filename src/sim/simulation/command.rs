@@ -1,5 +1,6 @@
 //! What drives a simulation's MFCs: the excitation (replaced, or shaped by an input shaper at
-//! t = 0) or a controller's held output, each change's jump booked as the exciters' work.
+//! t = 0) or a controller's held output, plus an outside input, each change's jump booked as
+//! the exciters' work.
 
 use super::Simulation;
 use crate::excitation::Excitation;
@@ -11,6 +12,16 @@ impl Simulation {
     pub fn hold_command(&mut self, u_v: Option<f64>) {
         let before = self.elastic_energy_j(self.drive.effective_v(self.time_s));
         self.drive.hold_command(u_v);
+        let after = self.elastic_energy_j(self.drive.effective_v(self.time_s));
+        self.ledger.exciter_work_j += after - before;
+    }
+
+    /// Adds an outside input of `v` V to what drives the MFCs (the excitation, or a held
+    /// command) from the next step on — a co-simulation's input; the springs' energy jump at
+    /// the current state is the exciters' work.
+    pub fn set_input_offset_v(&mut self, v: f64) {
+        let before = self.elastic_energy_j(self.drive.effective_v(self.time_s));
+        self.drive.set_input_offset(v);
         let after = self.elastic_energy_j(self.drive.effective_v(self.time_s));
         self.ledger.exciter_work_j += after - before;
     }

@@ -1,0 +1,331 @@
+//! One FMU instance: its preset (from the FMU's resources), the parameters set before
+//! initialisation, the stepped run once initialised, and the calls FMI 2.0 allows in each
+//! state. No global state: everything an instance knows is here.
+
+use acmlab::fmu::description::{
+    VR_ENERGY, VR_ERROR_ESTIMATE, VR_FLAP_ANGLE, VR_FLAP_RATE, VR_INTERNAL_EXCITATION, VR_STROKE_A,
+    VR_STROKE_B, VR_TIME_STEP, VR_TOLERANCE,
+};
+use acmlab::fmu::{Variable, VariableKind, variables};
+use acmlab::model::{Override, Preset};
+use acmlab::run::stepper::Stepper;
+
+use crate::ffi::{DISCARD, ERROR, Log, OK, Status};
+
+/// Where an instance is in FMI 2.0's state machine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// After fmi2Instantiate: parameters may be set.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    Initializing,
+    /// Stepping.
+    Running,
+    /// After fmi2Terminate (or an error the instance cannot go on from).
+    Terminated,
+}
+
+/// Slack of a communication point against the instance's time, s (importers accumulate
+/// their time in floating point).
+const TIME_SLACK_S: f64 = 1e-9;
+
+/// One instance.
+pub struct Instance {
+    /// Its log.
+    pub log: Log,
+    /// Its phase.
+    pub phase: Phase,
+    preset_text: String,
+    variables: Vec<Variable>,
+    /// Parameter values as set (in the variables' units), by value reference.
+    values: Vec<(u32, f64)>,
+    input_v: f64,
+    stepper: Option<Stepper>,
+    start_time_s: f64,
+}
+
+impl Instance {
+    /// An instance of the preset text `preset_text` (the FMU's resources), logging to `log`.
+    pub fn new(log: Log, preset_text: String) -> Result<Self, String> {
+        let preset =
+            acmlab::model::load::from_text_with(&preset_text, "resources/preset.toml", &[], &[])
+                .map_err(|e| e.to_string())?;
+        let variables = variables(&preset);
+        let values = variables
+            .iter()
+            .filter(|v| v.kind == VariableKind::Parameter)
+            .map(|v| (v.value_reference, v.start))
+            .collect();
+        Ok(Self {
+            log,
+            phase: Phase::Instantiated,
+            preset_text,
+            variables,
+            values,
+            input_v: 0.0,
+            stepper: None,
+            start_time_s: 0.0,
+        })
+    }
+
+    fn variable(&self, vr: u32) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.value_reference == vr)
+    }
+
+    fn parameter(&self, vr: u32) -> f64 {
+        self.values
+            .iter()
+            .find(|(r, _)| *r == vr)
+            .map_or(f64::NAN, |(_, v)| *v)
+    }
+
+    /// fmi2SetupExperiment's start time.
+    pub fn setup(&mut self, start_time_s: f64) -> Status {
+        if !start_time_s.is_finite() {
+            return self.log.error(
+                ERROR,
+                &format!(
+                    "fmi2SetupExperiment: startTime = {start_time_s}: must be a finite number"
+                ),
+            );
+        }
+        self.start_time_s = start_time_s;
+        OK
+    }
+
+    /// The preset with the parameters applied, validated.
+    fn preset(&self) -> Result<Preset, String> {
+        let mut typed = Vec::new();
+        for v in self
+            .variables
+            .iter()
+            .filter(|v| v.kind == VariableKind::Parameter && !v.preset_key.is_empty())
+        {
+            let value = self.parameter(v.value_reference);
+            match v.value_reference {
+                VR_TIME_STEP if value == 0.0 => continue,
+                VR_TOLERANCE => typed.push(Override::float(v.preset_key, value.to_degrees())),
+                _ => typed.push(Override::float(v.preset_key, value)),
+            }
+        }
+        acmlab::model::load::from_text_with(&self.preset_text, "resources/preset.toml", &[], &typed)
+            .map_err(|e| e.to_string())
+    }
+
+    /// fmi2ExitInitializationMode: builds the run (a bad parameter is refused here).
+    pub fn initialise(&mut self) -> Status {
+        let preset = match self.preset() {
+            Ok(p) => p,
+            Err(e) => {
+                return self
+                    .log
+                    .error(ERROR, &format!("a parameter is out of range: {e}"));
+            }
+        };
+        let internal = self.parameter(VR_INTERNAL_EXCITATION) != 0.0;
+        match Stepper::new(&preset, internal) {
+            Ok(mut s) => {
+                if let Err(e) = s.set_input_v(self.input_v) {
+                    return self.log.error(ERROR, &e);
+                }
+                self.log.log(
+                    OK,
+                    "logEvents",
+                    &format!("the run steps at {} s", s.time_step_s()),
+                );
+                self.stepper = Some(s);
+                self.phase = Phase::Running;
+                OK
+            }
+            Err(e) => self
+                .log
+                .error(ERROR, &format!("the model cannot start: {e}")),
+        }
+    }
+
+    /// fmi2SetReal of one variable.
+    pub fn set_real(&mut self, vr: u32, value: f64) -> Status {
+        let Some(v) = self.variable(vr).cloned() else {
+            return self.log.error(
+                ERROR,
+                &format!("fmi2SetReal: no variable has value reference {vr}"),
+            );
+        };
+        match v.kind {
+            VariableKind::Input => {
+                if let Some(s) = self.stepper.as_mut() {
+                    if let Err(e) = s.set_input_v(value) {
+                        return self.log.error(ERROR, &format!("{}: {e}", v.name));
+                    }
+                } else {
+                    let (lo, hi) = acmlab::run::stepper::INPUT_RANGE_V;
+                    if !(value.is_finite() && (lo..=hi).contains(&value)) {
+                        return self.log.error(
+                            ERROR,
+                            &format!("{} = {value}: must be within {lo} … {hi} V", v.name),
+                        );
+                    }
+                }
+                self.input_v = value;
+                OK
+            }
+            VariableKind::Parameter if v.boolean => self.log.error(
+                ERROR,
+                &format!("{} is a Boolean: set it with fmi2SetBoolean", v.name),
+            ),
+            VariableKind::Parameter => {
+                if self.phase == Phase::Running || self.phase == Phase::Terminated {
+                    return self.log.error(
+                        ERROR,
+                        &format!(
+                            "{}: a parameter is set before fmi2ExitInitializationMode, not after",
+                            v.name
+                        ),
+                    );
+                }
+                if !value.is_finite() {
+                    return self.log.error(
+                        ERROR,
+                        &format!("{} = {value}: must be a finite number", v.name),
+                    );
+                }
+                if let Some(slot) = self.values.iter_mut().find(|(r, _)| *r == vr) {
+                    slot.1 = value;
+                }
+                OK
+            }
+            VariableKind::Output => self
+                .log
+                .error(ERROR, &format!("{} is an output: it cannot be set", v.name)),
+        }
+    }
+
+    /// fmi2SetBoolean of one variable.
+    pub fn set_boolean(&mut self, vr: u32, value: bool) -> Status {
+        match self.variable(vr) {
+            Some(v) if v.boolean => {
+                if self.phase == Phase::Running || self.phase == Phase::Terminated {
+                    return self.log.error(
+                        ERROR,
+                        &format!(
+                            "{}: a parameter is set before fmi2ExitInitializationMode, not after",
+                            v.name
+                        ),
+                    );
+                }
+                if let Some(slot) = self.values.iter_mut().find(|(r, _)| *r == vr) {
+                    slot.1 = if value { 1.0 } else { 0.0 };
+                }
+                OK
+            }
+            _ => self.log.error(
+                ERROR,
+                &format!("fmi2SetBoolean: no Boolean has value reference {vr}"),
+            ),
+        }
+    }
+
+    /// fmi2GetReal of one variable.
+    pub fn get_real(&self, vr: u32) -> Result<f64, Status> {
+        let Some(v) = self.variable(vr) else {
+            return Err(self.log.error(
+                ERROR,
+                &format!("fmi2GetReal: no variable has value reference {vr}"),
+            ));
+        };
+        if v.boolean {
+            return Err(self.log.error(
+                ERROR,
+                &format!("{} is a Boolean: get it with fmi2GetBoolean", v.name),
+            ));
+        }
+        match v.kind {
+            VariableKind::Input => Ok(self.input_v),
+            VariableKind::Parameter => Ok(self.parameter(vr)),
+            VariableKind::Output => {
+                let Some(s) = self.stepper.as_ref() else {
+                    // Before the run is built the outputs are those of the state at rest: 0.
+                    return Ok(0.0);
+                };
+                let o = s.outputs();
+                Ok(match vr {
+                    VR_FLAP_ANGLE => o.flap_angle_rad,
+                    VR_FLAP_RATE => o.flap_rate_rad_s,
+                    VR_STROKE_A | VR_STROKE_B => o.stroke_m,
+                    VR_ENERGY => o.mechanical_energy_j,
+                    VR_ERROR_ESTIMATE => o.error_estimate_deg.to_radians(),
+                    _ => f64::NAN,
+                })
+            }
+        }
+    }
+
+    /// fmi2GetBoolean of one variable.
+    pub fn get_boolean(&self, vr: u32) -> Result<bool, Status> {
+        match self.variable(vr) {
+            Some(v) if v.boolean => Ok(self.parameter(vr) != 0.0),
+            _ => Err(self.log.error(
+                ERROR,
+                &format!("fmi2GetBoolean: no Boolean has value reference {vr}"),
+            )),
+        }
+    }
+
+    /// The instance's time, s.
+    pub fn time_s(&self) -> f64 {
+        self.start_time_s + self.stepper.as_ref().map_or(0.0, Stepper::time_s)
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, current_s: f64, step_s: f64) -> Status {
+        if self.phase != Phase::Running {
+            return self.log.error(
+                ERROR,
+                "fmi2DoStep before fmi2ExitInitializationMode or after fmi2Terminate",
+            );
+        }
+        let now = self.time_s();
+        if !(current_s.is_finite() && (current_s - now).abs() <= TIME_SLACK_S * now.abs().max(1.0))
+        {
+            return self.log.error(ERROR, &format!("fmi2DoStep: currentCommunicationPoint = {current_s} s, but the FMU is at {now} s"));
+        }
+        if !(step_s.is_finite() && step_s > 0.0) {
+            return self.log.error(
+                ERROR,
+                &format!("fmi2DoStep: communicationStepSize = {step_s} s: must be positive"),
+            );
+        }
+        let Some(s) = self.stepper.as_mut() else {
+            return ERROR;
+        };
+        match s.advance(step_s) {
+            Ok(()) => OK,
+            Err(acmlab::run::stepper::StepperError::CommunicationStep(m)) => {
+                self.log.error(ERROR, &m)
+            }
+            Err(e) => {
+                self.log.log(
+                    DISCARD,
+                    "logStatusDiscard",
+                    &format!("the step could not be taken: {e}"),
+                );
+                self.phase = Phase::Terminated;
+                DISCARD
+            }
+        }
+    }
+
+    /// fmi2Reset: back to the instantiated state with the start values.
+    pub fn reset(&mut self) -> Status {
+        self.values = self
+            .variables
+            .iter()
+            .filter(|v| v.kind == VariableKind::Parameter)
+            .map(|v| (v.value_reference, v.start))
+            .collect();
+        self.input_v = 0.0;
+        self.stepper = None;
+        self.phase = Phase::Instantiated;
+        OK
+    }
+}

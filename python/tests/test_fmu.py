@@ -1,0 +1,170 @@
+"""The FMU (`acmlab fmu`) as a system simulator drives it, through FMPy (a test dependency):
+its model description validates; with the preset's own excitation it equals `acmlab simulate`
+bit for bit at the same steps; a constant input equals the CLI's voltage step within the
+estimates; two instances in one process (alternately and from two threads) each equal their
+own CLI run; bad calls are refused with a logged message, never a crash."""
+
+from __future__ import annotations
+
+import tempfile
+import threading
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy import read_model_description, simulate_fmu  # noqa: E402
+from fmpy.fmi1 import FMICallException  # noqa: E402
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
+from fmpy.validation import validate_fmu  # noqa: E402
+
+from conftest import REPO  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def fmu(cli, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("fmu") / "flap.fmu"
+    cli("fmu", "--out", str(out))
+    return out
+
+
+def cli_flap(cli, *args: str) -> pd.DataFrame:
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "run.csv"
+        cli("simulate", "--csv", str(path), *args)
+        return pd.read_csv(path)
+
+
+def test_the_model_description_validates_for_the_default_and_the_hysteresis_preset(cli, fmu, tmp_path):
+    assert validate_fmu(str(fmu)) == []
+    hysteresis = tmp_path / "hysteresis.fmu"
+    cli("fmu", "--preset", str(REPO / "assets" / "demonstrator-hysteresis.toml"), "--out", str(hysteresis))
+    assert validate_fmu(str(hysteresis)) == []
+    md = read_model_description(str(fmu))
+    names = {v.name: v for v in md.modelVariables}
+    assert names["voltage"].causality == "input" and names["voltage"].unit == "V"
+    assert names["flap_angle"].unit == "rad" and names["flap_angle"].displayUnit == "deg"
+    assert md.coSimulation.canHandleVariableCommunicationStepSize
+
+
+def test_with_its_own_excitation_it_is_the_cli_run_bit_for_bit(cli, fmu):
+    result = simulate_fmu(str(fmu), stop_time=4.0, output_interval=0.01,
+                          start_values={"internal_excitation": True})
+    # The FMU's step for the tolerance is the CLI's for this run (2 ms; the CLI prints it).
+    reference = cli_flap(cli, "--duration", "4", "--dt", "0.002")
+    ref = reference.set_index(reference["t_s"].round(6))["flap_deg"]
+    for t, angle in zip(result["time"][1:], result["flap_angle"][1:]):
+        assert np.degrees(angle) == ref[round(float(t), 6)], t
+
+
+def test_a_constant_input_is_the_clis_voltage_step_within_the_estimates(cli, fmu):
+    result = simulate_fmu(str(fmu), stop_time=5.0, output_interval=0.01,
+                          input=np.array([(0.0, 750.0)], dtype=[("time", float), ("voltage", float)]))
+    reference = cli_flap(cli, "--waveform", "step", "--voltage", "750", "--duration", "5", "--dt", "0.002")
+    ref = reference.set_index(reference["t_s"].round(6))["flap_deg"]
+    apart = max(abs(np.degrees(a) - ref[round(float(t), 6)]) for t, a in zip(result["time"][1:], result["flap_angle"][1:]))
+    estimates = float(np.degrees(result["error_estimate"]).max())
+    done = cli("simulate", "--waveform", "step", "--voltage", "750", "--duration", "5", "--dt", "0.002")
+    cli_estimate = float(done.stdout.split("error estimate of the flap angle: ")[1].split("° RMS, ")[1].split("° max")[0])
+    assert apart <= 2 * (estimates + cli_estimate), (apart, estimates, cli_estimate)
+    assert np.degrees(result["flap_angle"][-1]) > 5.0
+
+
+def slave(fmu: Path, name: str, tmp: Path) -> tuple[FMU2Slave, dict[str, int]]:
+    md = read_model_description(str(fmu))
+    folder = fmpy.extract(str(fmu), unzipdir=str(tmp / name))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=folder, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName=name)
+    refs = {v.name: v.valueReference for v in md.modelVariables}
+    return s, refs
+
+
+def start(s: FMU2Slave, refs: dict[str, int], counterweight: float) -> None:
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.setReal([refs["counterweight_mass"]], [counterweight])
+    s.setBoolean([refs["internal_excitation"]], [True])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+
+
+def test_two_instances_alternately_and_from_two_threads_each_equal_their_cli_run(cli, fmu, tmp_path):
+    masses = {"light": 0.046, "heavy": 0.050}
+    refs_by = {}
+    slaves = {}
+    for name, mass in masses.items():
+        slaves[name], refs_by[name] = slave(fmu, name, tmp_path)
+        start(slaves[name], refs_by[name], mass)
+    expected = {}
+    for name, mass in masses.items():
+        run = cli_flap(cli, "--duration", "2", "--dt", "0.002", "--set", f"flap.counterweight_mass_kg={mass}")
+        expected[name] = run.set_index(run["t_s"].round(6))["flap_deg"]
+    angles = {name: [] for name in masses}
+    t = 0.0
+    for _ in range(100):  # alternately, 20-ms steps
+        for name, s in slaves.items():
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=0.02)
+            angles[name].append(np.degrees(s.getReal([refs_by[name]["flap_angle"]])[0]))
+        t = round(t + 0.02, 9)
+    for name in masses:
+        assert angles[name] == [expected[name][round(0.02 * (k + 1), 6)] for k in range(100)], name
+    assert angles["light"] != angles["heavy"]
+    # From two threads at once: fresh instances, the same numbers.
+    for s in slaves.values():
+        s.terminate()
+        s.freeInstance()
+    threaded: dict[str, list[float]] = {}
+
+    def run(name: str) -> None:
+        s, refs = slave(fmu, name + "-t", tmp_path)
+        start(s, refs, masses[name])
+        out = []
+        for k in range(100):
+            s.doStep(currentCommunicationPoint=round(0.02 * k, 9), communicationStepSize=0.02)
+            out.append(np.degrees(s.getReal([refs["flap_angle"]])[0]))
+        s.terminate()
+        s.freeInstance()
+        threaded[name] = out
+
+    workers = [threading.Thread(target=run, args=(n,)) for n in masses]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    assert threaded == angles
+
+
+def test_bad_calls_are_refused_with_a_message_and_the_host_goes_on(fmu, tmp_path):
+    md = read_model_description(str(fmu))
+    folder = fmpy.extract(str(fmu), unzipdir=str(tmp_path / "bad"))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=folder, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="bad")
+    refs = {v.name: v.valueReference for v in md.modelVariables}
+    s.instantiate(loggingOn=True)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    for value in [float("nan"), 1e6]:
+        with pytest.raises(FMICallException):
+            s.setReal([refs["voltage"]], [value])
+    with pytest.raises(FMICallException):
+        s.getReal([999])
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=1.0, communicationStepSize=0.01)
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=-0.01)
+    with pytest.raises(FMICallException):
+        s.setReal([refs["counterweight_mass"]], [0.05])
+    with pytest.raises(FMICallException):
+        s.getFMUState()
+    # Still alive: a good step goes through.
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
+    assert s.getReal([refs["flap_angle"]])[0] == pytest.approx(0.0, abs=0.01)
+    s.terminate()
+    s.freeInstance()
+    wrong = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=folder,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="wrong")
+    with pytest.raises(Exception):
+        wrong.instantiate()
