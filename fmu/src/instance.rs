@@ -11,6 +11,7 @@ use acmlab::model::{Override, Preset};
 use acmlab::run::stepper::Stepper;
 
 use crate::ffi::{DISCARD, ERROR, Log, OK, Status};
+use crate::state::{Event, State};
 
 /// Where an instance is in FMI 2.0's state machine.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,11 +43,16 @@ pub struct Instance {
     input_v: f64,
     stepper: Option<Stepper>,
     start_time_s: f64,
+    guid: String,
+    /// The input when the run was built, V.
+    initial_input_v: f64,
+    /// What happened since the run was built (the FMU state's record).
+    events: Vec<Event>,
 }
 
 impl Instance {
     /// An instance of the preset text `preset_text` (the FMU's resources), logging to `log`.
-    pub fn new(log: Log, preset_text: String) -> Result<Self, String> {
+    pub fn new(log: Log, preset_text: String, guid: String) -> Result<Self, String> {
         let preset =
             acmlab::model::load::from_text_with(&preset_text, "resources/preset.toml", &[], &[])
                 .map_err(|e| e.to_string())?;
@@ -65,6 +71,9 @@ impl Instance {
             input_v: 0.0,
             stepper: None,
             start_time_s: 0.0,
+            guid,
+            initial_input_v: 0.0,
+            events: Vec::new(),
         })
     }
 
@@ -135,6 +144,8 @@ impl Instance {
                 );
                 self.stepper = Some(s);
                 self.phase = Phase::Running;
+                self.initial_input_v = self.input_v;
+                self.events.clear();
                 OK
             }
             Err(e) => self
@@ -157,6 +168,7 @@ impl Instance {
                     if let Err(e) = s.set_input_v(value) {
                         return self.log.error(ERROR, &format!("{}: {e}", v.name));
                     }
+                    self.events.push(Event::Input(value));
                 } else {
                     let (lo, hi) = acmlab::run::stepper::INPUT_RANGE_V;
                     if !(value.is_finite() && (lo..=hi).contains(&value)) {
@@ -299,7 +311,10 @@ impl Instance {
             return ERROR;
         };
         match s.advance(step_s) {
-            Ok(()) => OK,
+            Ok(()) => {
+                self.events.push(Event::Step(step_s));
+                OK
+            }
             Err(acmlab::run::stepper::StepperError::CommunicationStep(m)) => {
                 self.log.error(ERROR, &m)
             }
@@ -315,6 +330,71 @@ impl Instance {
         }
     }
 
+    /// The instance's state (fmi2GetFMUstate): the record that made it.
+    pub fn snapshot(&self) -> State {
+        State {
+            acmlab_version: env!("CARGO_PKG_VERSION").to_string(),
+            guid: self.guid.clone(),
+            running: self.stepper.is_some(),
+            terminated: self.phase == Phase::Terminated,
+            values: self.values.clone(),
+            input_v: if self.stepper.is_some() {
+                self.initial_input_v
+            } else {
+                self.input_v
+            },
+            start_time_s: self.start_time_s,
+            events: self.events.clone(),
+        }
+    }
+
+    /// Restores `state` (fmi2SetFMUstate): the parameters, and the run built again and its
+    /// record replayed.
+    pub fn restore(&mut self, state: &State) -> Status {
+        if state.guid != self.guid {
+            return self
+                .log
+                .error(ERROR, "fmi2SetFMUstate: the state belongs to another FMU");
+        }
+        self.values = state.values.clone();
+        self.input_v = state.input_v;
+        self.start_time_s = state.start_time_s;
+        self.stepper = None;
+        self.events.clear();
+        self.phase = Phase::Instantiated;
+        if state.running {
+            let s = self.initialise();
+            if s != OK {
+                return s;
+            }
+            let Some(stepper) = self.stepper.as_mut() else {
+                return ERROR;
+            };
+            for e in &state.events {
+                let replayed = match *e {
+                    Event::Input(v) => stepper.set_input_v(v).map(|()| self.input_v = v),
+                    Event::Step(h) => stepper.advance(h).map_err(|e| e.to_string()),
+                };
+                if let Err(m) = replayed {
+                    return self.log.error(
+                        ERROR,
+                        &format!("fmi2SetFMUstate: the state does not replay ({m})"),
+                    );
+                }
+            }
+            self.events = state.events.clone();
+        }
+        if state.terminated {
+            self.phase = Phase::Terminated;
+        }
+        OK
+    }
+
+    /// The FMU's GUID.
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+
     /// fmi2Reset: back to the instantiated state with the start values.
     pub fn reset(&mut self) -> Status {
         self.values = self
@@ -325,6 +405,7 @@ impl Instance {
             .collect();
         self.input_v = 0.0;
         self.stepper = None;
+        self.events.clear();
         self.phase = Phase::Instantiated;
         OK
     }

@@ -6,7 +6,8 @@
 //! pointers, and logs why it refuses a call; instances share nothing (each is its own
 //! `Mutex<Instance>`), so several run in one process and from several threads. The model
 //! exchange functions, FMU state, input and output derivatives and directional derivatives
-//! are not provided (the model description says so): they log and return `fmi2Error`.
+//! are not provided (the model description says so): they log and return `fmi2Error`. FMU
+//! state is the record that made it, replayed on restore (`state`).
 
 // The entry points take the importer's raw pointers, checked before use; FMI's documentation
 // of each function is the standard's.
@@ -14,6 +15,7 @@
 
 mod ffi;
 mod instance;
+mod state;
 
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -160,7 +162,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ));
             }
         }
-        Instance::new(log.clone(), preset_text)
+        Instance::new(log.clone(), preset_text, expected)
     }));
     match made {
         Ok(Ok(i)) => Box::into_raw(Box::new(Mutex::new(i))) as Component,
@@ -511,48 +513,130 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     unsupported(c, "fmi2GetRealOutputDerivatives")
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, _state: *mut *mut c_void) -> Status {
-    unsupported(c, "fmi2GetFMUstate")
+/// An FMU state handed to the importer: a leaked box, until fmi2FreeFMUstate.
+type StatePointer = *mut c_void;
+
+fn state_ref<'a>(p: StatePointer) -> Option<&'a state::State> {
+    // SAFETY: a non-null state pointer is one fmi2GetFMUstate or fmi2DeSerializeFMUstate made.
+    (!p.is_null()).then(|| unsafe { &*(p as *const state::State) })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, _state: *mut c_void) -> Status {
-    unsupported(c, "fmi2SetFMUstate")
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, out: *mut StatePointer) -> Status {
+    with(c, "fmi2GetFMUstate", |i| {
+        if out.is_null() {
+            return i.log.error(ERROR, "fmi2GetFMUstate: FMUstate is NULL");
+        }
+        let snapshot = i.snapshot();
+        // SAFETY: checked non-null; an existing state there is ours and is overwritten in place.
+        unsafe {
+            match state_ref(*out) {
+                Some(_) => *(*out as *mut state::State) = snapshot,
+                None => *out = Box::into_raw(Box::new(snapshot)) as StatePointer,
+            }
+        }
+        OK
+    })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, _state: *mut *mut c_void) -> Status {
-    unsupported(c, "fmi2FreeFMUstate")
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, s: StatePointer) -> Status {
+    with(c, "fmi2SetFMUstate", |i| match state_ref(s) {
+        Some(state) => {
+            let state = state.clone();
+            i.restore(&state)
+        }
+        None => i.log.error(ERROR, "fmi2SetFMUstate: FMUstate is NULL"),
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, s: *mut StatePointer) -> Status {
+    with(c, "fmi2FreeFMUstate", |_| {
+        // SAFETY: the importer hands back a pointer fmi2GetFMUstate made (or NULL), once.
+        unsafe {
+            if !s.is_null() && !(*s).is_null() {
+                drop(Box::from_raw(*s as *mut state::State));
+                *s = std::ptr::null_mut();
+            }
+        }
+        OK
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: Component,
-    _state: *mut c_void,
-    _size: *mut usize,
+    s: StatePointer,
+    size: *mut usize,
 ) -> Status {
-    unsupported(c, "fmi2SerializedFMUstateSize")
+    with(c, "fmi2SerializedFMUstateSize", |i| {
+        match (state_ref(s), size.is_null()) {
+            (Some(state), false) => {
+                // SAFETY: checked non-null.
+                unsafe { *size = state.to_bytes().len() };
+                OK
+            }
+            _ => i
+                .log
+                .error(ERROR, "fmi2SerializedFMUstateSize: a NULL state or size"),
+        }
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: Component,
-    _state: *mut c_void,
-    _bytes: *mut c_char,
-    _size: usize,
+    s: StatePointer,
+    bytes: *mut c_char,
+    size: usize,
 ) -> Status {
-    unsupported(c, "fmi2SerializeFMUstate")
+    with(c, "fmi2SerializeFMUstate", |i| {
+        let Some(state) = state_ref(s) else {
+            return i
+                .log
+                .error(ERROR, "fmi2SerializeFMUstate: FMUstate is NULL");
+        };
+        let data = state.to_bytes();
+        if bytes.is_null() || size < data.len() {
+            return i.log.error(
+                ERROR,
+                &format!(
+                    "fmi2SerializeFMUstate: the buffer holds {size} bytes, the state needs {}",
+                    data.len()
+                ),
+            );
+        }
+        // SAFETY: the importer's buffer of `size` ≥ data.len() bytes.
+        unsafe { std::ptr::copy_nonoverlapping(data.as_ptr(), bytes as *mut u8, data.len()) };
+        OK
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: Component,
-    _bytes: *const c_char,
-    _size: usize,
-    _state: *mut *mut c_void,
+    bytes: *const c_char,
+    size: usize,
+    out: *mut StatePointer,
 ) -> Status {
-    unsupported(c, "fmi2DeSerializeFMUstate")
+    with(c, "fmi2DeSerializeFMUstate", |i| {
+        if bytes.is_null() || out.is_null() {
+            return i
+                .log
+                .error(ERROR, "fmi2DeSerializeFMUstate: a NULL buffer or FMUstate");
+        }
+        // SAFETY: the importer's buffer of `size` bytes.
+        let data = unsafe { std::slice::from_raw_parts(bytes as *const u8, size) };
+        match state::State::from_bytes(data, i.guid()) {
+            Ok(state) => {
+                // SAFETY: checked non-null; the importer frees it with fmi2FreeFMUstate.
+                unsafe { *out = Box::into_raw(Box::new(state)) as StatePointer };
+                OK
+            }
+            Err(m) => i.log.error(ERROR, &format!("fmi2DeSerializeFMUstate: {m}")),
+        }
+    })
 }
 
 #[unsafe(no_mangle)]

@@ -2,7 +2,8 @@
 its model description validates; with the preset's own excitation it equals `acmlab simulate`
 bit for bit at the same steps; a constant input equals the CLI's voltage step within the
 estimates; two instances in one process (alternately and from two threads) each equal their
-own CLI run; bad calls are refused with a logged message, never a crash."""
+own CLI run; FMU state restores to identical outputs, also serialised into a fresh process; bad
+calls are refused with a logged message, never a crash."""
 
 from __future__ import annotations
 
@@ -158,7 +159,7 @@ def test_bad_calls_are_refused_with_a_message_and_the_host_goes_on(fmu, tmp_path
     with pytest.raises(FMICallException):
         s.setReal([refs["counterweight_mass"]], [0.05])
     with pytest.raises(FMICallException):
-        s.getFMUState()
+        s.deSerializeFMUstate(b"not an acmlab state")
     # Still alive: a good step goes through.
     s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
     assert s.getReal([refs["flap_angle"]])[0] == pytest.approx(0.0, abs=0.01)
@@ -168,3 +169,69 @@ def test_bad_calls_are_refused_with_a_message_and_the_host_goes_on(fmu, tmp_path
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="wrong")
     with pytest.raises(Exception):
         wrong.instantiate()
+
+
+def advance(s: FMU2Slave, refs: dict[str, int], t0: float, until: float, voltage=None) -> list[float]:
+    out = []
+    k = 0
+    while round(t0 + 0.01 * k, 9) < until - 1e-9:
+        t = round(t0 + 0.01 * k, 9)
+        if voltage is not None:
+            s.setReal([refs["voltage"]], [voltage(t)])
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
+        out.append(s.getReal([refs["flap_angle"], refs["error_estimate"]]))
+        k += 1
+    return out
+
+
+CONTINUE = """
+import sys, fmpy
+from fmpy import read_model_description
+from fmpy.fmi2 import FMU2Slave
+fmu, folder, state_file, out_file = sys.argv[1:5]
+md = read_model_description(fmu)
+s = FMU2Slave(guid=md.guid, unzipDirectory=folder, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="fresh")
+refs = {v.name: v.valueReference for v in md.modelVariables}
+s.instantiate()
+state = s.deSerializeFMUstate(open(state_file, "rb").read())
+s.setFMUState(state)
+s.freeFMUState(state)
+rows = []
+for k in range(500):
+    t = round(5.0 + 0.01 * k, 9)
+    s.setReal([refs["voltage"]], [100.0 * (t > 7.0)])
+    s.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
+    rows.append(repr(s.getReal([refs["flap_angle"], refs["error_estimate"]])))
+open(out_file, "w").write("\\n".join(rows))
+"""
+
+
+def test_fmu_state_restores_to_identical_outputs_and_travels_to_a_fresh_process(fmu, tmp_path):
+    import subprocess
+    import sys
+
+    s, refs = slave(fmu, "state", tmp_path)
+    start(s, refs, 0.048)
+    step_input = lambda t: 100.0 * (t > 7.0)  # noqa: E731 - an input change after the state too
+    advance(s, refs, 0.0, 5.0, step_input)
+    state = s.getFMUState()
+    first = advance(s, refs, 5.0, 10.0, step_input)
+    s.setFMUState(state)
+    again = advance(s, refs, 5.0, 10.0, step_input)
+    assert again == first
+    blob = s.serializeFMUState(state)
+    s.freeFMUState(state)
+    # Cut off or altered bytes are refused with a message, the instance goes on.
+    with pytest.raises(FMICallException):
+        s.deSerializeFMUstate(bytes(blob[: len(blob) // 2]))
+    state_file = tmp_path / "state.bin"
+    state_file.write_bytes(bytes(blob))
+    out_file = tmp_path / "continued.txt"
+    folder = str(tmp_path / "state")
+    done = subprocess.run([sys.executable, "-c", CONTINUE, str(fmu), folder, str(state_file), str(out_file)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    continued = [eval(line) for line in out_file.read_text().splitlines()]  # noqa: S307 - our own reprs
+    assert continued == [list(map(float, row)) for row in first]
+    s.terminate()
+    s.freeInstance()
