@@ -123,7 +123,7 @@ fn allowed() -> BTreeMap<&'static str, Vec<&'static str>> {
         ("analytic", vec!["model", "excitation", "i18n"]),
         ("analysis", vec!["model", "excitation", "analytic", "i18n"]),
         ("sim", sim),
-        ("fmu", vec!["model", "named_enum", "io"]),
+        ("fmu", with(&BELOW_SIM, &["sim", "run"])),
         ("render", vec![]),
         ("view", view),
         ("run", run),

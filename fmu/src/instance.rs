@@ -307,6 +307,12 @@ impl Instance {
                 &format!("fmi2DoStep: communicationStepSize = {step_s} s: must be positive"),
             );
         }
+        if !self.events.iter().any(|e| matches!(e, Event::Step(_))) {
+            let status = self.fit_step_to(step_s);
+            if status != OK {
+                return status;
+            }
+        }
         let Some(s) = self.stepper.as_mut() else {
             return ERROR;
         };
@@ -327,6 +333,46 @@ impl Instance {
                 self.phase = Phase::Terminated;
                 DISCARD
             }
+        }
+    }
+
+    /// Before the first communication step: if `step_s` is not a whole number of the run's
+    /// steps, the run is built again at the largest step under its own that divides it (an
+    /// importer's fixed step then always fits; nothing has run yet, so nothing is lost).
+    fn fit_step_to(&mut self, step_s: f64) -> Status {
+        let Some(s) = self.stepper.as_ref() else {
+            return ERROR;
+        };
+        let h = s.time_step_s();
+        let n = step_s / h;
+        if (n - n.round()).abs() <= 1e-6 * n.round().max(1.0) && n.round() >= 1.0 {
+            return OK;
+        }
+        let fitted = step_s / (step_s / h).ceil();
+        let preset = match self.preset() {
+            Ok(p) => p,
+            Err(e) => return self.log.error(ERROR, &e),
+        };
+        let options = acmlab::sim::SimOptions {
+            time_step_s: fitted,
+            ..acmlab::sim::SimOptions::from_preset(&preset)
+        };
+        let internal = self.parameter(VR_INTERNAL_EXCITATION) != 0.0;
+        match Stepper::with_options(&preset, options, internal) {
+            Ok(mut rebuilt) => {
+                if let Err(e) = rebuilt.set_input_v(self.input_v) {
+                    return self.log.error(ERROR, &e);
+                }
+                if self.log.debug {
+                    self.log.log(OK, "logEvents", &format!("the run steps at {fitted} s, dividing the communication step of {step_s} s"));
+                }
+                self.stepper = Some(rebuilt);
+                OK
+            }
+            Err(e) => self.log.error(
+                ERROR,
+                &format!("the model cannot start at {fitted} s steps: {e}"),
+            ),
         }
     }
 

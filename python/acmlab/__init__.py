@@ -28,6 +28,7 @@ from ._errors import (
     UnknownKeyError,
 )
 from ._fit import FitResult, fit
+from ._fmu import export_fmu
 from ._modes import Mode, Modes, modes
 from ._render import Image, render
 from ._sensitivity import sobol_indices, study_indices
@@ -53,6 +54,7 @@ __all__ = [
     "SpecError",
     "UnknownKeyError",
     "__version__",
+    "export_fmu",
     "fit",
     "iter_study",
     "modes",

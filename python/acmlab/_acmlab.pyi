@@ -12,6 +12,7 @@ __all__ = [
     "Preset",
     "StudyTask",
     "__version__",
+    "export_fmu",
     "fit",
     "modes",
     "render",
@@ -178,3 +179,11 @@ def merge_parts(
     plot: str | os.PathLike[str] | None = None,
     chart_output: str | None = None,
 ) -> dict[str, Any]: ...
+def export_fmu(
+    path: str | os.PathLike[str],
+    preset: Preset | None = None,
+    base: Mapping[str, Any] | None = None,
+    library: str | os.PathLike[str] | None = None,
+    stop: float | None = None,
+    step: float = 0.01,
+) -> str: ...

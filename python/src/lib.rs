@@ -9,6 +9,7 @@ mod detached;
 mod engines;
 mod errors;
 mod fit;
+mod fmu;
 mod modes;
 mod preset;
 mod render;
@@ -40,5 +41,6 @@ fn _acmlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(engines::study_task, m)?)?;
     m.add_function(wrap_pyfunction!(engines::write_part, m)?)?;
     m.add_function(wrap_pyfunction!(engines::merge_parts, m)?)?;
+    m.add_function(wrap_pyfunction!(fmu::export_fmu, m)?)?;
     Ok(())
 }

@@ -235,3 +235,67 @@ def test_fmu_state_restores_to_identical_outputs_and_travels_to_a_fresh_process(
     assert continued == [list(map(float, row)) for row in first]
     s.terminate()
     s.freeInstance()
+
+
+def test_export_fmu_writes_the_fmu_of_a_changed_preset(tmp_path):
+    import acmlab
+    from conftest import _cli_binary
+
+    library = _cli_binary().parent / "libacmlab_fmu.so"
+    out = tmp_path / "heavy.fmu"
+    guid = acmlab.export_fmu(out, set={"flap.counterweight_mass_kg": 0.05}, library=library)
+    assert validate_fmu(str(out)) == []
+    md = read_model_description(str(out))
+    assert md.guid == guid
+    start = {v.name: v.start for v in md.modelVariables}
+    assert float(start["counterweight_mass"]) == 0.05
+    with pytest.raises(acmlab.OutputError, match="library"):
+        acmlab.export_fmu(tmp_path / "x.fmu", library=tmp_path / "missing.so")
+    with pytest.raises(acmlab.UnknownKeyError):
+        acmlab.export_fmu(tmp_path / "y.fmu", set={"flap.counterweight_masss_kg": 0.05}, library=library)
+
+
+def test_the_cross_check_layout_reproduces_in_fmpy(cli, tmp_path):
+    from fmpy.util import read_csv
+
+    folder = tmp_path / "cross-check"
+    cli("fmu", "--cross-check", str(folder), "--stop", "3")
+    names = sorted(p.name for p in folder.iterdir())
+    assert names == ["acmlab_flap.fmu", "acmlab_flap_in.csv", "acmlab_flap_ref.csv", "acmlab_flap_ref.opt"]
+    inputs = read_csv(str(folder / "acmlab_flap_in.csv"))
+    reference = read_csv(str(folder / "acmlab_flap_ref.csv"))
+    assert reference.dtype.names[0] == "time" and len(reference.dtype.names) <= 11
+    result = simulate_fmu(str(folder / "acmlab_flap.fmu"), stop_time=3.0, output_interval=0.01, input=inputs)
+    for name in reference.dtype.names[1:]:
+        np.testing.assert_array_equal(result[name], reference[name], err_msg=name)
+    # The input drives the flap: it opened.
+    assert np.degrees(reference["flap_angle"]).max() > 10.0
+
+
+def test_the_fmpy_example_runs_and_plots(fmu, tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    png = tmp_path / "fmu.png"
+    done = subprocess.run([sys.executable, str(REPO / "examples" / "python" / "fmu_fmpy.py"), str(fmu), str(png)],
+                          capture_output=True, text=True, env=dict(os.environ, MPLBACKEND="Agg"), timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "largest error estimate" in done.stdout and png.stat().st_size > 1000
+
+
+def test_a_fixed_communication_step_the_runs_step_does_not_divide_is_met_at_the_first_step(cli, tmp_path):
+    slow = tmp_path / "slow.fmu"
+    # At 0.5 Hz the tolerance's step is 4 ms, which 10 ms is not a whole number of.
+    cli("fmu", "--out", str(slow), "--set", "excitation.frequency_hz=0.5")
+    result = simulate_fmu(str(slow), stop_time=2.0, output_interval=0.01, start_values={"internal_excitation": True})
+    assert len(result) == 201 and np.isfinite(result["flap_angle"]).all()
+    # Once stepping, a step that does not fit the run's is refused, not taken wrongly.
+    s, refs = slave(slow, "fixed", tmp_path)
+    start(s, refs, 0.048)
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
+    with pytest.raises(FMICallException):
+        s.doStep(currentCommunicationPoint=0.01, communicationStepSize=0.0045)
+    s.doStep(currentCommunicationPoint=0.01, communicationStepSize=0.02)
+    s.terminate()
+    s.freeInstance()
