@@ -60,6 +60,22 @@ def test_with_its_own_excitation_it_is_the_cli_run_bit_for_bit(cli, fmu):
         assert np.degrees(angle) == ref[round(float(t), 6)], t
 
 
+def test_the_papers_case_inside_the_fmu_is_the_cli_run_bit_for_bit(cli, tmp_path):
+    paper = tmp_path / "paper.fmu"
+    case = ["--set", "excitation.frequency_hz=0.5", "--set", "excitation.cycles=10",
+            "--set", "excitation.voltage_amplitude_v=750"]
+    cli("fmu", "--out", str(paper), *case)
+    # The tolerance picks 4 ms here (the CLI says so); 20-ms communication steps are five of them.
+    done = cli("simulate", *case, "--duration", "26")
+    assert "runs at 0.004 s" in done.stdout, done.stdout
+    result = simulate_fmu(str(paper), stop_time=26.0, output_interval=0.02,
+                          start_values={"internal_excitation": True})
+    reference = cli_flap(cli, *case, "--duration", "26", "--dt", "0.004")
+    ref = reference.set_index(reference["t_s"].round(6))["flap_deg"]
+    got = [np.degrees(a) for a in result["flap_angle"][1:]]
+    assert got == [ref[round(float(t), 6)] for t in result["time"][1:]]
+
+
 def test_a_constant_input_is_the_clis_voltage_step_within_the_estimates(cli, fmu):
     result = simulate_fmu(str(fmu), stop_time=5.0, output_interval=0.01,
                           input=np.array([(0.0, 750.0)], dtype=[("time", float), ("voltage", float)]))
