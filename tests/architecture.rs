@@ -180,6 +180,7 @@ fn above_sim_only_the_run_layer_builds_and_steps_a_simulation() {
     let mut all = Vec::new();
     files(&root.join("src"), &mut all);
     files(&root.join("python/src"), &mut all);
+    files(&root.join("fmu/src"), &mut all);
     files(&root.join("examples"), &mut all);
     let own = [root.join("src/sim"), root.join("src/run")];
     let mut found = Vec::new();
@@ -195,7 +196,7 @@ fn above_sim_only_the_run_layer_builds_and_steps_a_simulation() {
     }
     assert!(
         found.is_empty(),
-        "outside src/sim and src/run, these build or step a simulation (use acmlab::run::RunRequest):\n{}",
+        "outside src/sim and src/run, these build or step a simulation (use acmlab::run::RunRequest or run::stepper):\n{}",
         found.join("\n")
     );
     assert!(scanned > 100, "only {scanned} files scanned");

@@ -58,9 +58,17 @@ pub fn write_fmu(
         (&binary_name, &binary),
         ("resources/preset.toml", preset_toml.as_bytes()),
     ];
+    // The binary is stored, not deflated: importers (FMPy on every call) unpack the FMU before
+    // loading it, and inflating 7 MB costs more than reading them.
+    let stored = options.compression_method(zip::CompressionMethod::Stored);
     for (name, bytes) in entries {
         let err = |e: &dyn std::fmt::Display| FmuError::Output(format!("{}: {e}", out.display()));
-        zip.start_file(name, options).map_err(|e| err(&e))?;
+        let how = if name.starts_with("binaries/") {
+            stored
+        } else {
+            options
+        };
+        zip.start_file(name, how).map_err(|e| err(&e))?;
         zip.write_all(bytes).map_err(|e| err(&e))?;
     }
     let bytes = zip
