@@ -12,6 +12,7 @@ mod gui;
 mod lessons;
 mod modes;
 mod params;
+mod reference;
 mod render;
 mod shaper;
 mod simulate;
@@ -27,7 +28,7 @@ use clap::{Parser, Subcommand};
 /// (MFC) bending actuators.
 #[derive(Parser, Debug)]
 #[command(name = "acmlab", version, about, long_about = None, args_conflicts_with_subcommands = true)]
-struct Cli {
+pub(crate) struct Cli {
     /// Without a subcommand: open the window with these options.
     #[command(flatten)]
     gui: gui::GuiArgs,
@@ -73,6 +74,10 @@ enum Command {
     /// The mechanism of a preset as an FMI 2.0 co-simulation FMU (for Simulink, OpenModelica,
     /// Dymola, FMPy, …).
     Fmu(fmu::FmuArgs),
+    /// The manual pages (acmlab.1 and one per subcommand), generated from these flags.
+    Man(reference::ManArgs),
+    /// Shell completions (bash, zsh, fish, elvish, powershell) on standard output.
+    Completions(reference::CompletionsArgs),
 }
 
 /// Marks an error as the user's input (exit code 2) rather than a failed run (1).
@@ -99,6 +104,8 @@ pub fn run() -> ExitCode {
         Command::Study(a) => study::run(*a),
         Command::Render(a) => render::run(a),
         Command::Fmu(a) => fmu::run(a),
+        Command::Man(a) => reference::man(a),
+        Command::Completions(a) => reference::completions(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
