@@ -49,6 +49,31 @@ def main() -> None:
         fmpy_10 = best(a.reps, lambda: simulate_fmu(fmu, stop_time=stop, output_interval=0.01, start_values=own))
         print(f"26-s run: acmlab simulate (whole process) {cli:.3f} s, FMPy at 10 ms {fmpy_10:.3f} s: "
               f"{fmpy_10 / cli:.2f} × (target ≤ 1.3)")
+        # The FMU's own time: one extracted, loaded instance, only the DoStep loop timed.
+        import fmpy
+        from fmpy import read_model_description
+        from fmpy.fmi2 import FMU2Slave
+
+        md = read_model_description(fmu)
+        folder = fmpy.extract(fmu, unzipdir=str(Path(tmp) / "unzipped"))
+        refs = {v.name: v.valueReference for v in md.modelVariables}
+
+        def loop() -> None:
+            s = FMU2Slave(guid=md.guid, unzipDirectory=folder,
+                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
+            s.instantiate()
+            s.setupExperiment(startTime=0.0)
+            s.setBoolean([refs["internal_excitation"]], [True])
+            s.enterInitializationMode()
+            s.exitInitializationMode()
+            for k in range(int(round(stop / 0.01))):
+                s.doStep(currentCommunicationPoint=round(0.01 * k, 9), communicationStepSize=0.01)
+            s.terminate()
+            s.freeInstance()
+
+        inside = best(a.reps, loop)
+        print(f"the same run in one loaded instance (instantiate, initialise, 2600 DoSteps): {inside:.3f} s, "
+              f"{inside / cli:.2f} × acmlab simulate")
         fine = dict(own, time_step=0.001)
         at_1 = best(a.reps, lambda: simulate_fmu(fmu, stop_time=stop, output_interval=0.001, start_values=fine))
         at_10 = best(a.reps, lambda: simulate_fmu(fmu, stop_time=stop, output_interval=0.01, start_values=fine))
