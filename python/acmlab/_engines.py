@@ -9,7 +9,8 @@ at one thread with the GIL released. Each finished chunk becomes a part file in 
 so a lost worker loses nothing written; the parts are merged by the library's merge, which
 refuses a missing or doubled point. A chunk the engine could not run (its worker died, the
 task raised ``retries + 1`` times) becomes failed status rows in a ``…-failed.csv`` part,
-which ``resume=True`` runs again.
+which ``resume=True`` runs again. A chunk whose worker died under it (dask's ``KilledWorker``)
+is run again alone once the others are in: a crashing point takes the chunks beside it down.
 """
 
 from __future__ import annotations
@@ -205,6 +206,9 @@ def iter_parts(
         return
 
     futures: dict[cf.Future[Any], tuple[tuple[int, ...], int]] = {}
+    # Chunks whose worker died under them (dask's KilledWorker): a crashing point takes the
+    # chunks beside it on its worker down too, so each is run again alone once the rest are in.
+    killed: list[tuple[tuple[int, ...], str]] = []
     try:
         for chunk in todo:
             futures[engine.submit(_run_chunk, plan.spec, chunk)] = (chunk, 0)
@@ -217,13 +221,28 @@ def iter_parts(
                 except cf.CancelledError:
                     continue
                 except Exception as e:  # noqa: BLE001 - the chunk's status rows say why
+                    reason = f"{type(e).__name__}: {e}".strip()
+                    if type(e).__name__ == "KilledWorker":
+                        killed.append((chunk, reason))
+                        continue
                     broken = isinstance(e, cf.BrokenExecutor)
                     if tries < own_retries and not broken:
                         futures[engine.submit(_run_chunk, plan.spec, chunk)] = (chunk, tries + 1)
                         continue
-                    yield keep(chunk, None, f"{type(e).__name__}: {e}".strip())
+                    yield keep(chunk, None, reason)
                     continue
                 yield keep(chunk, rows, None)
+        for chunk, reason in killed:
+            alone = engine.submit(_run_chunk, plan.spec, chunk)
+            futures[alone] = (chunk, 0)
+            try:
+                rows = alone.result()
+            except Exception as e:  # noqa: BLE001 - the chunk's status rows say why
+                yield keep(chunk, None, f"{type(e).__name__}: {e}".strip() or reason)
+            else:
+                yield keep(chunk, rows, None)
+            finally:
+                futures.pop(alone, None)
     finally:
         for f in futures:
             f.cancel()
