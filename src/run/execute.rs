@@ -112,15 +112,23 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
     // with the scheme's effective order, on the output grid. The analyses asked for are made
     // once, of the last attempt.
     let mut tried = Vec::new();
-    let mut step = fit_step(step_choice::first_step(preset, &options, tolerance));
+    let mut attempt = step_choice::Attempt {
+        step_s: fit_step(step_choice::first_step(preset, &options, tolerance)),
+        extrapolated: true,
+    };
     let mut wall_s = 0.0;
     loop {
+        let step = attempt.step_s;
         let mut out = estimated_run(
             plan(SimOptions {
                 time_step_s: step,
                 ..options
             }),
-            Some(Estimate::ExtrapolatedWhereSound),
+            Some(if attempt.extrapolated {
+                Estimate::ExtrapolatedWhereSound
+            } else {
+                Estimate::Plain
+            }),
             &mut observer,
             &mut progress,
         )?;
@@ -128,9 +136,13 @@ fn execute(req: RunRequest<'_>) -> Result<RunOutput, RunError> {
         wall_s += out.wall_s + out.build_s;
         let next = out
             .error_estimate
-            .and_then(|e| step_choice::next_attempt(preset, &options, step, &e, tolerance));
-        match next.map(fit_step) {
-            Some(s) if tried.len() < step_choice::MAX_ATTEMPTS && s != step => step = s,
+            .and_then(|e| step_choice::next_attempt(preset, &options, step, &e, tolerance))
+            .map(|a| step_choice::Attempt {
+                step_s: fit_step(a.step_s),
+                ..a
+            });
+        match next {
+            Some(a) if tried.len() < step_choice::MAX_ATTEMPTS && a != attempt => attempt = a,
             _ => {
                 let met = out
                     .error_estimate

@@ -10,12 +10,14 @@
 //! as the plain run, its error of second order). A voltage step, which excites the cells'
 //! internal modes, is taken to be [`STEP_PRIOR_TOLERANCE_DEG`] off at 4 ms, first order. An attempt whose estimate misses
 //! [`ACCEPT_SHARE`] of the tolerance is followed by a finer one, aimed from the estimate with
-//! the order the run measured ([`next_step`]); every attempt's time counts in the run's.
+//! the order the run measured ([`next_step`]): plain, or extrapolated where that is expected to
+//! meet the tolerance at less cost ([`next_attempt`]); every attempt's time counts in the run's.
 
 use super::error_estimate::{
     ACCEPT_SHARE, EFFECTIVE_ORDER, ErrorEstimate, MAX_OVER_RMS, MIN_STEP_S, TOLERANCE_MARGIN,
 };
 use super::extrapolate;
+use super::halving_rate::ORDER_WINDOW_SHARE;
 use crate::model::{CellFidelity, Preset, Waveform};
 use crate::sim::SimOptions;
 use crate::sim::options::accurate_step_s;
@@ -118,35 +120,108 @@ fn nearest_extrapolation_step(step_s: f64, interval_s: f64, largest_s: f64) -> f
     }
 }
 
-/// The step of the attempt after one at `step_s` with the estimate `e`, or None if `e` is
-/// accepted (or the step at its floor): [`next_step`]; where that is within the extrapolation's
-/// range the extrapolated run (at the largest extrapolated step after a plain attempt).
+/// One run a tolerance tries: its step, and whether it is extrapolated where that is sound
+/// ([`extrapolate::applies`]) or plain.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Attempt {
+    /// The step, s.
+    pub step_s: f64,
+    /// Extrapolated where [`extrapolate::applies`] (else plain), or plain.
+    pub extrapolated: bool,
+}
+
+/// What a plain attempt with its estimate costs, in steps of its own run per step of it: the
+/// run, its companion at 2·h (½) and the order window at h/2 over
+/// [`ORDER_WINDOW_SHARE`] of the run (2 × that share).
+pub const PLAIN_ATTEMPT_COST: f64 = 1.0 + 0.5 + 2.0 * ORDER_WINDOW_SHARE;
+/// What an extrapolated attempt costs, likewise: a plain attempt's runs and the third run at
+/// 4·h (¼).
+pub const EXTRAPOLATED_ATTEMPT_COST: f64 = PLAIN_ATTEMPT_COST + 0.25;
+/// The least share of a plain run's error its extrapolation is taken to keep
+/// ([`extrapolation_gain`]): where the plain run's error falls at first order the extrapolation
+/// cancels it up to the higher-order terms, which this stands for.
+pub const LEAST_EXTRAPOLATION_GAIN: f64 = 0.1;
+
+/// The extrapolation's error as a share of the plain run's at the same step, from the rate `s`
+/// per halving the plain run's error falls at: with e(h) = a·h + b·h², s = 2 + 2q where q is the
+/// second-order share of e, and 2·y(h) − y(2h) keeps −2·b·h², that is (s − 2) × e — 0 for a
+/// first-order error, twice it for a second-order one. Measured (estimates at the same step):
+/// 0.69 and 0.54 at 1 and 0.5 ms on the sweep's near-resonance burst (rates 2.78 and 2.60), 0.34
+/// at 1.15 Hz and 1 ms (2.26); 0.77 against the converged run on the default experiment at 1 ms
+/// (2.6). At least [`LEAST_EXTRAPOLATION_GAIN`]; an unmeasured rate is taken for first order's.
+pub fn extrapolation_gain(rate_per_halving: Option<f64>) -> f64 {
+    (rate_per_halving.unwrap_or(2.0) - 2.0).max(LEAST_EXTRAPOLATION_GAIN)
+}
+
+/// The attempt after one at `step_s` with the estimate `e`, or None if `e` is accepted (or the
+/// step at its floor): [`next_step`]'s plain step, or — after an extrapolated attempt, or where
+/// an extrapolation is expected to meet the tolerance at less cost ([`cheaper_extrapolation`])
+/// — the extrapolated run at the step within the extrapolation's range.
 pub fn next_attempt(
     preset: &Preset,
     options: &SimOptions,
     step_s: f64,
     e: &ErrorEstimate,
     tolerance_deg: f64,
-) -> Option<f64> {
+) -> Option<Attempt> {
     let interval_s = preset.simulation.output_interval_s;
     let next = next_step(step_s, e, tolerance_deg, interval_s)?;
-    let largest = extrapolate::largest_step_s(preset, options.fidelity);
-    if next > largest * (1.0 + 1e-9) {
-        return Some(next);
-    }
-    let finer = SimOptions {
-        time_step_s: extrapolate::extrapolation_step(
-            if e.extrapolated { next } else { largest },
-            interval_s,
-            largest,
-        ),
-        ..*options
+    let plain = Attempt {
+        step_s: next,
+        extrapolated: false,
     };
-    Some(if extrapolate::applies(preset, &finer) {
-        finer.time_step_s
-    } else {
-        next
-    })
+    let largest = extrapolate::largest_step_s(preset, options.fidelity);
+    if next > largest * (1.0 + 1e-9) && e.extrapolated {
+        return Some(plain);
+    }
+    let extrapolated_at = |h: f64| {
+        let finer = SimOptions {
+            time_step_s: extrapolate::extrapolation_step(h, interval_s, largest),
+            ..*options
+        };
+        extrapolate::applies(preset, &finer).then_some(Attempt {
+            step_s: finer.time_step_s,
+            extrapolated: true,
+        })
+    };
+    if e.extrapolated {
+        return Some(extrapolated_at(next).unwrap_or(plain));
+    }
+    if options.fidelity == CellFidelity::Full {
+        // First order: the extrapolation cancels most of its error (R(2 ms, 4 ms) 0.0002° from
+        // the converged run where the plain 2-ms run is 0.0128° off).
+        if next > largest * (1.0 + 1e-9) {
+            return Some(plain);
+        }
+        return Some(extrapolated_at(largest).unwrap_or(plain));
+    }
+    Some(cheaper_extrapolation(step_s, e, tolerance_deg, next, extrapolated_at).unwrap_or(plain))
+}
+
+/// After a plain condensed attempt at `step_s` whose estimate `e` missed, the extrapolated
+/// attempt expected to meet the tolerance if it costs less than the plain one at `plain_s`:
+/// its estimate taken for [`extrapolation_gain`] × the plain run's at its step (from `e` at the
+/// order the run measured), never under the extrapolation's floor, aimed like the plain step at
+/// [`TOLERANCE_MARGIN`] of the tolerance; the costs [`PLAIN_ATTEMPT_COST`] and
+/// [`EXTRAPOLATED_ATTEMPT_COST`] per step.
+fn cheaper_extrapolation(
+    step_s: f64,
+    e: &ErrorEstimate,
+    tolerance_deg: f64,
+    plain_s: f64,
+    extrapolated_at: impl Fn(f64) -> Option<Attempt>,
+) -> Option<Attempt> {
+    let aim_deg = TOLERANCE_MARGIN * tolerance_deg;
+    if extrapolate::ESTIMATE_FLOOR_DEG > aim_deg {
+        return None;
+    }
+    let aimed_s = step_s
+        * aimed_factor(
+            e,
+            TOLERANCE_MARGIN * shortfall(e, tolerance_deg) / extrapolation_gain(e.rate_per_halving),
+        );
+    let attempt = extrapolated_at(aimed_s.min(step_s))?;
+    (EXTRAPOLATED_ATTEMPT_COST / attempt.step_s < PLAIN_ATTEMPT_COST / plain_s).then_some(attempt)
 }
 
 /// Whether an estimate is accepted for a tolerance (with the estimate's spread as margin).
@@ -173,19 +248,41 @@ pub fn next_step(
     if accepted(e, tolerance_deg) || step_s <= MIN_STEP_S || at_floor_within(e, tolerance_deg) {
         return None;
     }
-    let shortfall = (tolerance_deg / e.rms_deg.max(1e-300))
-        .min(MAX_OVER_RMS * tolerance_deg / e.max_deg.max(1e-300));
-    // A plain run's measured rate per halving gives its order; an extrapolated run's remainder
-    // is taken for second order (its measured rate is the estimate's, often capped at 4).
-    let order = if e.extrapolated {
-        extrapolate::EXTRAPOLATED_ORDER
-    } else {
-        e.rate_per_halving.map_or(EFFECTIVE_ORDER, f64::log2)
-    };
-    let factor = (TOLERANCE_MARGIN * shortfall)
-        .powf(1.0 / order)
-        .clamp(1.0 / 16.0, 0.9);
+    let factor =
+        aimed_factor(e, TOLERANCE_MARGIN * shortfall(e, tolerance_deg)).clamp(1.0 / 16.0, 0.9);
     Some(on_output_grid(step_s * factor, interval_s).max(MIN_STEP_S))
+}
+
+/// How many times the tolerance the estimate `e` is off at most: the lesser of tolerance / RMS
+/// and [`MAX_OVER_RMS`] × tolerance / max.
+fn shortfall(e: &ErrorEstimate, tolerance_deg: f64) -> f64 {
+    (tolerance_deg / e.rms_deg.max(1e-300))
+        .min(MAX_OVER_RMS * tolerance_deg / e.max_deg.max(1e-300))
+}
+
+/// The least rate per halving a plain condensed run's error fell at from 1 to 0.5 ms and from 2
+/// to 1 ms over eight members of the sweep's range (0.3 … 5 Hz, 400 … 1200 V: 2.26 … 2.78, the
+/// least at 1.15 Hz): the rate falls as the step shrinks (on the default experiment 3.8, 3.2,
+/// 2.6 at 4, 2, 1 ms; on the near-resonance burst at 0.67 Hz 2.9, 2.5, 2.6 from 4 to 0.5 ms),
+/// so the rate a run measured at its step holds for one halving below it and this one beyond.
+pub const FINE_RATE: f64 = 2.26;
+
+/// The factor on the step that takes the estimate `e` down by `reduction` (< 1): a plain run's
+/// error falls at the rate it measured for the first halving and at no more than [`FINE_RATE`]
+/// beyond (at [`EFFECTIVE_ORDER`] where it measured none); an extrapolated run's remainder at
+/// second order (its measured rate is the estimate's, often capped at 4).
+fn aimed_factor(e: &ErrorEstimate, reduction: f64) -> f64 {
+    if e.extrapolated {
+        return reduction.powf(1.0 / extrapolate::EXTRAPOLATED_ORDER);
+    }
+    let first = e.rate_per_halving.map_or(EFFECTIVE_ORDER, f64::log2);
+    let fine = first.min(FINE_RATE.log2());
+    let one_halving = 0.5f64.powf(first);
+    if reduction >= one_halving {
+        reduction.powf(1.0 / first)
+    } else {
+        0.5 * (reduction / one_halving).powf(1.0 / fine)
+    }
 }
 
 /// Whether an extrapolated estimate stands at its floor
@@ -294,15 +391,65 @@ mod tests {
     fn a_missed_plain_attempt_refines_with_its_measured_order() {
         let (p, o) = default_experiment();
         // 0.008° at 4 ms falling 3.5 × per halving: 2 ms plain, not the 1-ms extrapolation.
+        let plain = |step_s| Attempt {
+            step_s,
+            extrapolated: false,
+        };
         let next = next_attempt(&p, &o, 4e-3, &estimate(0.008, Some(3.5)), 0.01);
-        assert!((next.expect("finer") - 2e-3).abs() < 1e-12, "{next:?}");
-        // Far off: into the extrapolation's range, at its largest step.
-        let next = next_attempt(&p, &o, 4e-3, &estimate(0.1, Some(3.5)), 0.01);
-        assert!((next.expect("finer") - 1e-3).abs() < 1e-12, "{next:?}");
+        assert_eq!(next, Some(plain(2e-3)));
+        // Just off at 2 ms, as the sweep's 1.15-Hz burst: plain at 1 ms (1.75 per step of it)
+        // is cheaper than the 1-ms extrapolation (2.0).
+        let next = next_attempt(&p, &o, 2e-3, &estimate(0.012, Some(3.0)), 0.01);
+        assert_eq!(next, Some(plain(1e-3)), "{next:?}");
+        // Far off at 4 ms: the rate measured there for one halving, FINE_RATE beyond. Falling
+        // 3.5 × per halving the error is mostly of second order, which the extrapolation does
+        // not cancel: plain at 0.4 ms. Falling 2.9 ×, as the sweep's near-resonance burst, the
+        // extrapolation at 0.5 ms (4.0 per ms of it) is expected to meet the tolerance where a
+        // plain run would need 0.4 ms (4.4). At first order (a loss factor's Prony series) the
+        // extrapolation cancels most of it: the largest extrapolated step, 1 ms.
+        let extrapolated = |step_s| Attempt {
+            step_s,
+            extrapolated: true,
+        };
+        for (rms, rate, next) in [
+            (0.1, 3.5, plain(0.4e-3)),
+            (0.0816, 2.9, extrapolated(0.5e-3)),
+            (0.05, 2.0, extrapolated(1e-3)),
+        ] {
+            let got = next_attempt(&p, &o, 4e-3, &estimate(rms, Some(rate)), 0.01);
+            assert_eq!(got, Some(next), "{rms} at {rate}");
+        }
+        assert!((extrapolation_gain(Some(2.6)) - 0.6).abs() < 1e-12);
+        assert_eq!(extrapolation_gain(None), LEAST_EXTRAPOLATION_GAIN);
+        // Under twice the extrapolation's floor it is never expected to meet the aim.
+        let next = next_attempt(&p, &o, 4e-3, &estimate(0.02, Some(2.0)), 0.0015);
+        assert!(next.is_some_and(|a| !a.extrapolated), "{next:?}");
         assert_eq!(
             next_attempt(&p, &o, 4e-3, &estimate(0.005, None), 0.01),
             None
         );
+    }
+
+    #[test]
+    fn the_full_cell_goes_on_extrapolated_after_a_plain_miss() {
+        let (mut p, _) = default_experiment();
+        p.simulation.cells = CellFidelity::Full;
+        let o = SimOptions::from_preset(&p);
+        let next = next_attempt(&p, &o, 4e-3, &estimate(0.05, Some(2.0)), 0.03);
+        assert_eq!(
+            next,
+            Some(Attempt {
+                step_s: 2e-3,
+                extrapolated: true
+            })
+        );
+    }
+
+    #[test]
+    fn an_attempt_costs_its_runs_steps() {
+        // The run, the companion at 2·h, the order window at h/2 over an eighth; + 4·h.
+        assert!((PLAIN_ATTEMPT_COST - 1.75).abs() < 1e-12);
+        assert!((EXTRAPOLATED_ATTEMPT_COST - 2.0).abs() < 1e-12);
     }
 
     #[test]
