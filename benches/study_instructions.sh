@@ -3,7 +3,7 @@
 # instructions instead of seconds: one `acmlab study --jobs 1` against one `acmlab simulate` per
 # point, each under valgrind's callgrind, with the share of `Simulation::step` in both. Counts do
 # not depend on what else the machine does, so the ratio holds where wall times drift
-# (README, "Design studies"). Takes about ten minutes; needs valgrind (apt-get install valgrind).
+# (the book, book/src/studies.md). Takes about ten minutes; needs valgrind (apt-get install valgrind).
 #
 #   bash benches/study_instructions.sh [path/to/acmlab]
 set -euo pipefail

@@ -4,7 +4,7 @@
 # Overridable from the environment (tests/study_parallel.rs runs this file with a small grid):
 #   N        shards, run N at a time (default 3)
 #   ACMLAB   the acmlab executable (default: acmlab on PATH)
-#   VARY     the varied keys, space-separated KEY=LEVELS (default: the README's 6 × 3 grid)
+#   VARY     the varied keys, space-separated KEY=LEVELS (default: the book's 6 × 3 grid, book/src/studies.md)
 #   BASE     the flags of every run (default: --voltage 750 --cycles 5)
 set -euo pipefail
 N=${N:-3}

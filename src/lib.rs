@@ -16,7 +16,7 @@
 //! - [`render`]: wgpu meshes, instances, cameras, targets and the HUD band (no domain types).
 //! - [`run`]: one run and the analyses asked of it (series, snapshots, summary, analogue,
 //!   energies, the numerical-damping meter, the modes report) — the only caller of the
-//!   simulation's stepping above [`sim`]; [`bench`]: the speed and accuracy tables.
+//!   simulation's stepping above [`sim`]; [`mod@bench`]: the speed and accuracy tables.
 //! - [`sweep`], [`study`]: many runs — a frequency sweep; design studies over any preset keys
 //!   (grid, Latin hypercube, Sobol, Morris screening), sharded and merged; [`fit`]: preset keys
 //!   calibrated to a measured flap curve, with uncertainties.

@@ -4,7 +4,7 @@
 //! Each case must give a value or a one-line error: no panic, no hang, and no allocation beyond
 //! the stated bounds, checked by a counting global allocator that records the peak of the
 //! bytes a case holds on its thread. Cases per target: 256 in CI, `PROPTEST_CASES=N` for a
-//! longer run by hand (the README's *Reliability* says how many ran).
+//! longer run by hand (the book's *Reliability*, book/src/reliability.md, says how many ran).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

@@ -1,7 +1,7 @@
 //! One condensed active element — the joint the mechanism is made of, set and driven by the
 //! same integrator with the same centring limit — carrying a rotor tuned to the flap mode
 //! (0.75 Hz), against the exact 1-DOF solution (Eq. 13 with the element's K, C, k_l, d_l).
-//! The README states the error at the shipped time step and second-order convergence.
+//! The book (book/src/model.md) states the error at the shipped time step and second-order convergence.
 
 use acmlab::excitation::Excitation;
 use acmlab::model::{Derived, Preset};
@@ -83,7 +83,7 @@ fn at_the_shipped_time_step_the_joint_matches_the_exact_solution() {
         "max error at the shipped dt: {:.4} % of the stroke's angle",
         100.0 * err
     );
-    // README: 0.015 % at 2 ms (the shipped step until issue 19), 0.061 % at the shipped 4 ms:
+    // The book (book/src/model.md): 0.015 % at 2 ms (the shipped step until issue 19), 0.061 % at the shipped 4 ms:
     // the 2 ms bound, scaled as the second-order scheme's error (dt²) to the shipped step.
     let scale = (DEFAULT_DT_CONDENSED_S / 2e-3).powi(2).max(1.0);
     assert!(

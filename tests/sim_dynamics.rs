@@ -167,7 +167,7 @@ fn exciter_work_balances_energy_change_and_dissipation() {
     let e = sim.energies();
     let residual = e.residual_j(sim.initial_mechanical_energy_j());
     assert!(e.exciter_work_j > 0.0);
-    // README: 0.005 % of the work.
+    // The book (book/src/model.md): 0.005 % of the work.
     assert!(
         residual.abs() <= 1e-4 * e.exciter_work_j,
         "{e:?}, residual {residual} ({:.4} % of the work)",
@@ -236,7 +236,7 @@ fn two_runs_give_bit_identical_csv() {
 fn full_and_condensed_cells_agree_when_refined() {
     // At the default three active cells the paper's full cell is 4 % softer than the condensed
     // one (its rocker can bend in an S within a cell, which the MFC bar between the nodes does
-    // not resist); refined to six cells the two agree (README, "Two cell models").
+    // not resist); refined to six cells the two agree (the book, book/src/model.md).
     let mut p = Preset::demonstrator();
     p.simulation.active_cells = Some(6);
     let (f_condensed, _) = linear_mode(&p);

@@ -131,7 +131,7 @@ fn at_zoom_1_5_on_1280_by_720(
     );
     let cut = cut_texts(&h);
     assert!(cut.is_empty(), "{look}, 3D view: cut {cut:#?}");
-    // For a person to look at (the README's figure is made the same way).
+    // For a person to look at (the book's figure is made the same way).
     let image = h.render().expect("rendered");
     image
         .save(format!("{}/{picture}", env!("CARGO_TARGET_TMPDIR")))

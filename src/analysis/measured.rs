@@ -467,7 +467,7 @@ mod tests {
 
     #[test]
     fn a_measurement_over_64_mib_is_refused_before_it_is_read() {
-        // The README's bound, as a number here: a sparse file one byte over 64 MiB.
+        // The book's bound (book/src/calibration.md), as a number here: a sparse file one byte over 64 MiB.
         let dir = tempfile::tempdir().expect("tmp");
         let path = dir.path().join("huge.csv");
         std::fs::File::create(&path)

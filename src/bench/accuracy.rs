@@ -1,5 +1,5 @@
 //! The accuracy table: wall time, real-time factor and the flap-angle error of a run against
-//! the same scheme at a tenth of its step, for several steps and schemes (the README's).
+//! the same scheme at a tenth of its step, for several steps and schemes (the book's, book/src/speed.md).
 
 use crate::model::{CellFidelity, Preset};
 use crate::run::{RunError, RunRequest};

@@ -286,7 +286,7 @@ impl MemberError {
 
 /// The family table's header lines (the rate per halving: what an extrapolated run's estimate
 /// took R's error to fall at, [`crate::run::extrapolate::estimate`], or a plain run's its own,
-/// [`crate::run::error_estimate::plain_rate`]; "—" where it was not measured: a companion at
+/// [`crate::run::halving_rate::plain_rate`]; "—" where it was not measured: a companion at
 /// half the step, as with hysteresis).
 pub const TABLE_HEADER: &str = "| # | member | step (ms) (runs) | estimate RMS (°) | estimate max (°) | rate per halving | RMS vs dt/16 (°) | max vs dt/16 (°) | estimate / measured | wall (s) | within 0.01° / 0.03° |\n|---|---|---|---|---|---|---|---|---|---|---|";
 

@@ -3,7 +3,7 @@
 //! frames/s ([`render`]), the family of mechanisms each default run is judged on
 //! ([`family`]), what the physics beyond the paper costs ([`outlook`]), a study against one `acmlab simulate` per point ([`study`]) and
 //! acmlab beside the MuJoCo peer ([`peer`]). `acmlab bench` prints their tables; the numbers
-//! are for the README, never for a test.
+//! are for the book (book/src/speed.md), never for a test.
 
 pub mod accuracy;
 pub mod control;

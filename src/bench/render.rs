@@ -26,7 +26,7 @@ pub struct RenderBench {
 }
 
 impl RenderBench {
-    /// The README's table.
+    /// The book's table (book/src/speed.md).
     pub fn markdown(&self) -> String {
         format!(
             "| path | frames/s |\n|---|---|\n| render + HUD + readback | {:.1} |\n| … + PNG encoding on 2 worker threads | {:.1} |",

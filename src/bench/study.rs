@@ -154,7 +154,7 @@ fn stepping_alone(points: &[(f64, f64)], threads: usize) -> Result<f64, BenchErr
     Ok(t.elapsed().as_secs_f64())
 }
 
-/// What the study benchmark measured, s (the fastest of [`REPEATS`] of each).
+/// What the study benchmark measured, s (the fastest of `REPEATS` of each).
 #[derive(Clone, Debug, PartialEq)]
 pub struct StudyBench {
     /// Threads available.
@@ -188,7 +188,7 @@ impl StudyBench {
         )
     }
 
-    /// The README's table.
+    /// The book's table (book/src/speed.md).
     pub fn markdown(&self) -> String {
         let Self {
             study_s,

@@ -1,6 +1,6 @@
 //! `acmlab bench`: the flags of the benchmarks in [`acmlab::bench`] and their printed tables —
 //! by default the 30 s experiment's accuracy table (10 cycles at 0.5 Hz, then decay) for both
-//! cell models, the README's.
+//! cell models, the book's (book/src/speed.md).
 
 use acmlab::bench::accuracy::{TABLE_HEADER, accuracy_table};
 use acmlab::model::Override;

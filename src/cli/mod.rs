@@ -6,6 +6,7 @@ mod bench;
 mod common;
 mod compare;
 mod damping;
+mod docs;
 mod fit;
 mod fmu;
 mod gui;
@@ -78,6 +79,9 @@ enum Command {
     Man(reference::ManArgs),
     /// Shell completions (bash, zsh, fish, elvish, powershell) on standard output.
     Completions(reference::CompletionsArgs),
+    /// The book's generated chapters (the command-line reference, the preset keys), written or
+    /// checked.
+    Docs(docs::DocsArgs),
 }
 
 /// Marks an error as the user's input (exit code 2) rather than a failed run (1).
@@ -106,6 +110,7 @@ pub fn run() -> ExitCode {
         Command::Fmu(a) => fmu::run(a),
         Command::Man(a) => reference::man(a),
         Command::Completions(a) => reference::completions(a),
+        Command::Docs(a) => docs::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

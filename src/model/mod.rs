@@ -5,6 +5,7 @@
 pub mod control;
 pub mod damping;
 pub mod derived;
+pub mod key_reference;
 pub mod keys;
 pub mod load;
 pub mod named_enum;

@@ -1,5 +1,5 @@
 //! Enums whose names appear in files and on the command line, each spelled once: the
-//! [`named_enum!`] table gives serde's name, `name()`, `Display`, `FromStr` (with the allowed
+//! [`crate::named_enum!`] table gives serde's name, `name()`, `Display`, `FromStr` (with the allowed
 //! names in its error) and the list of all variants from the same literals.
 
 /// Defines `pub enum $name` with one `Variant = "name"` row per variant (the first is the

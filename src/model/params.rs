@@ -1,7 +1,7 @@
 //! The preset schema: every parameter of the demonstrator, as it is written in
 //! `assets/*.toml`. SI units; each key's suffix names its unit (angles in the file
 //! are degrees and say so; use the `*_rad` accessors inside the model).
-//! Load presets through [`crate::model::load`], which reports unknown keys (typos) as errors.
+//! Load presets through [`crate::model::load()`], which reports unknown keys (typos) as errors.
 
 use serde::{Deserialize, Serialize};
 

@@ -66,7 +66,7 @@ pub fn largest_step_s(preset: &Preset, fidelity: CellFidelity) -> f64 {
 /// Whether a run of `preset` at `options` is extrapolated when its error is estimated: without
 /// the MFC's hysteresis (whose play operators put kinks into the stroke that no power series
 /// in h describes), at a step no coarser than [`largest_step_s`] whose companion at 2·h records
-/// on the run's output grid (every row, or every other one: [`shares_rows`]). Condensed and
+/// on the run's output grid (every row, or every other one: `shares_rows`). Condensed and
 /// full cells alike: the full cell is first order since its dampers are not centred
 /// (`SpringDof::centred`) and its Coriolis forces explicit (`src/sim/build.rs`).
 pub fn applies(preset: &Preset, options: &SimOptions) -> bool {

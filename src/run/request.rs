@@ -208,7 +208,7 @@ impl<'a> RunRequest<'a> {
         self
     }
 
-    /// Stops the run (with [`RunError::Cancelled`]) at the first step after `flag` is raised.
+    /// Stops the run (with [`crate::run::RunError::Cancelled`]) at the first step after `flag` is raised.
     pub fn cancel(mut self, flag: &'a AtomicBool) -> Self {
         self.cancel = Some(flag);
         self

@@ -155,7 +155,7 @@ pub fn extrapolation_gain(rate_per_halving: Option<f64>) -> f64 {
 
 /// The attempt after one at `step_s` with the estimate `e`, or None if `e` is accepted (or the
 /// step at its floor): [`next_step`]'s plain step, or — after an extrapolated attempt, or where
-/// an extrapolation is expected to meet the tolerance at less cost ([`cheaper_extrapolation`])
+/// an extrapolation is expected to meet the tolerance at less cost (`cheaper_extrapolation`)
 /// — the extrapolated run at the step within the extrapolation's range.
 pub fn next_attempt(
     preset: &Preset,

@@ -4,7 +4,7 @@
 use crate::model::{CellFidelity, Preset};
 
 /// Shipped time step of the condensed model at 1 Hz and above, s (see the accuracy table in
-/// the README); never coarser than 20 steps per excitation period.
+/// the book, book/src/speed.md); never coarser than 20 steps per excitation period.
 pub const DEFAULT_DT_CONDENSED_S: f64 = 4.0e-3;
 /// Coarsest default step of the condensed model, s, taken for slow excitations (≤ 0.57 Hz).
 /// At 7 ms the 0.5-Hz burst and its free decay stay within 0.03° RMS of a 0.4-ms run and
@@ -35,7 +35,7 @@ pub const MAX_COMPANION_STEP_S: f64 = 1.4e-2;
 /// Shipped damping compensation β: the dampers are set to C − β·K·dt, so that with β = 1 the
 /// stiffness acts explicitly (no numerical damping) while the damping stays implicit.
 pub const DEFAULT_DAMPING_COMPENSATION: f64 = 1.0;
-/// Shipped damper centring γ (see [`Integrator`]).
+/// Shipped damper centring γ (see [`crate::sim::integrator::Integrator`]).
 pub const DEFAULT_DAMPING_CENTERING: f64 = 1.0;
 
 /// The highest frequency of a preset's excitation, Hz (a chirp's end may be above its start).

@@ -14,7 +14,7 @@ pub struct Snapshot {
     pub cycle: Option<(u32, u32)>,
     /// Flap angle φ, rad.
     pub flap_angle_rad: f64,
-    /// Absolute bend angle of each element (free curvature + deformation), rad: [actuator][element].
+    /// Absolute bend angle of each element (free curvature + deformation), rad: `[actuator][element]`.
     pub bends_rad: [Vec<f64>; 2],
     /// Active-layer extension x4 per element (0 for passive ones), m.
     pub extension_m: [Vec<f64>; 2],

@@ -108,7 +108,7 @@ pub fn write(path: &Path, header: &[String], rows: &Rows) -> Result<(), TableErr
     file.commit().map_err(|e| TableError(e.to_string()))
 }
 
-/// Reads a table written by [`write`] back as text cells (numbers in shortest round-trip form,
+/// Reads a table written by [`write()`] back as text cells (numbers in shortest round-trip form,
 /// as the CSV holds them).
 pub fn read(path: &Path) -> Result<(Vec<String>, Rows), TableError> {
     let file = std::fs::File::open(path).map_err(|e| err(path, e))?;

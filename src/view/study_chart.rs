@@ -129,7 +129,7 @@ pub struct HeatMap<'a> {
     pub y_label: &'a str,
     /// Values of y.
     pub ys: &'a [f64],
-    /// The result at (xs[i], ys[j]) as z[j][i].
+    /// The result at `(xs[i], ys[j])` as `z[j][i]`.
     pub z: &'a [Vec<f64>],
     /// The result's name and unit.
     pub z_label: &'a str,

@@ -59,7 +59,7 @@ impl Simulation {
             .collect()
     }
 
-    /// Bend of each element (deformation from the unstressed shape), rad: [actuator][element].
+    /// Bend of each element (deformation from the unstressed shape), rad: `[actuator][element]`.
     pub fn element_bends_rad(&self) -> Vec<Vec<f64>> {
         let n = self.derived.elements.len();
         let mut out = vec![vec![0.0; n]; 2];

@@ -49,7 +49,7 @@ pub struct SobolIndices {
     pub st: Vec<f64>,
     /// Their half-widths.
     pub st_conf: Vec<f64>,
-    /// Second-order indices S2[j][k] (j < k; NaN elsewhere), with second order.
+    /// Second-order indices `S2[j][k]` (j < k; NaN elsewhere), with second order.
     pub s2: Option<Vec<Vec<f64>>>,
     /// Their half-widths.
     pub s2_conf: Option<Vec<Vec<f64>>>,
