@@ -139,8 +139,12 @@ pub const PLAIN_ATTEMPT_COST: f64 = 1.0 + 0.5 + 2.0 * ORDER_WINDOW_SHARE;
 pub const EXTRAPOLATED_ATTEMPT_COST: f64 = PLAIN_ATTEMPT_COST + 0.25;
 /// The least share of a plain run's error its extrapolation is taken to keep
 /// ([`extrapolation_gain`]): where the plain run's error falls at first order the extrapolation
-/// cancels it up to the higher-order terms, which this stands for.
-pub const LEAST_EXTRAPOLATION_GAIN: f64 = 0.1;
+/// cancels it up to the higher-order terms, which this stands for — on the loss factor's Prony
+/// series (`bench --accuracy`'s outlook member, 0.5 Hz) the plain run falls at first order's 2
+/// (0.80° at 4 ms, 0.25° at 1 ms), and R(0.5 ms) is 0.0040° off where the plain run at 0.5 ms
+/// is about 0.12°: 0.033. (Taken for 0.1 that member went 4 ms → 0.25 ms plain → 1/6 ms
+/// extrapolated, 4.9 s, instead of 4 → 1 → 0.5 ms extrapolated, 1.5 s.)
+pub const LEAST_EXTRAPOLATION_GAIN: f64 = 0.03;
 
 /// The extrapolation's error as a share of the plain run's at the same step, from the rate `s`
 /// per halving the plain run's error falls at: with e(h) = a·h + b·h², s = 2 + 2q where q is the
