@@ -7,6 +7,9 @@ calls are refused with a logged message, never a crash."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 import tempfile
 import threading
 from pathlib import Path
@@ -267,6 +270,18 @@ def test_export_fmu_writes_the_fmu_of_a_changed_preset(tmp_path):
     assert float(start["counterweight_mass"]) == 0.05
     with pytest.raises(acmlab.OutputError, match="library"):
         acmlab.export_fmu(tmp_path / "x.fmu", library=tmp_path / "missing.so")
+    # Without library= the one beside the command line is found (cargo builds both into one
+    # folder); with neither it and the CLI the call says what to pass.
+    env = {k: v for k, v in os.environ.items() if k != "ACMLAB_FMU_LIBRARY"}
+    env["PATH"] = f"{_cli_binary().parent}{os.pathsep}{env.get('PATH', '')}"
+    code = f"import acmlab; print(acmlab.export_fmu({str(tmp_path / 'found.fmu')!r}))"
+    found = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, cwd=tmp_path)
+    assert found.returncode == 0, found.stderr
+    assert (tmp_path / "found.fmu").is_file() and found.stdout.strip() == acmlab.export_fmu(tmp_path / "again.fmu", library=library)
+    env.pop("ACMLAB_BIN", None)
+    env["PATH"] = "/usr/bin:/bin"
+    missing = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, cwd=tmp_path)
+    assert missing.returncode != 0 and "library" in missing.stderr
     with pytest.raises(acmlab.UnknownKeyError):
         acmlab.export_fmu(tmp_path / "y.fmu", set={"flap.counterweight_masss_kg": 0.05}, library=library)
 
