@@ -406,3 +406,73 @@ fn a_refused_scene_is_explained_in_german_and_in_english_as_the_command_line_say
         }
     }
 }
+
+/// Every character of every message's text (English and German) is in the window's fonts:
+/// egui draws a missing one as a box (the hysteresis panel's "→" once showed as one).
+#[test]
+fn every_character_of_every_message_has_a_glyph_in_the_window_s_fonts() {
+    let ctx = egui::Context::default();
+    ctx.run_pass(egui::RawInput::default(), |_| {})
+        .textures_delta
+        .clear();
+    let font = egui::FontId::proportional(14.0);
+    let mut missing = Vec::new();
+    for (language, ftl) in [("en", ENGLISH_FTL), ("de", GERMAN_FTL)] {
+        let resource = fluent_syntax::parser::parse(ftl).unwrap_or_else(|(_, e)| panic!("{e:?}"));
+        for entry in resource.body {
+            let ast::Entry::Message(m) = entry else {
+                continue;
+            };
+            // Written into the teacher's Markdown guide, not drawn by egui.
+            if m.id.name == "guide-this-mechanism-mark" {
+                continue;
+            }
+            let Some(value) = m.value else { continue };
+            for element in &value.elements {
+                if let ast::PatternElement::TextElement { value } = element {
+                    for c in value.chars().filter(|c| !c.is_whitespace()) {
+                        if !ctx.fonts_mut(|f| f.has_glyph(&font, c)) {
+                            missing.push(format!(
+                                "{language} {}: {c:?} (U+{:04X})",
+                                m.id.name, c as u32
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // And the window's own literals (units, symbols) in src/app.
+    let mut stack = vec![std::path::PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/src/app"
+    ))];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).expect("src/app") {
+            let path = entry.expect("an entry").path();
+            if path.is_dir() {
+                stack.push(path);
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).expect("a source file");
+            for (n, line) in text.lines().enumerate() {
+                if line.trim_start().starts_with("//") {
+                    continue;
+                }
+                for literal in line.split('"').skip(1).step_by(2) {
+                    for c in literal.chars().filter(|c| !c.is_ascii()) {
+                        if !ctx.fonts_mut(|f| f.has_glyph(&font, c)) {
+                            missing.push(format!(
+                                "{}:{}: {c:?} (U+{:04X})",
+                                path.display(),
+                                n + 1,
+                                c as u32
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(missing.is_empty(), "no glyph for:\n{}", missing.join("\n"));
+}

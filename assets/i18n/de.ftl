@@ -128,7 +128,7 @@ rayleigh-alpha = Rayleigh α (Masse)
 rayleigh-beta = Rayleigh β (Steifigkeit)
 loss-factor = Verlustfaktor η
 bearing-friction = Lagerreibung
-bearing-friction-hover = Coulombsche Reibung im Klappenlager B0, T_f·tanh(φ̇/w) mit w = 0,01 rad/s, zusätzlich zum Dämpfungsgesetz
+bearing-friction-hover = Coulombsche Reibung im Klappenlager B0, T_f·tanh((dφ/dt)/w) mit w = 0,01 rad/s, zusätzlich zum Dämpfungsgesetz
 advanced = Erweitert: alle Parameter
 table2-title = Abgeleitet, erste aktive Zelle (Tabelle 2 der Veröffentlichung)
 table2-torsion-rigidity = Torsionssteifigkeit (je eine von 2)
@@ -355,7 +355,7 @@ modes-over-damped = überdämpft
 modes-animation = Eigenform { $n }: { $frequency } Hz, ζ { $zeta } — gezeigt mit ±{ $amplitude }° am größten Gelenk (überhöht), ungedämpft, { $speed } (eine Periode in { $period } s)
 modes-slowed = verlangsamt { $factor }:1
 modes-sped-up = beschleunigt { $factor }:1
-hysteresis-now = jetzt: { $voltage } V angelegt{ $signal } → x3 = { $stroke } µm
+hysteresis-now = jetzt: { $voltage } V angelegt{ $signal }, x3 = { $stroke } µm
 hysteresis-signal = {" "}(Signal { $voltage } V)
 measured-offset-line = Versatz { $offset } s (gemessenes t + Versatz = simuliertes t)
 measured-rms = { $name }: RMS-Abweichung von der Simulation { $rms }°

@@ -127,7 +127,7 @@ rayleigh-alpha = Rayleigh α (mass)
 rayleigh-beta = Rayleigh β (stiffness)
 loss-factor = loss factor η
 bearing-friction = bearing friction
-bearing-friction-hover = Coulomb friction in the flap bearing B0, T_f·tanh(φ̇/w) with w = 0.01 rad/s, on top of the damping law
+bearing-friction-hover = Coulomb friction in the flap bearing B0, T_f·tanh((dφ/dt)/w) with w = 0.01 rad/s, on top of the damping law
 advanced = Advanced: every parameter
 table2-title = Derived, first active cell (the paper's Table 2)
 table2-torsion-rigidity = torsion rigidity (each of 2)
@@ -354,7 +354,7 @@ modes-over-damped = over-damped
 modes-animation = mode { $n }: { $frequency } Hz, ζ { $zeta } — shown ±{ $amplitude }° on the largest joint (exaggerated), undamped, { $speed } (one period in { $period } s)
 modes-slowed = slowed { $factor }:1
 modes-sped-up = sped up { $factor }:1
-hysteresis-now = now: { $voltage } V applied{ $signal } → x3 = { $stroke } µm
+hysteresis-now = now: { $voltage } V applied{ $signal }, x3 = { $stroke } µm
 hysteresis-signal = {" "}(signal { $voltage } V)
 measured-offset-line = offset { $offset } s (measured t + offset = simulated t)
 measured-rms = { $name }: RMS difference to the simulation { $rms }°

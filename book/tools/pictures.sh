@@ -7,11 +7,9 @@
 #     bash book/tools/pictures.sh [--only NAME[,NAME…]] [--skip-slow]
 #
 # --skip-slow leaves out the Sobol study's 7168 runs (about 6 minutes on 2 cores).
-# Four screenshots need clicks no flag makes and are taken by hand (see writing-the-book.md):
-# window_ab.png (Pin as B, then another frequency), window_fit.png (Measured data → Fit… →
-# Apply), window_modes.png and window_hysteresis.png (their panel scrolled into view:
-# `acmlab gui --open modes --show-mode 1`, `acmlab gui --preset
-# assets/demonstrator-hysteresis.toml --open hysteresis`).
+# Two screenshots need clicks no flag makes and are taken by hand (see writing-the-book.md):
+# window_ab.png (Pin as B, then another frequency) and window_fit.png (Measured data → Fit… →
+# Apply).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bin="${ACMLAB:-$PWD/target/release/acmlab}"
@@ -100,7 +98,7 @@ if want modes; then
 fi
 
 # The window's screenshots, under a private Xvfb.
-shots="window lesson1 lesson2 lesson3 lesson4 lesson5 lesson6"
+shots="window lesson1 lesson2 lesson3 lesson4 lesson5 lesson6 window_modes window_hysteresis"
 need_x=0
 for s in $shots; do want "$s" && need_x=1; done
 if [ "$need_x" = 1 ]; then
@@ -110,6 +108,20 @@ if [ "$need_x" = 1 ]; then
   export DISPLAY="$display"
   gui() { "$bin" gui "$@" > /dev/null 2>&1; }
   want window && gui --set excitation.frequency_hz=2 --exit-after 10 --screenshot "$out/window.png"
+  # A panel below the fold: the left column scrolled by wheel clicks over its top (not over a
+  # plot, which would take the wheel for itself) while the window runs, then the screenshot.
+  gui_scrolled() {
+    local clicks="$1"; shift
+    "$bin" gui --exit-after 16 "$@" > /dev/null 2>&1 & local pid=$!
+    sleep 8
+    xdotool mousemove 200 120
+    for _ in $(seq 1 "$clicks"); do xdotool click 5; sleep 0.1; done
+    xdotool mousemove 600 300
+    wait "$pid"
+  }
+  want window_modes && gui_scrolled 12 --open modes --show-mode 1 --screenshot "$out/window_modes.png"
+  want window_hysteresis && gui_scrolled 10 --preset "$OLDPWD/assets/demonstrator-hysteresis.toml" \
+    --open hysteresis --screenshot "$out/window_hysteresis.png"
   for n in 1 2 3 4 5 6; do
     want "lesson$n" && gui --lesson "$n" --no-predict --exit-after 14 --screenshot "$out/lesson$n.png"
   done

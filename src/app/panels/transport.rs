@@ -19,7 +19,7 @@ pub fn transport_ui(
         }
         if ui
             .button(tr("step"))
-            .on_hover_text("→ (right arrow)")
+            .on_hover_text("the right arrow key")
             .clicked()
         {
             s.playback.playing = false;
