@@ -206,7 +206,12 @@ mod tests {
                     scope.spawn(|| {
                         within(&budget, || {
                             barrier.wait();
-                            (short_run(), short_run())
+                            let runs = (short_run(), short_run());
+                            // Both stay counted until both are done: a worker that left
+                            // early would free a core for the other's last run (seen on a
+                            // loaded CI machine).
+                            barrier.wait();
+                            runs
                         })
                     })
                 })
