@@ -11,7 +11,7 @@ use acmlab::model::{Override, Preset};
 use acmlab::run::stepper::Stepper;
 
 use crate::ffi::{DISCARD, ERROR, Log, OK, Status};
-use crate::state::{Event, State};
+use crate::state::{Event, Live, State};
 
 /// Where an instance is in FMI 2.0's state machine.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -391,11 +391,16 @@ impl Instance {
             },
             start_time_s: self.start_time_s,
             events: self.events.clone(),
+            live: Live(
+                self.stepper
+                    .as_ref()
+                    .map(|s| (Box::new(s.clone()), self.input_v)),
+            ),
         }
     }
 
-    /// Restores `state` (fmi2SetFMUstate): the parameters, and the run built again and its
-    /// record replayed.
+    /// Restores `state` (fmi2SetFMUstate): the parameters, and the run — its copy where the state
+    /// holds one (taken in this process), else built again and its record replayed.
     pub fn restore(&mut self, state: &State) -> Status {
         if state.guid != self.guid {
             return self
@@ -408,7 +413,18 @@ impl Instance {
         self.stepper = None;
         self.events.clear();
         self.phase = Phase::Instantiated;
-        if state.running {
+        if let (true, Live(Some((stepper, input_v)))) = (state.running, &state.live) {
+            self.stepper = Some((**stepper).clone());
+            self.input_v = *input_v;
+            self.initial_input_v = state.input_v;
+            self.events = state.events.clone();
+            self.phase = Phase::Running;
+            self.log.log(
+                OK,
+                "logEvents",
+                "fmi2SetFMUstate: the state's copy of the run put back",
+            );
+        } else if state.running {
             let s = self.initialise();
             if s != OK {
                 return s;
@@ -429,6 +445,14 @@ impl Instance {
                 }
             }
             self.events = state.events.clone();
+            self.log.log(
+                OK,
+                "logEvents",
+                &format!(
+                    "fmi2SetFMUstate: the run built again and {} communication steps replayed",
+                    state.events.iter().filter(|e| matches!(e, Event::Step(_))).count()
+                ),
+            );
         }
         if state.terminated {
             self.phase = Phase::Terminated;

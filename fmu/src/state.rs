@@ -1,10 +1,13 @@
-//! FMU state as a record of what made it: the preset text, the parameters, the start time and
-//! every input and communication step since the run was built. Restoring builds the run again
-//! and replays the record — the model is deterministic, so the bodies, joints, the impulse
-//! joint's warm start, the hysteresis and creep history and the estimate's companion come back
-//! bit for bit (on the same binary; across CPU kinds to rounding, as every acmlab run). The
-//! bytes are self-contained and versioned: a foreign, truncated or other FMU's string is
-//! refused. Restoring costs a run up to the state's time (acmlab steps at 60–300× real time).
+//! FMU state: a copy of the running model, and the record of what made it — the preset text,
+//! the parameters, the start time and every input and communication step since the run was
+//! built. In the process that took it, restoring puts the copy back (bodies, joints and the
+//! impulse joint's warm start, the hysteresis and creep history, the estimate's companion: a
+//! copy steps on bit for bit, `tests/sim_snapshot.rs`), whatever the state's time. Serialised,
+//! the state is the record alone: restoring it builds the run again and replays the record —
+//! the model is deterministic, so it comes back bit for bit too (on the same binary; across CPU
+//! kinds to rounding, as every acmlab run), at the cost of a run up to the state's time (acmlab
+//! steps at 60–300× real time). The bytes are self-contained and versioned: a foreign,
+//! truncated or other FMU's string is refused.
 
 use serde::{Deserialize, Serialize};
 
@@ -39,6 +42,30 @@ pub struct State {
     pub start_time_s: f64,
     /// What happened since the run was built, in order.
     pub events: Vec<Event>,
+    /// The running model itself, where the state was taken in this process (not serialised).
+    #[serde(skip)]
+    pub live: Live,
+}
+
+/// A copy of the running model and its input, V; empty after deserialisation. Two states compare
+/// by their records: the copy is what the record makes.
+#[derive(Clone, Default)]
+pub struct Live(pub Option<(Box<acmlab::run::stepper::Stepper>, f64)>);
+
+impl PartialEq for Live {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for Live {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.is_some() {
+            "Live(a copy)"
+        } else {
+            "Live(none)"
+        })
+    }
 }
 
 impl State {

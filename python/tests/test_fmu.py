@@ -240,6 +240,12 @@ def test_fmu_state_restores_to_identical_outputs_and_travels_to_a_fresh_process(
     assert again == first
     blob = s.serializeFMUState(state)
     s.freeFMUState(state)
+    # In this process the state put back its copy of the run; deserialised it is the record
+    # alone, and the run is built again and replayed: the same outputs either way.
+    replayed = s.deSerializeFMUstate(bytes(blob))
+    s.setFMUState(replayed)
+    s.freeFMUState(replayed)
+    assert advance(s, refs, 5.0, 10.0, step_input) == first
     # Cut off or altered bytes are refused with a message, the instance goes on.
     with pytest.raises(FMICallException):
         s.deSerializeFMUstate(bytes(blob[: len(blob) // 2]))

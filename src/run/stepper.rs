@@ -54,7 +54,9 @@ pub enum StepperError {
     Sim(#[from] crate::sim::SimError),
 }
 
-/// A run stepped from outside.
+/// A run stepped from outside; a clone steps on bit for bit like it (the FMU's in-process
+/// state).
+#[derive(Clone)]
 pub struct Stepper {
     sim: Simulation,
     companion: Option<Simulation>,

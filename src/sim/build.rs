@@ -65,7 +65,7 @@ pub fn build(
         revolute_z(DVec2::ZERO, config.flap_angle_rad),
     )?;
     let mut m = Mechanism {
-        world,
+        world: super::mechanism::World(world),
         flap,
         flap_joint,
         flap_angle_at_zero: config.flap_angle_rad,
@@ -141,7 +141,7 @@ pub fn build(
             multibody_joints,
             bodies,
             ..
-        } = &mut m.world;
+        } = &mut m.world.0;
         let (mb, _) = multibody_joints.get_mut(h)?;
         mb.forward_kinematics(bodies, true);
         mb.update_rigid_bodies(bodies, true);

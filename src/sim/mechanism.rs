@@ -156,10 +156,50 @@ pub enum LinkKind {
     },
 }
 
+/// The rapier world of a mechanism, cloneable: its sets (bodies, joints with their warm-start
+/// impulses, islands) copied, its pipelines — workspaces that every step refills — made new, so
+/// that a copy steps on bit for bit like the original (`tests/sim_snapshot.rs`).
+pub struct World(pub PhysicsWorld);
+
+impl std::ops::Deref for World {
+    type Target = PhysicsWorld;
+    fn deref(&self) -> &PhysicsWorld {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for World {
+    fn deref_mut(&mut self) -> &mut PhysicsWorld {
+        &mut self.0
+    }
+}
+
+impl Clone for World {
+    fn clone(&self) -> Self {
+        let w = &self.0;
+        World(PhysicsWorld {
+            gravity: w.gravity,
+            integration_parameters: w.integration_parameters,
+            physics_pipeline: PhysicsPipeline::new(),
+            collision_pipeline: CollisionPipeline::new(),
+            islands: w.islands.clone(),
+            broad_phase: w.broad_phase.clone(),
+            narrow_phase: w.narrow_phase.clone(),
+            bodies: w.bodies.clone(),
+            colliders: w.colliders.clone(),
+            impulse_joints: w.impulse_joints.clone(),
+            multibody_joints: w.multibody_joints.clone(),
+            soft_bodies: w.soft_bodies.clone(),
+            ccd_solver: CCDSolver::new(),
+        })
+    }
+}
+
 /// The built world and everything needed to drive and read it.
+#[derive(Clone)]
 pub struct Mechanism {
     /// The rapier world.
-    pub world: PhysicsWorld,
+    pub world: World,
     /// Flap body (origin at B0, x along the flap).
     pub flap: RigidBodyHandle,
     /// Revolute joint B0.

@@ -83,7 +83,7 @@ pub fn relax_to_equilibrium(
     set_bearing_damping(mech, bearing)?;
     let PhysicsWorld {
         multibody_joints, ..
-    } = &mut mech.world;
+    } = &mut mech.world.0;
     let handles: Vec<MultibodyJointHandle> = std::iter::once(mech.flap_joint)
         .chain(mech.springs.iter().map(|s| s.joint))
         .collect();

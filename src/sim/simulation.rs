@@ -25,6 +25,7 @@ mod pose;
 mod recording;
 
 /// The simulation of one preset with one excitation.
+#[derive(Clone)]
 pub struct Simulation {
     preset: Preset,
     layout: Layout,

@@ -58,7 +58,7 @@ pub fn free_cell_curvature_per_m(preset: &Preset, fidelity: CellFidelity) -> Res
     world.integration_parameters.implicit_coriolis = false;
     let ground = world.insert_body(RigidBodyBuilder::fixed());
     let mut m = Mechanism {
-        world,
+        world: crate::sim::mechanism::World(world),
         flap: ground,
         flap_joint: MultibodyJointHandle::invalid(),
         flap_angle_at_zero: 0.0,
@@ -102,7 +102,7 @@ pub fn free_cell_curvature_per_m(preset: &Preset, fidelity: CellFidelity) -> Res
             multibody_joints,
             bodies,
             ..
-        } = &mut m.world;
+        } = &mut m.world.0;
         let (mb, _) = multibody_joints.get_mut(root).ok_or_else(internal)?;
         mb.forward_kinematics(bodies, true);
         mb.update_rigid_bodies(bodies, true);
