@@ -450,7 +450,11 @@ impl Instance {
                 "logEvents",
                 &format!(
                     "fmi2SetFMUstate: the run built again and {} communication steps replayed",
-                    state.events.iter().filter(|e| matches!(e, Event::Step(_))).count()
+                    state
+                        .events
+                        .iter()
+                        .filter(|e| matches!(e, Event::Step(_)))
+                        .count()
                 ),
             );
         }

@@ -26,15 +26,24 @@ pub struct KeyRow {
     pub comment: String,
 }
 
-/// The unit a key's suffix names (SI inside; the names carry it).
+/// The unit a key's suffix names (SI inside; the names carry it): the longest suffix that
+/// matches, so that `_v_per_deg` is V/° and not °.
 pub fn unit_of(key: &str) -> &'static str {
     const SUFFIXES: &[(&str, &str)] = &[
+        ("_n_m_s_per_rad", "N·m·s/rad"),
+        ("_v_s_per_deg", "V·s/°"),
+        ("_v_per_deg_s", "V/(°·s)"),
+        ("_v_per_deg", "V/°"),
         ("_kg_m3", "kg/m³"),
         ("_n_per_m", "N/m"),
-        ("_pa", "Pa"),
         ("_m_per_v", "m/V"),
+        ("_m_s2", "m/s²"),
+        ("_rad_s", "rad/s"),
         ("_per_m", "1/m"),
         ("_per_k", "1/K"),
+        ("_per_s", "1/s"),
+        ("_n_m", "N·m"),
+        ("_pa", "Pa"),
         ("_hz", "Hz"),
         ("_deg", "°"),
         ("_kg", "kg"),
@@ -49,7 +58,8 @@ pub fn unit_of(key: &str) -> &'static str {
     ];
     SUFFIXES
         .iter()
-        .find(|(suffix, _)| key.ends_with(suffix))
+        .filter(|(suffix, _)| key.ends_with(suffix))
+        .max_by_key(|(suffix, _)| suffix.len())
         .map_or("", |(_, unit)| unit)
 }
 
@@ -152,6 +162,17 @@ mod tests {
         assert_eq!(e.unit, "Pa");
         assert!(e.comment.contains("[assumed]"), "{e:?}");
         assert_eq!(row("excitation.frequency_hz").unit, "Hz");
+        for (key, unit) in [
+            ("control.kp_v_per_deg", "V/°"),
+            ("control.ki_v_per_deg_s", "V/(°·s)"),
+            ("damping.bearing_friction_n_m", "N·m"),
+            ("damping.friction_width_rad_s", "rad/s"),
+            ("damping.rayleigh_mass_per_s", "1/s"),
+            ("flap.bearing_damping_n_m_s_per_rad", "N·m·s/rad"),
+            ("thermal.temperature_c", "°C"),
+        ] {
+            assert_eq!(row(key).unit, unit, "{key}");
+        }
         assert!(markdown().contains("| `voltage_amplitude_v` | `750.0` | V | [paper, Sec. 6] |"));
     }
 }
