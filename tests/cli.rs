@@ -616,3 +616,24 @@ fn bench_accuracy_takes_a_tolerance_or_the_default_step_not_both() {
         "{err}"
     );
 }
+
+#[test]
+fn the_window_refuses_a_measured_file_it_cannot_read_before_opening() {
+    // Checked before the display is looked for: the same one line with or without a display.
+    let dir = tempfile::tempdir().expect("tmp");
+    let bad = dir.path().join("m.csv");
+    std::fs::write(&bad, "t_s,angle_deg\n0,abc\n").expect("written");
+    for path in [dir.path().join("missing.csv"), bad] {
+        let out = acmlab()
+            .args(["gui", "--measured"])
+            .arg(&path)
+            .env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .output()
+            .expect("runs");
+        assert_eq!(out.status.code(), Some(2), "{out:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.starts_with("error: --measured: "), "{err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    }
+}

@@ -7,9 +7,9 @@
 #     bash book/tools/pictures.sh [--only NAME[,NAME…]] [--skip-slow]
 #
 # --skip-slow leaves out the Sobol study's 7168 runs (about 6 minutes on 2 cores).
-# Two screenshots need clicks no flag makes and are taken by hand (see writing-the-book.md):
-# window_ab.png (Pin as B, then another frequency) and window_fit.png (Measured data → Fit… →
-# Apply).
+# window_ab.png and window_fit.png press the window's buttons through AT-SPI (a session bus and
+# the accessibility bus of the script's own; Debian's dbus-daemon, at-spi2-core,
+# python3-pyatspi), as a screen reader's user would.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bin="${ACMLAB:-$PWD/target/release/acmlab}"
@@ -67,9 +67,10 @@ if want study_sobol && [ "$skip_slow" = 0 ]; then
     --vary actuator.d33_m_per_v=3.9e-10:5.3e-10 --vary excitation.voltage_amplitude_v=500:1000 \
     --out s.csv --plot "$out/study_sobol.png" > /dev/null 2>&1
 fi
-if want fit; then
-  # The calibration chapter's measurement: damping grade × 1.3, d33 × 0.9, 1 Hz × 5 at 750 V,
-  # 100 Hz with 0.1° noise, a zero error of 0.5°, starting 0.8 s early, four samples lost.
+# The calibration chapter's measurement: damping grade × 1.3, d33 × 0.9, 1 Hz × 5 at 750 V,
+# 100 Hz with 0.1° noise, a zero error of 0.5°, starting 0.8 s early, four samples lost.
+make_measurement() {
+  [ -f measured.csv ] && return 0
   "$bin" simulate --frequency 1 --cycles 5 --voltage 750 --set actuator.passive_damping_grade=34845.85 \
     --set actuator.d33_m_per_v=4.14e-10 --output-interval 0.01 --csv truth.csv > /dev/null
   python3 - <<'PY'
@@ -82,6 +83,9 @@ with open("measured.csv", "w") as f:
         angle = "" if k in (200, 201, 640, 900) else f"{float(r['flap_deg']) + 0.5 + random.gauss(0, 0.1):.4f}"
         f.write(f"{float(r['t_s']) + 0.8:.4f},{angle}\n")
 PY
+}
+if want fit; then
+  make_measurement
   "$bin" fit --measured measured.csv --frequency 1 --cycles 5 --voltage 750 \
     --free actuator.passive_damping_grade,actuator.d33_m_per_v --plot "$out/fit.png" > /dev/null 2>&1
 fi
@@ -98,7 +102,7 @@ if want modes; then
 fi
 
 # The window's screenshots, under a private Xvfb.
-shots="window lesson1 lesson2 lesson3 lesson4 lesson5 lesson6 window_modes window_hysteresis"
+shots="window lesson1 lesson2 lesson3 lesson4 lesson5 lesson6 window_modes window_hysteresis window_ab window_fit"
 need_x=0
 for s in $shots; do want "$s" && need_x=1; done
 if [ "$need_x" = 1 ]; then
@@ -119,6 +123,40 @@ if [ "$need_x" = 1 ]; then
     xdotool mousemove 600 300
     wait "$pid"
   }
+  # Buttons pressed by name, as a screen reader's user would (book/tools/atspi_press.py).
+  gui_pressing() {
+    local presses="$1" clicks="$2"; shift 2
+    local bus address
+    bus="$(mktemp)"
+    dbus-daemon --session --fork --print-address=1 --print-pid=3 > "$bus" 3> "$bus.pid"
+    address="$(head -1 "$bus")"
+    DBUS_SESSION_BUS_ADDRESS="$address" /usr/libexec/at-spi-bus-launcher --launch-immediately \
+      > /dev/null 2>&1 & local a11y=$!
+    sleep 2
+    DBUS_SESSION_BUS_ADDRESS="$address" dbus-send --session --print-reply --dest=org.a11y.Bus \
+      /org/a11y/bus org.freedesktop.DBus.Properties.Set string:org.a11y.Status \
+      string:IsEnabled variant:boolean:true > /dev/null
+    DBUS_SESSION_BUS_ADDRESS="$address" "$bin" gui "$@" > /dev/null 2>&1 & local pid=$!
+    # shellcheck disable=SC2086 # the presses are words
+    DBUS_SESSION_BUS_ADDRESS="$address" /usr/bin/python3 "$OLDPWD/book/tools/atspi_press.py" $presses
+    # Then the left column scrolled to what the presses opened.
+    xdotool mousemove 200 120
+    for _ in $(seq 1 "$clicks"); do xdotool click 5; sleep 0.1; done
+    xdotool mousemove 600 300
+    wait "$pid"
+    kill "$a11y" "$(cat "$bus.pid")" 2>/dev/null || true
+    rm -f "$bus" "$bus.pid"
+  }
+  # A = 1 Hz beside B = 2 Hz pinned: the default run pinned once it has run, then the paper's
+  # 1-Hz case.
+  want window_ab && gui_pressing "@10 Pin+as+B @1 1+Hz" 4 --open compare --exit-after 30 \
+    --screenshot "$out/window_ab.png"
+  # The measurement imported, the CFC damping grade and d33 ticked, Fit, then Apply.
+  if want window_fit; then
+    make_measurement
+    gui_pressing "@8 CFC+damping+grade+D_p MFC+d33 Fit @20 Apply @2" 16 --measured measured.csv \
+      --set excitation.frequency_hz=1 --exit-after 45 --screenshot "$out/window_fit.png"
+  fi
   want window_modes && gui_scrolled 12 --open modes --show-mode 1 --screenshot "$out/window_modes.png"
   want window_hysteresis && gui_scrolled 10 --preset "$OLDPWD/assets/demonstrator-hysteresis.toml" \
     --open hysteresis --screenshot "$out/window_hysteresis.png"

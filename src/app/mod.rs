@@ -82,6 +82,8 @@ pub struct GuiOptions {
     pub settings_file: Option<std::path::PathBuf>,
     /// A study's table to open in the "Design study" section at start.
     pub study: Option<std::path::PathBuf>,
+    /// A measured record (t_s, angle_deg) to overlay from the start, as *Measured data*'s Import.
+    pub measured: Option<std::path::PathBuf>,
 }
 
 impl GuiOptions {
@@ -244,6 +246,10 @@ impl LabApp {
             ctx.tessellation_options_mut(|o| o.feathering = false);
         }
         let mut state = LabState::new(preset.clone(), true);
+        if let Some(path) = &options.measured {
+            state.measured_path = path.display().to_string();
+            state.load_measured(path);
+        }
         state.playback.playing = !options.paused;
         state.advanced_open = options.opens("advanced");
         let pending_time_s = (options.start_time_s > 0.0).then_some(options.start_time_s);

@@ -60,6 +60,10 @@ pub struct GuiArgs {
     /// "Design study" section: its outcomes and, for a Saltelli study, its Sobol indices.
     #[arg(long, value_name = "FILE")]
     study: Option<std::path::PathBuf>,
+    /// Overlay this measured flap curve (CSV of t_s and angle_deg, as *Measured data*'s Import
+    /// reads it) from the start, with the section open (its Fit… calibrates to it).
+    #[arg(long, value_name = "FILE")]
+    measured: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
@@ -109,9 +113,16 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
         ))
         .into());
     }
+    if let Some(path) = &args.measured {
+        acmlab::analysis::measured::load_measured(path)
+            .map_err(|e| InputError(anyhow!("--measured: {e}")))?;
+    }
     let mut open = args.open.clone();
     if args.study.is_some() && !open.iter().any(|p| p == "study") {
         open.push("study".into());
+    }
+    if args.measured.is_some() && !open.iter().any(|p| p == "measured") {
+        open.push("measured".into());
     }
     const PANELS: [&str; 12] = [
         "lessons",
@@ -157,6 +168,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             projector: args.projector,
             settings_file: None,
             study: args.study,
+            measured: args.measured,
         },
     )
     .map_err(|e| anyhow!("the window failed: {e}"))
