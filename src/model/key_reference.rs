@@ -13,6 +13,58 @@ use super::params::Preset;
 /// `[hysteresis]` keys.
 const HYSTERESIS_TOML: &str = include_str!("../../assets/demonstrator-hysteresis.toml");
 
+/// Each preset table's struct: its name and the source that declares it, whose fields' doc
+/// comments describe the keys the shipped presets do not comment.
+const TABLE_SOURCES: &[(&str, &str, &str)] = &[
+    ("actuator", "ActuatorParams", include_str!("params.rs")),
+    ("excitation", "ExcitationParams", include_str!("params.rs")),
+    ("geometry", "GeometryParams", include_str!("params.rs")),
+    ("flap", "FlapParams", include_str!("params.rs")),
+    (
+        "environment",
+        "EnvironmentParams",
+        include_str!("params.rs"),
+    ),
+    ("analytic", "AnalyticParams", include_str!("params.rs")),
+    ("simulation", "SimulationParams", include_str!("params.rs")),
+    ("hysteresis", "HysteresisTable", include_str!("params.rs")),
+    ("thermal", "ThermalTable", include_str!("thermal/table.rs")),
+    ("damping", "DampingTable", include_str!("damping/table.rs")),
+    (
+        "viscoelastic",
+        "ViscoelasticTable",
+        include_str!("damping/table.rs"),
+    ),
+    ("control", "ControlTable", include_str!("control.rs")),
+    ("shaper", "ShaperTable", include_str!("shaper.rs")),
+];
+
+/// The doc comments of the fields of `pub struct {name}` in `source`, by field name, in one
+/// line each (intra-doc links as their plain text).
+fn field_docs(source: &str, name: &str) -> BTreeMap<String, String> {
+    let mut out = BTreeMap::new();
+    let Some(start) = source.find(&format!("pub struct {name} {{")) else {
+        return out;
+    };
+    let mut doc: Vec<&str> = Vec::new();
+    for line in source[start..].lines().skip(1) {
+        let t = line.trim();
+        if t == "}" {
+            break;
+        }
+        if let Some(d) = t.strip_prefix("///") {
+            doc.push(d.trim());
+        } else if let Some(field) = t.strip_prefix("pub ").and_then(|f| f.split_once(':')) {
+            let text = doc.join(" ").replace("[`", "`").replace("`]", "`");
+            out.insert(field.0.trim().to_string(), text);
+            doc.clear();
+        } else if !t.starts_with("#[") {
+            doc.clear();
+        }
+    }
+    out
+}
+
 /// One key's row: its default (TOML), its unit (from the key's suffix) and its comment.
 #[derive(Clone, Debug, PartialEq)]
 pub struct KeyRow {
@@ -22,7 +74,8 @@ pub struct KeyRow {
     pub default: String,
     /// The unit its name's suffix gives (`_m` → m), or empty.
     pub unit: &'static str,
-    /// What a shipped preset's comment says of it (with its source tag), or empty.
+    /// What a shipped preset's comment says of it (with its source tag), else the doc comment of
+    /// its field tagged `[acmlab's default]`, or empty.
     pub comment: String,
 }
 
@@ -93,6 +146,14 @@ fn comments_of(text: &str) -> BTreeMap<String, String> {
 pub fn key_rows() -> Vec<KeyRow> {
     let mut comments = comments_of(HYSTERESIS_TOML);
     comments.extend(comments_of(DEMONSTRATOR_TOML));
+    let docs: BTreeMap<String, String> = TABLE_SOURCES
+        .iter()
+        .flat_map(|(table, name, source)| {
+            field_docs(source, name)
+                .into_iter()
+                .map(move |(k, v)| (format!("{table}.{k}"), v))
+        })
+        .collect();
     let table = Preset::demonstrator().full_table();
     let mut rows = Vec::new();
     for (name, item) in &table {
@@ -101,9 +162,14 @@ pub fn key_rows() -> Vec<KeyRow> {
         };
         for (key, value) in keys {
             let dotted = format!("{name}.{key}");
+            let comment = comments.get(&dotted).cloned().or_else(|| {
+                docs.get(&dotted)
+                    .filter(|d| !d.is_empty())
+                    .map(|d| format!("{d} [acmlab's default]"))
+            });
             rows.push(KeyRow {
                 unit: unit_of(key),
-                comment: comments.get(&dotted).cloned().unwrap_or_default(),
+                comment: comment.unwrap_or_default(),
                 default: value.to_string(),
                 key: dotted,
             });
@@ -121,8 +187,10 @@ pub fn markdown() -> String {
          Every key a preset (`--preset FILE`, `--set TABLE.KEY=VALUE`, Python's `preset[...]`) \
          may set, with the default demonstrator's value. SI units inside; a key's suffix names \
          its unit. The source tags say where a value comes from: `[paper]` (Table 1/2 or the \
-         text), `[datasheet]` (MFC M-8557-P1), `[assumed]`, `[calibrated]`. Keys without a \
-         comment are the optional tables' defaults (see the chapters that introduce them).\n",
+         text), `[datasheet]` (MFC M-8557-P1), `[assumed]`, `[calibrated]`; `[acmlab's \
+         default]` marks the keys beyond the paper (the optional tables: hysteresis, \
+         temperature, damping laws, control, shaping), described by their fields' doc \
+         comments.\n",
     );
     let mut current = String::new();
     for row in key_rows() {
@@ -174,5 +242,19 @@ mod tests {
             assert_eq!(row(key).unit, unit, "{key}");
         }
         assert!(markdown().contains("| `voltage_amplitude_v` | `750.0` | V | [paper, Sec. 6] |"));
+        let undescribed: Vec<&str> = rows
+            .iter()
+            .filter(|r| r.comment.is_empty())
+            .map(|r| r.key.as_str())
+            .collect();
+        assert!(
+            undescribed.is_empty(),
+            "keys without a description: {undescribed:?}"
+        );
+        assert!(
+            row("control.kp_v_per_deg")
+                .comment
+                .starts_with("Proportional gain K_p")
+        );
     }
 }
