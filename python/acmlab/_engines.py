@@ -38,8 +38,13 @@ def _task(spec: str) -> Any:
     return task
 
 
-def _run_chunk(spec: str, indices: Sequence[int]) -> list[list[str]]:
-    """Runs the points ``indices`` of the study ``spec`` here, at one thread: their rows."""
+def _run_chunk(spec: str, indices: Sequence[int], attempt: int = 0) -> list[list[str]]:
+    """Runs the points ``indices`` of the study ``spec`` here, at one thread: their rows.
+    ``attempt`` (0 the first try) is part of the task's arguments only so that an engine which
+    names a task by its arguments — dask's pure tasks — runs a retry afresh instead of handing
+    back the failed task of the same name (seen: a chunk run again alone after a KilledWorker
+    failed at once, with its first try's error)."""
+    del attempt
     return _task(spec).run(list(indices))
 
 
@@ -211,7 +216,7 @@ def iter_parts(
     killed: list[tuple[tuple[int, ...], str]] = []
     try:
         for chunk in todo:
-            futures[engine.submit(_run_chunk, plan.spec, chunk)] = (chunk, 0)
+            futures[engine.submit(_run_chunk, plan.spec, chunk, 0)] = (chunk, 0)
         while futures:
             ready, _ = cf.wait(list(futures), return_when=cf.FIRST_COMPLETED)
             for f in ready:
@@ -227,13 +232,14 @@ def iter_parts(
                         continue
                     broken = isinstance(e, cf.BrokenExecutor)
                     if tries < own_retries and not broken:
-                        futures[engine.submit(_run_chunk, plan.spec, chunk)] = (chunk, tries + 1)
+                        retry = engine.submit(_run_chunk, plan.spec, chunk, tries + 1)
+                        futures[retry] = (chunk, tries + 1)
                         continue
                     yield keep(chunk, None, reason)
                     continue
                 yield keep(chunk, rows, None)
         for chunk, reason in killed:
-            alone = engine.submit(_run_chunk, plan.spec, chunk)
+            alone = engine.submit(_run_chunk, plan.spec, chunk, own_retries + 1)
             futures[alone] = (chunk, 0)
             try:
                 rows = alone.result()

@@ -8,21 +8,21 @@ import os
 from typing import Any, Callable
 
 
-def abort_at(point: int, fn: Callable[..., Any], spec: str, chunk: Any) -> Any:
+def abort_at(point: int, fn: Callable[..., Any], spec: str, chunk: Any, *rest: Any) -> Any:
     """Runs the chunk unless it holds ``point``: then the process dies as a crash would."""
     if point in chunk:
         os.abort()
-    return fn(spec, chunk)
+    return fn(spec, chunk, *rest)
 
 
-def raise_first(marker: str, fn: Callable[..., Any], spec: str, chunk: Any) -> Any:
+def raise_first(marker: str, fn: Callable[..., Any], spec: str, chunk: Any, *rest: Any) -> Any:
     """Raises the first two times a chunk is tried (``marker``: a folder counting tries)."""
     tries = os.path.join(marker, f"tries-{min(chunk)}")
     with open(tries, "a") as f:
         f.write("x")
     if os.path.getsize(tries) <= 2:
         raise RuntimeError(f"a transient fault on chunk {min(chunk)}")
-    return fn(spec, chunk)
+    return fn(spec, chunk, *rest)
 
 
 class Wrapping(cf.Executor):
