@@ -339,15 +339,19 @@ pub fn response_figure(
         x_range: (from_hz, to_hz),
         y_range: (0.0, (top * 1.1).ceil()),
     };
+    let simulated_lags = unwrapped(
+        points
+            .iter()
+            .map(|p| (p.frequency_hz, p.phase_lag_deg))
+            .collect(),
+    );
+    let lag_top = simulated_lags.iter().map(|p| p.1).fold(200.0f64, f64::max);
     let phase = SweepChart {
         title: "phase lag behind the input's harmonic, °".into(),
         series: vec![
             Series {
                 name: "simulated lag °",
-                points: points
-                    .iter()
-                    .map(|p| (p.frequency_hz, p.phase_lag_deg))
-                    .collect(),
+                points: simulated_lags.clone(),
                 color: [200, 60, 40],
                 markers: true,
             },
@@ -375,7 +379,8 @@ pub fn response_figure(
         ],
         f0_hz: analogue.oscillator().natural_frequency_hz(),
         x_range: (from_hz, to_hz),
-        y_range: (0.0, 200.0),
+        // Room above the lags for the legend, which covers the chart's top right.
+        y_range: (0.0, ((lag_top + 60.0) / 20.0).ceil() * 20.0),
     };
     let upper = chart.draw(1000, 600);
     let lower = phase.draw(1000, 360);
@@ -383,4 +388,41 @@ pub fn response_figure(
     image::imageops::replace(&mut img, &upper, 0, 0);
     image::imageops::replace(&mut img, &lower, 0, 600);
     Ok(img)
+}
+
+/// Phase lags along a sweep, °, each moved by whole turns to lie within 180° of the one before
+/// it: the harmonic fit gives a lag in (−180, 180], so a lag just past 180° (a small harmonic
+/// far above the mode) came out as −173° and was drawn at the chart's floor.
+fn unwrapped(mut lags: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    for k in 1..lags.len() {
+        let previous = lags[k - 1].1;
+        let lag = &mut lags[k].1;
+        if lag.is_finite() && previous.is_finite() {
+            *lag -= 360.0 * ((*lag - previous) / 360.0).round();
+        }
+    }
+    lags
+}
+
+#[cfg(test)]
+mod tests {
+    use super::unwrapped;
+
+    #[test]
+    fn a_lag_past_half_a_turn_stays_beside_its_neighbours() {
+        let got = unwrapped(vec![
+            (5.1, 171.9),
+            (5.9, -172.8),
+            (6.7, 115.1),
+            (8.0, f64::NAN),
+            (9.0, 100.0),
+        ]);
+        let lags: Vec<f64> = got.iter().map(|p| p.1).collect();
+        assert!((lags[1] - 187.2).abs() < 1e-9, "{lags:?}");
+        assert!((lags[2] - 115.1).abs() < 1e-9, "{lags:?}");
+        assert!(
+            lags[3].is_nan() && (lags[4] - 100.0).abs() < 1e-9,
+            "{lags:?}"
+        );
+    }
 }
