@@ -13,28 +13,25 @@ use super::params::Preset;
 /// `[hysteresis]` keys.
 const HYSTERESIS_TOML: &str = include_str!("../../assets/demonstrator-hysteresis.toml");
 
+/// `params.rs`, which declares most of the tables (embedded once).
+const PARAMS_RS: &str = include_str!("params.rs");
+/// `damping/table.rs`, which declares `[damping]` and `[viscoelastic]` (embedded once).
+const DAMPING_TABLE_RS: &str = include_str!("damping/table.rs");
+
 /// Each preset table's struct: its name and the source that declares it, whose fields' doc
 /// comments describe the keys the shipped presets do not comment.
 const TABLE_SOURCES: &[(&str, &str, &str)] = &[
-    ("actuator", "ActuatorParams", include_str!("params.rs")),
-    ("excitation", "ExcitationParams", include_str!("params.rs")),
-    ("geometry", "GeometryParams", include_str!("params.rs")),
-    ("flap", "FlapParams", include_str!("params.rs")),
-    (
-        "environment",
-        "EnvironmentParams",
-        include_str!("params.rs"),
-    ),
-    ("analytic", "AnalyticParams", include_str!("params.rs")),
-    ("simulation", "SimulationParams", include_str!("params.rs")),
-    ("hysteresis", "HysteresisTable", include_str!("params.rs")),
+    ("actuator", "ActuatorParams", PARAMS_RS),
+    ("excitation", "ExcitationParams", PARAMS_RS),
+    ("geometry", "GeometryParams", PARAMS_RS),
+    ("flap", "FlapParams", PARAMS_RS),
+    ("environment", "EnvironmentParams", PARAMS_RS),
+    ("analytic", "AnalyticParams", PARAMS_RS),
+    ("simulation", "SimulationParams", PARAMS_RS),
+    ("hysteresis", "HysteresisTable", PARAMS_RS),
     ("thermal", "ThermalTable", include_str!("thermal/table.rs")),
-    ("damping", "DampingTable", include_str!("damping/table.rs")),
-    (
-        "viscoelastic",
-        "ViscoelasticTable",
-        include_str!("damping/table.rs"),
-    ),
+    ("damping", "DampingTable", DAMPING_TABLE_RS),
+    ("viscoelastic", "ViscoelasticTable", DAMPING_TABLE_RS),
     ("control", "ControlTable", include_str!("control.rs")),
     ("shaper", "ShaperTable", include_str!("shaper.rs")),
 ];
